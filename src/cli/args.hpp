@@ -1,0 +1,50 @@
+// A small declarative command-line parser: each subcommand declares its options, then reads them
+// with range checks whose errors say the allowed range.
+#pragma once
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace analogies::cli {
+
+// Bad usage: printed as one line, exit code 2.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class ArgParser {
+public:
+    ArgParser(std::string usage, std::string summary);
+
+    // An option with a value (`--name VALUE`); `value_name` empty declares a flag without one.
+    ArgParser& option(const std::string& name, const std::string& value_name, const std::string& help);
+    ArgParser& flag(const std::string& name, const std::string& help) { return option(name, "", help); }
+
+    // Throws UsageError on unknown options, missing values and repeated options.
+    void parse(const std::vector<std::string>& tokens);
+
+    std::string help() const;
+    bool has(const std::string& name) const;
+    std::string text(const std::string& name, const std::string& fallback = "") const;
+    std::string required(const std::string& name) const;
+    double number(const std::string& name, double fallback, double min, double max) const;
+    int integer(const std::string& name, int fallback, int min, int max) const;
+    // One of `choices`; the first is the default.
+    std::string choice(const std::string& name, const std::vector<std::string>& choices) const;
+
+private:
+    struct Spec {
+        std::string value_name, help;
+    };
+    std::string usage_, summary_;
+    std::vector<std::string> order_;
+    std::map<std::string, Spec> specs_;
+    std::map<std::string, std::string> values_;
+};
+
+// "320x240" -> width, height; throws UsageError naming the option.
+void parseSize(const std::string& option, const std::string& text, int& width, int& height);
+
+}  // namespace analogies::cli

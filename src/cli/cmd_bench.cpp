@@ -1,0 +1,89 @@
+// analogies bench: speed, measured inside the product (medians over many runs, with the spread).
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "cli/summary.hpp"
+#include "engine/image_analogy.hpp"
+#include "io/image_io.hpp"
+
+namespace analogies::cli {
+namespace {
+
+cv::Mat resized(const cv::Mat& image, cv::Size size) {
+    if (image.size() == size) return image;
+    cv::Mat out;
+    cv::resize(image, out, size, 0, 0, cv::INTER_AREA);
+    return out;
+}
+
+int benchImage(const std::vector<std::string>& args) {
+    ArgParser parser("analogies bench image [options]",
+                     "Times whole still-image syntheses (example pair preparation included) and prints\n"
+                     "the median, min and max per stage over --runs runs.");
+    addStyleOptions(parser);
+    parser.option("--b", "B.png", "target image (default: the bundled style's B.png)")
+        .option("--size", "WxH", "target size (default 320x240)")
+        .option("--example-size", "WxH", "example pair size (default: the target size)")
+        .option("--runs", "N", "number of runs, 1-1000 (default 20)");
+    addAnalogyOptions(parser);
+    parser.parse(args);
+    if (parser.has("--help")) {
+        std::printf("%s", parser.help().c_str());
+        return 0;
+    }
+    int width = 320, height = 240;
+    if (parser.has("--size")) parseSize("--size", parser.text("--size"), width, height);
+    int ex_width = width, ex_height = height;
+    if (parser.has("--example-size")) parseSize("--example-size", parser.text("--example-size"), ex_width, ex_height);
+    const int runs = parser.integer("--runs", 20, 1, 1000);
+    const AnalogyParams params = readAnalogyParams(parser);
+    const StylePair style = loadStyle(parser);
+    const std::string b_path = parser.has("--b") ? parser.text("--b")
+                                                 : bundledStyleDir(parser.text("--style", kDefaultStyle)) + "/B.png";
+    const cv::Mat b = resized(readImage(b_path), {width, height});
+    const cv::Mat a = resized(style.a, {ex_width, ex_height}), ap = resized(style.a_prime, {ex_width, ex_height});
+
+    std::vector<double> build, synthesis, total;
+    std::vector<std::vector<double>> per_level;
+    AnalogyResult last;
+    for (int run = 0; run < runs; ++run) {
+        last = synthesizeImage(a, ap, b, params);
+        build.push_back(last.stats.build_ms);
+        synthesis.push_back(last.stats.synthesis_ms);
+        total.push_back(last.stats.build_ms + last.stats.synthesis_ms);
+        per_level.resize(last.stats.levels.size());
+        for (size_t l = 0; l < last.stats.levels.size(); ++l) per_level[l].push_back(last.stats.levels[l].synthesis_ms);
+        std::fprintf(stderr, "\rrun %d/%d", run + 1, runs);
+    }
+    std::fprintf(stderr, "\n");
+    std::printf("bench image: target %dx%d, example pair %dx%d, %zu levels, %d runs, %d threads, kappa %.1f\n",
+                width, height, ex_width, ex_height, per_level.size(), runs, cv::getNumThreads(), params.kappa);
+    std::printf("%s\n", summaryHeader("ms").c_str());
+    std::printf("%s\n", summaryRow("example pair (features, PCA, index)", summarize(build)).c_str());
+    for (size_t l = 0; l < per_level.size(); ++l) {
+        const cv::Size s = last.stats.levels[l].size;
+        const std::string name = "level " + std::to_string(l + 1) + " (" + std::to_string(s.width) + "x" +
+                                 std::to_string(s.height) + ")";
+        std::printf("%s\n", summaryRow(name, summarize(per_level[l])).c_str());
+    }
+    std::printf("%s\n", summaryRow("synthesis (all levels)", summarize(synthesis)).c_str());
+    std::printf("%s\n", summaryRow("whole frame", summarize(total)).c_str());
+    std::printf("coherence share %.1f %%, peak RSS %.0f MiB\n", 100.0 * last.stats.coherentShare(), peakRssMiB());
+    return 0;
+}
+
+}  // namespace
+
+int runBench(const std::vector<std::string>& args) {
+    if (args.empty() || args[0] == "--help") {
+        std::printf("usage: analogies bench image [options]   (analogies bench image --help)\n");
+        return args.empty() ? 2 : 0;
+    }
+    if (args[0] == "image") return benchImage({args.begin() + 1, args.end()});
+    throw UsageError("unknown benchmark '" + args[0] + "' (known: image)");
+}
+
+}  // namespace analogies::cli

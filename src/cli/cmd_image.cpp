@@ -1,0 +1,61 @@
+// analogies image: one still through Image Analogies.
+#include <cstdio>
+#include <stdexcept>
+
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "engine/image_analogy.hpp"
+#include "io/image_io.hpp"
+
+namespace analogies::cli {
+namespace {
+
+// The source map as a 16-bit PNG: red = x, green = y of the A' pixel each B' pixel copied.
+cv::Mat sourceMapImage(const cv::Mat& source_map) {
+    cv::Mat image(source_map.size(), CV_16UC3);
+    for (int y = 0; y < image.rows; ++y)
+        for (int x = 0; x < image.cols; ++x) {
+            const cv::Vec2i s = source_map.at<cv::Vec2i>(y, x);
+            image.at<cv::Vec3w>(y, x) = {0, static_cast<ushort>(s[1]), static_cast<ushort>(s[0])};
+        }
+    return image;
+}
+
+}  // namespace
+
+int runImage(const std::vector<std::string>& args) {
+    ArgParser parser("analogies image (--a A.png --ap Ap.png | --style NAME) --b B.png -o out.png [options]",
+                     "Learns the filter that turns A into A' and applies it to B.");
+    addStyleOptions(parser);
+    parser.option("--b", "B.png", "the image to stylize").option("-o", "out.png", "where to write B'");
+    addAnalogyOptions(parser);
+    parser.option("--save-source-map", "map.png", "also write s: 16-bit PNG, red = x, green = y in A'");
+    parser.parse(args);
+    if (parser.has("--help")) {
+        std::printf("%s", parser.help().c_str());
+        return 0;
+    }
+    const std::string b_path = parser.required("--b"), out_path = parser.required("-o");
+    const AnalogyParams params = readAnalogyParams(parser);
+    checkImageWritable(out_path);
+    if (parser.has("--save-source-map")) checkImageWritable(parser.text("--save-source-map"));
+    const StylePair style = loadStyle(parser);
+    const cv::Mat b = readImage(b_path);
+
+    AnalogyResult result;
+    try {
+        result = synthesizeImage(style.a, style.a_prime, b, params);
+    } catch (const InputError& e) {
+        const bool target = e.subject == InputError::Subject::Target;
+        throw std::runtime_error((target ? b_path : style.a_path) + ": " + e.what());
+    }
+    writeImage(out_path, result.output);
+    if (parser.has("--save-source-map")) writeImage(parser.text("--save-source-map"), sourceMapImage(result.source_map));
+    std::printf("%s: %dx%d, %zu levels, %.0f ms (example pair %.0f ms), %.0f%% of pixels from coherence\n",
+                out_path.c_str(), b.cols, b.rows, result.stats.levels.size(),
+                result.stats.build_ms + result.stats.synthesis_ms, result.stats.build_ms,
+                100.0 * result.stats.coherentShare());
+    return 0;
+}
+
+}  // namespace analogies::cli

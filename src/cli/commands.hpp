@@ -1,0 +1,12 @@
+// The subcommands of the `analogies` executable. Each returns the process exit code and throws
+// UsageError (exit 2) or another std::exception (exit 1) with a one-line message.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace analogies::cli {
+
+int runImage(const std::vector<std::string>& args);
+int runBench(const std::vector<std::string>& args);
+
+}  // namespace analogies::cli

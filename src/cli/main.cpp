@@ -1,0 +1,54 @@
+// analogies: learn a style from an example pair A : A' and apply it to images and videos.
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+
+namespace {
+
+using Command = int (*)(const std::vector<std::string>&);
+
+const std::map<std::string, std::pair<Command, const char*>>& commands() {
+    static const std::map<std::string, std::pair<Command, const char*>> table = {
+        {"image", {analogies::cli::runImage, "stylize one image: A : A' :: B : B'"}},
+        {"bench", {analogies::cli::runBench, "measure speed (bench image)"}},
+    };
+    return table;
+}
+
+void printUsage(std::FILE* to) {
+    std::fprintf(to, "usage: analogies COMMAND [options]   (analogies COMMAND --help for its options)\n\ncommands:\n");
+    for (const auto& [name, entry] : commands()) std::fprintf(to, "  %-8s %s\n", name.c_str(), entry.second);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) {
+        printUsage(stderr);
+        return 2;
+    }
+    const std::string name = argv[1];
+    if (name == "--help" || name == "-h" || name == "help") {
+        printUsage(stdout);
+        return 0;
+    }
+    const auto command = commands().find(name);
+    if (command == commands().end()) {
+        std::fprintf(stderr, "analogies: unknown command '%s' (see analogies --help)\n", name.c_str());
+        return 2;
+    }
+    try {
+        return command->second.first(std::vector<std::string>(argv + 2, argv + argc));
+    } catch (const analogies::cli::UsageError& e) {
+        std::fprintf(stderr, "analogies %s: %s\n", name.c_str(), e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "analogies %s: error: %s\n", name.c_str(), e.what());
+        return 1;
+    }
+}

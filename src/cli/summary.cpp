@@ -1,0 +1,36 @@
+#include "cli/summary.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sys/resource.h>
+
+namespace analogies::cli {
+
+Summary summarize(std::vector<double> samples) {
+    if (samples.empty()) return {};
+    std::sort(samples.begin(), samples.end());
+    const size_t n = samples.size();
+    const double median = n % 2 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
+    return {median, samples.front(), samples.back()};
+}
+
+std::string summaryHeader(const std::string& unit) {
+    char line[128];
+    std::snprintf(line, sizeof line, "%-28s %10s %10s %10s", "stage", ("median " + unit).c_str(),
+                  ("min " + unit).c_str(), ("max " + unit).c_str());
+    return line;
+}
+
+std::string summaryRow(const std::string& name, const Summary& s) {
+    char line[128];
+    std::snprintf(line, sizeof line, "%-28s %10.1f %10.1f %10.1f", name.c_str(), s.median, s.min, s.max);
+    return line;
+}
+
+double peakRssMiB() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+}  // namespace analogies::cli

@@ -1,0 +1,21 @@
+// Median and spread of repeated measurements, and the process's peak memory, for `bench`.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace analogies::cli {
+
+struct Summary {
+    double median = 0.0, min = 0.0, max = 0.0;
+};
+
+Summary summarize(std::vector<double> samples);
+
+// "name    median    min    max" with fixed columns.
+std::string summaryRow(const std::string& name, const Summary& s);
+std::string summaryHeader(const std::string& unit);
+
+// Peak resident set size of this process so far, in MiB.
+double peakRssMiB();
+
+}  // namespace analogies::cli

@@ -1,0 +1,15 @@
+# The engine: images in, images and statistics out. No windows, threads of its own or files.
+add_library(analogies_engine STATIC
+  color.cpp
+  pyramid.cpp
+  features.cpp
+  pca.cpp
+  ann_index.cpp
+  style_model.cpp
+  best_match.cpp
+  image_analogy.cpp
+)
+target_include_directories(analogies_engine PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(analogies_engine
+  PUBLIC ${OpenCV_LIBS}
+  PRIVATE flann::flann_cpp PkgConfig::LZ4 project_warnings)

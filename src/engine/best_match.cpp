@@ -1,0 +1,48 @@
+#include "engine/best_match.hpp"
+
+#include <limits>
+
+namespace analogies {
+
+ApproximateSearch::ApproximateSearch(const SourceLevel& level)
+    : level_(level), projected_(level.pca.outputDims()) {}
+
+Match ApproximateSearch::operator()(const float* feature, float bound) {
+    level_.pca.project(feature, projected_.data());
+    const int source = level_.index->nearest(projected_.data(), bound);
+    if (source < 0) return {};
+    return {source, squaredDistance(feature, level_.feature(source), level_.layout.dims())};
+}
+
+Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::Mat& source_map, int x, int y) {
+    Match best{-1, std::numeric_limits<float>::max()};
+    const int dims = level.layout.dims();
+    for (const Offset& o : kCausalOffsets) {
+        const int rx = x + o.dx, ry = y + o.dy;
+        if (rx < 0 || ry < 0 || rx >= source_map.cols) continue;
+        const int s = source_map.at<int>(ry, rx);
+        if (s < 0) continue;
+        const int cx = s % level.width() - o.dx, cy = s / level.width() - o.dy;
+        if (cx < 0 || cy < 0 || cx >= level.width() || cy >= level.height()) continue;
+        const int candidate = cy * level.width() + cx;
+        if (candidate == best.source) continue;
+        const float d = squaredDistance(feature, level.feature(candidate), dims);
+        if (d < best.distance) best = {candidate, d};
+    }
+    return best;
+}
+
+}  // namespace analogies
+
+namespace analogies {
+
+BestMatchResult bestMatch(const SourceLevel& level, ApproximateSearch& approximate, const float* feature,
+                          const cv::Mat& source_map, int x, int y, float coherence_factor) {
+    const Match coh = coherenceMatch(level, feature, source_map, x, y);
+    const float bound = coh.source >= 0 ? coh.distance / coherence_factor : std::numeric_limits<float>::max();
+    const Match app = approximate(feature, bound);
+    const bool coherent = preferCoherent(coh, app, coherence_factor);
+    return {coherent ? coh : app, coherent};
+}
+
+}  // namespace analogies

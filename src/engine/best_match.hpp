@@ -1,0 +1,49 @@
+// BestMatch of Hertzmann et al. 2001 (ALGORITHM.md section 1): the approximate nearest source
+// vector, Ashikhmin's coherence candidate, and the kappa rule that chooses between them.
+#pragma once
+#include <limits>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "engine/style_model.hpp"
+
+namespace analogies {
+
+struct Match {
+    int source = -1;  // row-major index into A_l; -1 where there is no candidate
+    float distance = 0.0f;
+};
+
+// The search the global step of BestMatch runs; holds its scratch buffer, so one per thread.
+class ApproximateSearch {
+public:
+    explicit ApproximateSearch(const SourceLevel& level);
+    // p_app, or no match (source -1) where no source vector lies within `bound` in the PCA space.
+    Match operator()(const float* feature, float bound = std::numeric_limits<float>::max());
+
+private:
+    const SourceLevel& level_;
+    std::vector<float> projected_;
+};
+
+// p_coh: over the already-synthesised r in q's causal 5x5 neighbourhood, the candidate
+// s(r) + (q - r) inside A_l with the smallest full-vector distance to `feature`.
+// source_map: CV_32S, the target level's s_l, -1 where nothing is synthesised yet.
+Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::Mat& source_map, int x, int y);
+
+// The kappa rule: the coherence candidate wins if d_coh <= d_app * coherence_factor.
+inline bool preferCoherent(const Match& coh, const Match& app, float coherence_factor) {
+    return coh.source >= 0 && (app.source < 0 || coh.distance <= app.distance * coherence_factor);
+}
+
+// BestMatch: p_coh unless p_app is nearer by more than the kappa rule allows. The PCA distance
+// never exceeds the full one, so a p_app that could win lies within d_coh / factor in the PCA
+// space: that bound prunes the ANN search without changing which candidate is chosen.
+struct BestMatchResult {
+    Match match;
+    bool coherent;
+};
+BestMatchResult bestMatch(const SourceLevel& level, ApproximateSearch& approximate, const float* feature,
+                          const cv::Mat& source_map, int x, int y, float coherence_factor);
+
+}  // namespace analogies

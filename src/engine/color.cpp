@@ -1,0 +1,44 @@
+#include "engine/color.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+namespace analogies {
+namespace {
+
+// Rows give Y, I, Q from (B, G, R), in OpenCV's channel order.
+const cv::Matx33f kBgrToYiq(0.114f, 0.587f, 0.299f,
+                           -0.322f, -0.274f, 0.596f,
+                            0.312f, -0.523f, 0.211f);
+
+}  // namespace
+
+cv::Mat bgrToYiq(const cv::Mat& bgr8) {
+    CV_Assert(bgr8.type() == CV_8UC3);
+    cv::Mat bgr, yiq;
+    bgr8.convertTo(bgr, CV_32FC3);
+    cv::transform(bgr, yiq, kBgrToYiq);
+    return yiq;
+}
+
+cv::Mat yiqToBgr(const cv::Mat& yiq) {
+    CV_Assert(yiq.type() == CV_32FC3);
+    cv::Mat bgr, bgr8;
+    cv::transform(yiq, bgr, kBgrToYiq.inv());
+    bgr.convertTo(bgr8, CV_8UC3);
+    return bgr8;
+}
+
+LumaStats measureLuma(const cv::Mat& y) {
+    cv::Scalar mean, stddev;
+    cv::meanStdDev(y, mean, stddev);
+    return {mean[0], stddev[0]};
+}
+
+cv::Mat remapLuma(const cv::Mat& y, const LumaStats& from, const LumaStats& to) {
+    const double gain = from.stddev > 1e-6 ? to.stddev / from.stddev : 1.0;
+    cv::Mat out;
+    y.convertTo(out, CV_32F, gain, to.mean - gain * from.mean);
+    return out;
+}
+
+}  // namespace analogies

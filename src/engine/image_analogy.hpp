@@ -1,0 +1,42 @@
+// Image Analogies on one image: A : A' :: B : B'.
+#pragma once
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "engine/params.hpp"
+#include "engine/style_model.hpp"
+
+namespace analogies {
+
+struct LevelStats {
+    cv::Size size;
+    double synthesis_ms = 0.0;
+    int pixels = 0;
+    int coherent_pixels = 0;  // pixels whose match came from the coherence candidate
+};
+
+struct AnalogyStats {
+    double build_ms = 0.0;      // preparing the example pair (features, PCA, indexes)
+    double synthesis_ms = 0.0;  // all levels
+    std::vector<LevelStats> levels;  // coarsest first
+
+    double coherentShare() const;
+};
+
+struct AnalogyResult {
+    cv::Mat output;      // B', BGR 8-bit, B's size
+    cv::Mat source_map;  // s at the finest level: CV_32SC2 (x, y) into A' at its working size
+    AnalogyStats stats;
+};
+
+// a, a_prime, b: BGR 8-bit. Throws InputError on sizes that cannot work.
+AnalogyResult synthesizeImage(const cv::Mat& a, const cv::Mat& a_prime, const cv::Mat& b,
+                              const AnalogyParams& params);
+
+// The same with an example pair prepared already (for b's size and luminance statistics).
+AnalogyResult synthesizeImage(const StyleModel& model, const cv::Mat& b, const AnalogyParams& params);
+
+// The luminance of B, the statistics the example pair is remapped to.
+cv::Mat targetLuminance(const cv::Mat& b_bgr);
+
+}  // namespace analogies

@@ -1,0 +1,28 @@
+// Parameters of Image Analogies synthesis, with the defaults of ALGORITHM.md section 1.
+#pragma once
+
+namespace analogies {
+
+enum class ColorMode {
+    Style,      // B'(q) takes the full colour of A'(s(q)): painterly styles, texture-by-numbers
+    Luminance,  // B'(q) takes Y from A'(s(q)) and I, Q from B(q): learned filters (blur, emboss)
+};
+
+struct AnalogyParams {
+    float kappa = 2.0f;              // coherence bias; 0 for filters, 2-15 for textures and styles
+    int levels = 0;                  // pyramid levels; 0 = as many as keep the coarsest short side >= 24 px, at most 5
+    ColorMode color = ColorMode::Style;
+    int pca_dims = 20;               // dimensions the ANN index searches in
+    float ann_eps = 1.0f;            // FLANN's approximation: a match within (1 + eps) of the true distance
+    bool remap_luminance = true;     // match A's luminance statistics to B's before building features
+    float example_scale = 1.5f;      // example pair's working size: long side at most this times B's
+};
+
+// Levels run from 1 (coarsest) to L (finest); the kappa term halves at each coarser level.
+inline float coherenceFactor(float kappa, int level, int levels) {
+    float scale = 1.0f;
+    for (int l = level; l < levels; ++l) scale *= 0.5f;
+    return 1.0f + scale * kappa;
+}
+
+}  // namespace analogies

@@ -1,0 +1,26 @@
+// Principal components of a level's source vectors: the ANN index searches in this subspace,
+// while BestMatch compares the full vectors.
+#pragma once
+#include <opencv2/core.hpp>
+
+namespace analogies {
+
+class PcaProjection {
+public:
+    PcaProjection() = default;
+    // Fits on the rows of `samples` (CV_32F); keeps min(dims, samples.cols) components.
+    PcaProjection(const cv::Mat& samples, int dims);
+
+    int inputDims() const { return mean_.cols; }
+    int outputDims() const { return basis_.rows; }
+
+    void project(const float* in, float* out) const;
+    cv::Mat projectRows(const cv::Mat& rows) const;
+    cv::Mat backProjectRows(const cv::Mat& projected) const;
+
+private:
+    cv::Mat mean_;   // 1 x inputDims
+    cv::Mat basis_;  // outputDims x inputDims, one component per row
+};
+
+}  // namespace analogies

@@ -1,0 +1,66 @@
+// The example pair A : A' made ready for matching one target: scaled to its working size,
+// luminance-remapped to the target's statistics, and per level its source vectors, their PCA and
+// the ANN index. Built once per target (per shot for video) and read-only afterwards.
+#pragma once
+#include <memory>
+#include <opencv2/core.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/ann_index.hpp"
+#include "engine/color.hpp"
+#include "engine/features.hpp"
+#include "engine/params.hpp"
+#include "engine/pca.hpp"
+
+namespace analogies {
+
+// Inputs the engine cannot work with; `subject` says which input, so a caller can name its file.
+class InputError : public std::invalid_argument {
+public:
+    enum class Subject { Target, Example };
+    InputError(Subject subject, const std::string& what) : std::invalid_argument(what), subject(subject) {}
+    Subject subject;
+};
+
+struct SourceLevel {
+    cv::Mat unfiltered;        // A_l luminance, remapped (CV_32F)
+    cv::Mat filtered;          // A'_l luminance, remapped (CV_32F)
+    FeatureLayout layout;
+    cv::Mat features;          // F_l(q) for every q of A_l, one row each in scan-line order
+    PcaProjection pca;
+    std::unique_ptr<AnnIndex> index;  // over features projected by pca
+
+    int width() const { return unfiltered.cols; }
+    int height() const { return unfiltered.rows; }
+    const float* feature(int source) const { return features.ptr<float>(source); }
+};
+
+class StyleModel {
+public:
+    // a, a_prime: BGR 8-bit, same size. The target's size fixes the working size and the number
+    // of levels; its luminance statistics drive the remap. Throws InputError.
+    StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target_size,
+               const LumaStats& target_luma, const AnalogyParams& params);
+
+    int levels() const { return static_cast<int>(levels_.size()); }
+    const SourceLevel& level(int index) const { return levels_[index]; }  // 0 = coarsest
+    const SourceLevel& finest() const { return levels_.back(); }
+    cv::Size workingSize() const { return a_prime_bgr_.size(); }
+    // A' at its working size in its original colours (for `style` colour mode).
+    const cv::Mat& filteredColour() const { return a_prime_bgr_; }
+    double buildMs() const { return build_ms_; }
+
+private:
+    std::vector<SourceLevel> levels_;
+    cv::Mat a_prime_bgr_;
+    double build_ms_ = 0.0;
+};
+
+// Levels for a target of this size under these parameters (params.levels or the default).
+int levelsFor(cv::Size target_size, const AnalogyParams& params);
+// The example pair's working size for a target: long side at most example_scale x the target's.
+cv::Size workingSizeFor(cv::Size example_size, cv::Size target_size, float example_scale);
+
+}  // namespace analogies

@@ -1,0 +1,52 @@
+#include "eval/metrics.hpp"
+
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+
+#include "engine/color.hpp"
+
+namespace analogies {
+
+cv::Mat lumaOf(const cv::Mat& bgr8) {
+    cv::Mat y;
+    cv::extractChannel(bgrToYiq(bgr8), y, 0);
+    return y;
+}
+
+double psnrLuma(const cv::Mat& a, const cv::Mat& b) {
+    CV_Assert(a.size() == b.size());
+    cv::Mat diff;
+    cv::absdiff(lumaOf(a), lumaOf(b), diff);
+    const double mse = cv::mean(diff.mul(diff))[0];
+    return mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
+}
+
+double znccLuma(const cv::Mat& a, const cv::Mat& b) {
+    CV_Assert(a.size() == b.size());
+    cv::Mat ya = lumaOf(a), yb = lumaOf(b);
+    ya -= cv::mean(ya)[0];
+    yb -= cv::mean(yb)[0];
+    const double denom = std::sqrt(ya.dot(ya) * yb.dot(yb));
+    return denom > 0 ? ya.dot(yb) / denom : 0.0;
+}
+
+double ssimLuma(const cv::Mat& a, const cv::Mat& b) {
+    CV_Assert(a.size() == b.size());
+    const double c1 = 6.5025, c2 = 58.5225;  // (0.01 * 255)^2, (0.03 * 255)^2
+    const cv::Mat x = lumaOf(a), y = lumaOf(b);
+    auto blur = [](const cv::Mat& m) {
+        cv::Mat out;
+        cv::GaussianBlur(m, out, cv::Size(11, 11), 1.5);
+        return out;
+    };
+    const cv::Mat mx = blur(x), my = blur(y);
+    const cv::Mat sxx = blur(x.mul(x)) - mx.mul(mx), syy = blur(y.mul(y)) - my.mul(my), sxy = blur(x.mul(y)) - mx.mul(my);
+    cv::Mat num = (2 * mx.mul(my) + c1).mul(2 * sxy + c2);
+    cv::Mat den = (mx.mul(mx) + my.mul(my) + c1).mul(sxx + syy + c2);
+    cv::Mat ssim;
+    cv::divide(num, den, ssim);
+    return cv::mean(ssim)[0];
+}
+
+}  // namespace analogies

@@ -1,0 +1,19 @@
+// Image quality measures on luminance (QUALITY.md, "Fidelity").
+#pragma once
+#include <opencv2/core.hpp>
+
+namespace analogies {
+
+// Luminance (Y of YIQ, 0-255) of a BGR 8-bit image, as CV_32F.
+cv::Mat lumaOf(const cv::Mat& bgr8);
+
+// PSNR in dB between the luminances of two BGR 8-bit images of one size.
+double psnrLuma(const cv::Mat& a, const cv::Mat& b);
+
+// Zero-mean normalised cross-correlation of the two luminances, in [-1, 1].
+double znccLuma(const cv::Mat& a, const cv::Mat& b);
+
+// Mean SSIM of the two luminances (Gaussian window 11, sigma 1.5).
+double ssimLuma(const cv::Mat& a, const cv::Mat& b);
+
+}  // namespace analogies

@@ -1,0 +1,78 @@
+#include "io/image_io.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <unistd.h>
+
+namespace analogies {
+namespace fs = std::filesystem;
+namespace {
+
+IoError fileError(const std::string& path, const std::string& problem) { return IoError(path + ": " + problem); }
+
+cv::Mat toBgr8(const cv::Mat& image) {
+    cv::Mat eight = image;
+    if (image.depth() == CV_16U) image.convertTo(eight, CV_8U, 1.0 / 257.0);
+    else if (image.depth() != CV_8U) cv::normalize(image, eight, 0, 255, cv::NORM_MINMAX, CV_8U);
+    cv::Mat bgr;
+    switch (eight.channels()) {
+        case 1: cv::cvtColor(eight, bgr, cv::COLOR_GRAY2BGR); break;
+        case 4: cv::cvtColor(eight, bgr, cv::COLOR_BGRA2BGR); break;
+        default: bgr = eight;
+    }
+    return bgr;
+}
+
+}  // namespace
+
+cv::Mat readImage(const std::string& path) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw fileError(path, "no such file");
+    if (fs::is_directory(path, ec)) throw fileError(path, "is a folder, not an image");
+    if (fs::file_size(path, ec) == 0) throw fileError(path, "the file is empty");
+    if (access(path.c_str(), R_OK) != 0) throw fileError(path, std::strerror(errno));
+    cv::Mat image;
+    try {
+        image = cv::imread(path, cv::IMREAD_UNCHANGED);
+    } catch (const cv::Exception&) {
+        image.release();
+    }
+    if (image.empty()) throw fileError(path, "not an image that can be decoded (or a truncated one)");
+    return toBgr8(image);
+}
+
+void checkImageWritable(const std::string& path) {
+    if (!cv::haveImageWriter(path)) throw fileError(path, "unknown image format (use .png, .jpg, .bmp, .tif)");
+    const fs::path parent = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(parent, ec)) throw fileError(path, "folder " + parent.string() + " does not exist");
+    if (access(parent.c_str(), W_OK) != 0) throw fileError(path, "folder " + parent.string() + " is not writable");
+}
+
+void writeImage(const std::string& path, const cv::Mat& image) {
+    checkImageWritable(path);
+    const fs::path target(path);
+    const fs::path temp = target.parent_path() / ("." + target.stem().string() + ".partial" + target.extension().string());
+    bool written = false;
+    try {
+        written = cv::imwrite(temp.string(), image);
+    } catch (const cv::Exception&) {
+        written = false;
+    }
+    std::error_code ec;
+    if (!written) {
+        fs::remove(temp, ec);
+        throw fileError(path, "could not be written (disk full or an image the format cannot hold)");
+    }
+    fs::rename(temp, target, ec);
+    if (ec) {
+        fs::remove(temp, ec);
+        throw fileError(path, "could not be written: " + ec.message());
+    }
+}
+
+}  // namespace analogies

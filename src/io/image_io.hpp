@@ -1,0 +1,24 @@
+// Reading and writing still images. Every error names the file and the problem in one line.
+#pragma once
+#include <opencv2/core.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace analogies {
+
+class IoError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Any image OpenCV decodes, as BGR 8-bit: grayscale is expanded, 16-bit scaled, alpha dropped.
+cv::Mat readImage(const std::string& path);
+
+// Throws unless `path` could be created: its folder exists and is writable, and its extension
+// names an image format. Call before the work so that a bad path costs nothing.
+void checkImageWritable(const std::string& path);
+
+// Writes beside the destination first and renames, so a failure never leaves a partial file.
+void writeImage(const std::string& path, const cv::Mat& image);
+
+}  // namespace analogies

@@ -1,0 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(ANALOGIES_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "real footage, photos and example pairs")
+
+add_library(test_support STATIC support/test_data.cpp support/known_filters.cpp)
+target_include_directories(test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(test_support PUBLIC GTest::gtest ${OpenCV_LIBS} PRIVATE project_warnings)
+target_compile_definitions(test_support PRIVATE ANALOGIES_DATA_DIR="${ANALOGIES_DATA_DIR}")
+
+function(analogies_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE test_support analogies_engine analogies_eval analogies_io
+                        flann::flann_cpp PkgConfig::LZ4 GTest::gtest_main project_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+analogies_test(unit_tests
+  unit/color_test.cpp
+  unit/pyramid_test.cpp
+  unit/features_test.cpp
+  unit/kappa_test.cpp
+  unit/pca_test.cpp
+  unit/ann_index_test.cpp
+  unit/determinism_test.cpp
+)
+analogies_test(quality_tests
+  quality/learned_filters_test.cpp
+  quality/texture_by_numbers_test.cpp
+)
+analogies_test(cli_tests cli/image_command_test.cpp)
+target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>")
+add_dependencies(cli_tests analogies)

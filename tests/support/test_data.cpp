@@ -1,0 +1,30 @@
+#include "support/test_data.hpp"
+
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace analogies::test {
+
+std::string dataPath(const std::string& relative) { return std::string(ANALOGIES_DATA_DIR) + "/" + relative; }
+
+bool haveData() { return std::filesystem::is_directory(ANALOGIES_DATA_DIR); }
+
+cv::Mat loadPhoto(const std::string& relative, cv::Size size) {
+    const cv::Mat image = cv::imread(dataPath(relative), cv::IMREAD_COLOR);
+    if (image.empty()) throw std::runtime_error(dataPath(relative) + ": cannot be read");
+    const double aspect = static_cast<double>(size.width) / size.height;
+    cv::Rect crop(0, 0, image.cols, image.rows);
+    if (image.cols > aspect * image.rows) {
+        crop.width = static_cast<int>(aspect * image.rows);
+        crop.x = (image.cols - crop.width) / 2;
+    } else {
+        crop.height = static_cast<int>(image.cols / aspect);
+        crop.y = (image.rows - crop.height) / 2;
+    }
+    cv::Mat out;
+    cv::resize(image(crop), out, size, 0, 0, cv::INTER_AREA);
+    return out;
+}
+
+}  // namespace analogies::test

@@ -1,0 +1,22 @@
+// Where the shared real data lives, and small helpers the tests share.
+#pragma once
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace analogies::test {
+
+// Absolute path of a file under ../shared/data.
+std::string dataPath(const std::string& relative);
+bool haveData();
+
+// A shared image as BGR 8-bit, centre-cropped to the aspect of `size` and scaled to it.
+cv::Mat loadPhoto(const std::string& relative, cv::Size size);
+
+}  // namespace analogies::test
+
+// Skips the test, with a message, where ../shared/data is absent.
+#define REQUIRE_SHARED_DATA()                                                                  \
+    do {                                                                                        \
+        if (!::analogies::test::haveData()) GTEST_SKIP() << "../shared/data not found: skipped"; \
+    } while (0)
