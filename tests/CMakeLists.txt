@@ -27,6 +27,7 @@ analogies_test(unit_tests
 analogies_test(quality_tests
   quality/learned_filters_test.cpp
   quality/texture_by_numbers_test.cpp
+  quality/motion_test.cpp
 )
 analogies_test(cli_tests cli/image_command_test.cpp)
 target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>")

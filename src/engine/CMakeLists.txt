@@ -8,6 +8,8 @@ add_library(analogies_engine STATIC
   style_model.cpp
   best_match.cpp
   image_analogy.cpp
+  motion.cpp
+  level_synthesis.cpp
 )
 target_include_directories(analogies_engine PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(analogies_engine

@@ -1,9 +1,11 @@
 // Approximate nearest neighbour index over one level's PCA-reduced source vectors: FLANN's
-// KDTreeSingleIndex (ALGORITHM.md section 1, "ANN index").
+// KDTreeSingleIndex (ALGORITHM.md section 1, "ANN index"), with a read-only view of its tree for
+// searching one subtree (ALGORITHM.md 2d).
 #pragma once
 #include <limits>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace analogies {
 
@@ -23,6 +25,14 @@ public:
     // Row of the (approximately) nearest point to `query` (dims() floats), or -1 where no point
     // lies closer than `bound` (squared distance): the bound prunes the tree walk.
     int nearest(const float* query, float bound = std::numeric_limits<float>::max()) const;
+
+    // The shortcut search of the seed paper (section 4.3): the smallest subtree of the kd-tree
+    // that holds `point` and at least `min_size` points, searched alone with the same eps.
+    // Returns -1 where no point of it lies closer than `bound`.
+    int nearestInSubtree(const float* query, int point, int min_size,
+                         float bound = std::numeric_limits<float>::max()) const;
+    // The rows of the points in that subtree (for tests and statistics).
+    std::vector<int> subtreeMembers(int point, int min_size) const;
 
 private:
     struct Impl;

@@ -7,9 +7,10 @@ namespace analogies {
 ApproximateSearch::ApproximateSearch(const SourceLevel& level)
     : level_(level), projected_(level.pca.outputDims()) {}
 
-Match ApproximateSearch::operator()(const float* feature, float bound) {
+Match ApproximateSearch::operator()(const float* feature, float bound, int around, int subtree_size) {
     level_.pca.project(feature, projected_.data());
-    const int source = level_.index->nearest(projected_.data(), bound);
+    const int source = around < 0 ? level_.index->nearest(projected_.data(), bound)
+                                  : level_.index->nearestInSubtree(projected_.data(), around, subtree_size, bound);
     if (source < 0) return {};
     return {source, squaredDistance(feature, level_.feature(source), level_.layout.dims())};
 }
@@ -37,10 +38,11 @@ Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::M
 namespace analogies {
 
 BestMatchResult bestMatch(const SourceLevel& level, ApproximateSearch& approximate, const float* feature,
-                          const cv::Mat& source_map, int x, int y, float coherence_factor) {
+                          const cv::Mat& source_map, int x, int y, float coherence_factor, int around,
+                          int subtree_size) {
     const Match coh = coherenceMatch(level, feature, source_map, x, y);
     const float bound = coh.source >= 0 ? coh.distance / coherence_factor : std::numeric_limits<float>::max();
-    const Match app = approximate(feature, bound);
+    const Match app = approximate(feature, bound, around, subtree_size);
     const bool coherent = preferCoherent(coh, app, coherence_factor);
     return {coherent ? coh : app, coherent};
 }

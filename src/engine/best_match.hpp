@@ -19,7 +19,9 @@ class ApproximateSearch {
 public:
     explicit ApproximateSearch(const SourceLevel& level);
     // p_app, or no match (source -1) where no source vector lies within `bound` in the PCA space.
-    Match operator()(const float* feature, float bound = std::numeric_limits<float>::max());
+    // With around >= 0, only the subtree of at least subtree_size points holding `around` is
+    // searched (the shortcut search).
+    Match operator()(const float* feature, float bound, int around, int subtree_size);
 
 private:
     const SourceLevel& level_;
@@ -43,7 +45,9 @@ struct BestMatchResult {
     Match match;
     bool coherent;
 };
+// around, subtree_size: as for ApproximateSearch (around < 0: the whole index).
 BestMatchResult bestMatch(const SourceLevel& level, ApproximateSearch& approximate, const float* feature,
-                          const cv::Mat& source_map, int x, int y, float coherence_factor);
+                          const cv::Mat& source_map, int x, int y, float coherence_factor, int around,
+                          int subtree_size);
 
 }  // namespace analogies

@@ -3,17 +3,11 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "engine/level_synthesis.hpp"
 #include "engine/params.hpp"
 #include "engine/style_model.hpp"
 
 namespace analogies {
-
-struct LevelStats {
-    cv::Size size;
-    double synthesis_ms = 0.0;
-    int pixels = 0;
-    int coherent_pixels = 0;  // pixels whose match came from the coherence candidate
-};
 
 struct AnalogyStats {
     double build_ms = 0.0;      // preparing the example pair (features, PCA, indexes)
@@ -38,5 +32,11 @@ AnalogyResult synthesizeImage(const StyleModel& model, const cv::Mat& b, const A
 
 // The luminance of B, the statistics the example pair is remapped to.
 cv::Mat targetLuminance(const cv::Mat& b_bgr);
+
+// B' at the finest level from its source map: A''s colours (style) or Y from A' with B's I, Q.
+cv::Mat composeOutput(const StyleModel& model, const cv::Mat& source_map, const cv::Mat& b_bgr,
+                      const cv::Mat& b_filtered_y, ColorMode mode);
+// s as (x, y) pairs (CV_32SC2) instead of row-major indices into a level `source_width` wide.
+cv::Mat sourceMapToXY(const cv::Mat& source_map, int source_width);
 
 }  // namespace analogies

@@ -50,3 +50,22 @@ double ssimLuma(const cv::Mat& a, const cv::Mat& b) {
 }
 
 }  // namespace analogies
+
+namespace analogies {
+
+EndpointError endpointError(const cv::Mat& estimate, const cv::Mat& truth, const cv::Mat& mask) {
+    CV_Assert(estimate.type() == CV_32FC2 && truth.type() == CV_32FC2 && estimate.size() == truth.size());
+    double sum = 0.0;
+    long count = 0;
+    for (int y = 0; y < truth.rows; ++y)
+        for (int x = 0; x < truth.cols; ++x) {
+            const cv::Vec2f t = truth.at<cv::Vec2f>(y, x), e = estimate.at<cv::Vec2f>(y, x);
+            if (std::abs(t[0]) > 1e9f || std::abs(t[1]) > 1e9f) continue;
+            if (!mask.empty() && !mask.at<uchar>(y, x)) continue;
+            sum += std::hypot(e[0] - t[0], e[1] - t[1]);
+            ++count;
+        }
+    return {count ? sum / count : 0.0, count};
+}
+
+}  // namespace analogies

@@ -17,3 +17,16 @@ double znccLuma(const cv::Mat& a, const cv::Mat& b);
 double ssimLuma(const cv::Mat& a, const cv::Mat& b);
 
 }  // namespace analogies
+
+namespace analogies {
+
+struct EndpointError {
+    double mean = 0.0;  // over pixels with known ground truth (and not masked)
+    long pixels = 0;
+};
+
+// Mean |estimate - truth| of two CV_32FC2 flows; truth components above 1e9 are unknown.
+// mask (optional, CV_8U): only non-zero pixels count.
+EndpointError endpointError(const cv::Mat& estimate, const cv::Mat& truth, const cv::Mat& mask = cv::Mat());
+
+}  // namespace analogies

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "engine/ann_index.hpp"
@@ -68,6 +69,42 @@ TEST(AnnIndex, ApproximateSearchStaysWithinItsBound) {
     const double recall = static_cast<double>(exact) / total;
     std::printf("ANN recall@1 at eps %.1f: %.4f over %d queries of %d points\n", eps, recall, total, points.rows);
     EXPECT_GE(recall, 0.8);
+}
+
+TEST(AnnIndex, SubtreeSearchReturnsTheTrueBestOfItsSubtree) {
+    REQUIRE_SHARED_DATA();
+    cv::Mat queries;
+    const cv::Mat points = realPoints(queries);
+    const AnnIndex index(points, 0.0f);
+    int checked = 0;
+    for (const int min_size : {40, 300, 2000, 8000}) {
+        for (int q = 0; q < queries.rows; q += 211) {
+            const int around = (q * 7919) % points.rows;
+            const std::vector<int> members = index.subtreeMembers(around, min_size);
+            ASSERT_GE(static_cast<int>(members.size()), min_size);
+            ASSERT_NE(std::find(members.begin(), members.end(), around), members.end());
+            const float* query = queries.ptr<float>(q);
+            float best = std::numeric_limits<float>::max();
+            for (int m : members) best = std::min(best, squaredDistance(query, points.ptr<float>(m), points.cols));
+            const int got = index.nearestInSubtree(query, around, min_size);
+            ASSERT_NE(std::find(members.begin(), members.end(), got), members.end());
+            EXPECT_FLOAT_EQ(squaredDistance(query, points.ptr<float>(got), points.cols), best);
+            ++checked;
+        }
+        std::printf("subtree of >= %d points around a point: %zu points around point 0\n", min_size,
+                    index.subtreeMembers(0, min_size).size());
+    }
+    EXPECT_GT(checked, 100);
+}
+
+TEST(AnnIndex, SubtreeShrinksWithItsMinimumSizeAndNests) {
+    REQUIRE_SHARED_DATA();
+    cv::Mat queries;
+    const AnnIndex index(realPoints(queries), 0.0f);
+    const std::vector<int> big = index.subtreeMembers(123, 4000), small = index.subtreeMembers(123, 100);
+    EXPECT_LT(small.size(), big.size());
+    for (int m : small) EXPECT_NE(std::find(big.begin(), big.end(), m), big.end());
+    EXPECT_EQ(static_cast<int>(index.subtreeMembers(123, index.size()).size()), index.size());
 }
 
 }  // namespace

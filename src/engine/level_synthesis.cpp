@@ -1,0 +1,163 @@
+#include "engine/level_synthesis.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "engine/best_match.hpp"
+
+namespace analogies {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// coh(p) of ALGORITHM.md 2c: the share of p's n x n neighbourhood (inside the frame) whose
+// pixels r kept their position relative to p, their input luminance, and, where r is already
+// synthesised in this frame, their filtered luminance.
+class CoherenceDegree {
+public:
+    CoherenceDegree(const PreviousLevel& previous, const LevelPlanes& target)
+        : prev_(previous), target_(target), w_(target.unfiltered.cols), h_(target.unfiltered.rows),
+          stable_(target.unfiltered.size(), CV_8U) {
+        const float tau = previous.thresholds.tau;
+        const float* prev_b = previous.unfiltered.ptr<float>();
+        for (int y = 0; y < h_; ++y) {
+            const int* prev_row = previous.motion.prev.ptr<int>(y);
+            const float* b_row = target.unfiltered.ptr<float>(y);
+            uchar* stable_row = stable_.ptr<uchar>(y);
+            for (int x = 0; x < w_; ++x)
+                stable_row[x] = prev_row[x] >= 0 && std::abs(b_row[x] - prev_b[prev_row[x]]) <= tau;
+        }
+    }
+
+    // Pixels with no correspondence score 0.
+    float operator()(int x, int y) const {
+        if (prev_.motion.prev.at<int>(y, x) < 0) return 0.0f;
+        const cv::Vec2s d = prev_.motion.displacement.at<cv::Vec2s>(y, x);
+        const int r = prev_.thresholds.n / 2;
+        const float tau = prev_.thresholds.tau;
+        const float* prev_filtered = prev_.filtered.ptr<float>();
+        int inside = 0, unchanged = 0;
+        for (int ry = std::max(0, y - r); ry <= std::min(h_ - 1, y + r); ++ry)
+            for (int rx = std::max(0, x - r); rx <= std::min(w_ - 1, x + r); ++rx) {
+                ++inside;
+                if (!stable_.at<uchar>(ry, rx) || prev_.motion.displacement.at<cv::Vec2s>(ry, rx) != d) continue;
+                const bool synthesised = ry < y || (ry == y && rx < x);
+                if (synthesised && std::abs(target_.filtered.at<float>(ry, rx) -
+                                            prev_filtered[prev_.motion.prev.at<int>(ry, rx)]) > tau)
+                    continue;
+                ++unchanged;
+            }
+        return static_cast<float>(unchanged) / inside;
+    }
+
+private:
+    const PreviousLevel& prev_;
+    const LevelPlanes& target_;
+    int w_, h_;
+    cv::Mat stable_;  // r has a correspondence and its input luminance is unchanged
+};
+
+struct Decision {
+    int source;
+    PixelMode mode;
+    bool coherent;
+};
+
+}  // namespace
+
+int shortcutSubtreeSize(int points, float coh, float eps1, float eps2) {
+    const float t = eps2 > eps1 ? std::clamp((coh - eps1) / (eps2 - eps1), 0.0f, 1.0f) : 1.0f;
+    const double share = std::pow(2.0, -(2.0 + 6.0 * t));
+    return std::max(4 * AnnIndex::kLeafSize, static_cast<int>(points * share));
+}
+
+// Pixels run in scan-line order as a wavefront over the worker threads: pixel (x, y) reads only
+// rows above it up to column x + 2 (the causal 5x5 and its coherence candidates) and, for coh,
+// the previous frame, so row y may proceed once row y - 1 is three pixels ahead. Every pixel
+// sees exactly what the plain scan would have given it, whatever the number of threads. Workers
+// claim rows in order, so the row a worker waits on is held by a running worker.
+//
+// target.filtered starts as a copy of B_l: a clamped causal read that falls on a pixel not yet
+// synthesised (top rows) sees B_l's value there.
+void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& source_map, cv::Mat& modes,
+                     float coherence_factor, const PreviousLevel* previous, LevelStats& stats) {
+    const auto start = Clock::now();
+    const int w = target.unfiltered.cols, h = target.unfiltered.rows;
+    source_map.create(h, w, CV_32S);
+    source_map.setTo(-1);
+    modes.create(h, w, CV_8U);
+    const float* a_filtered = source.filtered.ptr<float>();
+    std::optional<CoherenceDegree> coherence;
+    if (previous) coherence.emplace(*previous, target);
+
+    std::vector<std::atomic<int>> done(h);  // pixels finished in each row
+    for (auto& d : done) d.store(0, std::memory_order_relaxed);
+    std::atomic<int> next_row{0};
+    const int workers = std::max(1, cv::getNumThreads());
+    std::vector<LevelStats> partial(workers);
+
+    cv::parallel_for_(cv::Range(0, workers), [&](const cv::Range& range) {
+        LevelStats& mine = partial[range.start];
+        std::vector<float> feature(source.layout.dims());
+        ApproximateSearch approximate(source);
+
+        auto decide = [&](int x, int y) -> Decision {
+            source.layout.gather(target, x, y, feature.data());
+            if (!previous) {
+                const BestMatchResult best = bestMatch(source, approximate, feature.data(), source_map, x, y,
+                                                       coherence_factor, -1, 0);
+                return {best.match.source, PixelMode::FirstFrame, best.coherent};
+            }
+            const CoherenceThresholds& t = previous->thresholds;
+            const int prev_p = previous->motion.prev.at<int>(y, x);
+            const float coh = (*coherence)(x, y);
+            if (prev_p >= 0 && coh >= t.eps2) return {previous->source_map.ptr<int>()[prev_p], PixelMode::Copy, false};
+            if (prev_p >= 0 && coh >= t.eps1) {
+                const int around = previous->source_map.ptr<int>()[prev_p];
+                const int size = shortcutSubtreeSize(source.index->size(), coh, t.eps1, t.eps2);
+                const BestMatchResult best = bestMatch(source, approximate, feature.data(), source_map, x, y,
+                                                       coherence_factor, around, size);
+                return {best.match.source, PixelMode::Shortcut, best.coherent};
+            }
+            const BestMatchResult best =
+                bestMatch(source, approximate, feature.data(), source_map, x, y, coherence_factor, -1, 0);
+            return {best.match.source, PixelMode::Full, best.coherent};
+        };
+
+        for (int y = next_row.fetch_add(1); y < h; y = next_row.fetch_add(1)) {
+            float* filtered_row = target.filtered.ptr<float>(y);
+            int* map_row = source_map.ptr<int>(y);
+            uchar* mode_row = modes.ptr<uchar>(y);
+            for (int x = 0; x < w; ++x) {
+                if (y > 0) {
+                    const int needed = std::min(x + 3, w);
+                    while (done[y - 1].load(std::memory_order_acquire) < needed) std::this_thread::yield();
+                }
+                const Decision d = decide(x, y);
+                map_row[x] = d.source;
+                filtered_row[x] = a_filtered[d.source];
+                mode_row[x] = static_cast<uchar>(d.mode);
+                ++mine.mode_pixels[static_cast<int>(d.mode)];
+                mine.coherent_pixels += d.coherent;
+                done[y].store(x + 1, std::memory_order_release);
+            }
+        }
+    }, workers);
+
+    stats.size = {w, h};
+    stats.pixels = w * h;
+    stats.coherent_pixels = 0;
+    stats.mode_pixels = {};
+    for (const LevelStats& p : partial) {
+        stats.coherent_pixels += p.coherent_pixels;
+        for (int m = 0; m < kPixelModes; ++m) stats.mode_pixels[m] += p.mode_pixels[m];
+    }
+    stats.synthesis_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+}  // namespace analogies

@@ -1,0 +1,150 @@
+#include "engine/motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+namespace analogies {
+namespace {
+
+struct Displacement {
+    int dx, dy;
+};
+
+// The window's displacements in tie-break order: smaller |d| first, then u's scan order.
+std::vector<Displacement> windowOrder(int radius) {
+    std::vector<Displacement> order;
+    for (int dy = -radius; dy <= radius; ++dy)
+        for (int dx = -radius; dx <= radius; ++dx) order.push_back({dx, dy});
+    std::stable_sort(order.begin(), order.end(), [](const Displacement& a, const Displacement& b) {
+        return a.dx * a.dx + a.dy * a.dy < b.dx * b.dx + b.dy * b.dy;
+    });
+    return order;
+}
+
+// For one displacement d, the n x n sum of absolute differences at every p of rows [y_begin,
+// y_end) whose u = p + d lies inside the frame, kept where it beats the best so far. A running
+// vertical sum over a ring of n difference rows, then an n-tap horizontal sum, in 16-bit lanes
+// the compiler vectorises (n <= 9 keeps 81 * 255 plus the penalty in range). Frames are padded by `pad`.
+class SadPass {
+public:
+    SadPass(const cv::Mat& current_padded, const cv::Mat& previous_padded, cv::Size size, int n, int pad)
+        : cur_(current_padded), prev_(previous_padded), size_(size), n_(n), pad_(pad),
+          columns_(size.width + n - 1), ring_(n, std::vector<uint16_t>(size.width + n - 1)), sad_(size.width) {}
+
+    void run(const Displacement& d, int16_t index, int y_begin, int y_end, uint16_t penalty, cv::Mat& best_cost,
+             cv::Mat& best_index) {
+        const int r = n_ / 2;
+        const int x0 = std::max(0, -d.dx), x1 = std::min(size_.width, size_.width - d.dx);
+        const int y0 = std::max(y_begin, -d.dy), y1 = std::min(y_end, size_.height - d.dy);
+        if (x0 >= x1 || y0 >= y1) return;
+        const int count = x1 - x0, span = count + n_ - 1;
+        std::fill(columns_.begin(), columns_.begin() + span, 0);
+        for (int k = 0; k < n_ - 1; ++k) addRow(y0 - r + k, d, x0, span, k);
+        for (int y = y0; y < y1; ++y) {
+            addRow(y + r, d, x0, span, (y - y0 + n_ - 1) % n_);
+            for (int i = 0; i < count; ++i) {
+                uint16_t sum = penalty;
+                for (int k = 0; k < n_; ++k) sum = static_cast<uint16_t>(sum + columns_[i + k]);
+                sad_[i] = sum;
+            }
+            uint16_t* cost = best_cost.ptr<uint16_t>(y) + x0;
+            int16_t* chosen = best_index.ptr<int16_t>(y) + x0;
+            for (int i = 0; i < count; ++i) {
+                const bool better = sad_[i] < cost[i];
+                cost[i] = better ? sad_[i] : cost[i];
+                chosen[i] = better ? index : chosen[i];
+            }
+            const uint16_t* oldest = ring_[(y - y0) % n_].data();
+            for (int i = 0; i < span; ++i) columns_[i] = static_cast<uint16_t>(columns_[i] - oldest[i]);
+        }
+    }
+
+private:
+    // |current(y) - previous(y + dy)| from column x0 - n/2 on, into ring slot `slot` and the sums.
+    void addRow(int y, const Displacement& d, int x0, int span, int slot) {
+        const uint8_t* c = cur_.ptr<uint8_t>(y + pad_) + pad_ + x0 - n_ / 2;
+        const uint8_t* p = prev_.ptr<uint8_t>(y + d.dy + pad_) + pad_ + x0 + d.dx - n_ / 2;
+        uint16_t* row = ring_[slot].data();
+        for (int i = 0; i < span; ++i) {
+            const uint16_t diff = static_cast<uint16_t>(c[i] > p[i] ? c[i] - p[i] : p[i] - c[i]);
+            row[i] = diff;
+            columns_[i] = static_cast<uint16_t>(columns_[i] + diff);
+        }
+    }
+
+    const cv::Mat& cur_;
+    const cv::Mat& prev_;
+    cv::Size size_;
+    int n_, pad_;
+    std::vector<uint16_t> columns_;
+    std::vector<std::vector<uint16_t>> ring_;
+    std::vector<uint16_t> sad_;
+};
+
+}  // namespace
+
+cv::Mat oneToOne(const cv::Mat& displacement) {
+    CV_Assert(displacement.type() == CV_16SC2);
+    const int w = displacement.cols, h = displacement.rows;
+    // For each u, the claimant with the smallest |d|^2, then the first in scan order.
+    auto key = [](int p, const cv::Vec2s& d) { return (static_cast<int64_t>(d[0] * d[0] + d[1] * d[1]) << 32) | p; };
+    std::vector<int64_t> owner(static_cast<size_t>(w) * h, std::numeric_limits<int64_t>::max());
+    auto target = [w](int x, int y, const cv::Vec2s& d) { return (y + d[1]) * w + (x + d[0]); };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const cv::Vec2s d = displacement.at<cv::Vec2s>(y, x);
+            int64_t& o = owner[target(x, y, d)];
+            o = std::min(o, key(y * w + x, d));
+        }
+    cv::Mat prev(h, w, CV_32S);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const cv::Vec2s d = displacement.at<cv::Vec2s>(y, x);
+            const int u = target(x, y, d);
+            prev.at<int>(y, x) = owner[u] == key(y * w + x, d) ? u : -1;
+        }
+    return prev;
+}
+
+MotionField estimateMotion(const cv::Mat& current, const cv::Mat& previous, int n, float smoothness) {
+    CV_Assert(current.type() == CV_8U && previous.type() == CV_8U && current.size() == previous.size());
+    CV_Assert(n % 2 == 1 && n >= 1 && n <= 9);
+    const int radius = 3 * n, pad = radius + n / 2;
+    cv::Mat cur_padded, prev_padded;
+    cv::copyMakeBorder(current, cur_padded, pad, pad, pad, pad, cv::BORDER_REPLICATE);
+    cv::copyMakeBorder(previous, prev_padded, pad, pad, pad, pad, cv::BORDER_REPLICATE);
+
+    const std::vector<Displacement> order = windowOrder(radius);
+    // The smoothness term in sum-of-differences units (the sums run over n * n pixels).
+    auto penalty = [&](const Displacement& d) {
+        return static_cast<uint16_t>(std::lround(smoothness * n * n * (std::abs(d.dx) + std::abs(d.dy))));
+    };
+    cv::Mat best_cost(current.size(), CV_16U, cv::Scalar(std::numeric_limits<uint16_t>::max()));
+    cv::Mat best_index(current.size(), CV_16S, cv::Scalar(0));
+    // Row stripes are independent, and a fixed count keeps the split independent of threads.
+    const int stripes = 8;
+    cv::parallel_for_(cv::Range(0, stripes), [&](const cv::Range& range) {
+        SadPass pass(cur_padded, prev_padded, current.size(), n, pad);
+        for (int s = range.start; s < range.end; ++s) {
+            const int y0 = current.rows * s / stripes, y1 = current.rows * (s + 1) / stripes;
+            for (size_t k = 0; k < order.size(); ++k)
+                pass.run(order[k], static_cast<int16_t>(k), y0, y1, penalty(order[k]), best_cost, best_index);
+        }
+    });
+
+    MotionField field;
+    field.displacement.create(current.size(), CV_16SC2);
+    for (int y = 0; y < current.rows; ++y)
+        for (int x = 0; x < current.cols; ++x) {
+            const Displacement& d = order[best_index.at<int16_t>(y, x)];
+            field.displacement.at<cv::Vec2s>(y, x) = {static_cast<short>(d.dx), static_cast<short>(d.dy)};
+        }
+    field.prev = oneToOne(field.displacement);
+    return field;
+}
+
+}  // namespace analogies
