@@ -3,10 +3,11 @@ include(GoogleTest)
 
 set(ANALOGIES_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "real footage, photos and example pairs")
 
-add_library(test_support STATIC support/test_data.cpp support/known_filters.cpp)
+add_library(test_support STATIC support/test_data.cpp)
 target_include_directories(test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(test_support PUBLIC GTest::gtest ${OpenCV_LIBS} PRIVATE project_warnings)
+target_link_libraries(test_support PUBLIC GTest::gtest ${OpenCV_LIBS} analogies_io PRIVATE project_warnings)
 target_compile_definitions(test_support PRIVATE ANALOGIES_DATA_DIR="${ANALOGIES_DATA_DIR}")
+target_compile_definitions(test_support PUBLIC ANALOGIES_STYLES_DIR="${CMAKE_SOURCE_DIR}/styles")
 
 function(analogies_test name)
   add_executable(${name} ${ARGN})
@@ -23,12 +24,16 @@ analogies_test(unit_tests
   unit/pca_test.cpp
   unit/ann_index_test.cpp
   unit/determinism_test.cpp
+  unit/motion_test.cpp
+  unit/temporal_test.cpp
 )
 analogies_test(quality_tests
   quality/learned_filters_test.cpp
   quality/texture_by_numbers_test.cpp
   quality/motion_test.cpp
+  quality/temporal_quality_test.cpp
 )
-analogies_test(cli_tests cli/image_command_test.cpp)
-target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>")
+analogies_test(cli_tests support/cli_runner.cpp cli/image_command_test.cpp cli/video_command_test.cpp)
+target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
+                                             ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_tests analogies)

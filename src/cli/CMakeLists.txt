@@ -3,9 +3,18 @@ add_executable(analogies
   args.cpp
   options.cpp
   cmd_image.cpp
+  cmd_video.cpp
+  cmd_eval.cpp
   cmd_bench.cpp
+  cmd_bench_quality.cpp
+  cmd_bench_video.cpp
+  contact_sheet.cpp
+  interrupt.cpp
+  mode_map.cpp
+  progress.cpp
   summary.cpp
 )
 target_link_libraries(analogies PRIVATE analogies_engine analogies_io analogies_eval project_warnings)
 set_target_properties(analogies PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_compile_definitions(analogies PRIVATE ANALOGIES_STYLES_DIR="${CMAKE_SOURCE_DIR}/styles")
+target_compile_definitions(analogies PRIVATE ANALOGIES_STYLES_DIR="${CMAKE_SOURCE_DIR}/styles"
+                                             ANALOGIES_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")

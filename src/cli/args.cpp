@@ -1,6 +1,7 @@
 #include "cli/args.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 
@@ -26,7 +27,7 @@ ArgParser& ArgParser::option(const std::string& name, const std::string& value_n
     return *this;
 }
 
-void ArgParser::parse(const std::vector<std::string>& tokens) {
+bool ArgParser::parse(const std::vector<std::string>& tokens) {
     for (size_t i = 0; i < tokens.size(); ++i) {
         const std::string& token = tokens[i];
         const auto spec = specs_.find(token);
@@ -39,6 +40,9 @@ void ArgParser::parse(const std::vector<std::string>& tokens) {
         if (i + 1 >= tokens.size()) throw UsageError("option " + token + " needs a value: " + spec->second.value_name);
         values_[token] = tokens[++i];
     }
+    if (!has("--help")) return true;
+    std::printf("%s", help().c_str());
+    return false;
 }
 
 std::string ArgParser::help() const {

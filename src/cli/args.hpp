@@ -22,8 +22,9 @@ public:
     ArgParser& option(const std::string& name, const std::string& value_name, const std::string& help);
     ArgParser& flag(const std::string& name, const std::string& help) { return option(name, "", help); }
 
-    // Throws UsageError on unknown options, missing values and repeated options.
-    void parse(const std::vector<std::string>& tokens);
+    // Throws UsageError on unknown options, missing values and repeated options. With --help,
+    // prints the help and returns false: the command has nothing more to do.
+    bool parse(const std::vector<std::string>& tokens);
 
     std::string help() const;
     bool has(const std::string& name) const;

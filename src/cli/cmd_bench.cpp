@@ -1,6 +1,5 @@
 // analogies bench: speed, measured inside the product (medians over many runs, with the spread).
 #include <cstdio>
-#include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "cli/commands.hpp"
@@ -12,13 +11,6 @@
 namespace analogies::cli {
 namespace {
 
-cv::Mat resized(const cv::Mat& image, cv::Size size) {
-    if (image.size() == size) return image;
-    cv::Mat out;
-    cv::resize(image, out, size, 0, 0, cv::INTER_AREA);
-    return out;
-}
-
 int benchImage(const std::vector<std::string>& args) {
     ArgParser parser("analogies bench image [options]",
                      "Times whole still-image syntheses (example pair preparation included) and prints\n"
@@ -29,11 +21,7 @@ int benchImage(const std::vector<std::string>& args) {
         .option("--example-size", "WxH", "example pair size (default: the target size)")
         .option("--runs", "N", "number of runs, 1-1000 (default 20)");
     addAnalogyOptions(parser);
-    parser.parse(args);
-    if (parser.has("--help")) {
-        std::printf("%s", parser.help().c_str());
-        return 0;
-    }
+    if (!parser.parse(args)) return 0;
     int width = 320, height = 240;
     if (parser.has("--size")) parseSize("--size", parser.text("--size"), width, height);
     int ex_width = width, ex_height = height;
@@ -43,8 +31,8 @@ int benchImage(const std::vector<std::string>& args) {
     const StylePair style = loadStyle(parser);
     const std::string b_path = parser.has("--b") ? parser.text("--b")
                                                  : bundledStyleDir(parser.text("--style", kDefaultStyle)) + "/B.png";
-    const cv::Mat b = resized(readImage(b_path), {width, height});
-    const cv::Mat a = resized(style.a, {ex_width, ex_height}), ap = resized(style.a_prime, {ex_width, ex_height});
+    const cv::Mat b = fitFrame(readImage(b_path), {width, height});
+    const cv::Mat a = fitFrame(style.a, {ex_width, ex_height}), ap = fitFrame(style.a_prime, {ex_width, ex_height});
 
     std::vector<double> build, synthesis, total;
     std::vector<std::vector<double>> per_level;
@@ -79,11 +67,14 @@ int benchImage(const std::vector<std::string>& args) {
 
 int runBench(const std::vector<std::string>& args) {
     if (args.empty() || args[0] == "--help") {
-        std::printf("usage: analogies bench image [options]   (analogies bench image --help)\n");
+        std::printf("usage: analogies bench image|video|quality [options]   (analogies bench image --help)\n");
         return args.empty() ? 2 : 0;
     }
-    if (args[0] == "image") return benchImage({args.begin() + 1, args.end()});
-    throw UsageError("unknown benchmark '" + args[0] + "' (known: image)");
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (args[0] == "image") return benchImage(rest);
+    if (args[0] == "video") return benchVideo(rest);
+    if (args[0] == "quality") return benchQuality(rest);
+    throw UsageError("unknown benchmark '" + args[0] + "' (known: image, video, quality)");
 }
 
 }  // namespace analogies::cli

@@ -30,11 +30,7 @@ int runImage(const std::vector<std::string>& args) {
     parser.option("--b", "B.png", "the image to stylize").option("-o", "out.png", "where to write B'");
     addAnalogyOptions(parser);
     parser.option("--save-source-map", "map.png", "also write s: 16-bit PNG, red = x, green = y in A'");
-    parser.parse(args);
-    if (parser.has("--help")) {
-        std::printf("%s", parser.help().c_str());
-        return 0;
-    }
+    if (!parser.parse(args)) return 0;
     const std::string b_path = parser.required("--b"), out_path = parser.required("-o");
     const AnalogyParams params = readAnalogyParams(parser);
     checkImageWritable(out_path);

@@ -7,6 +7,11 @@
 namespace analogies::cli {
 
 int runImage(const std::vector<std::string>& args);
+int runVideo(const std::vector<std::string>& args);
+int runEval(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
+// bench subcommands
+int benchQuality(const std::vector<std::string>& args);
+int benchVideo(const std::vector<std::string>& args);
 
 }  // namespace analogies::cli

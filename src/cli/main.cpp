@@ -15,7 +15,9 @@ using Command = int (*)(const std::vector<std::string>&);
 const std::map<std::string, std::pair<Command, const char*>>& commands() {
     static const std::map<std::string, std::pair<Command, const char*>> table = {
         {"image", {analogies::cli::runImage, "stylize one image: A : A' :: B : B'"}},
-        {"bench", {analogies::cli::runBench, "measure speed (bench image)"}},
+        {"video", {analogies::cli::runVideo, "stylize a video with temporal coherence"}},
+        {"eval", {analogies::cli::runEval, "measure quality: flicker, warp, psnr, epe"}},
+        {"bench", {analogies::cli::runBench, "measure speed and quality (bench image|video|quality)"}},
     };
     return table;
 }

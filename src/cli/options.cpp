@@ -2,9 +2,12 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
+#include <opencv2/imgproc.hpp>
 
 #include "engine/pyramid.hpp"
 #include "io/image_io.hpp"
+#include "io/video_io.hpp"
 
 namespace analogies::cli {
 namespace fs = std::filesystem;
@@ -58,6 +61,7 @@ void addAnalogyOptions(ArgParser& parser) {
         .option("--color", "style|luminance", "output colour from A' (style) or Y from A', I/Q from B")
         .option("--remap", "on|off", "match A's luminance statistics to B's (default on; off for label maps)")
         .option("--pca", "D", "dimensions the ANN index searches in, 4-55 (default 20)")
+        .option("--ann-eps", "E", "ANN approximation: matches within (1 + E) of the nearest, 0-10 (default 2)")
         .option("--threads", "N", "worker threads, 1-64 (default: all cores); the output does not depend on it");
 }
 
@@ -68,8 +72,59 @@ AnalogyParams readAnalogyParams(const ArgParser& parser) {
     params.color = parser.choice("--color", {"style", "luminance"}) == "style" ? ColorMode::Style : ColorMode::Luminance;
     params.pca_dims = parser.integer("--pca", params.pca_dims, 4, 55);
     params.remap_luminance = parser.choice("--remap", {"on", "off"}) == "on";
+    params.ann_eps = static_cast<float>(parser.number("--ann-eps", params.ann_eps, 0.0, 10.0));
     if (parser.has("--threads")) cv::setNumThreads(parser.integer("--threads", 0, 1, 64));
     return params;
+}
+
+void addTemporalOptions(ArgParser& parser) {
+    parser.flag("--independent", "every frame alone, without temporal coherence (the baseline)")
+        .option("--eps1", "E", "coh below this searches everything, in [0, 1.01] (default 0.3)")
+        .option("--eps2", "E", "coh from this up copies the previous match, in [eps1, 1.01] (default 0.8)")
+        .option("--tau", "T", "luminance change still counted as unchanged, 0-255 (default 6)")
+        .option("--motion-n", "N", "motion and coh neighbourhood, odd 1-9 (default 5: a 31x31 search window)");
+    addAnalogyOptions(parser);
+}
+
+TemporalParams readTemporalParams(const ArgParser& parser) {
+    TemporalParams params;
+    params.analogy = readAnalogyParams(parser);
+    params.temporal = !parser.has("--independent");
+    CoherenceThresholds& c = params.coherence;
+    c.eps1 = static_cast<float>(parser.number("--eps1", c.eps1, 0.0, 1.01));
+    c.eps2 = static_cast<float>(parser.number("--eps2", c.eps2, 0.0, 1.01));
+    if (c.eps1 > c.eps2) {
+        std::ostringstream message;
+        message << "--eps1 must not exceed --eps2, got eps1 " << c.eps1 << " > eps2 " << c.eps2;
+        throw UsageError(message.str());
+    }
+    c.tau = static_cast<float>(parser.number("--tau", c.tau, 0.0, 255.0));
+    c.n = parser.integer("--motion-n", c.n, 1, 9);
+    if (c.n % 2 == 0) throw UsageError("--motion-n must be odd, in [1, 9], got " + std::to_string(c.n));
+    return params;
+}
+
+cv::Size readSize(const ArgParser& parser, const std::string& option, cv::Size fallback) {
+    if (!parser.has(option)) return fallback;
+    int width = 0, height = 0;
+    parseSize(option, parser.text(option), width, height);
+    return {width, height};
+}
+
+cv::Mat fitFrame(const cv::Mat& frame, cv::Size size) {
+    if (frame.size() == size) return frame;
+    cv::Mat out;
+    cv::resize(frame, out, size, 0, 0, cv::INTER_AREA);
+    return out;
+}
+
+std::vector<cv::Mat> readClip(const std::string& path, int max_frames, cv::Size size) {
+    VideoReader reader(path);
+    std::vector<cv::Mat> frames;
+    cv::Mat frame;
+    while (static_cast<int>(frames.size()) < max_frames && reader.read(frame))
+        frames.push_back(size.area() > 0 ? fitFrame(frame, size) : frame.clone());
+    return frames;
 }
 
 }  // namespace analogies::cli

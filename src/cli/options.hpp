@@ -2,9 +2,11 @@
 #pragma once
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "cli/args.hpp"
 #include "engine/params.hpp"
+#include "engine/temporal_synthesizer.hpp"
 
 namespace analogies::cli {
 
@@ -26,5 +28,16 @@ std::string bundledStyleDir(const std::string& name);
 void addAnalogyOptions(ArgParser& parser);
 // Reads them, and applies --threads to OpenCV's pool (output does not depend on it).
 AnalogyParams readAnalogyParams(const ArgParser& parser);
+
+// --independent, --eps1, --eps2, --tau, --motion-n, and the analogy options
+void addTemporalOptions(ArgParser& parser);
+TemporalParams readTemporalParams(const ArgParser& parser);
+
+// --size WxH, or `fallback` where it is not given.
+cv::Size readSize(const ArgParser& parser, const std::string& option, cv::Size fallback);
+// The frame scaled to `size` (area averaging), or itself where it has that size already.
+cv::Mat fitFrame(const cv::Mat& frame, cv::Size size);
+// Up to `max_frames` frames of a clip, each scaled to `size` (an empty size keeps theirs).
+std::vector<cv::Mat> readClip(const std::string& path, int max_frames, cv::Size size);
 
 }  // namespace analogies::cli

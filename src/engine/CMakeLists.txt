@@ -10,6 +10,7 @@ add_library(analogies_engine STATIC
   image_analogy.cpp
   motion.cpp
   level_synthesis.cpp
+  temporal_synthesizer.cpp
 )
 target_include_directories(analogies_engine PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(analogies_engine

@@ -133,8 +133,11 @@ struct AnnIndex::Impl {
         }
     }
 
-    // Exact below `best` up to (1 + eps), like FLANN's own walk; bounds on one axis only.
-    void searchNode(int node, const float* query, float eps_factor, NearestResult& result) const {
+    // FLANN's own walk (searchLevel) from `node`: `distance` is a lower bound of the squared
+    // distance to the node's cell, kept per axis in `axis`; a branch is skipped when even its
+    // bound, shrunk by (1 + eps), cannot beat the best so far.
+    void searchNode(int node, const float* query, float distance, float* axis, float eps_factor,
+                    NearestResult& result) const {
         const TreeNode& n = nodes[node];
         if (n.child1 < 0) {
             for (int k = n.begin; k < n.end; ++k) {
@@ -147,10 +150,15 @@ struct AnnIndex::Impl {
         }
         const float value = query[n.divfeat];
         const bool low_side = (value - n.divlow) + (value - n.divhigh) < 0;
-        const float cut = low_side ? value - n.divhigh : value - n.divlow;
-        searchNode(low_side ? n.child1 : n.child2, query, eps_factor, result);
-        if (cut * cut * eps_factor <= result.worstDist())
-            searchNode(low_side ? n.child2 : n.child1, query, eps_factor, result);
+        const float gap = low_side ? value - n.divhigh : value - n.divlow;
+        searchNode(low_side ? n.child1 : n.child2, query, distance, axis, eps_factor, result);
+        const float saved = axis[n.divfeat];
+        const float far_distance = distance + gap * gap - saved;
+        if (far_distance * eps_factor <= result.worstDist()) {
+            axis[n.divfeat] = gap * gap;
+            searchNode(low_side ? n.child2 : n.child1, query, far_distance, axis, eps_factor, result);
+            axis[n.divfeat] = saved;
+        }
     }
 };
 
@@ -174,7 +182,9 @@ int AnnIndex::nearest(const float* query, float bound) const {
 
 int AnnIndex::nearestInSubtree(const float* query, int point, int min_size, float bound) const {
     NearestResult result(bound);
-    impl_->searchNode(impl_->subtreeAround(point, min_size), query, 1.0f + impl_->search.eps, result);
+    float axis[64] = {};  // per-axis bounds; the subtree's own cell is not known, so they start at 0
+    CV_Assert(dims() <= 64);
+    impl_->searchNode(impl_->subtreeAround(point, min_size), query, 0.0f, axis, 1.0f + impl_->search.eps, result);
     return result.index();
 }
 

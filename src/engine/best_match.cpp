@@ -15,9 +15,11 @@ Match ApproximateSearch::operator()(const float* feature, float bound, int aroun
     return {source, squaredDistance(feature, level_.feature(source), level_.layout.dims())};
 }
 
-Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::Mat& source_map, int x, int y) {
+Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::Mat& source_map, int x, int y,
+                     int temporal) {
     Match best{-1, std::numeric_limits<float>::max()};
     const int dims = level.layout.dims();
+    if (temporal >= 0) best = {temporal, squaredDistance(feature, level.feature(temporal), dims)};
     for (const Offset& o : kCausalOffsets) {
         const int rx = x + o.dx, ry = y + o.dy;
         if (rx < 0 || ry < 0 || rx >= source_map.cols) continue;
@@ -38,11 +40,10 @@ Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::M
 namespace analogies {
 
 BestMatchResult bestMatch(const SourceLevel& level, ApproximateSearch& approximate, const float* feature,
-                          const cv::Mat& source_map, int x, int y, float coherence_factor, int around,
-                          int subtree_size) {
-    const Match coh = coherenceMatch(level, feature, source_map, x, y);
+                          const cv::Mat& source_map, int x, int y, float coherence_factor, const SearchScope& scope) {
+    const Match coh = coherenceMatch(level, feature, source_map, x, y, scope.temporal);
     const float bound = coh.source >= 0 ? coh.distance / coherence_factor : std::numeric_limits<float>::max();
-    const Match app = approximate(feature, bound, around, subtree_size);
+    const Match app = approximate(feature, bound, scope.around, scope.subtree_size);
     const bool coherent = preferCoherent(coh, app, coherence_factor);
     return {coherent ? coh : app, coherent};
 }

@@ -29,9 +29,11 @@ private:
 };
 
 // p_coh: over the already-synthesised r in q's causal 5x5 neighbourhood, the candidate
-// s(r) + (q - r) inside A_l with the smallest full-vector distance to `feature`.
+// s(r) + (q - r) inside A_l with the smallest full-vector distance to `feature`, and the extra
+// candidate `temporal` where it is >= 0 (s_t-1(prev(q)) for video, ALGORITHM.md section 3).
 // source_map: CV_32S, the target level's s_l, -1 where nothing is synthesised yet.
-Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::Mat& source_map, int x, int y);
+Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::Mat& source_map, int x, int y,
+                     int temporal = -1);
 
 // The kappa rule: the coherence candidate wins if d_coh <= d_app * coherence_factor.
 inline bool preferCoherent(const Match& coh, const Match& app, float coherence_factor) {
@@ -45,9 +47,14 @@ struct BestMatchResult {
     Match match;
     bool coherent;
 };
-// around, subtree_size: as for ApproximateSearch (around < 0: the whole index).
+// around, subtree_size: as for ApproximateSearch (around < 0: the whole index); temporal: as
+// for coherenceMatch.
+struct SearchScope {
+    int around = -1;
+    int subtree_size = 0;
+    int temporal = -1;
+};
 BestMatchResult bestMatch(const SourceLevel& level, ApproximateSearch& approximate, const float* feature,
-                          const cv::Mat& source_map, int x, int y, float coherence_factor, int around,
-                          int subtree_size);
+                          const cv::Mat& source_map, int x, int y, float coherence_factor, const SearchScope& scope);
 
 }  // namespace analogies

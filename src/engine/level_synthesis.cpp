@@ -15,53 +15,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// coh(p) of ALGORITHM.md 2c: the share of p's n x n neighbourhood (inside the frame) whose
-// pixels r kept their position relative to p, their input luminance, and, where r is already
-// synthesised in this frame, their filtered luminance.
-class CoherenceDegree {
-public:
-    CoherenceDegree(const PreviousLevel& previous, const LevelPlanes& target)
-        : prev_(previous), target_(target), w_(target.unfiltered.cols), h_(target.unfiltered.rows),
-          stable_(target.unfiltered.size(), CV_8U) {
-        const float tau = previous.thresholds.tau;
-        const float* prev_b = previous.unfiltered.ptr<float>();
-        for (int y = 0; y < h_; ++y) {
-            const int* prev_row = previous.motion.prev.ptr<int>(y);
-            const float* b_row = target.unfiltered.ptr<float>(y);
-            uchar* stable_row = stable_.ptr<uchar>(y);
-            for (int x = 0; x < w_; ++x)
-                stable_row[x] = prev_row[x] >= 0 && std::abs(b_row[x] - prev_b[prev_row[x]]) <= tau;
-        }
-    }
-
-    // Pixels with no correspondence score 0.
-    float operator()(int x, int y) const {
-        if (prev_.motion.prev.at<int>(y, x) < 0) return 0.0f;
-        const cv::Vec2s d = prev_.motion.displacement.at<cv::Vec2s>(y, x);
-        const int r = prev_.thresholds.n / 2;
-        const float tau = prev_.thresholds.tau;
-        const float* prev_filtered = prev_.filtered.ptr<float>();
-        int inside = 0, unchanged = 0;
-        for (int ry = std::max(0, y - r); ry <= std::min(h_ - 1, y + r); ++ry)
-            for (int rx = std::max(0, x - r); rx <= std::min(w_ - 1, x + r); ++rx) {
-                ++inside;
-                if (!stable_.at<uchar>(ry, rx) || prev_.motion.displacement.at<cv::Vec2s>(ry, rx) != d) continue;
-                const bool synthesised = ry < y || (ry == y && rx < x);
-                if (synthesised && std::abs(target_.filtered.at<float>(ry, rx) -
-                                            prev_filtered[prev_.motion.prev.at<int>(ry, rx)]) > tau)
-                    continue;
-                ++unchanged;
-            }
-        return static_cast<float>(unchanged) / inside;
-    }
-
-private:
-    const PreviousLevel& prev_;
-    const LevelPlanes& target_;
-    int w_, h_;
-    cv::Mat stable_;  // r has a correspondence and its input luminance is unchanged
-};
-
 struct Decision {
     int source;
     PixelMode mode;
@@ -70,10 +23,45 @@ struct Decision {
 
 }  // namespace
 
-int shortcutSubtreeSize(int points, float coh, float eps1, float eps2) {
-    const float t = eps2 > eps1 ? std::clamp((coh - eps1) / (eps2 - eps1), 0.0f, 1.0f) : 1.0f;
-    const double share = std::pow(2.0, -(2.0 + 6.0 * t));
-    return std::max(4 * AnnIndex::kLeafSize, static_cast<int>(points * share));
+CoherenceDegree::CoherenceDegree(const PreviousLevel& previous, const LevelPlanes& target)
+    : prev_(previous), target_(target), w_(target.unfiltered.cols), h_(target.unfiltered.rows),
+      stable_(target.unfiltered.size(), CV_8U) {
+    const float tau = previous.thresholds.tau;
+    const float* prev_b = previous.unfiltered.ptr<float>();
+    for (int y = 0; y < h_; ++y) {
+        const int* prev_row = previous.motion.prev.ptr<int>(y);
+        const float* b_row = target.unfiltered.ptr<float>(y);
+        uchar* stable_row = stable_.ptr<uchar>(y);
+        for (int x = 0; x < w_; ++x)
+            stable_row[x] = prev_row[x] >= 0 && std::abs(b_row[x] - prev_b[prev_row[x]]) <= tau;
+    }
+}
+
+float CoherenceDegree::operator()(int x, int y) const {
+    if (prev_.motion.prev.at<int>(y, x) < 0) return 0.0f;
+    const cv::Vec2s d = prev_.motion.displacement.at<cv::Vec2s>(y, x);
+    const int r = prev_.thresholds.n / 2;
+    const float tau = prev_.thresholds.tau;
+    const float* prev_filtered = prev_.filtered.ptr<float>();
+    int inside = 0, unchanged = 0;
+    for (int ry = std::max(0, y - r); ry <= std::min(h_ - 1, y + r); ++ry)
+        for (int rx = std::max(0, x - r); rx <= std::min(w_ - 1, x + r); ++rx) {
+            ++inside;
+            if (!stable_.at<uchar>(ry, rx) || prev_.motion.displacement.at<cv::Vec2s>(ry, rx) != d) continue;
+            const bool synthesised = ry < y || (ry == y && rx < x);
+            if (synthesised &&
+                std::abs(target_.filtered.at<float>(ry, rx) - prev_filtered[prev_.motion.prev.at<int>(ry, rx)]) > tau)
+                continue;
+            ++unchanged;
+        }
+    return static_cast<float>(unchanged) / inside;
+}
+
+int shortcutSubtreeSize(int points, float coh) {
+    const double leaf = AnnIndex::kLeafSize;
+    const double c = std::clamp(static_cast<double>(coh), 0.0, 1.0);
+    const double size = std::pow(static_cast<double>(points), 1.0 - c) * std::pow(leaf, c);
+    return std::max(2 * AnnIndex::kLeafSize, static_cast<int>(size));
 }
 
 // Pixels run in scan-line order as a wavefront over the worker threads: pixel (x, y) reads only
@@ -107,26 +95,28 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
         ApproximateSearch approximate(source);
 
         auto decide = [&](int x, int y) -> Decision {
-            source.layout.gather(target, x, y, feature.data());
             if (!previous) {
-                const BestMatchResult best = bestMatch(source, approximate, feature.data(), source_map, x, y,
-                                                       coherence_factor, -1, 0);
+                source.layout.gather(target, x, y, feature.data());
+                const BestMatchResult best =
+                    bestMatch(source, approximate, feature.data(), source_map, x, y, coherence_factor, {});
                 return {best.match.source, PixelMode::FirstFrame, best.coherent};
             }
             const CoherenceThresholds& t = previous->thresholds;
             const int prev_p = previous->motion.prev.at<int>(y, x);
             const float coh = (*coherence)(x, y);
-            if (prev_p >= 0 && coh >= t.eps2) return {previous->source_map.ptr<int>()[prev_p], PixelMode::Copy, false};
-            if (prev_p >= 0 && coh >= t.eps1) {
-                const int around = previous->source_map.ptr<int>()[prev_p];
-                const int size = shortcutSubtreeSize(source.index->size(), coh, t.eps1, t.eps2);
-                const BestMatchResult best = bestMatch(source, approximate, feature.data(), source_map, x, y,
-                                                       coherence_factor, around, size);
-                return {best.match.source, PixelMode::Shortcut, best.coherent};
+            const int previous_match = prev_p >= 0 ? previous->source_map.ptr<int>()[prev_p] : -1;
+            if (prev_p >= 0 && coh >= t.eps2) return {previous_match, PixelMode::Copy, false};
+            source.layout.gather(target, x, y, feature.data());
+            SearchScope scope;
+            if (t.temporal_candidate) scope.temporal = previous_match;
+            const bool shortcut = prev_p >= 0 && coh >= t.eps1;
+            if (shortcut) {
+                scope.around = previous_match;
+                scope.subtree_size = shortcutSubtreeSize(source.index->size(), coh);
             }
             const BestMatchResult best =
-                bestMatch(source, approximate, feature.data(), source_map, x, y, coherence_factor, -1, 0);
-            return {best.match.source, PixelMode::Full, best.coherent};
+                bestMatch(source, approximate, feature.data(), source_map, x, y, coherence_factor, scope);
+            return {best.match.source, shortcut ? PixelMode::Shortcut : PixelMode::Full, best.coherent};
         };
 
         for (int y = next_row.fetch_add(1); y < h; y = next_row.fetch_add(1)) {

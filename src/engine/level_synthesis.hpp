@@ -35,6 +35,8 @@ struct CoherenceThresholds {
     float eps2 = 0.8f;
     float tau = 6.0f;  // largest luminance change (0-255) that still counts as unchanged
     int n = 5;         // neighbourhood of coh, and of the motion estimate
+    // Offer s_t-1(prev(p)) as one more coherence candidate to searched pixels (ALGORITHM.md 3).
+    bool temporal_candidate = true;
 };
 
 // What the previous frame left at this level, and the motion from it.
@@ -46,10 +48,27 @@ struct PreviousLevel {
     CoherenceThresholds thresholds;
 };
 
-// Subtree size for the shortcut search: a share of |A_l| that falls from 1/4 at coh = eps1 to
-// 1/256 as coh reaches eps2 (log-linear, so the depth grows in proportion to coh as in the
-// paper), and never below 4 leaves.
-int shortcutSubtreeSize(int points, float coh, float eps1, float eps2);
+// coh(p) of ALGORITHM.md 2c: the share of p's n x n neighbourhood (inside the frame) whose
+// pixels r kept their position relative to p, their input luminance, and, where r is already
+// synthesised in this frame (before p in scan order), their filtered luminance in
+// target.filtered. Pixels with no correspondence score 0.
+class CoherenceDegree {
+public:
+    CoherenceDegree(const PreviousLevel& previous, const LevelPlanes& target);
+    float operator()(int x, int y) const;
+
+private:
+    const PreviousLevel& prev_;
+    const LevelPlanes& target_;
+    int w_, h_;
+    cv::Mat stable_;  // r has a correspondence and its input luminance is unchanged
+};
+
+// Subtree size for the shortcut search. The paper sets the subtree's depth in proportion to
+// coh; FLANN's trees are far from balanced, so the depth is read as the size a balanced tree of
+// leaves would have there: |A_l|^(1 - coh) * leaf^coh (all of A_l at coh 0, one leaf at 1), and
+// never below two leaves.
+int shortcutSubtreeSize(int points, float coh);
 
 // target.filtered must start as a copy of target.unfiltered (see the .cpp). previous: null for
 // a first frame. Writes s_l into source_map and each pixel's PixelMode into modes.

@@ -35,6 +35,7 @@ public:
         : cur_(current_padded), prev_(previous_padded), size_(size), n_(n), pad_(pad),
           columns_(size.width + n - 1), ring_(n, std::vector<uint16_t>(size.width + n - 1)), sad_(size.width) {}
 
+    __attribute__((target_clones("avx2", "default")))
     void run(const Displacement& d, int16_t index, int y_begin, int y_end, uint16_t penalty, cv::Mat& best_cost,
              cv::Mat& best_index) {
         const int r = n_ / 2;
@@ -46,33 +47,35 @@ public:
         for (int k = 0; k < n_ - 1; ++k) addRow(y0 - r + k, d, x0, span, k);
         for (int y = y0; y < y1; ++y) {
             addRow(y + r, d, x0, span, (y - y0 + n_ - 1) % n_);
+            uint16_t* __restrict sad = sad_.data();
+            const uint16_t* __restrict columns = columns_.data();
+            for (int i = 0; i < count; ++i) sad[i] = static_cast<uint16_t>(penalty + columns[i]);
+            for (int k = 1; k < n_; ++k)
+                for (int i = 0; i < count; ++i) sad[i] = static_cast<uint16_t>(sad[i] + columns[i + k]);
+            uint16_t* __restrict cost = best_cost.ptr<uint16_t>(y) + x0;
+            int16_t* __restrict chosen = best_index.ptr<int16_t>(y) + x0;
             for (int i = 0; i < count; ++i) {
-                uint16_t sum = penalty;
-                for (int k = 0; k < n_; ++k) sum = static_cast<uint16_t>(sum + columns_[i + k]);
-                sad_[i] = sum;
-            }
-            uint16_t* cost = best_cost.ptr<uint16_t>(y) + x0;
-            int16_t* chosen = best_index.ptr<int16_t>(y) + x0;
-            for (int i = 0; i < count; ++i) {
-                const bool better = sad_[i] < cost[i];
-                cost[i] = better ? sad_[i] : cost[i];
+                const bool better = sad[i] < cost[i];
+                cost[i] = better ? sad[i] : cost[i];
                 chosen[i] = better ? index : chosen[i];
             }
-            const uint16_t* oldest = ring_[(y - y0) % n_].data();
-            for (int i = 0; i < span; ++i) columns_[i] = static_cast<uint16_t>(columns_[i] - oldest[i]);
+            const uint16_t* __restrict oldest = ring_[(y - y0) % n_].data();
+            uint16_t* __restrict sums = columns_.data();
+            for (int i = 0; i < span; ++i) sums[i] = static_cast<uint16_t>(sums[i] - oldest[i]);
         }
     }
 
 private:
     // |current(y) - previous(y + dy)| from column x0 - n/2 on, into ring slot `slot` and the sums.
     void addRow(int y, const Displacement& d, int x0, int span, int slot) {
-        const uint8_t* c = cur_.ptr<uint8_t>(y + pad_) + pad_ + x0 - n_ / 2;
-        const uint8_t* p = prev_.ptr<uint8_t>(y + d.dy + pad_) + pad_ + x0 + d.dx - n_ / 2;
-        uint16_t* row = ring_[slot].data();
+        const uint8_t* __restrict c = cur_.ptr<uint8_t>(y + pad_) + pad_ + x0 - n_ / 2;
+        const uint8_t* __restrict p = prev_.ptr<uint8_t>(y + d.dy + pad_) + pad_ + x0 + d.dx - n_ / 2;
+        uint16_t* __restrict row = ring_[slot].data();
+        uint16_t* __restrict sums = columns_.data();
         for (int i = 0; i < span; ++i) {
             const uint16_t diff = static_cast<uint16_t>(c[i] > p[i] ? c[i] - p[i] : p[i] - c[i]);
             row[i] = diff;
-            columns_[i] = static_cast<uint16_t>(columns_[i] + diff);
+            sums[i] = static_cast<uint16_t>(sums[i] + diff);
         }
     }
 

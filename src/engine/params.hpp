@@ -13,7 +13,7 @@ struct AnalogyParams {
     int levels = 0;                  // pyramid levels; 0 = as many as keep the coarsest short side >= 24 px, at most 5
     ColorMode color = ColorMode::Style;
     int pca_dims = 20;               // dimensions the ANN index searches in
-    float ann_eps = 1.0f;            // FLANN's approximation: a match within (1 + eps) of the true distance
+    float ann_eps = 2.0f;            // FLANN's approximation: a match within (1 + eps) of the true distance
     bool remap_luminance = true;     // match A's luminance statistics to B's before building features
     float example_scale = 1.5f;      // example pair's working size: long side at most this times B's
 };

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <unistd.h>
@@ -47,6 +48,10 @@ cv::Mat readImage(const std::string& path) {
 
 void checkImageWritable(const std::string& path) {
     if (!cv::haveImageWriter(path)) throw fileError(path, "unknown image format (use .png, .jpg, .bmp, .tif)");
+    checkFolderWritable(path);
+}
+
+void checkFolderWritable(const std::string& path) {
     const fs::path parent = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
     std::error_code ec;
     if (!fs::is_directory(parent, ec)) throw fileError(path, "folder " + parent.string() + " does not exist");
@@ -73,6 +78,28 @@ void writeImage(const std::string& path, const cv::Mat& image) {
         fs::remove(temp, ec);
         throw fileError(path, "could not be written: " + ec.message());
     }
+}
+
+}  // namespace analogies
+
+namespace analogies {
+
+void writeTextFile(const std::string& path, const std::string& text) {
+    const fs::path target(path);
+    const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    const fs::path temp = parent / ("." + target.filename().string() + ".partial");
+    {
+        std::ofstream out(temp, std::ios::binary);
+        out << text;
+        if (!out.flush()) {
+            std::error_code ec;
+            fs::remove(temp, ec);
+            throw IoError(path + ": could not be written");
+        }
+    }
+    std::error_code ec;
+    fs::rename(temp, target, ec);
+    if (ec) throw IoError(path + ": could not be written: " + ec.message());
 }
 
 }  // namespace analogies

@@ -14,11 +14,20 @@ public:
 // Any image OpenCV decodes, as BGR 8-bit: grayscale is expanded, 16-bit scaled, alpha dropped.
 cv::Mat readImage(const std::string& path);
 
-// Throws unless `path` could be created: its folder exists and is writable, and its extension
-// names an image format. Call before the work so that a bad path costs nothing.
+// Throws unless a file could be created at `path`: its folder exists and is writable. Call
+// before the work so that a bad path costs nothing.
+void checkFolderWritable(const std::string& path);
+// The same, and the extension names an image format.
 void checkImageWritable(const std::string& path);
 
 // Writes beside the destination first and renames, so a failure never leaves a partial file.
 void writeImage(const std::string& path, const cv::Mat& image);
+
+}  // namespace analogies
+
+namespace analogies {
+
+// Writes `text` beside `path` and renames it into place (no partial file on failure).
+void writeTextFile(const std::string& path, const std::string& text);
 
 }  // namespace analogies

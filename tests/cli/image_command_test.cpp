@@ -1,54 +1,32 @@
 // The `analogies image` command line: its error paths (message and exit code) and a real run.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
-#include <sys/wait.h>
 
-#include "support/test_data.hpp"
+#include "support/cli_runner.hpp"
 
 namespace analogies {
 namespace {
 namespace fs = std::filesystem;
 
-struct Outcome {
-    int exit_code;
-    std::string output;  // stdout and stderr together
-};
+using test::Outcome;
+using test::runCli;
 
-Outcome runCli(const std::string& args) {
-    const std::string command = std::string(ANALOGIES_EXE) + " " + args + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string output;
-    std::array<char, 512> buffer{};
-    while (fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
-    const int status = pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-class ImageCommand : public ::testing::Test {
+class ImageCommand : public test::TempFolderTest {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("analogies-cli-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::create_directories(dir_);
+        TempFolderTest::SetUp();
         write("a.png", cv::Mat(64, 80, CV_8UC3, cv::Scalar(10, 100, 200)));
         cv::Mat ap(64, 80, CV_8UC3);
         cv::randu(ap, 0, 255);
         write("ap.png", ap);
         write("b.png", ap(cv::Rect(0, 0, 72, 56)).clone());
     }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    std::string path(const std::string& name) const { return (dir_ / name).string(); }
     void write(const std::string& name, const cv::Mat& image) const { cv::imwrite(path(name), image); }
     std::string pair() const { return "--a " + path("a.png") + " --ap " + path("ap.png"); }
-
-    fs::path dir_;
 };
 
 TEST_F(ImageCommand, HelpListsTheOptions) {

@@ -8,7 +8,7 @@
 
 #include "engine/image_analogy.hpp"
 #include "eval/metrics.hpp"
-#include "support/known_filters.hpp"
+#include "eval/known_filters.hpp"
 #include "support/test_data.hpp"
 
 namespace analogies {
@@ -42,7 +42,7 @@ std::vector<Scored> learn(const Filter& filter) {
 TEST(LearnedFilters, GaussianBlurBeatsTheIdentity) {
     REQUIRE_SHARED_DATA();
     double gain_sum = 0.0;
-    const std::vector<Scored> results = learn(test::gaussianBlur);
+    const std::vector<Scored> results = learn(gaussianBlur);
     for (const Scored& r : results) {
         const double learned = psnrLuma(r.b_prime, r.reference), identity = psnrLuma(r.b, r.reference);
         const double to_b = psnrLuma(r.b_prime, r.b);
@@ -59,7 +59,7 @@ TEST(LearnedFilters, GaussianBlurBeatsTheIdentity) {
 
 TEST(LearnedFilters, EmbossCorrelatesWithTheTruth) {
     REQUIRE_SHARED_DATA();
-    for (const Scored& r : learn(test::emboss)) {
+    for (const Scored& r : learn(emboss)) {
         const double zncc = znccLuma(r.b_prime, r.reference), identity = znccLuma(r.b, r.reference);
         std::printf("emboss %-24s ZNCC(B', f(B)) %.3f, identity %.3f\n", r.target.c_str(), zncc, identity);
         EXPECT_GE(zncc, 0.3) << r.target;
@@ -68,8 +68,8 @@ TEST(LearnedFilters, EmbossCorrelatesWithTheTruth) {
 
 TEST(LearnedFilters, ToneFiltersAreReported) {
     REQUIRE_SHARED_DATA();
-    const std::vector<std::pair<const char*, Filter>> filters = {{"stylization", test::stylization},
-                                                                  {"posterize", test::posterize}};
+    const std::vector<std::pair<const char*, Filter>> filters = {{"stylization", stylization},
+                                                                  {"posterize", posterize}};
     for (const auto& [name, filter] : filters)
         for (const Scored& r : learn(filter)) {
             const double learned = psnrLuma(r.b_prime, r.reference), identity = psnrLuma(r.b, r.reference);

@@ -1,5 +1,7 @@
 #include "support/test_data.hpp"
 
+#include "io/video_io.hpp"
+
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -25,6 +27,25 @@ cv::Mat loadPhoto(const std::string& relative, cv::Size size) {
     cv::Mat out;
     cv::resize(image(crop), out, size, 0, 0, cv::INTER_AREA);
     return out;
+}
+
+cv::Mat randomTexture(cv::Size size, int seed) {
+    cv::Mat m(size, CV_8U);
+    cv::RNG rng(seed);
+    rng.fill(m, cv::RNG::UNIFORM, 60, 200);
+    return m;
+}
+
+std::vector<cv::Mat> loadClip(const std::string& relative, int max_frames, cv::Size size) {
+    VideoReader reader(dataPath(relative));
+    std::vector<cv::Mat> frames;
+    cv::Mat frame;
+    while (static_cast<int>(frames.size()) < max_frames && reader.read(frame)) {
+        cv::Mat scaled;
+        cv::resize(frame, scaled, size, 0, 0, cv::INTER_AREA);
+        frames.push_back(scaled);
+    }
+    return frames;
 }
 
 }  // namespace analogies::test

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 namespace analogies::test {
 
@@ -12,6 +13,12 @@ bool haveData();
 
 // A shared image as BGR 8-bit, centre-cropped to the aspect of `size` and scaled to it.
 cv::Mat loadPhoto(const std::string& relative, cv::Size size);
+
+// Uniform random 8-bit texture in [60, 200), reproducible from its seed.
+cv::Mat randomTexture(cv::Size size, int seed);
+
+// Up to `max_frames` frames of a shared clip, scaled to `size`.
+std::vector<cv::Mat> loadClip(const std::string& relative, int max_frames, cv::Size size);
 
 }  // namespace analogies::test
 

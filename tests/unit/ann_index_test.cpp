@@ -5,7 +5,7 @@
 
 #include "engine/ann_index.hpp"
 #include "engine/style_model.hpp"
-#include "support/known_filters.hpp"
+#include "eval/known_filters.hpp"
 #include "support/test_data.hpp"
 
 namespace analogies {
@@ -30,10 +30,10 @@ cv::Mat realPoints(cv::Mat& queries) {
     const cv::Mat a = test::loadPhoto("stills/fruits.jpg", {160, 120});
     const cv::Mat b = test::loadPhoto("stills/baboon.jpg", {160, 120});
     AnalogyParams params;
-    const StyleModel model(a, test::gaussianBlur(a), b.size(), LumaStats{120.0, 50.0}, params);
+    const StyleModel model(a, gaussianBlur(a), b.size(), LumaStats{120.0, 50.0}, params);
     const SourceLevel& level = model.finest();
     // Queries: source vectors of a different image, as the synthesis would ask.
-    const StyleModel other(b, test::gaussianBlur(b), b.size(), LumaStats{120.0, 50.0}, params);
+    const StyleModel other(b, gaussianBlur(b), b.size(), LumaStats{120.0, 50.0}, params);
     queries = level.pca.projectRows(other.finest().features);
     return level.pca.projectRows(level.features);
 }

@@ -3,7 +3,7 @@
 #include <opencv2/core.hpp>
 
 #include "engine/image_analogy.hpp"
-#include "support/known_filters.hpp"
+#include "eval/known_filters.hpp"
 #include "support/test_data.hpp"
 
 namespace analogies {
@@ -15,7 +15,7 @@ AnalogyResult run(int threads) {
     const cv::Mat a = test::loadPhoto("stills/fruits.jpg", {160, 120});
     const cv::Mat b = test::loadPhoto("stills/home.jpg", {160, 120});
     AnalogyParams params;
-    AnalogyResult result = synthesizeImage(a, test::emboss(a), b, params);
+    AnalogyResult result = synthesizeImage(a, emboss(a), b, params);
     cv::setNumThreads(before);
     return result;
 }

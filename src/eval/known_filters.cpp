@@ -1,9 +1,9 @@
-#include "support/known_filters.hpp"
+#include "eval/known_filters.hpp"
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/photo.hpp>
 
-namespace analogies::test {
+namespace analogies {
 
 cv::Mat gaussianBlur(const cv::Mat& bgr) {
     cv::Mat out;
@@ -32,4 +32,4 @@ cv::Mat stylization(const cv::Mat& bgr) {
     return out;
 }
 
-}  // namespace analogies::test
+}  // namespace analogies

@@ -1,0 +1,98 @@
+// analogies bench quality: the temporal method against its frame-by-frame baseline on the
+// shared clips, every figure of issue 3 beside its bar, saying which hold.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "eval/clip_quality.hpp"
+#include "eval/known_filters.hpp"
+#include "io/image_io.hpp"
+
+namespace analogies::cli {
+namespace {
+
+struct ClipSpec {
+    const char* name;
+    const char* path;  // under the data folder
+    int frames;
+};
+const ClipSpec kClips[] = {{"vtest", "video/vtest.avi", 60}, {"realshort", "video/realshort.mp4", 36}};
+
+int bars_missed = 0;
+
+void bar(const char* what, double value, const char* relation, double limit, bool holds) {
+    std::printf("    %-34s %8.3f  bar %s %-6.3g %s\n", what, value, relation, limit, holds ? "holds" : "MISSED");
+    bars_missed += !holds;
+}
+
+}  // namespace
+
+int benchQuality(const std::vector<std::string>& args) {
+    ArgParser parser("analogies bench quality [options]",
+                     "Runs the temporal method and the --independent baseline on vtest.avi (static camera, 60\n"
+                     "frames) and realshort.mp4 (handheld, 36 frames) at 320x240, with the bundled pastel style\n"
+                     "and a learned Gaussian blur (A = stills/baboon.jpg), and prints every figure beside its bar.");
+    parser.option("--data", "DIR", "the shared data folder (default: ../shared/data beside the checkout)")
+        .option("--clip", "NAME", "vtest, realshort or all (default all)")
+        .option("--pair", "NAME", "pastel, blur or all (default all)")
+        .option("--frames", "N", "frames per clip instead of 60 / 36")
+        .option("--temporal-candidate", "on|off", "offer s_t-1(prev(p)) to searched pixels (default on)");
+    addTemporalOptions(parser);
+    if (!parser.parse(args)) return 0;
+    const std::string data = parser.text("--data", ANALOGIES_DATA_DIR);
+    const std::string clip_choice = parser.choice("--clip", {"all", "vtest", "realshort"});
+    const std::string pair_choice = parser.choice("--pair", {"all", "pastel", "blur"});
+    TemporalParams base = readTemporalParams(parser);
+    base.coherence.temporal_candidate = parser.choice("--temporal-candidate", {"on", "off"}) == "on";
+    const cv::Size size(320, 240);
+    const std::string style_dir = bundledStyleDir("pastel");
+    const cv::Mat pastel_a = readImage(style_dir + "/A.png"), pastel_ap = readImage(style_dir + "/Ap.png");
+    const cv::Mat photo = fitFrame(readImage(data + "/stills/baboon.jpg"), size);
+
+    for (const ClipSpec& clip : kClips) {
+        if (clip_choice != "all" && clip_choice != clip.name) continue;
+        const int count = parser.integer("--frames", clip.frames, 2, 10000);
+        const std::vector<cv::Mat> frames = readClip(data + "/" + clip.path, count, size);
+        for (const char* pair : {"pastel", "blur"}) {
+            if (pair_choice != "all" && pair_choice != pair) continue;
+            const bool blur = std::string(pair) == "blur";
+            TemporalParams params = base;
+            if (blur) {
+                params.analogy.kappa = 0.0f;
+                params.analogy.color = ColorMode::Luminance;
+            }
+            std::fprintf(stderr, "%s / %s: %zu frames, temporal and independent...\n", clip.name, pair, frames.size());
+            const ClipQuality q = blur ? evaluateClip(frames, photo, gaussianBlur(photo), params, gaussianBlur)
+                                       : evaluateClip(frames, pastel_a, pastel_ap, params);
+            std::printf("%s, %s, %zu frames at 320x240 (temporal vs independent)\n", clip.name, pair, frames.size());
+            std::printf("    flicker on static pixels           %.3f vs %.3f\n", q.temporal.flicker.mean_change,
+                        q.independent.flicker.mean_change);
+            std::printf("    warping error                      %.3f vs %.3f (input %.3f, %.0f%% of pixels valid)\n",
+                        q.temporal.warping_error, q.independent.warping_error, q.input_warping_error,
+                        100 * q.valid_flow_share);
+            if (blur)
+                std::printf("    fidelity to f(B), PSNR             %.2f vs %.2f dB\n", q.temporal.fidelity_db,
+                            q.independent.fidelity_db);
+            std::printf("    modes (frames 2.., all levels)     copy %.1f%%  shortcut %.1f%%  full %.1f%%\n",
+                        100 * q.temporal.copy_share, 100 * q.temporal.shortcut_share, 100 * q.temporal.full_share);
+            std::printf("    median ms per frame                %.1f vs %.1f (%.1f vs %.1f fps)\n",
+                        q.temporal.median_frame_ms, q.independent.median_frame_ms, 1000 / q.temporal.median_frame_ms,
+                        1000 / q.independent.median_frame_ms);
+            bar("flicker ratio", q.flickerRatio(), "<=", 0.2, q.flickerRatio() <= 0.2);
+            bar("warping error ratio", q.warpRatio(), "<=", 0.7, q.warpRatio() <= 0.7);
+            if (blur) {
+                const double loss = q.independent.fidelity_db - q.temporal.fidelity_db;
+                bar("fidelity loss, dB", loss, "<=", 1.0, loss <= 1.0);
+            }
+            if (std::string(clip.name) == "vtest")
+                bar("copy share", q.temporal.copy_share, ">=", 0.7, q.temporal.copy_share >= 0.7);
+            std::fflush(stdout);
+        }
+    }
+    std::printf("%d bar(s) missed\n", bars_missed);
+    return 0;
+}
+
+}  // namespace analogies::cli

@@ -1,0 +1,152 @@
+// analogies eval: the quality measures of QUALITY.md on files, as a table or JSON.
+#include <cstdio>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "engine/motion.hpp"
+#include "eval/metrics.hpp"
+#include "eval/video_metrics.hpp"
+#include "io/flow_io.hpp"
+#include "io/image_io.hpp"
+
+namespace analogies::cli {
+namespace {
+
+using Figures = std::vector<std::pair<std::string, double>>;
+
+void report(const std::string& title, const Figures& figures, bool json) {
+    if (json) {
+        std::printf("{\"measure\": \"%s\"", title.c_str());
+        for (const auto& [name, value] : figures) std::printf(", \"%s\": %.6g", name.c_str(), value);
+        std::printf("}\n");
+        return;
+    }
+    std::printf("%s\n", title.c_str());
+    for (const auto& [name, value] : figures) std::printf("  %-28s %12.4f\n", name.c_str(), value);
+}
+
+// A still image (as one frame) or every frame of a video, scaled to `size` where it is given.
+std::vector<cv::Mat> loadFrames(const std::string& path, cv::Size size, int max_frames) {
+    if (path.find('%') != std::string::npos || !cv::haveImageReader(path)) return readClip(path, max_frames, size);
+    const cv::Mat image = readImage(path);
+    return {size.area() > 0 ? fitFrame(image, size) : image};
+}
+
+struct Pair {
+    std::vector<cv::Mat> input, result;
+};
+
+ArgParser pairParser(const std::string& name, const std::string& summary) {
+    ArgParser parser("analogies eval " + name + " -i INPUT --result STYLIZED [--size WxH] [--frames N] [--json]", summary);
+    parser.option("-i", "INPUT", "the unfiltered video")
+        .option("--result", "STYLIZED", "its stylization, frame for frame")
+        .option("--size", "WxH", "compare at this size (default: the result's)")
+        .option("--frames", "N", "only the first N frames")
+        .flag("--json", "print one JSON object instead of a table");
+    return parser;
+}
+
+Pair loadPair(const ArgParser& parser) {
+    const int frames = parser.integer("--frames", 1 << 30, 2, 1 << 30);
+    Pair pair;
+    pair.result = loadFrames(parser.required("--result"), readSize(parser, "--size", {}), frames);
+    pair.input = loadFrames(parser.required("-i"), pair.result.front().size(), frames);
+    const size_t n = std::min(pair.input.size(), pair.result.size());
+    if (n < 2) throw UsageError("need at least two frames in both videos");
+    pair.input.resize(n);
+    pair.result.resize(n);
+    return pair;
+}
+
+int flicker(const std::vector<std::string>& args) {
+    ArgParser parser = pairParser("flicker", "Mean change of the result's luminance on pixels where the input is still.");
+    if (!parser.parse(args)) return 0;
+    const Pair p = loadPair(parser);
+    const Flicker f = staticFlicker(p.input, p.result);
+    report("flicker", {{"frames", static_cast<double>(p.input.size())}, {"static_pixel_change", f.mean_change},
+                       {"static_pixels", static_cast<double>(f.static_pixels)}},
+           parser.has("--json"));
+    return 0;
+}
+
+int warp(const std::vector<std::string>& args) {
+    ArgParser parser = pairParser("warp", "Warping error of the result along DIS flow of the input (forward-backward checked).");
+    if (!parser.parse(args)) return 0;
+    const Pair p = loadPair(parser);
+    const ReferenceFlow flow(p.input);
+    report("warp", {{"frames", static_cast<double>(p.input.size())}, {"warping_error", flow.warpingError(p.result)},
+                    {"input_warping_error", flow.warpingError(p.input)}, {"valid_share", flow.validShare()}},
+           parser.has("--json"));
+    return 0;
+}
+
+int psnr(const std::vector<std::string>& args) {
+    ArgParser parser("analogies eval psnr --a X --b Y [--json]", "Luminance PSNR and SSIM of two images or two videos.");
+    parser.option("--a", "X", "image or video").option("--b", "Y", "image or video of the same size and length")
+        .flag("--json", "print one JSON object instead of a table");
+    if (!parser.parse(args)) return 0;
+    const std::vector<cv::Mat> a = loadFrames(parser.required("--a"), {}, 1 << 30);
+    const std::vector<cv::Mat> b = loadFrames(parser.required("--b"), {}, 1 << 30);
+    if (a.front().size() != b.front().size()) throw UsageError("--a and --b differ in size");
+    const size_t n = std::min(a.size(), b.size());
+    double psnr_sum = 0.0, ssim_sum = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+        psnr_sum += psnrLuma(a[i], b[i]);
+        ssim_sum += ssimLuma(a[i], b[i]);
+    }
+    report("psnr", {{"frames", static_cast<double>(n)}, {"psnr_db", psnr_sum / n}, {"ssim", ssim_sum / n}},
+           parser.has("--json"));
+    return 0;
+}
+
+int epe(const std::vector<std::string>& args) {
+    ArgParser parser("analogies eval epe --frame0 A.png --frame1 B.png --flow truth.flo [options]",
+                     "Endpoint error of the motion estimator (frame0 -> frame1) against Middlebury ground truth.");
+    parser.option("--frame0", "A.png", "first frame").option("--frame1", "B.png", "second frame")
+        .option("--flow", "truth.flo", "ground truth flow frame0 -> frame1")
+        .option("--motion-n", "N", "neighbourhood, odd 1-9 (default 5)")
+        .flag("--mask-constant", "leave out pixels whose truth is exactly (1, 0) (Yosemite's sky)")
+        .flag("--json", "print one JSON object instead of a table");
+    if (!parser.parse(args)) return 0;
+    const int n = parser.integer("--motion-n", 5, 1, 9);
+    if (n % 2 == 0) throw UsageError("--motion-n must be odd, in [1, 9], got " + std::to_string(n));
+    cv::Mat f0, f1;
+    cv::cvtColor(readImage(parser.required("--frame0")), f0, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(readImage(parser.required("--frame1")), f1, cv::COLOR_BGR2GRAY);
+    const cv::Mat truth = readFlo(parser.required("--flow"));
+    if (f0.size() != f1.size() || f0.size() != truth.size()) throw UsageError("the frames and the flow differ in size");
+    cv::Mat estimate;
+    estimateMotion(f0, f1, n, TemporalParams().motion_smoothness).displacement.convertTo(estimate, CV_32FC2);
+    cv::Mat mask(truth.size(), CV_8U, cv::Scalar(255));
+    if (parser.has("--mask-constant"))
+        for (int y = 0; y < truth.rows; ++y)
+            for (int x = 0; x < truth.cols; ++x)
+                if (truth.at<cv::Vec2f>(y, x) == cv::Vec2f(1.0f, 0.0f)) mask.at<uchar>(y, x) = 0;
+    const EndpointError ours = endpointError(estimate, truth, mask);
+    const EndpointError zero = endpointError(cv::Mat::zeros(truth.size(), CV_32FC2), truth, mask);
+    report("epe", {{"endpoint_error_px", ours.mean}, {"zero_flow_error_px", zero.mean},
+                   {"ratio", zero.mean > 0 ? ours.mean / zero.mean : 0.0}, {"pixels", static_cast<double>(ours.pixels)}},
+           parser.has("--json"));
+    return 0;
+}
+
+}  // namespace
+
+int runEval(const std::vector<std::string>& args) {
+    static const std::map<std::string, int (*)(const std::vector<std::string>&)> measures = {
+        {"flicker", flicker}, {"warp", warp}, {"psnr", psnr}, {"epe", epe}};
+    if (args.empty() || args[0] == "--help") {
+        std::printf("usage: analogies eval flicker|warp|psnr|epe [options]   (analogies eval MEASURE --help)\n");
+        return args.empty() ? 2 : 0;
+    }
+    const auto m = measures.find(args[0]);
+    if (m == measures.end()) throw UsageError("unknown measure '" + args[0] + "' (known: flicker, warp, psnr, epe)");
+    return m->second({args.begin() + 1, args.end()});
+}
+
+}  // namespace analogies::cli

@@ -1,0 +1,119 @@
+// analogies video: a whole clip through the temporal synthesizer, frame by frame.
+#include <climits>
+#include <cstdio>
+#include <optional>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/contact_sheet.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/mode_map.hpp"
+#include "cli/options.hpp"
+#include "cli/progress.hpp"
+#include "engine/temporal_synthesizer.hpp"
+#include "io/image_io.hpp"
+#include "io/video_io.hpp"
+
+namespace analogies::cli {
+namespace {
+
+std::string csvHeader(int levels) {
+    std::string header = "frame,first,total_ms,build_ms,motion_ms,synthesis_ms,copy,shortcut,full,first_frame,"
+                         "finest_copy,finest_shortcut,finest_full";
+    for (int l = 1; l <= levels; ++l)
+        header += ",l" + std::to_string(l) + "_motion_ms,l" + std::to_string(l) + "_synthesis_ms";
+    return header + "\n";
+}
+
+std::string csvRow(const FrameStats& s) {
+    std::ostringstream row;
+    const auto all = s.modePixels();
+    const auto finest = s.finestModePixels();
+    long total = 0, finest_total = 0;
+    for (int m = 0; m < kPixelModes; ++m) {
+        total += all[m];
+        finest_total += finest[m];
+    }
+    auto share = [](long part, long whole) { return whole ? static_cast<double>(part) / whole : 0.0; };
+    row.setf(std::ios::fixed);
+    row.precision(4);
+    row << s.frame << ',' << (s.first ? 1 : 0) << ',' << s.total_ms << ',' << s.build_ms << ',' << s.motion_ms << ','
+        << s.synthesis_ms;
+    for (PixelMode m : {PixelMode::Copy, PixelMode::Shortcut, PixelMode::Full, PixelMode::FirstFrame})
+        row << ',' << share(all[static_cast<int>(m)], total);
+    for (PixelMode m : {PixelMode::Copy, PixelMode::Shortcut, PixelMode::Full})
+        row << ',' << share(finest[static_cast<int>(m)], finest_total);
+    for (const LevelStats& l : s.levels) row << ',' << l.motion_ms << ',' << l.synthesis_ms;
+    return row.str() + "\n";
+}
+
+std::string modeNote(const FrameStats& s) {
+    char note[96];
+    std::snprintf(note, sizeof note, "copy %2.0f%% shortcut %2.0f%% full %2.0f%%", 100 * s.modeShare(PixelMode::Copy),
+                  100 * s.modeShare(PixelMode::Shortcut),
+                  100 * (s.modeShare(PixelMode::Full) + s.modeShare(PixelMode::FirstFrame)));
+    return note;
+}
+
+}  // namespace
+
+int runVideo(const std::vector<std::string>& args) {
+    ArgParser parser("analogies video (--a A.png --ap Ap.png | --style NAME) -i INPUT -o OUTPUT [options]",
+                     "Stylizes a video (any file FFmpeg reads, or an image sequence such as frames/%04d.png)\n"
+                     "with the seed paper's temporal coherence. OUTPUT: .mp4 (H.264) or .mkv/.avi (lossless FFV1).");
+    addStyleOptions(parser);
+    parser.option("-i", "INPUT", "the video to stylize").option("-o", "OUTPUT", "where to write the stylized video");
+    addTemporalOptions(parser);
+    parser.option("--size", "WxH", "scale frames to this size first (default: the input's)")
+        .option("--frames", "N", "stop after N frames (default: all)")
+        .option("--stats", "stats.csv", "per-frame statistics: times per stage and level, mode shares")
+        .option("--save-modes", "modes.mkv", "the finest level's search mode per pixel as a colour video")
+        .option("--contact-sheet", "sheet.png", "four frames, input beside output, as one image");
+    if (!parser.parse(args)) return 0;
+    const std::string input = parser.required("-i"), output = parser.required("-o");
+    const TemporalParams params = readTemporalParams(parser);
+    const int max_frames = parser.integer("--frames", INT_MAX, 1, INT_MAX);
+    checkVideoWritable(output);
+    if (parser.has("--save-modes")) checkVideoWritable(parser.text("--save-modes"));
+    if (parser.has("--stats")) checkFolderWritable(parser.text("--stats"));
+    if (parser.has("--contact-sheet")) checkImageWritable(parser.text("--contact-sheet"));
+    const StylePair style = loadStyle(parser);
+    VideoReader reader(input);
+    const cv::Size size = readSize(parser, "--size", reader.frameSize());
+
+    TemporalSynthesizer synthesizer(style.a, style.a_prime, params);
+    VideoWriter writer(output, size, reader.fps());
+    std::optional<VideoWriter> modes_writer;
+    if (parser.has("--save-modes")) modes_writer.emplace(parser.text("--save-modes"), size, reader.fps());
+    std::string csv;
+    ContactSheet sheet(4, max_frames == INT_MAX ? 10 : std::max(1, max_frames / 4));
+    installInterruptHandler();
+    ProgressLine progress("video", max_frames == INT_MAX ? -1 : max_frames);
+    cv::Mat frame;
+    FrameStats last;
+    while (writer.framesWritten() < max_frames && !interrupted() && reader.read(frame)) {
+        FrameResult result;
+        try {
+            result = synthesizer.process(fitFrame(frame, size));
+        } catch (const InputError& e) {
+            throw std::runtime_error((e.subject == InputError::Subject::Target ? input : style.a_path) + ": " + e.what());
+        }
+        writer.write(result.output);
+        if (modes_writer) modes_writer->write(modeMapImage(result.modes));
+        sheet.offer(result.stats.frame, fitFrame(frame, size), result.output);
+        if (csv.empty()) csv = csvHeader(static_cast<int>(result.stats.levels.size()));
+        csv += csvRow(result.stats);
+        last = result.stats;
+        progress.update(writer.framesWritten(), modeNote(last));
+    }
+    progress.finish(writer.framesWritten(), modeNote(last));
+    writer.close();
+    if (modes_writer) modes_writer->close();
+    if (parser.has("--stats")) writeTextFile(parser.text("--stats"), csv);
+    if (parser.has("--contact-sheet")) writeImage(parser.text("--contact-sheet"), sheet.image());
+    std::printf("%s: %d frames %dx%d%s\n", output.c_str(), writer.framesWritten(), size.width, size.height,
+                interrupted() ? " (interrupted: every finished frame kept)" : "");
+    return interrupted() ? kInterruptedExitCode : 0;
+}
+
+}  // namespace analogies::cli

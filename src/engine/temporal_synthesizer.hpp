@@ -1,0 +1,78 @@
+// The seed paper's method for video (ALGORITHM.md section 2): frames go in one at a time; the
+// first frame (and the first after a reset) is plain Image Analogies, and every later frame
+// estimates motion per level and copies, shortcut-searches or fully searches each pixel by its
+// coherence degree. The batch `video` command and the live app drive this same object.
+#pragma once
+#include <array>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "engine/level_synthesis.hpp"
+#include "engine/params.hpp"
+#include "engine/style_model.hpp"
+
+namespace analogies {
+
+struct TemporalParams {
+    AnalogyParams analogy;
+    CoherenceThresholds coherence;   // eps1 0.3, eps2 0.8, tau 6, n 5
+    float motion_smoothness = 0.16f; // see estimateMotion; 0 is the paper's plain MAD
+    bool temporal = true;            // false: every frame alone (the --independent baseline)
+};
+
+struct FrameStats {
+    int frame = 0;             // frames since construction, from 0
+    bool first = false;        // synthesised as a first frame (start, reset or new size)
+    double build_ms = 0.0;     // preparing the example pair, on a first frame
+    double motion_ms = 0.0;
+    double synthesis_ms = 0.0;
+    double total_ms = 0.0;
+    std::vector<LevelStats> levels;  // coarsest first
+
+    std::array<long, kPixelModes> modePixels() const;  // over all levels
+    std::array<long, kPixelModes> finestModePixels() const;
+    double modeShare(PixelMode mode) const;  // over all levels
+};
+
+struct FrameResult {
+    cv::Mat output;      // B'_t, BGR 8-bit
+    cv::Mat modes;       // finest level's PixelMode per pixel (CV_8U)
+    cv::Mat source_map;  // finest level's s_t as (x, y) into A' at its working size (CV_32SC2)
+    FrameStats stats;
+};
+
+class TemporalSynthesizer {
+public:
+    // a, a_prime: the example pair, BGR 8-bit, one size (checked on the first frame).
+    TemporalSynthesizer(cv::Mat a, cv::Mat a_prime, const TemporalParams& params);
+    ~TemporalSynthesizer();
+
+    // frame: BGR 8-bit; a frame of a new size starts a new shot. Throws InputError.
+    FrameResult process(const cv::Mat& frame);
+
+    // The next frame is a first frame: the luminance remap is fitted to it again.
+    void reset();
+
+    const TemporalParams& params() const { return params_; }
+    // Takes effect from the next frame. Thresholds and kappa keep the temporal state; anything
+    // that changes the example pair's preparation (levels, PCA, remap, colour) resets it.
+    void setParams(const TemporalParams& params);
+
+private:
+    struct Level {
+        cv::Mat unfiltered;     // B_l (CV_32F)
+        cv::Mat unfiltered_u8;  // B_l rounded, for motion estimation
+        cv::Mat filtered;       // B'_l
+        cv::Mat source_map;     // s_l
+    };
+
+    cv::Mat a_, a_prime_;
+    TemporalParams params_;
+    std::unique_ptr<StyleModel> model_;  // prepared for frames of shot_size_
+    cv::Size shot_size_;
+    std::vector<Level> previous_;  // empty: the next frame is a first frame
+    int frame_ = 0;
+};
+
+}  // namespace analogies

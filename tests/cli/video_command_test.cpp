@@ -1,0 +1,87 @@
+// The `analogies video` command line: a real run end to end, and its error paths.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "io/video_io.hpp"
+#include "support/cli_runner.hpp"
+
+namespace analogies {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
+
+class VideoCommand : public test::TempFolderTest {};
+
+int countFrames(const std::string& path) {
+    VideoReader reader(path);
+    cv::Mat frame;
+    int n = 0;
+    while (reader.read(frame)) ++n;
+    return n;
+}
+
+TEST_F(VideoCommand, WritesEveryFramePlayableWithStatsAndModes) {
+    const test::Outcome r = test::runCli("video --style pastel -i " + kClip + " -o " + path("out.mp4") +
+                                         " --size 80x60 --stats " + path("stats.csv") + " --save-modes " +
+                                         path("modes.mkv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const int input_frames = countFrames(kClip);
+    EXPECT_EQ(input_frames, 36);
+    EXPECT_EQ(countFrames(path("out.mp4")), input_frames);
+    EXPECT_EQ(countFrames(path("modes.mkv")), input_frames);
+    EXPECT_EQ(VideoReader(path("out.mp4")).frameSize(), cv::Size(80, 60));
+    std::ifstream csv(path("stats.csv"));
+    std::string line;
+    int rows = -1;
+    while (std::getline(csv, line)) ++rows;
+    EXPECT_EQ(rows, input_frames);
+    EXPECT_NE(r.output.find("36 frames 80x60"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path(".out.partial.mp4")));
+}
+
+TEST_F(VideoCommand, LosslessMkvAndAFrameLimit) {
+    const test::Outcome r = test::runCli("video --style pastel -i " + kClip + " -o " + path("out.mkv") +
+                                         " --size 64x48 --frames 5 --independent");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(countFrames(path("out.mkv")), 5);
+}
+
+TEST_F(VideoCommand, MissingInputIsNamedAndNothingIsWritten) {
+    const test::Outcome r = test::runCli("video -i " + path("none.mp4") + " -o " + path("out.mp4"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find(path("none.mp4") + ": no such file"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.mp4")));
+}
+
+TEST_F(VideoCommand, AnImageIsNoVideo) {
+    cv::imwrite(path("still.png"), cv::Mat(40, 40, CV_8UC3, cv::Scalar(1, 2, 3)));
+    std::ofstream(path("text.mp4")) << "not a video";
+    const test::Outcome text = test::runCli("video -i " + path("text.mp4") + " -o " + path("out.mp4"));
+    EXPECT_EQ(text.exit_code, 1);
+    EXPECT_NE(text.output.find(path("text.mp4") + ": "), std::string::npos) << text.output;
+    EXPECT_FALSE(fs::exists(path("out.mp4")));
+}
+
+TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
+    const std::string base = "video -i " + kClip + " -o " + path("out.mp4");
+    const test::Outcome order = test::runCli(base + " --eps1 0.9 --eps2 0.5");
+    EXPECT_EQ(order.exit_code, 2);
+    EXPECT_NE(order.output.find("--eps1 must not exceed --eps2"), std::string::npos) << order.output;
+    const test::Outcome range = test::runCli(base + " --eps2 2");
+    EXPECT_EQ(range.exit_code, 2);
+    EXPECT_NE(range.output.find("--eps2 must be a number in [0, 1.01]"), std::string::npos) << range.output;
+    const test::Outcome even = test::runCli(base + " --motion-n 4");
+    EXPECT_EQ(even.exit_code, 2);
+    EXPECT_NE(even.output.find("--motion-n must be odd"), std::string::npos) << even.output;
+    const test::Outcome container = test::runCli("video -i " + kClip + " -o " + path("out.gif"));
+    EXPECT_EQ(container.exit_code, 1);
+    EXPECT_NE(container.output.find("unknown video container"), std::string::npos) << container.output;
+}
+
+}  // namespace
+}  // namespace analogies

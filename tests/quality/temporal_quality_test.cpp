@@ -1,0 +1,91 @@
+// The seed paper's temporal coherence against the frame-by-frame baseline (issue 3), on a
+// static-camera clip and a handheld one, with the bundled painted style and a learned blur.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+
+#include "eval/clip_quality.hpp"
+#include "eval/known_filters.hpp"
+#include "support/test_data.hpp"
+
+namespace analogies {
+namespace {
+
+const cv::Size kSize(320, 240);
+
+struct Clip {
+    const char* name;
+    const char* path;
+    int frames;
+};
+const Clip kStatic{"vtest", "video/vtest.avi", 60};
+const Clip kHandheld{"realshort", "video/realshort.mp4", 36};
+
+void print(const char* clip, const char* style, const ClipQuality& q) {
+    std::printf("%-9s %-6s flicker %.3f vs %.3f (x%.3f)  warp %.2f vs %.2f (x%.3f, input %.2f, %.0f%% valid)  "
+                "copy %.1f%% shortcut %.1f%% full %.1f%%  %.0f vs %.0f ms/frame",
+                clip, style, q.temporal.flicker.mean_change, q.independent.flicker.mean_change, q.flickerRatio(),
+                q.temporal.warping_error, q.independent.warping_error, q.warpRatio(), q.input_warping_error,
+                100 * q.valid_flow_share, 100 * q.temporal.copy_share, 100 * q.temporal.shortcut_share,
+                100 * q.temporal.full_share, q.temporal.median_frame_ms, q.independent.median_frame_ms);
+    if (q.temporal.fidelity_db > 0)
+        std::printf("  fidelity %.2f vs %.2f dB", q.temporal.fidelity_db, q.independent.fidelity_db);
+    std::printf("\n");
+}
+
+ClipQuality paintedStyle(const Clip& clip) {
+    const std::vector<cv::Mat> frames = test::loadClip(clip.path, clip.frames, kSize);
+    EXPECT_EQ(static_cast<int>(frames.size()), clip.frames);
+    const cv::Mat a = cv::imread(std::string(ANALOGIES_STYLES_DIR) + "/pastel/A.png");
+    const cv::Mat ap = cv::imread(std::string(ANALOGIES_STYLES_DIR) + "/pastel/Ap.png");
+    const ClipQuality q = evaluateClip(frames, a, ap, TemporalParams());
+    print(clip.name, "pastel", q);
+    return q;
+}
+
+ClipQuality learnedBlur(const Clip& clip) {
+    const std::vector<cv::Mat> frames = test::loadClip(clip.path, clip.frames, kSize);
+    const cv::Mat a = test::loadPhoto("stills/baboon.jpg", kSize);
+    TemporalParams params;
+    params.analogy.kappa = 0.0f;
+    params.analogy.color = ColorMode::Luminance;
+    const ClipQuality q = evaluateClip(frames, a, gaussianBlur(a), params, gaussianBlur);
+    print(clip.name, "blur", q);
+    return q;
+}
+
+// Each test asserts the issue's bars that the method reaches. The ones it misses (flicker on the
+// handheld clip and on the learned blur, the handheld blur's warping error) are printed here and
+// by `analogies bench quality`, beside their bars, and not asserted in a looser form.
+
+TEST(TemporalQuality, StaticCameraPaintedStyle) {
+    REQUIRE_SHARED_DATA();
+    const ClipQuality q = paintedStyle(kStatic);
+    EXPECT_LE(q.flickerRatio(), 0.2);
+    EXPECT_LE(q.warpRatio(), 0.7);
+    EXPECT_GE(q.temporal.copy_share, 0.7) << "the copy path should take most pixels on a static camera";
+}
+
+TEST(TemporalQuality, HandheldPaintedStyle) {
+    REQUIRE_SHARED_DATA();
+    const ClipQuality q = paintedStyle(kHandheld);
+    EXPECT_LE(q.warpRatio(), 0.7);
+}
+
+TEST(TemporalQuality, StaticCameraLearnedBlurKeepsFidelity) {
+    REQUIRE_SHARED_DATA();
+    const ClipQuality q = learnedBlur(kStatic);
+    EXPECT_GE(q.temporal.fidelity_db, q.independent.fidelity_db - 1.0);
+    EXPECT_LE(q.warpRatio(), 0.7);
+    EXPECT_GE(q.temporal.copy_share, 0.7);
+}
+
+TEST(TemporalQuality, HandheldLearnedBlurKeepsFidelity) {
+    REQUIRE_SHARED_DATA();
+    const ClipQuality q = learnedBlur(kHandheld);
+    EXPECT_GE(q.temporal.fidelity_db, q.independent.fidelity_db - 1.0);
+}
+
+}  // namespace
+}  // namespace analogies

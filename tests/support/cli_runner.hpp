@@ -1,0 +1,27 @@
+// Runs the real `analogies` executable for the command-line tests, in a fresh folder per test.
+#pragma once
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <string>
+
+namespace analogies::test {
+
+struct Outcome {
+    int exit_code;
+    std::string output;  // stdout and stderr together
+};
+
+// `args` as a shell would split them.
+Outcome runCli(const std::string& args);
+
+// A temporary folder for each test, removed afterwards.
+class TempFolderTest : public ::testing::Test {
+protected:
+    void SetUp() override;
+    void TearDown() override;
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+    std::filesystem::path dir_;
+};
+
+}  // namespace analogies::test

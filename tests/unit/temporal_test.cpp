@@ -1,0 +1,148 @@
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "engine/color.hpp"
+#include "engine/level_synthesis.hpp"
+#include "engine/temporal_synthesizer.hpp"
+#include "eval/known_filters.hpp"
+#include "eval/metrics.hpp"
+#include "support/test_data.hpp"
+
+namespace analogies {
+namespace {
+
+cv::Mat texture(cv::Size size, int seed) {
+    cv::Mat m;
+    test::randomTexture(size, seed).convertTo(m, CV_32F);
+    return m;
+}
+
+// Frame t is frame t-1 moved by (3, 2); the strip it uncovers is new content (black).
+TEST(Coherence, OneInsideAPureTranslationAndZeroWhereContentIsNew) {
+    const cv::Mat previous = texture({64, 48}, 3);
+    cv::Mat current(previous.size(), CV_32F, cv::Scalar(0));
+    previous(cv::Rect(0, 0, 61, 46)).copyTo(current(cv::Rect(3, 2, 61, 46)));
+    cv::Mat prev8, cur8;
+    previous.convertTo(prev8, CV_8U);
+    current.convertTo(cur8, CV_8U);
+    const MotionField motion = estimateMotion(cur8, prev8, 5, 0.16f);
+    const cv::Mat prev_filtered = previous * 0.5f, prev_map(previous.size(), CV_32S, cv::Scalar(0));
+    // B'_t so far: the previous B' carried along the motion, as a copy would make it.
+    cv::Mat filtered(current.size(), CV_32F, cv::Scalar(0));
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const int u = motion.prev.at<int>(y, x);
+            if (u >= 0) filtered.at<float>(y, x) = prev_filtered.ptr<float>()[u];
+        }
+    const PreviousLevel prev{previous, prev_filtered, prev_map, motion, CoherenceThresholds()};
+    const LevelPlanes target{current, filtered, {}, {}};
+    const CoherenceDegree coh(prev, target);
+    // Inside: beyond the reach (15 px) of the uncovered strip's stray claims, plus the 5x5.
+    // (and 4 px from the far edges, where clamped 5x5 reads differ between the frames)
+    for (int y = 2 + 15 + 2 + 2; y < 44; ++y)
+        for (int x = 3 + 15 + 3 + 2; x < 60; ++x) ASSERT_FLOAT_EQ(coh(x, y), 1.0f) << x << "," << y;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 3; ++x) ASSERT_FLOAT_EQ(coh(x, y), 0.0f) << x << "," << y;
+    for (int x = 0; x < 64; ++x) ASSERT_FLOAT_EQ(coh(x, 0), 0.0f) << x;
+}
+
+struct TwoFrames {
+    cv::Mat a, a_prime, first, second;
+};
+
+TwoFrames shiftedPhotos() {
+    TwoFrames f;
+    f.a = test::loadPhoto("stills/fruits.jpg", {96, 72});
+    f.a_prime = gaussianBlur(f.a);
+    const cv::Mat wide = test::loadPhoto("stills/home.jpg", {100, 74});
+    f.first = wide(cv::Rect(0, 0, 96, 72)).clone();
+    f.second = wide(cv::Rect(2, 1, 96, 72)).clone();  // the camera pans by (2, 1)
+    return f;
+}
+
+FrameResult secondFrame(const TwoFrames& f, float eps1, float eps2) {
+    TemporalParams params;
+    params.coherence.eps1 = eps1;
+    params.coherence.eps2 = eps2;
+    TemporalSynthesizer synthesizer(f.a, f.a_prime, params);
+    EXPECT_TRUE(synthesizer.process(f.first).stats.first);
+    return synthesizer.process(f.second);
+}
+
+cv::Mat correspondences(const TwoFrames& f) {
+    cv::Mat y0, y1;
+    lumaOf(f.first).convertTo(y0, CV_8U);
+    lumaOf(f.second).convertTo(y1, CV_8U);
+    return estimateMotion(y1, y0, 5, TemporalParams().motion_smoothness).prev;
+}
+
+TEST(TemporalModes, ZeroThresholdsCopyEveryPixelWithACorrespondence) {
+    REQUIRE_SHARED_DATA();
+    const TwoFrames f = shiftedPhotos();
+    const FrameResult r = secondFrame(f, 0.0f, 0.0f);
+    const cv::Mat prev = correspondences(f);
+    ASSERT_FALSE(r.stats.first);
+    int without = 0;
+    for (int y = 0; y < prev.rows; ++y)
+        for (int x = 0; x < prev.cols; ++x) {
+            const auto mode = static_cast<PixelMode>(r.modes.at<uchar>(y, x));
+            ASSERT_EQ(mode, prev.at<int>(y, x) >= 0 ? PixelMode::Copy : PixelMode::Full) << x << "," << y;
+            without += prev.at<int>(y, x) < 0;
+        }
+    EXPECT_GT(without, 0) << "the pan uncovers pixels with no correspondence";
+}
+
+TEST(TemporalModes, ThresholdsAboveOneSearchEveryPixelInFull) {
+    REQUIRE_SHARED_DATA();
+    const FrameResult r = secondFrame(shiftedPhotos(), 1.01f, 1.01f);
+    const auto pixels = r.stats.modePixels();
+    long all = 0;
+    for (long p : pixels) all += p;
+    EXPECT_EQ(pixels[static_cast<int>(PixelMode::Full)], all);
+}
+
+TEST(TemporalModes, DefaultThresholdsUseAllThreeModesOnAPan) {
+    REQUIRE_SHARED_DATA();
+    const FrameResult r = secondFrame(shiftedPhotos(), 0.3f, 0.8f);
+    const auto pixels = r.stats.modePixels();
+    EXPECT_GT(pixels[static_cast<int>(PixelMode::Copy)], 0);
+    EXPECT_GT(pixels[static_cast<int>(PixelMode::Full)], 0);
+    EXPECT_EQ(pixels[static_cast<int>(PixelMode::FirstFrame)], 0);
+}
+
+TEST(TemporalSynthesizer, ResetAndANewSizeStartAShot) {
+    REQUIRE_SHARED_DATA();
+    const TwoFrames f = shiftedPhotos();
+    TemporalSynthesizer synthesizer(f.a, f.a_prime, TemporalParams());
+    EXPECT_TRUE(synthesizer.process(f.first).stats.first);
+    EXPECT_FALSE(synthesizer.process(f.second).stats.first);
+    synthesizer.reset();
+    EXPECT_TRUE(synthesizer.process(f.second).stats.first);
+    cv::Mat smaller;
+    cv::resize(f.first, smaller, {64, 48});
+    const FrameResult r = synthesizer.process(smaller);
+    EXPECT_TRUE(r.stats.first);
+    EXPECT_EQ(r.output.size(), smaller.size());
+    EXPECT_FALSE(synthesizer.process(smaller).stats.first);
+}
+
+TEST(TemporalSynthesizer, IdenticalAcrossThreadCounts) {
+    REQUIRE_SHARED_DATA();
+    const TwoFrames f = shiftedPhotos();
+    std::vector<cv::Mat> outputs[2];
+    const int before = cv::getNumThreads();
+    for (int threads : {1, 2}) {
+        cv::setNumThreads(threads);
+        TemporalSynthesizer synthesizer(f.a, f.a_prime, TemporalParams());
+        for (const cv::Mat* frame : {&f.first, &f.second, &f.first})
+            outputs[threads - 1].push_back(synthesizer.process(*frame).output);
+    }
+    cv::setNumThreads(before);
+    for (size_t i = 0; i < outputs[0].size(); ++i)
+        EXPECT_EQ(cv::norm(outputs[0][i], outputs[1][i], cv::NORM_INF), 0.0) << "frame " << i;
+}
+
+}  // namespace
+}  // namespace analogies
