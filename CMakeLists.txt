@@ -25,6 +25,8 @@ target_compile_options(project_warnings INTERFACE -Wall -Wextra -Wpedantic)
 add_subdirectory(src/engine)
 add_subdirectory(src/io)
 add_subdirectory(src/eval)
+add_subdirectory(src/video)
+add_subdirectory(src/ui)
 add_subdirectory(src/cli)
 
 include(CTest)

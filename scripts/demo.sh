@@ -1,10 +1,18 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and stylizes the bundled demo image with the default style.
+# Installs what is missing, builds, and starts the live preview on the bundled demo clip with the
+# default style. Where there is no display it runs the same pipeline headless for ten seconds
+# and writes the recording to out/demo.mkv (and out/demo.png, the bundled still stylized).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2 --target analogies
 mkdir -p out
-./build/analogies image --style pastel --b styles/pastel/B.png -o out/demo.png
-echo "demo: wrote out/demo.png"
+if [ -n "${DISPLAY:-}" ]; then
+  ./build/analogies live "$@"
+else
+  echo "demo: no display, running headless (see README)"
+  ./build/analogies image --style pastel --b styles/pastel/B.png -o out/demo.png
+  ./build/analogies live --headless --seconds 10 --record out/demo.mkv "$@"
+  echo "demo: wrote out/demo.png and out/demo.mkv"
+fi

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the build and the tests need, only those missing.
 set -euo pipefail
-packages=(cmake g++ make pkg-config libopencv-dev libflann-dev liblz4-dev libgtest-dev ffmpeg)
+packages=(cmake g++ make pkg-config libopencv-dev libflann-dev liblz4-dev libgtest-dev ffmpeg
+          libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -37,3 +37,10 @@ analogies_test(cli_tests support/cli_runner.cpp cli/image_command_test.cpp cli/v
 target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                              ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_tests analogies)
+
+analogies_test(pipeline_tests support/cli_runner.cpp live/pipeline_test.cpp live/live_command_test.cpp
+               live/gui_test.cpp)
+target_link_libraries(pipeline_tests PRIVATE analogies_video)
+target_compile_definitions(pipeline_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
+                                                  ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(pipeline_tests analogies)

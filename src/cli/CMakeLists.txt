@@ -5,6 +5,7 @@ add_executable(analogies
   cmd_image.cpp
   cmd_video.cpp
   cmd_eval.cpp
+  cmd_live.cpp
   cmd_bench.cpp
   cmd_bench_quality.cpp
   cmd_bench_video.cpp
@@ -14,7 +15,9 @@ add_executable(analogies
   progress.cpp
   summary.cpp
 )
-target_link_libraries(analogies PRIVATE analogies_engine analogies_io analogies_eval project_warnings)
+target_link_libraries(analogies PRIVATE analogies_engine analogies_io analogies_eval analogies_video analogies_ui
+                      project_warnings)
 set_target_properties(analogies PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_compile_definitions(analogies PRIVATE ANALOGIES_STYLES_DIR="${CMAKE_SOURCE_DIR}/styles"
-                                             ANALOGIES_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+                                             ANALOGIES_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
+                                             ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

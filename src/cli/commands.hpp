@@ -9,6 +9,7 @@ namespace analogies::cli {
 int runImage(const std::vector<std::string>& args);
 int runVideo(const std::vector<std::string>& args);
 int runEval(const std::vector<std::string>& args);
+int runLive(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
 // bench subcommands
 int benchQuality(const std::vector<std::string>& args);

@@ -16,6 +16,7 @@ const std::map<std::string, std::pair<Command, const char*>>& commands() {
     static const std::map<std::string, std::pair<Command, const char*>> table = {
         {"image", {analogies::cli::runImage, "stylize one image: A : A' :: B : B'"}},
         {"video", {analogies::cli::runVideo, "stylize a video with temporal coherence"}},
+        {"live", {analogies::cli::runLive, "stylize a camera or a file live (window or --headless), and record"}},
         {"eval", {analogies::cli::runEval, "measure quality: flicker, warp, psnr, epe"}},
         {"bench", {analogies::cli::runBench, "measure speed and quality (bench image|video|quality)"}},
     };

@@ -7,8 +7,12 @@
 
 namespace analogies::test {
 
-Outcome runCli(const std::string& args) {
-    const std::string command = std::string(ANALOGIES_EXE) + " " + args + " 2>&1";
+Outcome runCli(const std::string& args, const std::string& prefix) {
+    return runShell(prefix + " " + std::string(ANALOGIES_EXE) + " " + args);
+}
+
+Outcome runShell(const std::string& command_line) {
+    const std::string command = command_line + " 2>&1";
     FILE* pipe = popen(command.c_str(), "r");
     std::string output;
     std::array<char, 512> buffer{};

@@ -11,8 +11,10 @@ struct Outcome {
     std::string output;  // stdout and stderr together
 };
 
-// `args` as a shell would split them.
-Outcome runCli(const std::string& args);
+// `args` as a shell would split them; `prefix` goes before the executable (env settings).
+Outcome runCli(const std::string& args, const std::string& prefix = "");
+// Any shell command line, with its output.
+Outcome runShell(const std::string& command);
 
 // A temporary folder for each test, removed afterwards.
 class TempFolderTest : public ::testing::Test {

@@ -36,6 +36,14 @@ cv::Mat randomTexture(cv::Size size, int seed) {
     return m;
 }
 
+std::vector<cv::Mat> decodeVideo(const std::string& path) {
+    VideoReader reader(path);
+    std::vector<cv::Mat> frames;
+    cv::Mat frame;
+    while (reader.read(frame)) frames.push_back(frame.clone());
+    return frames;
+}
+
 std::vector<cv::Mat> loadClip(const std::string& relative, int max_frames, cv::Size size) {
     VideoReader reader(dataPath(relative));
     std::vector<cv::Mat> frames;

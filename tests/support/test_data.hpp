@@ -17,6 +17,9 @@ cv::Mat loadPhoto(const std::string& relative, cv::Size size);
 // Uniform random 8-bit texture in [60, 200), reproducible from its seed.
 cv::Mat randomTexture(cv::Size size, int seed);
 
+// Every frame of a video file, as decoded.
+std::vector<cv::Mat> decodeVideo(const std::string& path);
+
 // Up to `max_frames` frames of a shared clip, scaled to `size`.
 std::vector<cv::Mat> loadClip(const std::string& relative, int max_frames, cv::Size size);
 

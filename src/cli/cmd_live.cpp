@@ -1,0 +1,124 @@
+// analogies live: a camera or a file stylized live, in a window or headless.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <thread>
+
+#include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/options.hpp"
+#include "io/image_io.hpp"
+#include "io/video_io.hpp"
+#include "ui/live_window.hpp"
+#include "video/live_pipeline.hpp"
+
+namespace analogies::cli {
+namespace {
+
+constexpr const char* kDemoClip = ANALOGIES_SOURCE_DIR "/recordings/demo.mp4";
+
+void printStats(double seconds, const LiveStats& s, const FrameStats& frame) {
+    std::printf("t=%5.1fs  in %5.1f fps  out %5.1f fps  latency %4.0f ms (p95 %4.0f)  dropped %ld  "
+                "copy %3.0f%% shortcut %3.0f%% full %3.0f%%",
+                seconds, s.input_fps, s.output_fps, s.latency_median_ms, s.latency_p95_ms, s.dropped,
+                100 * frame.modeShare(PixelMode::Copy), 100 * frame.modeShare(PixelMode::Shortcut),
+                100 * (frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame)));
+    if (s.recording) std::printf("  rec %s %d frames (queue %d)", s.record_path.c_str(), s.record_written, s.record_queued);
+    std::printf("\n");
+    std::fflush(stdout);
+}
+
+int runHeadless(LivePipeline& pipeline, long max_frames, double max_seconds) {
+    const auto start = std::chrono::steady_clock::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    double next_report = 1.0;
+    LiveFrame frame;
+    while (!interrupted() && !pipeline.finished()) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        pipeline.latest(frame, frame.index);
+        const LiveStats s = pipeline.stats();
+        if (!s.error.empty()) throw std::runtime_error(s.error);
+        if (elapsed() >= next_report) {
+            printStats(elapsed(), s, frame.stats);
+            next_report += 1.0;
+        }
+        if (s.synthesised >= max_frames || elapsed() >= max_seconds) break;
+    }
+    pipeline.stop();
+    const LiveStats s = pipeline.stats();
+    printStats(elapsed(), s, frame.stats);
+    std::printf("live: %ld frames captured, %ld synthesised, %ld dropped%s\n", s.captured, s.synthesised, s.dropped,
+                interrupted() ? " (interrupted)" : "");
+    return interrupted() ? kInterruptedExitCode : 0;
+}
+
+}  // namespace
+
+int runLive(const std::vector<std::string>& args) {
+    ArgParser parser("analogies live [-i CLIP | --camera DEVICE] [--style NAME | --a A --ap Ap] [options]",
+                     "Stylizes a camera or a file live: a window with input and output side by side, live\n"
+                     "figures and the method's thresholds to tune while it runs; --headless for no window.\n"
+                     "Without -i or --camera it replays the bundled demo clip, looping.");
+    parser.option("-i", "CLIP", "a video file, replayed at its own frame rate (looping)")
+        .option("--camera", "DEVICE", "a camera by index (0) or device path (/dev/video2), through V4L2")
+        .flag("--list-cameras", "list the V4L2 cameras that open, and exit")
+        .flag("--no-loop", "stop at the end of the file instead of starting again");
+    addStyleOptions(parser);
+    parser.option("--size", "WxH", "working size (default 320x240)")
+        .option("--record", "OUT", "record every stylized frame from the start (.mkv lossless, .mp4 H.264)")
+        .flag("--headless", "no window: print the figures once a second")
+        .option("--frames", "N", "stop after N synthesised frames")
+        .option("--seconds", "S", "stop after S seconds")
+        .flag("--lock-step", "replay every frame of the file, none dropped, as fast as it goes (tests)")
+        .option("--screenshot-after", "K", "window: save a screenshot once K frames have been shown")
+        .option("--screenshot", "shot.png", "where --screenshot-after saves (and shot-output.png, the frame)");
+    addTemporalOptions(parser);
+    if (!parser.parse(args)) return 0;
+    if (parser.has("--list-cameras")) {
+        const std::vector<std::string> cameras = listCameras();
+        if (cameras.empty()) std::printf("no V4L2 camera found\n");
+        for (const std::string& c : cameras) std::printf("%s\n", c.c_str());
+        return 0;
+    }
+    if (parser.has("-i") && parser.has("--camera")) throw UsageError("give either -i CLIP or --camera DEVICE, not both");
+    const bool headless = parser.has("--headless");
+    if (!headless && !ui::LiveWindow::displayAvailable())
+        throw UsageError("no display found (DISPLAY is not set or cannot be opened); use --headless");
+    SourceSpec spec;
+    spec.camera = parser.text("--camera");
+    spec.file = parser.text("-i", spec.camera.empty() ? kDemoClip : "");
+    spec.loop = !parser.has("--no-loop");
+    spec.paced = !parser.has("--lock-step");
+    PipelineOptions options;
+    options.size = readSize(parser, "--size", {320, 240});
+    options.lock_step = parser.has("--lock-step");
+    const long max_frames = parser.integer("--frames", 1 << 30, 1, 1 << 30);
+    const double max_seconds = parser.number("--seconds", 1e9, 0.1, 1e9);
+    const TemporalParams params = readTemporalParams(parser);
+    if (parser.has("--record")) checkVideoWritable(parser.text("--record"));
+    if (parser.has("--screenshot")) checkImageWritable(parser.text("--screenshot"));
+    const StylePair style = loadStyle(parser);
+
+    LivePipeline pipeline(openSource(spec), style.a, style.a_prime, params, options);
+    installInterruptHandler();
+    if (parser.has("--record")) pipeline.startRecording(parser.text("--record"));
+    pipeline.start();
+    if (headless) return runHeadless(pipeline, max_frames, max_seconds);
+    ui::WindowOptions window_options;
+    window_options.max_frames = max_frames;
+    window_options.max_seconds = max_seconds;
+    window_options.a_path = style.a_path;
+    window_options.a_prime_path = style.a_prime_path;
+    window_options.working_width = options.size.width;
+    if (parser.has("--screenshot-after")) {
+        window_options.screenshot_after = parser.integer("--screenshot-after", 1, 1, 1 << 30);
+        window_options.screenshot_path = parser.text("--screenshot", "analogies-screenshot.png");
+    }
+    ui::LiveWindow window(pipeline, window_options);
+    const bool completed = window.run(interrupted);
+    const LiveStats s = pipeline.stats();
+    std::printf("live: %ld frames captured, %ld synthesised, %ld dropped\n", s.captured, s.synthesised, s.dropped);
+    return completed ? 0 : kInterruptedExitCode;
+}
+
+}  // namespace analogies::cli

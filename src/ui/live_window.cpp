@@ -1,0 +1,279 @@
+#include "ui/live_window.hpp"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/glcorearb.h>
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <chrono>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+#include <thread>
+
+#include "io/image_io.hpp"
+#include "ui/frame_renderer.hpp"
+#include "ui/panels.hpp"
+
+namespace analogies::ui {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr size_t kHistory = 120;
+
+void push(std::deque<float>& history, float value) {
+    history.push_back(value);
+    if (history.size() > kHistory) history.pop_front();
+}
+
+void silentError(int, const char*) {}
+
+}  // namespace
+
+struct LiveWindow::Impl {
+    LivePipeline& pipeline;
+    WindowOptions options;
+    GLFWwindow* window = nullptr;
+    std::unique_ptr<FrameRenderer> renderer;
+    UiState state;
+    LiveFrame shown;
+    long frames_shown = 0;
+    long announced_serial = 0;
+    bool screenshot_requested = false, paused = false;
+    std::string pending_drop;  // a dropped A waiting for its A'
+
+    Impl(LivePipeline& p, const WindowOptions& o) : pipeline(p), options(o) {
+        state.params = pipeline.params();
+        state.a_path = o.a_path;
+        state.a_prime_path = o.a_prime_path;
+        for (int i = 0; i < kWorkingSizeCount; ++i)
+            if (kWorkingSizes[i][0] == o.working_width) state.size_index = i;
+        glfwSetErrorCallback(silentError);
+        if (!glfwInit()) throw std::runtime_error("no display: GLFW could not initialise");
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+        glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+        window = glfwCreateWindow(1280, 720, "analogies live", nullptr, nullptr);
+        if (!window) {
+            glfwTerminate();
+            throw std::runtime_error("no OpenGL 3.3 core context could be created");
+        }
+        glfwMakeContextCurrent(window);
+        glfwSwapInterval(1);
+        glfwSetInputMode(window, GLFW_STICKY_KEYS, GLFW_TRUE);
+        glfwSetWindowUserPointer(window, this);
+        glfwSetKeyCallback(window, onKey);  // before ImGui, which chains to it
+        glfwSetDropCallback(window, onDrop);
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the user's folder
+        ImGui::StyleColorsDark();
+        ImGui_ImplGlfw_InitForOpenGL(window, true);
+        ImGui_ImplOpenGL3_Init("#version 330 core");
+        renderer = std::make_unique<FrameRenderer>(ANALOGIES_SHADERS_DIR);
+    }
+
+    ~Impl() {
+        renderer.reset();
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+        glfwDestroyWindow(window);
+        glfwTerminate();
+    }
+
+    static Impl& of(GLFWwindow* w) { return *static_cast<Impl*>(glfwGetWindowUserPointer(w)); }
+
+    static void onKey(GLFWwindow* w, int key, int, int action, int mods) {
+        if (action != GLFW_PRESS || ImGui::GetIO().WantCaptureKeyboard) return;
+        Impl& self = of(w);
+        UiActions actions;
+        switch (key) {
+            case GLFW_KEY_ESCAPE:
+            case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); return;
+            case GLFW_KEY_SPACE: actions.toggle_pause = true; break;
+            case GLFW_KEY_N: actions.step = true; break;
+            case GLFW_KEY_S: actions.screenshot = true; break;
+            case GLFW_KEY_R: actions.toggle_record = true; break;
+            case GLFW_KEY_M: self.state.overlay = self.state.overlay > 0 ? 0.0f : 0.6f; return;
+            case GLFW_KEY_O: self.state.side_by_side = !self.state.side_by_side; return;
+            case GLFW_KEY_LEFT_BRACKET:
+            case GLFW_KEY_RIGHT_BRACKET: {
+                CoherenceThresholds& c = self.state.params.coherence;
+                const float delta = (key == GLFW_KEY_RIGHT_BRACKET ? 0.05f : -0.05f) * ((mods & GLFW_MOD_SHIFT) ? 2 : 1);
+                c.eps2 = std::clamp(c.eps2 + delta, c.eps1, 1.01f);
+                actions.params_changed = true;
+                break;
+            }
+            default: return;
+        }
+        self.apply(actions);
+    }
+
+    static void onDrop(GLFWwindow* w, int count, const char** paths) {
+        Impl& self = of(w);
+        for (int i = 0; i < count; ++i) {
+            if (self.pending_drop.empty()) {
+                self.pending_drop = paths[i];
+                self.state.message = "A: " + self.pending_drop + " - now drop A'";
+                continue;
+            }
+            self.state.a_path = self.pending_drop;
+            self.state.a_prime_path = paths[i];
+            self.pending_drop.clear();
+            UiActions actions;
+            actions.load_style = true;
+            self.apply(actions);
+        }
+    }
+
+    void apply(const UiActions& actions) {
+        if (actions.params_changed) {
+            pipeline.setParams(state.params);
+            const CoherenceThresholds& c = state.params.coherence;
+            std::printf("settings %ld: eps1 %.2f eps2 %.2f kappa %.1f tau %.0f n %d levels %d\n",
+                        pipeline.settingsSerial(), c.eps1, c.eps2, state.params.analogy.kappa, c.tau, c.n,
+                        state.params.analogy.levels);
+            std::fflush(stdout);
+        }
+        if (actions.size_changed)
+            pipeline.setSize({kWorkingSizes[state.size_index][0], kWorkingSizes[state.size_index][1]});
+        if (actions.reset) pipeline.resetTemporal();
+        if (actions.toggle_pause) {
+            paused = !paused;
+            pipeline.setPaused(paused);
+        }
+        if (actions.step) pipeline.step();
+        if (actions.screenshot) screenshot_requested = true;
+        try {
+            if (actions.toggle_record) {
+                if (pipeline.stats().recording) {
+                    pipeline.stopRecording();
+                    state.message = "recording closed: " + state.record_path;
+                } else {
+                    pipeline.startRecording(state.record_path);
+                    state.message = "recording to " + state.record_path;
+                }
+            }
+            if (actions.load_style) {
+                pipeline.setStyle(readImage(state.a_path), readImage(state.a_prime_path));
+                state.message = "style: " + state.a_path + " : " + state.a_prime_path;
+            }
+            if (actions.use_frame_as_a && !shown.input.empty()) {
+                const std::string path = "analogies-frame-A.png";
+                writeImage(path, shown.input);
+                state.a_path = path;
+                state.message = "wrote " + path + ": paint it, then load the painting as A'";
+            }
+        } catch (const std::exception& e) {
+            state.message = e.what();
+        }
+    }
+
+    // Input and output side by side (or the output alone) across the window's top.
+    void layout(int width, PanelRect& input, PanelRect& output) const {
+        const cv::Size size = shown.output.empty() ? cv::Size(4, 3) : shown.output.size();
+        const int panel_w = state.side_by_side ? width / 2 : width;
+        const int panel_h = std::min(480, panel_w * size.height / size.width);
+        const int fitted_w = panel_h * size.width / size.height;
+        input = {0, 0, fitted_w, panel_h};
+        output = {state.side_by_side ? width / 2 : 0, 0, fitted_w, panel_h};
+    }
+
+    void saveScreenshot(const std::string& path, int width, int height, const PanelRect& output) {
+        cv::Mat rgba(height, width, CV_8UC4);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data);
+        cv::Mat flipped, bgr;
+        cv::flip(rgba, flipped, 0);
+        cv::cvtColor(flipped, bgr, cv::COLOR_RGBA2BGR);
+        writeImage(path, bgr);
+        const std::string output_path = path.substr(0, path.rfind('.')) + "-output.png";
+        writeImage(output_path, shown.output);
+        std::printf("screenshot %s: output panel at %d,%d %dx%d, frame %ld; its output frame: %s\n", path.c_str(),
+                    output.x, output.y, output.width, output.height, shown.index, output_path.c_str());
+        std::fflush(stdout);
+        state.message = "screenshot: " + path;
+    }
+
+    bool run(bool (*interrupted)()) {
+        const auto start = Clock::now();
+        auto next_frame = start;
+        const auto frame_period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options.max_fps));
+        while (!glfwWindowShouldClose(window)) {
+            if (interrupted()) break;
+            glfwPollEvents();
+            if (pipeline.latest(shown, shown.index)) {
+                renderer->upload(FrameRenderer::Input, shown.input);
+                renderer->upload(FrameRenderer::Output, shown.output);
+                renderer->upload(FrameRenderer::Modes, shown.modes);
+                ++frames_shown;
+                state.display_latency_ms = std::chrono::duration<double, std::milli>(Clock::now() - shown.captured).count();
+                push(state.latency_ms, static_cast<float>(state.display_latency_ms));
+                if (shown.settings_serial != announced_serial) {
+                    announced_serial = shown.settings_serial;
+                    std::printf("frame %ld uses settings %ld (eps2 %.2f)\n", shown.index, shown.settings_serial,
+                                pipeline.params().coherence.eps2);
+                    std::fflush(stdout);
+                }
+            }
+            const LiveStats live = pipeline.stats();
+            push(state.output_fps, static_cast<float>(live.output_fps));
+
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            UiActions actions;
+            ShowStatsPanel(state, live, shown.stats);
+            ShowControlsPanel(state, live, actions);
+            apply(actions);
+            ImGui::Render();
+
+            int width = 0, height = 0;
+            glfwGetFramebufferSize(window, &width, &height);
+            glViewport(0, 0, width, height);
+            glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            PanelRect input_rect{}, output_rect{};
+            layout(width, input_rect, output_rect);
+            if (state.side_by_side) renderer->draw(FrameRenderer::Input, input_rect, width, height, 0.0f);
+            renderer->draw(FrameRenderer::Output, output_rect, width, height, state.overlay);
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+            const bool scheduled = options.screenshot_after >= 0 && frames_shown >= options.screenshot_after;
+            if (screenshot_requested || scheduled) {
+                saveScreenshot(scheduled ? options.screenshot_path : "analogies-screenshot.png", width, height, output_rect);
+                if (scheduled) options.screenshot_after = -1;
+                screenshot_requested = false;
+            }
+            glfwSwapBuffers(window);
+
+            const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+            if (frames_shown >= options.max_frames || seconds >= options.max_seconds) break;
+            next_frame += frame_period;
+            const auto now = Clock::now();
+            if (next_frame < now) next_frame = now;
+            std::this_thread::sleep_until(next_frame);
+        }
+        pipeline.stop();
+        return !interrupted();
+    }
+};
+
+bool LiveWindow::displayAvailable() {
+    const char* display = std::getenv("DISPLAY");
+    if (!display || !*display) return false;
+    glfwSetErrorCallback(silentError);
+    const bool ok = glfwInit() == GLFW_TRUE;
+    if (ok) glfwTerminate();
+    return ok;
+}
+
+LiveWindow::LiveWindow(LivePipeline& pipeline, const WindowOptions& options) : impl_(new Impl(pipeline, options)) {}
+
+LiveWindow::~LiveWindow() { delete impl_; }
+
+bool LiveWindow::run(bool (*interrupted)()) { return impl_->run(interrupted); }
+
+}  // namespace analogies::ui

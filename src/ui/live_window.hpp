@@ -1,0 +1,41 @@
+// The live window: GLFW + OpenGL 3.3 core + Dear ImGui on the main thread, drawing the newest
+// output of a LivePipeline, its figures and its controls; never waits on synthesis.
+#pragma once
+#include <string>
+
+#include "video/live_pipeline.hpp"
+
+struct GLFWwindow;
+
+namespace analogies::ui {
+
+struct WindowOptions {
+    long max_frames = 1L << 30;   // close after this many frames shown
+    double max_seconds = 1e9;
+    std::string a_path, a_prime_path;
+    int working_width = 320;      // the size the working-size control starts at
+    std::string screenshot_path;  // with screenshot_after: one screenshot, then go on
+    long screenshot_after = -1;   // frames shown
+    double max_fps = 60.0;        // the frame limiter (vsync does nothing under Xvfb)
+};
+
+class LiveWindow {
+public:
+    // True where a window can be opened: DISPLAY is set and GLFW initialises.
+    static bool displayAvailable();
+
+    LiveWindow(LivePipeline& pipeline, const WindowOptions& options);
+    ~LiveWindow();
+    LiveWindow(const LiveWindow&) = delete;
+    LiveWindow& operator=(const LiveWindow&) = delete;
+
+    // Until the window closes (Esc, q, the close button), a limit is reached or `interrupted`
+    // says so; stops the pipeline. Returns false when interrupted.
+    bool run(bool (*interrupted)());
+
+private:
+    struct Impl;
+    Impl* impl_;
+};
+
+}  // namespace analogies::ui

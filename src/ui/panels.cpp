@@ -1,0 +1,93 @@
+#include "ui/panels.hpp"
+
+#include <imgui.h>
+#include <vector>
+
+namespace analogies::ui {
+
+const int kWorkingSizes[kWorkingSizeCount][2] = {{160, 120}, {320, 240}, {640, 480}};
+
+namespace {
+
+void plot(const char* label, const std::deque<float>& history, const char* overlay) {
+    const std::vector<float> values(history.begin(), history.end());
+    ImGui::PlotLines(label, values.empty() ? nullptr : values.data(), static_cast<int>(values.size()), 0, overlay,
+                     0.0f, FLT_MAX, ImVec2(0, 40));
+}
+
+bool inputPath(const char* label, std::string& path) {
+    char buffer[512];
+    snprintf(buffer, sizeof buffer, "%s", path.c_str());
+    const bool changed = ImGui::InputText(label, buffer, sizeof buffer);
+    if (changed) path = buffer;
+    return changed;
+}
+
+}  // namespace
+
+void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStats& frame) {
+    ImGui::SetNextWindowPos(ImVec2(10, 500), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(420, 210), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Live figures");
+    ImGui::Text("input %.1f fps   output %.1f fps   dropped %ld", live.input_fps, live.output_fps, live.dropped);
+    ImGui::Text("latency capture->display %.0f ms (synthesis median %.0f, p95 %.0f)", state.display_latency_ms,
+                live.latency_median_ms, live.latency_p95_ms);
+    ImGui::Text("frame: motion %.1f ms, synthesis %.1f ms, total %.1f ms", frame.motion_ms, frame.synthesis_ms,
+                frame.total_ms);
+    ImGui::Text("modes: copy %.0f%%  shortcut %.0f%%  full %.0f%%", 100 * frame.modeShare(PixelMode::Copy),
+                100 * frame.modeShare(PixelMode::Shortcut),
+                100 * (frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame)));
+    plot("output fps", state.output_fps, nullptr);
+    plot("latency ms", state.latency_ms, nullptr);
+    if (live.source_ended) ImGui::TextColored(ImVec4(1, 0.5f, 0.2f, 1), "the source has ended");
+    if (!live.error.empty()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s", live.error.c_str());
+    ImGui::End();
+}
+
+void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions) {
+    ImGui::SetNextWindowPos(ImVec2(440, 500), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(520, 210), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Method");
+    CoherenceThresholds& c = state.params.coherence;
+    ImGui::TextDisabled("live from the next frame:");
+    actions.params_changed |= ImGui::SliderFloat("eps1", &c.eps1, 0.0f, 1.01f, "%.2f");
+    actions.params_changed |= ImGui::SliderFloat("eps2", &c.eps2, 0.0f, 1.01f, "%.2f");
+    if (c.eps1 > c.eps2) c.eps2 = c.eps1;
+    actions.params_changed |= ImGui::SliderFloat("kappa", &state.params.analogy.kappa, 0.0f, 15.0f, "%.1f");
+    actions.params_changed |= ImGui::SliderFloat("tau", &c.tau, 0.0f, 40.0f, "%.0f");
+    int half = c.n / 2;
+    if (ImGui::SliderInt("motion n", &half, 0, 4, "")) {
+        c.n = 2 * half + 1;
+        actions.params_changed = true;
+    }
+    ImGui::SameLine();
+    ImGui::Text("%d (window %d)", c.n, 6 * c.n + 1);
+    ImGui::TextDisabled("start a new shot:");
+    actions.params_changed |= ImGui::SliderInt("levels", &state.params.analogy.levels, 0, 5, state.params.analogy.levels ? "%d" : "auto");
+    const char* sizes[] = {"160x120", "320x240", "640x480"};
+    actions.size_changed |= ImGui::Combo("working size", &state.size_index, sizes, kWorkingSizeCount);
+    actions.reset |= ImGui::Button("reset temporal state");
+    ImGui::SameLine();
+    actions.toggle_pause |= ImGui::Button(live.paused ? "resume" : "pause");
+    ImGui::SameLine();
+    actions.step |= ImGui::Button("step");
+    ImGui::SameLine();
+    actions.screenshot |= ImGui::Button("screenshot");
+    inputPath("A", state.a_path);
+    inputPath("A'", state.a_prime_path);
+    actions.load_style |= ImGui::Button("load style");
+    ImGui::SameLine();
+    actions.use_frame_as_a |= ImGui::Button("use current frame as A");
+    inputPath("record to", state.record_path);
+    actions.toggle_record |= ImGui::Button(live.recording ? "stop recording" : "record");
+    if (live.recording) {
+        ImGui::SameLine();
+        ImGui::Text("%s: %d frames, queue %d", live.record_path.c_str(), live.record_written, live.record_queued);
+    }
+    ImGui::SliderFloat("mode overlay", &state.overlay, 0.0f, 1.0f, "%.2f");
+    ImGui::Checkbox("input beside output", &state.side_by_side);
+    if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
+    ImGui::End();
+}
+
+}  // namespace analogies::ui

@@ -1,0 +1,35 @@
+// The ImGui panels of the live window: one free function per panel over a plain state struct,
+// called from the main thread only (Dear ImGui's immediate-mode style).
+#pragma once
+#include <deque>
+#include <string>
+
+#include "engine/temporal_synthesizer.hpp"
+#include "video/live_pipeline.hpp"
+
+namespace analogies::ui {
+
+struct UiState {
+    TemporalParams params;           // what the sliders show; sent to the pipeline on change
+    int size_index = 1;              // into kWorkingSizes
+    bool side_by_side = true;        // input beside output, or output alone
+    float overlay = 0.0f;            // mode colours over the output, 0-1
+    std::string a_path, a_prime_path, record_path = "recordings/live.mkv";
+    std::string message;             // the last action's outcome, shown in the controls
+    std::deque<float> output_fps, latency_ms;  // short histories for PlotLines
+    double display_latency_ms = 0.0;
+};
+
+constexpr int kWorkingSizeCount = 3;
+extern const int kWorkingSizes[kWorkingSizeCount][2];
+
+// What the user asked for this frame.
+struct UiActions {
+    bool params_changed = false, size_changed = false, reset = false, toggle_pause = false, step = false;
+    bool toggle_record = false, load_style = false, use_frame_as_a = false, screenshot = false;
+};
+
+void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStats& frame);
+void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions);
+
+}  // namespace analogies::ui

@@ -1,0 +1,84 @@
+#include "video/frame_source.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <thread>
+
+#include "io/image_io.hpp"
+
+namespace analogies {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class CameraSource : public FrameSource {
+public:
+    explicit CameraSource(const std::string& device) : device_(device) {
+        const bool index = !device.empty() && std::all_of(device.begin(), device.end(), ::isdigit);
+        const bool opened = index ? capture_.open(std::stoi(device), cv::CAP_V4L2) : capture_.open(device, cv::CAP_V4L2);
+        if (!opened || !capture_.isOpened())
+            throw IoError("camera " + device + ": not found, busy, or not a V4L2 capture device (see --list-cameras)");
+    }
+    bool read(cv::Mat& frame) override { return capture_.read(frame) && !frame.empty(); }
+    double fps() const override {
+        const double fps = capture_.get(cv::CAP_PROP_FPS);
+        return fps > 0.5 ? fps : 30.0;
+    }
+    std::string describe() const override { return "camera " + device_; }
+
+private:
+    std::string device_;
+    mutable cv::VideoCapture capture_;
+};
+
+class FileSource : public FrameSource {
+public:
+    explicit FileSource(const SourceSpec& spec)
+        : spec_(spec), reader_(std::make_unique<VideoReader>(spec.file)), next_(Clock::now()) {}
+
+    bool read(cv::Mat& frame) override {
+        if (!reader_->read(frame)) {
+            if (!spec_.loop || reader_->framesRead() == 0) return false;
+            reader_ = std::make_unique<VideoReader>(spec_.file);
+            if (!reader_->read(frame)) return false;
+        }
+        if (spec_.paced) {
+            std::this_thread::sleep_until(next_);
+            next_ = std::max(next_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / fps())),
+                             Clock::now() - std::chrono::milliseconds(100));
+        }
+        return true;
+    }
+    double fps() const override { return reader_->fps(); }
+    std::string describe() const override { return spec_.file; }
+
+private:
+    SourceSpec spec_;
+    std::unique_ptr<VideoReader> reader_;
+    Clock::time_point next_;
+};
+
+}  // namespace
+
+std::unique_ptr<FrameSource> openSource(const SourceSpec& spec) {
+    if (!spec.camera.empty()) return std::make_unique<CameraSource>(spec.camera);
+    return std::make_unique<FileSource>(spec);
+}
+
+std::vector<std::string> listCameras() {
+    std::vector<std::string> found;
+    std::error_code ec;
+    std::vector<std::string> devices;
+    for (const auto& entry : std::filesystem::directory_iterator("/dev", ec))
+        if (entry.path().filename().string().rfind("video", 0) == 0) devices.push_back(entry.path().string());
+    std::sort(devices.begin(), devices.end());
+    for (const std::string& device : devices) {
+        cv::VideoCapture capture(device, cv::CAP_V4L2);
+        if (!capture.isOpened()) continue;
+        found.push_back(device + ": " + std::to_string(static_cast<int>(capture.get(cv::CAP_PROP_FRAME_WIDTH))) + "x" +
+                        std::to_string(static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT))));
+    }
+    return found;
+}
+
+}  // namespace analogies

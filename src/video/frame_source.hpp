@@ -1,0 +1,38 @@
+// Where live frames come from: a camera through OpenCV's V4L2 backend, or a file replayed at its
+// own frame rate (looping by default) through the same interface, so that replay tests exercise
+// the path a camera uses.
+#pragma once
+#include <chrono>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+#include <string>
+#include <vector>
+
+#include "io/video_io.hpp"
+
+namespace analogies {
+
+struct SourceSpec {
+    std::string camera;  // an index ("0") or a device path ("/dev/video2"); empty for a file
+    std::string file;    // a video file or image-sequence pattern
+    bool loop = true;    // files: start again at the end
+    bool paced = true;   // files: deliver at the file's frame rate (false: as fast as read)
+};
+
+class FrameSource {
+public:
+    virtual ~FrameSource() = default;
+    // The next frame (BGR 8-bit); false when the source has ended or failed.
+    virtual bool read(cv::Mat& frame) = 0;
+    virtual double fps() const = 0;
+    virtual std::string describe() const = 0;
+};
+
+// Throws IoError with a one-line message (missing or busy camera, unreadable file).
+std::unique_ptr<FrameSource> openSource(const SourceSpec& spec);
+
+// The V4L2 devices that open, as "path: WIDTHxHEIGHT".
+std::vector<std::string> listCameras();
+
+}  // namespace analogies

@@ -1,0 +1,217 @@
+#include "video/live_pipeline.hpp"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+
+#include "io/image_io.hpp"
+
+namespace analogies {
+namespace {
+
+constexpr size_t kLatencyWindow = 120;  // frames
+
+double percentile(std::deque<double> values, double p) {
+    if (values.empty()) return 0.0;
+    std::sort(values.begin(), values.end());
+    return values[std::min(values.size() - 1, static_cast<size_t>(p * (values.size() - 1) + 0.5))];
+}
+
+double rate(const std::deque<LiveClock::time_point>& times) {
+    if (times.size() < 2) return 0.0;
+    const double seconds = std::chrono::duration<double>(times.back() - times.front()).count();
+    return seconds > 0 ? (times.size() - 1) / seconds : 0.0;
+}
+
+}  // namespace
+
+LivePipeline::LivePipeline(std::unique_ptr<FrameSource> source, cv::Mat a, cv::Mat a_prime,
+                           const TemporalParams& params, const PipelineOptions& options)
+    : source_(std::move(source)), options_(options), mailbox_(options.lock_step),
+      synthesizer_(std::make_unique<TemporalSynthesizer>(std::move(a), std::move(a_prime), params)), params_(params),
+      size_(options.size), fps_(source_->fps()) {}
+
+LivePipeline::~LivePipeline() { stop(); }
+
+void LivePipeline::start() {
+    running_ = true;
+    capture_thread_ = std::thread([this] { captureLoop(); });
+    synthesis_thread_ = std::thread([this] { synthesisLoop(); });
+}
+
+void LivePipeline::stop() {
+    running_ = false;
+    mailbox_.close();
+    if (capture_thread_.joinable()) capture_thread_.join();
+    if (synthesis_thread_.joinable()) synthesis_thread_.join();
+    stopRecording();
+}
+
+void LivePipeline::noteRate(std::deque<LiveClock::time_point>& times, LiveClock::time_point now) {
+    times.push_back(now);
+    while (times.size() > 2 && now - times.front() > std::chrono::seconds(2)) times.pop_front();
+}
+
+void LivePipeline::captureLoop() {
+    cv::Mat frame;
+    while (running_ && source_->read(frame)) {
+        const LiveClock::time_point now = LiveClock::now();
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            ++captured_;
+            noteRate(capture_times_, now);
+        }
+        if (!mailbox_.put({frame.clone(), now})) break;
+    }
+    source_ended_ = true;
+    mailbox_.close();  // the synthesis thread still takes the last frame
+}
+
+void LivePipeline::synthesisLoop() {
+    Captured captured;
+    while (mailbox_.take(captured)) {
+        if (!running_) break;
+        Controls controls;
+        long serial = 0;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (paused_ && steps_ == 0) continue;
+            if (steps_ > 0) --steps_;
+            std::swap(controls, pending_);
+            serial = settings_serial_;
+        }
+        if (controls.style) synthesizer_ = std::make_unique<TemporalSynthesizer>(
+                                controls.style->first, controls.style->second,
+                                controls.params ? *controls.params : synthesizer_->params());
+        else if (controls.params) synthesizer_->setParams(*controls.params);
+        if (controls.reset) synthesizer_->reset();
+        if (controls.size) options_.size = *controls.size;
+
+        const cv::Size size = options_.size.area() > 0 ? options_.size : captured.frame.size();
+        LiveFrame out;
+        out.captured = captured.time;
+        if (captured.frame.size() == size) out.input = captured.frame;
+        else cv::resize(captured.frame, out.input, size, 0, 0, cv::INTER_AREA);
+        try {
+            FrameResult result = synthesizer_->process(out.input);
+            out.output = result.output;
+            out.modes = result.modes;
+            out.stats = result.stats;
+        } catch (const std::exception& e) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            error_ = e.what();
+            continue;
+        }
+        std::shared_ptr<Recorder> recorder;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            recorder = recorder_;
+        }
+        if (recorder) recorder->push(out.output);
+        const LiveClock::time_point now = LiveClock::now();
+        std::lock_guard<std::mutex> lock(mutex_);
+        out.index = latest_.index + 1;
+        out.settings_serial = serial;
+        latest_ = out;
+        noteRate(output_times_, now);
+        latencies_ms_.push_back(std::chrono::duration<double, std::milli>(now - captured.time).count());
+        if (latencies_ms_.size() > kLatencyWindow) latencies_ms_.pop_front();
+    }
+    finished_ = source_ended_.load();
+}
+
+bool LivePipeline::latest(LiveFrame& frame, long after_index) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (latest_.index <= after_index) return false;
+    frame = latest_;
+    return true;
+}
+
+LiveStats LivePipeline::stats() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    LiveStats s;
+    s.captured = captured_;
+    s.synthesised = latest_.index + 1;
+    s.dropped = mailbox_.dropped();
+    s.input_fps = rate(capture_times_);
+    s.output_fps = rate(output_times_);
+    s.latency_median_ms = percentile(latencies_ms_, 0.5);
+    s.latency_p95_ms = percentile(latencies_ms_, 0.95);
+    s.source_ended = source_ended_.load();
+    s.error = error_;
+    s.paused = paused_;
+    if (recorder_) {
+        s.recording = true;
+        s.record_path = recorder_->path();
+        s.record_written = recorder_->written();
+        s.record_queued = recorder_->queued();
+        s.record_blocked_ms = recorder_->blockedMs();
+    }
+    return s;
+}
+
+void LivePipeline::setParams(const TemporalParams& params) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.params = params;
+    params_ = params;
+    ++settings_serial_;
+}
+
+TemporalParams LivePipeline::params() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return params_;
+}
+
+void LivePipeline::setStyle(cv::Mat a, cv::Mat a_prime) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.style = std::make_pair(std::move(a), std::move(a_prime));
+    pending_.params = params_;
+    ++settings_serial_;
+}
+
+void LivePipeline::setSize(cv::Size size) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.size = size;
+    size_ = size;
+    ++settings_serial_;
+}
+
+void LivePipeline::resetTemporal() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_.reset = true;
+    ++settings_serial_;
+}
+
+void LivePipeline::setPaused(bool paused) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    paused_ = paused;
+    steps_ = 0;
+}
+
+void LivePipeline::step() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++steps_;
+}
+
+long LivePipeline::settingsSerial() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return settings_serial_;
+}
+
+void LivePipeline::startRecording(const std::string& path) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (recorder_) return;
+    const cv::Size size = size_.area() > 0 ? size_ : (latest_.output.empty() ? cv::Size() : latest_.output.size());
+    if (size.area() == 0) throw IoError(path + ": nothing to record yet (no frame synthesised)");
+    recorder_ = std::make_shared<Recorder>(path, size, fps_);
+}
+
+void LivePipeline::stopRecording() {
+    std::shared_ptr<Recorder> recorder;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        recorder = std::move(recorder_);
+    }
+    if (recorder) recorder->stop();  // a push racing with this returns without queueing
+}
+
+}  // namespace analogies

@@ -1,0 +1,122 @@
+// The live pipeline: a capture thread puts the newest frame into a one-slot mailbox, a synthesis
+// thread runs the temporal synthesizer on it and publishes the newest output, and an optional
+// recorder thread encodes every synthesised frame while recording is on. The caller's thread (the
+// window, or the headless loop) reads the newest output and sends controls, which reach the
+// synthesis thread between frames. Frames carry a serial, bumped by every change of style or
+// parameters, so a reader can tell which output reflects a change.
+#pragma once
+#include <atomic>
+#include <chrono>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "engine/temporal_synthesizer.hpp"
+#include "video/frame_source.hpp"
+#include "video/mailbox.hpp"
+#include "video/recorder.hpp"
+
+namespace analogies {
+
+using LiveClock = std::chrono::steady_clock;
+
+struct PipelineOptions {
+    cv::Size size;           // working frame size; empty: the source's
+    bool lock_step = false;  // capture waits for synthesis: every frame processed, none dropped
+};
+
+struct LiveFrame {
+    long index = -1;          // frames synthesised before this one
+    long settings_serial = 0;  // which parameters and style produced it
+    LiveClock::time_point captured;
+    cv::Mat input, output, modes;
+    FrameStats stats;
+};
+
+struct LiveStats {
+    long captured = 0, synthesised = 0, dropped = 0;
+    double input_fps = 0.0, output_fps = 0.0;  // over the last second or so
+    double latency_median_ms = 0.0, latency_p95_ms = 0.0;  // capture to publication, recent frames
+    bool source_ended = false;
+    std::string error;  // a synthesis or recording failure, shown to the user
+    bool recording = false;
+    std::string record_path;
+    int record_written = 0, record_queued = 0;
+    double record_blocked_ms = 0.0;
+    bool paused = false;
+};
+
+class LivePipeline {
+public:
+    LivePipeline(std::unique_ptr<FrameSource> source, cv::Mat a, cv::Mat a_prime, const TemporalParams& params,
+                 const PipelineOptions& options);
+    ~LivePipeline();  // stop()
+
+    void start();
+    // Stops the threads and closes any recording (playable). Safe to call twice.
+    void stop();
+    // True once the source has ended and its last frame has been synthesised.
+    bool finished() const { return finished_.load(); }
+
+    // The newest output, if it is newer than `after_index`.
+    bool latest(LiveFrame& frame, long after_index) const;
+    LiveStats stats() const;
+
+    // Controls, applied by the synthesis thread before its next frame.
+    void setParams(const TemporalParams& params);
+    TemporalParams params() const;
+    void setStyle(cv::Mat a, cv::Mat a_prime);
+    void setSize(cv::Size size);  // the working size; a new size starts a new shot
+    void resetTemporal();
+    void setPaused(bool paused);
+    void step();  // while paused: synthesise one more frame
+    long settingsSerial() const;
+
+    // Starts a recording of every frame synthesised from now on (throws IoError for a bad path).
+    void startRecording(const std::string& path);
+    void stopRecording();
+
+private:
+    struct Captured {
+        cv::Mat frame;
+        LiveClock::time_point time;
+    };
+    struct Controls {
+        std::optional<TemporalParams> params;
+        std::optional<std::pair<cv::Mat, cv::Mat>> style;
+        std::optional<cv::Size> size;
+        bool reset = false;
+    };
+
+    void captureLoop();
+    void synthesisLoop();
+    void noteRate(std::deque<LiveClock::time_point>& times, LiveClock::time_point now);
+
+    std::unique_ptr<FrameSource> source_;
+    PipelineOptions options_;  // options_.size: synthesis thread only, after start()
+    Mailbox<Captured> mailbox_;
+    std::unique_ptr<TemporalSynthesizer> synthesizer_;  // synthesis thread only
+    std::atomic<bool> running_{false}, finished_{false}, source_ended_{false};
+    std::thread capture_thread_, synthesis_thread_;
+
+    mutable std::mutex mutex_;  // guards everything below
+    Controls pending_;
+    TemporalParams params_;
+    cv::Size size_;  // what options_.size will be from the next frame on
+    long settings_serial_ = 0;
+    bool paused_ = false;
+    int steps_ = 0;
+    LiveFrame latest_;
+    long captured_ = 0;
+    std::deque<LiveClock::time_point> capture_times_, output_times_;
+    std::deque<double> latencies_ms_;
+    std::string error_;
+    std::shared_ptr<Recorder> recorder_;  // shared, so a push that blocks holds no lock here
+    double fps_ = 30.0;
+};
+
+}  // namespace analogies

@@ -1,0 +1,81 @@
+#include "video/recorder.hpp"
+
+#include <chrono>
+#include <opencv2/imgproc.hpp>
+
+namespace analogies {
+
+Recorder::Recorder(const std::string& path, cv::Size size, double fps, int capacity)
+    : writer_(path, size, fps), size_(size), capacity_(capacity), thread_([this] { run(); }) {}
+
+Recorder::~Recorder() {
+    try {
+        stop();
+    } catch (const std::exception&) {
+        // The destructor must not throw; stop() called explicitly reports the error.
+    }
+}
+
+void Recorder::push(const cv::Mat& frame) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const auto start = std::chrono::steady_clock::now();
+    not_full_.wait(lock, [&] { return static_cast<int>(queue_.size()) < capacity_ || stopping_; });
+    blocked_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (stopping_) return;
+    cv::Mat copy;
+    if (frame.size() == size_) copy = frame.clone();
+    else cv::resize(frame, copy, size_, 0, 0, cv::INTER_AREA);
+    queue_.push_back(std::move(copy));
+    ++pushed_;
+    not_empty_.notify_one();
+}
+
+void Recorder::run() {
+    for (;;) {
+        cv::Mat frame;
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            not_empty_.wait(lock, [&] { return !queue_.empty() || stopping_; });
+            if (queue_.empty()) return;
+            frame = std::move(queue_.front());
+            queue_.pop_front();
+            not_full_.notify_one();
+        }
+        writer_.write(frame);
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++written_;
+    }
+}
+
+void Recorder::stop() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stopping_ = true;
+        not_empty_.notify_all();
+        not_full_.notify_all();
+    }
+    if (thread_.joinable()) thread_.join();
+    writer_.close();
+}
+
+int Recorder::written() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return written_;
+}
+
+int Recorder::pushed() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return pushed_;
+}
+
+int Recorder::queued() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return static_cast<int>(queue_.size());
+}
+
+double Recorder::blockedMs() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return blocked_ms_;
+}
+
+}  // namespace analogies

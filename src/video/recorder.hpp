@@ -1,0 +1,55 @@
+// Records stylized frames on a thread of its own through a bounded queue.
+//
+// Policy when the encoder falls behind: push() blocks the caller (the synthesis thread) until
+// the queue has room, so that no frame synthesised while recording is ever lost; the time spent
+// blocked is counted and shown. stop() drains the queue and closes a playable file.
+#pragma once
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <opencv2/core.hpp>
+#include <string>
+#include <thread>
+
+#include "io/video_io.hpp"
+
+namespace analogies {
+
+class Recorder {
+public:
+    static constexpr int kDefaultCapacity = 16;
+
+    // Opens the file at once, so that a bad path fails here (IoError), not on the thread.
+    Recorder(const std::string& path, cv::Size size, double fps, int capacity = kDefaultCapacity);
+    ~Recorder();  // stop()
+    Recorder(const Recorder&) = delete;
+    Recorder& operator=(const Recorder&) = delete;
+
+    // A frame of another size (the working size changed) is scaled to the recording's.
+    void push(const cv::Mat& frame);
+    // Writes what is queued, closes the file and joins the thread. Throws IoError if the file
+    // could not be finished.
+    void stop();
+
+    const std::string& path() const { return writer_.path(); }
+    int written() const;
+    int pushed() const;
+    int queued() const;
+    double blockedMs() const;
+
+private:
+    void run();
+
+    VideoWriter writer_;
+    const cv::Size size_;
+    const int capacity_;
+    mutable std::mutex mutex_;
+    std::condition_variable not_empty_, not_full_;
+    std::deque<cv::Mat> queue_;
+    bool stopping_ = false;
+    int written_ = 0, pushed_ = 0;
+    double blocked_ms_ = 0.0;
+    std::thread thread_;
+};
+
+}  // namespace analogies

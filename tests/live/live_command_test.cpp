@@ -1,0 +1,61 @@
+// `analogies live` as a user runs it: headless replay, recording with SIGINT, no display.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+
+#include "io/video_io.hpp"
+#include "support/cli_runner.hpp"
+#include "support/test_data.hpp"
+
+namespace analogies {
+namespace {
+
+const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
+
+long synthesisedCount(const std::string& output) {
+    std::smatch m;
+    const std::regex line("(\\d+) synthesised");
+    return std::regex_search(output, m, line) ? std::stol(m[1]) : -1;
+}
+
+class LiveCommand : public test::TempFolderTest {};
+
+TEST_F(LiveCommand, LockStepReplayMakesExactlyTheFramesOfAnalogiesVideo) {
+    const test::Outcome live = test::runCli("live --headless --lock-step --no-loop -i " + kClip +
+                                            " --size 64x48 --record " + path("live.mkv"));
+    ASSERT_EQ(live.exit_code, 0) << live.output;
+    const test::Outcome batch = test::runCli("video -i " + kClip + " --size 64x48 -o " + path("batch.mkv"));
+    ASSERT_EQ(batch.exit_code, 0) << batch.output;
+    const std::vector<cv::Mat> a = test::decodeVideo(path("live.mkv")), b = test::decodeVideo(path("batch.mkv"));
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(a.size(), 36u);
+    for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(cv::norm(a[i], b[i], cv::NORM_INF), 0.0) << "frame " << i;
+    EXPECT_EQ(synthesisedCount(live.output), 36) << live.output;
+}
+
+TEST_F(LiveCommand, SigintMidRecordingLeavesAPlayableFileWithEveryFrame) {
+    const test::Outcome r = test::runCli("live --headless -i " + kClip + " --size 64x48 --record " + path("rec.mp4"),
+                                         "timeout --preserve-status -s INT 4");
+    EXPECT_EQ(r.exit_code, 130) << r.output;
+    const long synthesised = synthesisedCount(r.output);
+    EXPECT_GT(synthesised, 5) << r.output;
+    EXPECT_EQ(static_cast<long>(test::decodeVideo(path("rec.mp4")).size()), synthesised);
+    EXPECT_FALSE(std::filesystem::exists(path(".rec.partial.mp4")));
+}
+
+TEST_F(LiveCommand, WithoutADisplayItSuggestsHeadless) {
+    const test::Outcome r = test::runCli("live -i " + kClip + " --frames 3", "env -u DISPLAY");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.output.find("no display found"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--headless"), std::string::npos) << r.output;
+}
+
+TEST_F(LiveCommand, AMissingCameraIsNamed) {
+    const test::Outcome r = test::runCli("live --headless --camera /dev/video-none --frames 3");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find("camera /dev/video-none: not found"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace analogies

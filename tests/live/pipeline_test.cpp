@@ -1,0 +1,183 @@
+// The live pipeline's threads, in process (the tests a ThreadSanitizer build runs).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <thread>
+
+#include <opencv2/imgproc.hpp>
+
+#include "engine/temporal_synthesizer.hpp"
+#include "io/image_io.hpp"
+#include "io/video_io.hpp"
+#include "support/cli_runner.hpp"
+#include "support/test_data.hpp"
+#include "video/live_pipeline.hpp"
+#include "video/mailbox.hpp"
+
+namespace analogies {
+namespace {
+
+const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
+const cv::Size kSize(64, 48);
+
+struct Style {
+    cv::Mat a, a_prime;
+};
+
+Style pastel() {
+    return {cv::imread(std::string(ANALOGIES_SOURCE_DIR) + "/styles/pastel/A.png"),
+            cv::imread(std::string(ANALOGIES_SOURCE_DIR) + "/styles/pastel/Ap.png")};
+}
+
+void waitFinished(const LivePipeline& pipeline) {
+    for (int i = 0; i < 6000 && !pipeline.finished(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_TRUE(pipeline.finished());
+}
+
+class Pipeline : public test::TempFolderTest {};
+
+TEST(MailboxTest, TheNewestValueWinsAndDropsAreCounted) {
+    Mailbox<int> box;
+    EXPECT_TRUE(box.put(1));
+    EXPECT_TRUE(box.put(2));
+    int v = 0;
+    EXPECT_TRUE(box.take(v));
+    EXPECT_EQ(v, 2);
+    EXPECT_EQ(box.dropped(), 1);
+    box.put(3);
+    box.close();
+    EXPECT_FALSE(box.put(4));
+    EXPECT_TRUE(box.take(v));  // what was in the slot is still delivered
+    EXPECT_EQ(v, 3);
+    EXPECT_FALSE(box.take(v));
+}
+
+TEST(MailboxTest, LockStepWaitsInsteadOfDropping) {
+    Mailbox<int> box(true);
+    std::thread producer([&] {
+        for (int i = 0; i < 100; ++i) box.put(i);
+        box.close();
+    });
+    int v = 0, expected = 0;
+    while (box.take(v)) EXPECT_EQ(v, expected++);
+    producer.join();
+    EXPECT_EQ(expected, 100);
+    EXPECT_EQ(box.dropped(), 0);
+}
+
+// Lock-step replay through the live pipeline records exactly the frames the batch path makes.
+TEST_F(Pipeline, LockStepReplayRecordsWhatTheTemporalSynthesizerMakes) {
+    const Style style = pastel();
+    const TemporalParams params;
+    PipelineOptions options;
+    options.size = kSize;
+    options.lock_step = true;
+    SourceSpec spec;
+    spec.file = kClip;
+    spec.loop = false;
+    spec.paced = false;
+    LivePipeline pipeline(openSource(spec), style.a, style.a_prime, params, options);
+    pipeline.startRecording(path("live.mkv"));
+    pipeline.start();
+    waitFinished(pipeline);
+    pipeline.stop();
+    const LiveStats stats = pipeline.stats();
+    EXPECT_EQ(stats.dropped, 0);
+
+    TemporalSynthesizer batch(style.a, style.a_prime, params);
+    const std::vector<cv::Mat> recorded = test::decodeVideo(path("live.mkv"));
+    VideoReader reader(kClip);
+    cv::Mat frame, scaled;
+    size_t i = 0;
+    for (; reader.read(frame); ++i) {
+        cv::resize(frame, scaled, kSize, 0, 0, cv::INTER_AREA);
+        const cv::Mat expected = batch.process(scaled).output;
+        ASSERT_LT(i, recorded.size());
+        EXPECT_EQ(cv::norm(expected, recorded[i], cv::NORM_INF), 0.0) << "frame " << i;
+    }
+    EXPECT_EQ(recorded.size(), i);
+    EXPECT_EQ(stats.synthesised, static_cast<long>(i));
+}
+
+TEST_F(Pipeline, RecordingHoldsEveryFrameSynthesisedWhileItWasOn) {
+    const Style style = pastel();
+    PipelineOptions options;
+    options.size = kSize;
+    SourceSpec spec;
+    spec.file = kClip;  // paced at 30 fps, looping: frames are dropped while synthesis is busy
+    LivePipeline pipeline(openSource(spec), style.a, style.a_prime, TemporalParams(), options);
+    pipeline.start();
+    for (int i = 0; i < 500 && pipeline.stats().synthesised < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const long before = pipeline.stats().synthesised;
+    pipeline.startRecording(path("part.mkv"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    pipeline.stopRecording();
+    const long after = pipeline.stats().synthesised;
+    pipeline.stop();
+    const int frames = static_cast<int>(test::decodeVideo(path("part.mkv")).size());
+    // Frames synthesised while recording was on: between the two counts (a frame in flight at
+    // either switch may fall on either side).
+    EXPECT_GE(frames, after - before - 1);
+    EXPECT_LE(frames, after - before + 1);
+    EXPECT_GT(frames, 3);
+}
+
+TEST_F(Pipeline, ParameterChangesReachTheNextFrames) {
+    const Style style = pastel();
+    PipelineOptions options;
+    options.size = kSize;
+    options.lock_step = true;
+    SourceSpec spec;
+    spec.file = kClip;
+    spec.paced = false;
+    LivePipeline pipeline(openSource(spec), style.a, style.a_prime, TemporalParams(), options);
+    pipeline.start();
+    LiveFrame frame;
+    for (int i = 0; i < 1000 && !pipeline.latest(frame, 2); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    EXPECT_EQ(frame.settings_serial, 0);
+    TemporalParams copy_everything;
+    copy_everything.coherence.eps1 = copy_everything.coherence.eps2 = 0.0f;
+    pipeline.setParams(copy_everything);
+    const long serial = pipeline.settingsSerial();
+    const long changed_at = frame.index;
+    bool seen = false;
+    for (int i = 0; i < 2000 && !seen; ++i) {
+        if (pipeline.latest(frame, frame.index) && frame.settings_serial == serial) seen = true;
+        else std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    pipeline.stop();
+    ASSERT_TRUE(seen);
+    EXPECT_GT(frame.index, changed_at);
+    // eps1 = eps2 = 0: only pixels without a correspondence are searched.
+    EXPECT_EQ(frame.stats.modePixels()[static_cast<int>(PixelMode::Shortcut)], 0);
+    EXPECT_GT(frame.stats.modeShare(PixelMode::Copy), 0.5);
+}
+
+TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
+    const Style style = pastel();
+    SourceSpec spec;
+    spec.file = kClip;
+    LivePipeline idle(openSource(spec), style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
+    idle.stop();
+    LivePipeline running(openSource(spec), style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
+    running.start();
+    running.stop();
+    running.stop();
+    SUCCEED();
+}
+
+TEST(FrameSourceTest, AMissingCameraIsAClearError) {
+    SourceSpec spec;
+    spec.camera = "/dev/video-none";
+    try {
+        openSource(spec);
+        FAIL() << "a missing camera opened";
+    } catch (const IoError& e) {
+        EXPECT_NE(std::string(e.what()).find("camera /dev/video-none: not found"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace analogies
