@@ -28,6 +28,15 @@ void printStats(double seconds, const LiveStats& s, const FrameStats& frame) {
     std::fflush(stdout);
 }
 
+void printSummary(const LiveStats& s, double seconds) {
+    std::printf("live: %ld frames captured, %ld synthesised (%.2f fps over %.1f s), %ld dropped (%.0f %%), "
+                "capture to synthesis %.0f ms median, %.0f ms p95%s\n",
+                s.captured, s.synthesised, s.synthesised / seconds, seconds, s.dropped,
+                s.captured ? 100.0 * s.dropped / s.captured : 0.0, s.latency_median_ms, s.latency_p95_ms,
+                interrupted() ? " (interrupted)" : "");
+    std::fflush(stdout);
+}
+
 int runHeadless(LivePipeline& pipeline, long max_frames, double max_seconds) {
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
@@ -47,8 +56,7 @@ int runHeadless(LivePipeline& pipeline, long max_frames, double max_seconds) {
     pipeline.stop();
     const LiveStats s = pipeline.stats();
     printStats(elapsed(), s, frame.stats);
-    std::printf("live: %ld frames captured, %ld synthesised, %ld dropped%s\n", s.captured, s.synthesised, s.dropped,
-                interrupted() ? " (interrupted)" : "");
+    printSummary(s, elapsed());
     return interrupted() ? kInterruptedExitCode : 0;
 }
 
@@ -115,9 +123,9 @@ int runLive(const std::vector<std::string>& args) {
         window_options.screenshot_path = parser.text("--screenshot", "analogies-screenshot.png");
     }
     ui::LiveWindow window(pipeline, window_options);
+    const auto start = std::chrono::steady_clock::now();
     const bool completed = window.run(interrupted);
-    const LiveStats s = pipeline.stats();
-    std::printf("live: %ld frames captured, %ld synthesised, %ld dropped\n", s.captured, s.synthesised, s.dropped);
+    printSummary(pipeline.stats(), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return completed ? 0 : kInterruptedExitCode;
 }
 

@@ -7,6 +7,14 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+// An AVX2 copy of the hot loop beside the baseline one, picked at load time by an ifunc. The
+// resolver runs before the sanitizers' runtimes start, so sanitizer builds keep one version.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define ANALOGIES_AVX2_CLONE
+#else
+#define ANALOGIES_AVX2_CLONE __attribute__((target_clones("avx2", "default")))
+#endif
+
 namespace analogies {
 namespace {
 
@@ -35,7 +43,7 @@ public:
         : cur_(current_padded), prev_(previous_padded), size_(size), n_(n), pad_(pad),
           columns_(size.width + n - 1), ring_(n, std::vector<uint16_t>(size.width + n - 1)), sad_(size.width) {}
 
-    __attribute__((target_clones("avx2", "default")))
+    ANALOGIES_AVX2_CLONE
     void run(const Displacement& d, int16_t index, int y_begin, int y_end, uint16_t penalty, cv::Mat& best_cost,
              cv::Mat& best_index) {
         const int r = n_ / 2;

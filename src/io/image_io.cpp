@@ -42,7 +42,12 @@ cv::Mat readImage(const std::string& path) {
     } catch (const cv::Exception&) {
         image.release();
     }
-    if (image.empty()) throw fileError(path, "not an image that can be decoded (or a truncated one)");
+    if (image.empty()) {
+        const std::string ext = fs::path(path).extension().string();
+        for (const char* video : {".mp4", ".avi", ".mkv", ".mov", ".webm", ".m4v"})
+            if (ext == video) throw fileError(path, "is a video, not an image (use analogies video)");
+        throw fileError(path, "not an image that can be decoded (or a truncated one)");
+    }
     return toBgr8(image);
 }
 

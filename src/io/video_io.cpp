@@ -1,6 +1,7 @@
 #include "io/video_io.hpp"
 
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <unistd.h>
 
@@ -36,6 +37,8 @@ VideoReader::VideoReader(const std::string& path) : path_(path) {
         if (fs::is_directory(path, ec)) throw fileError(path, "is a folder, not a video");
         if (fs::file_size(path, ec) == 0) throw fileError(path, "the file is empty");
         if (access(path.c_str(), R_OK) != 0) throw fileError(path, "cannot be read (permission denied)");
+        if (cv::haveImageReader(path) && lowerExtension(path) != ".gif")
+            throw fileError(path, "is a still image, not a video (use analogies image, or a pattern like frames/%04d.png)");
     }
     try {
         capture_.open(path, isPattern(path) ? cv::CAP_IMAGES : cv::CAP_FFMPEG);

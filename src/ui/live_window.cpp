@@ -7,7 +7,10 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
+#include <vector>
+#include <sys/resource.h>
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <thread>
@@ -42,6 +45,7 @@ struct LiveWindow::Impl {
     long announced_serial = 0;
     bool screenshot_requested = false, paused = false;
     std::string pending_drop;  // a dropped A waiting for its A'
+    std::vector<double> display_latencies_ms;
 
     Impl(LivePipeline& p, const WindowOptions& o) : pipeline(p), options(o) {
         state.params = pipeline.params();
@@ -211,6 +215,7 @@ struct LiveWindow::Impl {
                 ++frames_shown;
                 state.display_latency_ms = std::chrono::duration<double, std::milli>(Clock::now() - shown.captured).count();
                 push(state.latency_ms, static_cast<float>(state.display_latency_ms));
+                display_latencies_ms.push_back(state.display_latency_ms);
                 if (shown.settings_serial != announced_serial) {
                     announced_serial = shown.settings_serial;
                     std::printf("frame %ld uses settings %ld (eps2 %.2f)\n", shown.index, shown.settings_serial,
@@ -257,6 +262,18 @@ struct LiveWindow::Impl {
             std::this_thread::sleep_until(next_frame);
         }
         pipeline.stop();
+        rusage usage{};
+        getrusage(RUSAGE_THREAD, &usage);
+        const double cpu_s = usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+                             (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
+        const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+        std::sort(display_latencies_ms.begin(), display_latencies_ms.end());
+        auto at = [&](double p) {
+            return display_latencies_ms.empty() ? 0.0 : display_latencies_ms[static_cast<size_t>(p * (display_latencies_ms.size() - 1))];
+        };
+        std::printf("window: %ld frames shown in %.1f s; capture to display %.0f ms median, %.0f ms p95; "
+                    "UI thread %.2f s of CPU (%.0f %% of one core)\n",
+                    frames_shown, wall_s, at(0.5), at(0.95), cpu_s, 100 * cpu_s / wall_s);
         return !interrupted();
     }
 };

@@ -16,7 +16,7 @@ struct WindowOptions {
     int working_width = 320;      // the size the working-size control starts at
     std::string screenshot_path;  // with screenshot_after: one screenshot, then go on
     long screenshot_after = -1;   // frames shown
-    double max_fps = 60.0;        // the frame limiter (vsync does nothing under Xvfb)
+    double max_fps = 30.0;        // the frame limiter (vsync does nothing under Xvfb)
 };
 
 class LiveWindow {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <regex>
 #include <sstream>
 
 #include "io/video_io.hpp"
@@ -60,6 +61,12 @@ TEST_F(VideoCommand, MissingInputIsNamedAndNothingIsWritten) {
 
 TEST_F(VideoCommand, AnImageIsNoVideo) {
     cv::imwrite(path("still.png"), cv::Mat(40, 40, CV_8UC3, cv::Scalar(1, 2, 3)));
+    const test::Outcome still = test::runCli("video -i " + path("still.png") + " -o " + path("out.mp4"));
+    EXPECT_EQ(still.exit_code, 1);
+    EXPECT_NE(still.output.find(path("still.png") + ": is a still image, not a video"), std::string::npos) << still.output;
+    const test::Outcome clip = test::runCli("image --b " + kClip + " -o " + path("out.png"));
+    EXPECT_EQ(clip.exit_code, 1);
+    EXPECT_NE(clip.output.find(kClip + ": is a video, not an image"), std::string::npos) << clip.output;
     std::ofstream(path("text.mp4")) << "not a video";
     const test::Outcome text = test::runCli("video -i " + path("text.mp4") + " -o " + path("out.mp4"));
     EXPECT_EQ(text.exit_code, 1);
@@ -81,6 +88,20 @@ TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
     const test::Outcome container = test::runCli("video -i " + kClip + " -o " + path("out.gif"));
     EXPECT_EQ(container.exit_code, 1);
     EXPECT_NE(container.output.find("unknown video container"), std::string::npos) << container.output;
+}
+
+TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrame) {
+    const test::Outcome r = test::runCli("video --style pastel -i " + kClip + " --size 320x240 -o " + path("cut.mp4"),
+                                         "timeout --preserve-status -s INT 3");
+    EXPECT_EQ(r.exit_code, 130) << r.output;
+    const std::regex written("(\\d+) frames 320x240 \\(interrupted");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.output, m, written)) << r.output;
+    const int frames = std::stoi(m[1]);
+    EXPECT_GT(frames, 0);
+    EXPECT_LT(frames, 36);
+    EXPECT_EQ(countFrames(path("cut.mp4")), frames);
+    EXPECT_FALSE(fs::exists(path(".cut.partial.mp4")));
 }
 
 }  // namespace

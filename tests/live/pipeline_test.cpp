@@ -20,6 +20,12 @@ namespace analogies {
 namespace {
 
 const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
+
+#if defined(__SANITIZE_THREAD__)
+// OpenCV's TBB pool is not instrumented, so its hand-offs read as races: under ThreadSanitizer
+// OpenCV runs on the calling thread, and what is checked is the pipeline's own threads.
+const bool kOpenCvSequential = (cv::setNumThreads(1), true);
+#endif
 const cv::Size kSize(64, 48);
 
 struct Style {
