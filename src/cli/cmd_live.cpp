@@ -110,8 +110,10 @@ int runLive(const std::vector<std::string>& args) {
     LivePipeline pipeline(openSource(spec), style.a, style.a_prime, params, options);
     installInterruptHandler();
     if (parser.has("--record")) pipeline.startRecording(parser.text("--record"));
-    pipeline.start();
-    if (headless) return runHeadless(pipeline, max_frames, max_seconds);
+    if (headless) {
+        pipeline.start();
+        return runHeadless(pipeline, max_frames, max_seconds);
+    }
     ui::WindowOptions window_options;
     window_options.max_frames = max_frames;
     window_options.max_seconds = max_seconds;
@@ -123,6 +125,7 @@ int runLive(const std::vector<std::string>& args) {
         window_options.screenshot_path = parser.text("--screenshot", "analogies-screenshot.png");
     }
     ui::LiveWindow window(pipeline, window_options);
+    pipeline.start();
     const auto start = std::chrono::steady_clock::now();
     const bool completed = window.run(interrupted);
     printSummary(pipeline.stats(), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

@@ -76,6 +76,7 @@ struct LiveWindow::Impl {
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         ImGui_ImplOpenGL3_Init("#version 330 core");
         renderer = std::make_unique<FrameRenderer>(ANALOGIES_SHADERS_DIR);
+        pipeline.onPublish([] { glfwPostEmptyEvent(); });  // thread-safe: wakes the wait below
     }
 
     ~Impl() {
@@ -207,7 +208,10 @@ struct LiveWindow::Impl {
         const auto frame_period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / options.max_fps));
         while (!glfwWindowShouldClose(window)) {
             if (interrupted()) break;
-            glfwPollEvents();
+            // Redraw on input, on a new frame (the pipeline posts an event) and 4 times a second
+            // for the figures, never faster than max_fps: a software GL renderer shares the
+            // cores with synthesis, so idle redraws would cost it throughput.
+            glfwWaitEventsTimeout(0.25);
             if (pipeline.latest(shown, shown.index)) {
                 renderer->upload(FrameRenderer::Input, shown.input);
                 renderer->upload(FrameRenderer::Output, shown.output);

@@ -24,6 +24,7 @@ public:
     // True where a window can be opened: DISPLAY is set and GLFW initialises.
     static bool displayAvailable();
 
+    // Before pipeline.start(): the window hooks itself to the pipeline's new outputs.
     LiveWindow(LivePipeline& pipeline, const WindowOptions& options);
     ~LiveWindow();
     LiveWindow(const LiveWindow&) = delete;

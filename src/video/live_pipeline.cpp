@@ -108,13 +108,16 @@ void LivePipeline::synthesisLoop() {
         }
         if (recorder) recorder->push(out.output);
         const LiveClock::time_point now = LiveClock::now();
-        std::lock_guard<std::mutex> lock(mutex_);
-        out.index = latest_.index + 1;
-        out.settings_serial = serial;
-        latest_ = out;
-        noteRate(output_times_, now);
-        latencies_ms_.push_back(std::chrono::duration<double, std::milli>(now - captured.time).count());
-        if (latencies_ms_.size() > kLatencyWindow) latencies_ms_.pop_front();
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            out.index = latest_.index + 1;
+            out.settings_serial = serial;
+            latest_ = out;
+            noteRate(output_times_, now);
+            latencies_ms_.push_back(std::chrono::duration<double, std::milli>(now - captured.time).count());
+            if (latencies_ms_.size() > kLatencyWindow) latencies_ms_.pop_front();
+        }
+        if (on_publish_) on_publish_();
     }
     finished_ = source_ended_.load();
 }

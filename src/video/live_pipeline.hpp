@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
@@ -76,6 +77,10 @@ public:
     void step();  // while paused: synthesise one more frame
     long settingsSerial() const;
 
+    // Called on the synthesis thread after each new output (a window wakes its event loop).
+    // Set before start().
+    void onPublish(std::function<void()> callback) { on_publish_ = std::move(callback); }
+
     // Starts a recording of every frame synthesised from now on (throws IoError for a bad path).
     void startRecording(const std::string& path);
     void stopRecording();
@@ -117,6 +122,7 @@ private:
     std::string error_;
     std::shared_ptr<Recorder> recorder_;  // shared, so a push that blocks holds no lock here
     double fps_ = 30.0;
+    std::function<void()> on_publish_;
 };
 
 }  // namespace analogies

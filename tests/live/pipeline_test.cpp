@@ -118,7 +118,8 @@ TEST_F(Pipeline, RecordingHoldsEveryFrameSynthesisedWhileItWasOn) {
     for (int i = 0; i < 500 && pipeline.stats().synthesised < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     const long before = pipeline.stats().synthesised;
     pipeline.startRecording(path("part.mkv"));
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    for (int i = 0; i < 6000 && pipeline.stats().synthesised < before + 8; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     pipeline.stopRecording();
     const long after = pipeline.stats().synthesised;
     pipeline.stop();
