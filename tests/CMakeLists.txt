@@ -33,7 +33,8 @@ analogies_test(quality_tests
   quality/motion_test.cpp
   quality/temporal_quality_test.cpp
 )
-analogies_test(cli_tests support/cli_runner.cpp cli/image_command_test.cpp cli/video_command_test.cpp)
+analogies_test(cli_tests support/cli_runner.cpp cli/image_command_test.cpp cli/video_command_test.cpp
+               cli/bad_input_test.cpp)
 target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                              ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_tests analogies)

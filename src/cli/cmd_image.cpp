@@ -37,6 +37,7 @@ int runImage(const std::vector<std::string>& args) {
     if (parser.has("--save-source-map")) checkImageWritable(parser.text("--save-source-map"));
     const StylePair style = loadStyle(parser);
     const cv::Mat b = readImage(b_path);
+    requireTargetSize(b_path, b.size());
 
     AnalogyResult result;
     try {

@@ -107,7 +107,7 @@ int runLive(const std::vector<std::string>& args) {
     if (parser.has("--screenshot")) checkImageWritable(parser.text("--screenshot"));
     const StylePair style = loadStyle(parser);
 
-    LivePipeline pipeline(openSource(spec), style.a, style.a_prime, params, options);
+    LivePipeline pipeline(spec, style.a, style.a_prime, params, options);
     installInterruptHandler();
     if (parser.has("--record")) pipeline.startRecording(parser.text("--record"));
     if (headless) {

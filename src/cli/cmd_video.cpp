@@ -80,6 +80,7 @@ int runVideo(const std::vector<std::string>& args) {
     const StylePair style = loadStyle(parser);
     VideoReader reader(input);
     const cv::Size size = readSize(parser, "--size", reader.frameSize());
+    requireTargetSize(input, size);
 
     TemporalSynthesizer synthesizer(style.a, style.a_prime, params);
     VideoWriter writer(output, size, reader.fps());
@@ -91,7 +92,14 @@ int runVideo(const std::vector<std::string>& args) {
     ProgressLine progress("video", max_frames == INT_MAX ? -1 : max_frames);
     cv::Mat frame;
     FrameStats last;
+    bool size_change_noted = false;
     while (writer.framesWritten() < max_frames && !interrupted() && reader.read(frame)) {
+        if (frame.size() != reader.frameSize() && !size_change_noted) {
+            std::fprintf(stderr, "\n%s: frame %d is %dx%d, not %dx%d: frames of a new size are scaled to %dx%d\n",
+                         input.c_str(), reader.framesRead() - 1, frame.cols, frame.rows, reader.frameSize().width,
+                         reader.frameSize().height, size.width, size.height);
+            size_change_noted = true;
+        }
         FrameResult result;
         try {
             result = synthesizer.process(fitFrame(frame, size));

@@ -104,6 +104,13 @@ TemporalParams readTemporalParams(const ArgParser& parser) {
     return params;
 }
 
+void requireTargetSize(const std::string& path, cv::Size size) {
+    if (size.width <= kMaxTargetSide_px && size.height <= kMaxTargetSide_px) return;
+    throw UsageError(path + ": " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                     " is larger than the " + std::to_string(kMaxTargetSide_px) + "x" +
+                     std::to_string(kMaxTargetSide_px) + " this tool synthesises; scale it down (or use --size)");
+}
+
 cv::Size readSize(const ArgParser& parser, const std::string& option, cv::Size fallback) {
     if (!parser.has(option)) return fallback;
     int width = 0, height = 0;

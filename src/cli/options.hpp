@@ -33,6 +33,11 @@ AnalogyParams readAnalogyParams(const ArgParser& parser);
 void addTemporalOptions(ArgParser& parser);
 TemporalParams readTemporalParams(const ArgParser& parser);
 
+// The largest target this tool synthesises (memory and time grow with it; example pairs are
+// scaled to their working size instead). Throws UsageError naming `path` beyond it.
+constexpr int kMaxTargetSide_px = 4096;
+void requireTargetSize(const std::string& path, cv::Size size);
+
 // --size WxH, or `fallback` where it is not given.
 cv::Size readSize(const ArgParser& parser, const std::string& option, cv::Size fallback);
 // The frame scaled to `size` (area averaging), or itself where it has that size already.

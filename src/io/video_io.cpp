@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <cstdlib>
 #include <unistd.h>
 
 #include "io/image_io.hpp"
@@ -12,6 +13,11 @@ namespace fs = std::filesystem;
 namespace {
 
 IoError fileError(const std::string& path, const std::string& problem) { return IoError(path + ": " + problem); }
+
+// FFmpeg's own log lines ("moov atom not found") would follow our one-line errors and say
+// nothing that the error does not: OpenCV's FFmpeg backend logs only panics unless the user
+// sets OPENCV_FFMPEG_LOGLEVEL (read when the backend first opens a file).
+void quietFfmpeg() { setenv("OPENCV_FFMPEG_LOGLEVEL", "0", 0); }
 
 bool isPattern(const std::string& path) { return path.find('%') != std::string::npos; }
 
@@ -31,6 +37,7 @@ int fourccFor(const std::string& path) {
 }  // namespace
 
 VideoReader::VideoReader(const std::string& path) : path_(path) {
+    quietFfmpeg();
     std::error_code ec;
     if (!isPattern(path)) {
         if (!fs::exists(path, ec)) throw fileError(path, "no such file");
@@ -85,6 +92,7 @@ void checkVideoWritable(const std::string& path) {
 }
 
 VideoWriter::VideoWriter(const std::string& path, cv::Size size, double fps) : path_(path), size_(size) {
+    quietFfmpeg();
     checkVideoWritable(path);
     const fs::path target(path);
     partial_ = (target.parent_path() / ("." + target.stem().string() + ".partial" + target.extension().string())).string();

@@ -165,6 +165,10 @@ struct LiveWindow::Impl {
                 pipeline.setStyle(readImage(state.a_path), readImage(state.a_prime_path));
                 state.message = "style: " + state.a_path + " : " + state.a_prime_path;
             }
+            if (actions.reopen) {
+                pipeline.reopenSource();
+                state.message = "source reopened";
+            }
             if (actions.use_frame_as_a && !shown.input.empty()) {
                 const std::string path = "analogies-frame-A.png";
                 writeImage(path, shown.input);
@@ -234,7 +238,7 @@ struct LiveWindow::Impl {
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
             UiActions actions;
-            ShowStatsPanel(state, live, shown.stats);
+            ShowStatsPanel(state, live, shown.stats, actions);
             ShowControlsPanel(state, live, actions);
             apply(actions);
             ImGui::Render();

@@ -25,7 +25,7 @@ bool inputPath(const char* label, std::string& path) {
 
 }  // namespace
 
-void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStats& frame) {
+void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStats& frame, UiActions& actions) {
     ImGui::SetNextWindowPos(ImVec2(10, 500), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(420, 210), ImGuiCond_FirstUseEver);
     ImGui::Begin("Live figures");
@@ -39,7 +39,11 @@ void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStat
                 100 * (frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame)));
     plot("output fps", state.output_fps, nullptr);
     plot("latency ms", state.latency_ms, nullptr);
-    if (live.source_ended) ImGui::TextColored(ImVec4(1, 0.5f, 0.2f, 1), "the source has ended");
+    if (live.source_ended) {
+        ImGui::TextColored(ImVec4(1, 0.5f, 0.2f, 1), "the source has ended (camera gone or file over)");
+        ImGui::SameLine();
+        actions.reopen |= ImGui::Button("reopen");
+    }
     if (!live.error.empty()) ImGui::TextColored(ImVec4(1, 0.3f, 0.3f, 1), "%s", live.error.c_str());
     ImGui::End();
 }

@@ -26,10 +26,10 @@ extern const int kWorkingSizes[kWorkingSizeCount][2];
 // What the user asked for this frame.
 struct UiActions {
     bool params_changed = false, size_changed = false, reset = false, toggle_pause = false, step = false;
-    bool toggle_record = false, load_style = false, use_frame_as_a = false, screenshot = false;
+    bool toggle_record = false, load_style = false, use_frame_as_a = false, screenshot = false, reopen = false;
 };
 
-void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStats& frame);
+void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStats& frame, UiActions& actions);
 void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions);
 
 }  // namespace analogies::ui

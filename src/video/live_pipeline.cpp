@@ -24,9 +24,9 @@ double rate(const std::deque<LiveClock::time_point>& times) {
 
 }  // namespace
 
-LivePipeline::LivePipeline(std::unique_ptr<FrameSource> source, cv::Mat a, cv::Mat a_prime,
-                           const TemporalParams& params, const PipelineOptions& options)
-    : source_(std::move(source)), options_(options), mailbox_(options.lock_step),
+LivePipeline::LivePipeline(const SourceSpec& source, cv::Mat a, cv::Mat a_prime, const TemporalParams& params,
+                           const PipelineOptions& options)
+    : spec_(source), source_(openSource(source)), options_(options), mailbox_(options.lock_step),
       synthesizer_(std::make_unique<TemporalSynthesizer>(std::move(a), std::move(a_prime), params)), params_(params),
       size_(options.size), fps_(source_->fps()) {}
 
@@ -44,6 +44,21 @@ void LivePipeline::stop() {
     if (capture_thread_.joinable()) capture_thread_.join();
     if (synthesis_thread_.joinable()) synthesis_thread_.join();
     stopRecording();
+}
+
+void LivePipeline::reopenSource() {
+    if (!source_ended_) return;
+    if (capture_thread_.joinable()) capture_thread_.join();
+    if (synthesis_thread_.joinable()) synthesis_thread_.join();  // it ends with the source
+    source_ = openSource(spec_);
+    source_ended_ = false;
+    finished_ = false;
+    mailbox_.reopen();
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        error_.clear();
+    }
+    start();
 }
 
 void LivePipeline::noteRate(std::deque<LiveClock::time_point>& times, LiveClock::time_point now) {

@@ -53,7 +53,8 @@ struct LiveStats {
 
 class LivePipeline {
 public:
-    LivePipeline(std::unique_ptr<FrameSource> source, cv::Mat a, cv::Mat a_prime, const TemporalParams& params,
+    // Opens the source (throws IoError: a missing or busy camera, an unreadable file).
+    LivePipeline(const SourceSpec& source, cv::Mat a, cv::Mat a_prime, const TemporalParams& params,
                  const PipelineOptions& options);
     ~LivePipeline();  // stop()
 
@@ -62,6 +63,9 @@ public:
     void stop();
     // True once the source has ended and its last frame has been synthesised.
     bool finished() const { return finished_.load(); }
+    // After the source has ended (a camera unplugged, a file at its end): opens it again and goes
+    // on, keeping the temporal state, the settings and any recording. Throws IoError.
+    void reopenSource();
 
     // The newest output, if it is newer than `after_index`.
     bool latest(LiveFrame& frame, long after_index) const;
@@ -101,6 +105,7 @@ private:
     void synthesisLoop();
     void noteRate(std::deque<LiveClock::time_point>& times, LiveClock::time_point now);
 
+    SourceSpec spec_;
     std::unique_ptr<FrameSource> source_;
     PipelineOptions options_;  // options_.size: synthesis thread only, after start()
     Mailbox<Captured> mailbox_;

@@ -44,6 +44,13 @@ public:
         read_.notify_all();
     }
 
+    // Opens a closed mailbox again, empty (for a reopened source).
+    void reopen() {
+        std::lock_guard<std::mutex> lock(mutex_);
+        closed_ = false;
+        slot_.reset();
+    }
+
     long dropped() const {
         std::lock_guard<std::mutex> lock(mutex_);
         return dropped_;

@@ -84,7 +84,7 @@ TEST_F(Pipeline, LockStepReplayRecordsWhatTheTemporalSynthesizerMakes) {
     spec.file = kClip;
     spec.loop = false;
     spec.paced = false;
-    LivePipeline pipeline(openSource(spec), style.a, style.a_prime, params, options);
+    LivePipeline pipeline(spec, style.a, style.a_prime, params, options);
     pipeline.startRecording(path("live.mkv"));
     pipeline.start();
     waitFinished(pipeline);
@@ -113,7 +113,7 @@ TEST_F(Pipeline, RecordingHoldsEveryFrameSynthesisedWhileItWasOn) {
     options.size = kSize;
     SourceSpec spec;
     spec.file = kClip;  // paced at 30 fps, looping: frames are dropped while synthesis is busy
-    LivePipeline pipeline(openSource(spec), style.a, style.a_prime, TemporalParams(), options);
+    LivePipeline pipeline(spec, style.a, style.a_prime, TemporalParams(), options);
     pipeline.start();
     for (int i = 0; i < 500 && pipeline.stats().synthesised < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     const long before = pipeline.stats().synthesised;
@@ -139,7 +139,7 @@ TEST_F(Pipeline, ParameterChangesReachTheNextFrames) {
     SourceSpec spec;
     spec.file = kClip;
     spec.paced = false;
-    LivePipeline pipeline(openSource(spec), style.a, style.a_prime, TemporalParams(), options);
+    LivePipeline pipeline(spec, style.a, style.a_prime, TemporalParams(), options);
     pipeline.start();
     LiveFrame frame;
     for (int i = 0; i < 1000 && !pipeline.latest(frame, 2); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -166,13 +166,36 @@ TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
     const Style style = pastel();
     SourceSpec spec;
     spec.file = kClip;
-    LivePipeline idle(openSource(spec), style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
+    LivePipeline idle(spec, style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
     idle.stop();
-    LivePipeline running(openSource(spec), style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
+    LivePipeline running(spec, style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
     running.start();
     running.stop();
     running.stop();
     SUCCEED();
+}
+
+TEST_F(Pipeline, ASourceThatEndsCanBeReopenedAndTheRecordingGoesOn) {
+    const Style style = pastel();
+    PipelineOptions options;
+    options.size = kSize;
+    options.lock_step = true;
+    SourceSpec spec;
+    spec.file = kClip;
+    spec.loop = false;  // stands in for a camera that stops returning frames
+    spec.paced = false;
+    LivePipeline pipeline(spec, style.a, style.a_prime, TemporalParams(), options);
+    pipeline.startRecording(path("both.mkv"));
+    pipeline.start();
+    waitFinished(pipeline);
+    EXPECT_TRUE(pipeline.stats().source_ended);
+    EXPECT_EQ(pipeline.stats().synthesised, 36);
+    pipeline.reopenSource();
+    EXPECT_FALSE(pipeline.stats().source_ended);
+    waitFinished(pipeline);
+    pipeline.stop();
+    EXPECT_EQ(pipeline.stats().synthesised, 72);
+    EXPECT_EQ(test::decodeVideo(path("both.mkv")).size(), 72u);
 }
 
 TEST(FrameSourceTest, AMissingCameraIsAClearError) {

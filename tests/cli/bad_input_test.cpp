@@ -1,0 +1,119 @@
+// Whatever is on a user's disk: each bad input gets a one-line error naming the file, a non-zero
+// exit and no output left behind; odd but valid inputs just work.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "support/cli_runner.hpp"
+#include "support/test_data.hpp"
+
+namespace analogies {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
+
+class BadInput : public test::TempFolderTest {
+protected:
+    std::string style() const { return "--a " + path("a.png") + " --ap " + path("ap.png"); }
+    void SetUp() override {
+        TempFolderTest::SetUp();
+        cv::Mat a(48, 64, CV_8UC3);
+        cv::randu(a, 0, 255);
+        cv::imwrite(path("a.png"), a);
+        cv::imwrite(path("ap.png"), 255 - a);
+    }
+};
+
+TEST_F(BadInput, GreySixteenBitAndAlphaImagesAreConverted) {
+    cv::Mat grey(40, 56, CV_8U), deep(40, 56, CV_16UC3), alpha(40, 56, CV_8UC4);
+    cv::randu(grey, 0, 255);
+    cv::randu(deep, 0, 65535);
+    cv::randu(alpha, 0, 255);
+    cv::imwrite(path("grey.png"), grey);
+    cv::imwrite(path("deep.png"), deep);
+    cv::imwrite(path("alpha.png"), alpha);
+    const test::Outcome r = test::runCli("image --a " + path("grey.png") + " --ap " + path("deep.png") + " --b " +
+                                         path("alpha.png") + " -o " + path("out.png") + " --levels 2");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(cv::imread(path("out.png")).size(), cv::Size(56, 40));
+}
+
+TEST_F(BadInput, OddSizesWork) {
+    cv::Mat b(37, 53, CV_8UC3);
+    cv::randu(b, 0, 255);
+    cv::imwrite(path("odd.png"), b);
+    const test::Outcome r = test::runCli("image " + style() + " --b " + path("odd.png") + " -o " + path("out.png"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(cv::imread(path("out.png")).size(), cv::Size(53, 37));
+}
+
+TEST_F(BadInput, AOnePixelImageIsTooSmall) {
+    cv::imwrite(path("dot.png"), cv::Mat(1, 1, CV_8UC3, cv::Scalar(5, 6, 7)));
+    const test::Outcome r = test::runCli("image " + style() + " --b " + path("dot.png") + " -o " + path("out.png"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find(path("dot.png") + ": the target is too small"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
+TEST_F(BadInput, AHugeTargetIsRefusedWithItsSize) {
+    cv::imwrite(path("huge.png"), cv::Mat(20000, 20000, CV_8U, cv::Scalar(90)), {cv::IMWRITE_PNG_COMPRESSION, 1});
+    const test::Outcome r = test::runCli("image " + style() + " --b " + path("huge.png") + " -o " + path("out.png"));
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.output.find(path("huge.png") + ": 20000x20000 is larger than the 4096x4096"), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
+TEST_F(BadInput, ATruncatedVideoIsAnErrorOrItsDecodableFrames) {
+    std::ifstream in(kClip, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(path("cut.mp4"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    const test::Outcome r = test::runCli("video " + style() + " -i " + path("cut.mp4") + " -o " + path("out.mp4") +
+                                         " --size 64x48");
+    if (r.exit_code == 0) {
+        EXPECT_GT(test::decodeVideo(path("out.mp4")).size(), 0u);
+    } else {
+        EXPECT_EQ(r.exit_code, 1);
+        EXPECT_NE(r.output.find(path("cut.mp4") + ": "), std::string::npos) << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+        EXPECT_FALSE(fs::exists(path("out.mp4")));
+    }
+}
+
+TEST_F(BadInput, AHeaderThatLiesAboutItsLengthYieldsEveryDecodableFrame) {
+    REQUIRE_SHARED_DATA();  // tree.avi claims 444 frames and decodes 68
+    const test::Outcome r = test::runCli("video " + style() + " -i " + test::dataPath("video/tree.avi") + " -o " +
+                                         path("tree.mkv") + " --size 64x48");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(test::decodeVideo(path("tree.mkv")).size(), 68u);
+}
+
+TEST_F(BadInput, AChangeOfResolutionMidStreamIsScaledAndSaidOnce) {
+    fs::create_directories(path("seq"));
+    for (int i = 0; i < 6; ++i) {
+        cv::Mat frame(i < 3 ? 48 : 60, i < 3 ? 64 : 80, CV_8UC3);
+        cv::randu(frame, 0, 255);
+        cv::imwrite(path("seq/" + std::to_string(i) + ".png"), frame);
+    }
+    const test::Outcome r = test::runCli("video " + style() + " -i " + path("seq/%d.png") + " -o " + path("out.mkv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("frame 3 is 80x60, not 64x48"), std::string::npos) << r.output;
+    const std::vector<cv::Mat> frames = test::decodeVideo(path("out.mkv"));
+    ASSERT_EQ(frames.size(), 6u);
+    EXPECT_EQ(frames.back().size(), cv::Size(64, 48));
+}
+
+TEST_F(BadInput, ExamplePairsThatAreNotImages) {
+    std::ofstream(path("notes.png")) << "plain text";
+    const test::Outcome r = test::runCli("image --a " + path("notes.png") + " --ap " + path("ap.png") + " --b " +
+                                         path("a.png") + " -o " + path("out.png"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find(path("notes.png") + ": not an image"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace analogies
