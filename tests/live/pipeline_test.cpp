@@ -42,6 +42,17 @@ void waitFinished(const LivePipeline& pipeline) {
     ASSERT_TRUE(pipeline.finished());
 }
 
+// The bundled clip, read as fast as the pipeline takes it, every frame processed.
+SourceSpec replay(bool loop) {
+    SourceSpec spec;
+    spec.file = kClip;
+    spec.loop = loop;
+    spec.paced = false;
+    return spec;
+}
+
+PipelineOptions lockStep() { return PipelineOptions{kSize, true}; }
+
 class Pipeline : public test::TempFolderTest {};
 
 TEST(MailboxTest, TheNewestValueWinsAndDropsAreCounted) {
@@ -77,14 +88,7 @@ TEST(MailboxTest, LockStepWaitsInsteadOfDropping) {
 TEST_F(Pipeline, LockStepReplayRecordsWhatTheTemporalSynthesizerMakes) {
     const Style style = pastel();
     const TemporalParams params;
-    PipelineOptions options;
-    options.size = kSize;
-    options.lock_step = true;
-    SourceSpec spec;
-    spec.file = kClip;
-    spec.loop = false;
-    spec.paced = false;
-    LivePipeline pipeline(spec, style.a, style.a_prime, params, options);
+    LivePipeline pipeline(replay(false), style.a, style.a_prime, params, lockStep());
     pipeline.startRecording(path("live.mkv"));
     pipeline.start();
     waitFinished(pipeline);
@@ -133,13 +137,7 @@ TEST_F(Pipeline, RecordingHoldsEveryFrameSynthesisedWhileItWasOn) {
 
 TEST_F(Pipeline, ParameterChangesReachTheNextFrames) {
     const Style style = pastel();
-    PipelineOptions options;
-    options.size = kSize;
-    options.lock_step = true;
-    SourceSpec spec;
-    spec.file = kClip;
-    spec.paced = false;
-    LivePipeline pipeline(spec, style.a, style.a_prime, TemporalParams(), options);
+    LivePipeline pipeline(replay(true), style.a, style.a_prime, TemporalParams(), lockStep());
     pipeline.start();
     LiveFrame frame;
     for (int i = 0; i < 1000 && !pipeline.latest(frame, 2); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -177,14 +175,8 @@ TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
 
 TEST_F(Pipeline, ASourceThatEndsCanBeReopenedAndTheRecordingGoesOn) {
     const Style style = pastel();
-    PipelineOptions options;
-    options.size = kSize;
-    options.lock_step = true;
-    SourceSpec spec;
-    spec.file = kClip;
-    spec.loop = false;  // stands in for a camera that stops returning frames
-    spec.paced = false;
-    LivePipeline pipeline(spec, style.a, style.a_prime, TemporalParams(), options);
+    // A file without looping stands in for a camera that stops returning frames.
+    LivePipeline pipeline(replay(false), style.a, style.a_prime, TemporalParams(), lockStep());
     pipeline.startRecording(path("both.mkv"));
     pipeline.start();
     waitFinished(pipeline);
