@@ -22,8 +22,10 @@ TEST_F(LiveWindowTest, RendersScreenshotsTakesAKeyChangeAndExitsOnEscape) {
     const std::string log = path("log.txt");
     // The app runs in the background; the script waits for its screenshot, lowers eps2 with '['
     // (as the UI's key does), waits for a frame made with it, then presses Escape and times the exit.
+    // Under AddressSanitizer the GL driver (Mesa, loaded at run time) leaks a few bytes at exit,
+    // so leak checking is off for the windowed process; the headless tests keep it on.
     const std::string script =
-        std::string(ANALOGIES_EXE) + " live -i " + kClip + " --size 80x60 --seconds 90 --screenshot-after 5 --screenshot " +
+        "ASAN_OPTIONS=detect_leaks=0 " + std::string(ANALOGIES_EXE) + " live -i " + kClip + " --size 80x60 --seconds 90 --screenshot-after 5 --screenshot " +
         path("shot.png") + " > " + log + " 2>&1 & pid=$!; "
         "for i in $(seq 1 600); do grep -q '^screenshot' " + log + " && break; sleep 0.1; done; "
         "wid=$(xdotool search --sync --name 'analogies live' | head -n 1); "
