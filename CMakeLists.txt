@@ -29,6 +29,12 @@ add_subdirectory(src/video)
 add_subdirectory(src/ui)
 add_subdirectory(src/cli)
 
+# Fuzz targets (libFuzzer): configure with clang++ and -fsanitize=fuzzer-no-link; see scripts/fuzz.sh.
+option(ANALOGIES_FUZZ "build the libFuzzer targets in tests/fuzz" OFF)
+if(ANALOGIES_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/options.hpp"
+#include "cli/summary.hpp"
 #include "io/image_io.hpp"
 #include "io/video_io.hpp"
 #include "ui/live_window.hpp"
@@ -24,15 +25,15 @@ void printStats(double seconds, const LiveStats& s, const FrameStats& frame) {
                 100 * frame.modeShare(PixelMode::Copy), 100 * frame.modeShare(PixelMode::Shortcut),
                 100 * (frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame)));
     if (s.recording) std::printf("  rec %s %d frames (queue %d)", s.record_path.c_str(), s.record_written, s.record_queued);
-    std::printf("\n");
+    std::printf("  synthesised %ld  rss %.0f MiB\n", s.synthesised, currentRssMiB());
     std::fflush(stdout);
 }
 
 void printSummary(const LiveStats& s, double seconds) {
     std::printf("live: %ld frames captured, %ld synthesised (%.2f fps over %.1f s), %ld dropped (%.0f %%), "
-                "capture to synthesis %.0f ms median, %.0f ms p95%s\n",
+                "capture to synthesis %.0f ms median, %.0f ms p95, peak RSS %.0f MiB%s\n",
                 s.captured, s.synthesised, s.synthesised / seconds, seconds, s.dropped,
-                s.captured ? 100.0 * s.dropped / s.captured : 0.0, s.latency_median_ms, s.latency_p95_ms,
+                s.captured ? 100.0 * s.dropped / s.captured : 0.0, s.latency_median_ms, s.latency_p95_ms, peakRssMiB(),
                 interrupted() ? " (interrupted)" : "");
     std::fflush(stdout);
 }

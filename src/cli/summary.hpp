@@ -15,7 +15,8 @@ Summary summarize(std::vector<double> samples);
 std::string summaryRow(const std::string& name, const Summary& s);
 std::string summaryHeader(const std::string& unit);
 
-// Peak resident set size of this process so far, in MiB.
+// Peak resident set size of this process so far, and the current one, in MiB.
 double peakRssMiB();
+double currentRssMiB();
 
 }  // namespace analogies::cli

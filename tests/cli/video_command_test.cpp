@@ -9,6 +9,7 @@
 
 #include "io/video_io.hpp"
 #include "support/cli_runner.hpp"
+#include "support/test_data.hpp"
 
 namespace analogies {
 namespace {
@@ -91,15 +92,17 @@ TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
 }
 
 TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrame) {
-    const test::Outcome r = test::runCli("video --style pastel -i " + kClip + " --size 320x240 -o " + path("cut.mp4"),
-                                         "timeout --preserve-status -s INT 3");
+    REQUIRE_SHARED_DATA();  // vtest.avi: 795 frames, far more than 4 s make at 160x120
+    const test::Outcome r = test::runCli("video --style pastel -i " + test::dataPath("video/vtest.avi") +
+                                             " --size 160x120 -o " + path("cut.mp4"),
+                                         "timeout --preserve-status -s INT 4");
     EXPECT_EQ(r.exit_code, 130) << r.output;
-    const std::regex written("(\\d+) frames 320x240 \\(interrupted");
+    const std::regex written("(\\d+) frames 160x120 \\(interrupted");
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.output, m, written)) << r.output;
     const int frames = std::stoi(m[1]);
     EXPECT_GT(frames, 0);
-    EXPECT_LT(frames, 36);
+    EXPECT_LT(frames, 795);
     EXPECT_EQ(countFrames(path("cut.mp4")), frames);
     EXPECT_FALSE(fs::exists(path(".cut.partial.mp4")));
 }
