@@ -7,8 +7,11 @@ command -v clang++ >/dev/null || { echo "fuzz: needs clang++ (apt-get install cl
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DBUILD_TESTING=OFF \
   -DANALOGIES_FUZZ=ON -DCMAKE_CXX_FLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined" >/dev/null
 cmake --build build-fuzz -j2 --target fuzz_args fuzz_style_pair
-for target in fuzz_args fuzz_style_pair; do
-  mkdir -p "build-fuzz/corpus/$target"
-  echo "== $target, $seconds s"
-  "./build-fuzz/tests/fuzz/$target" -max_total_time="$seconds" -rss_limit_mb=4096 "build-fuzz/corpus/$target" 2>&1 | tail -3
+for target in args style_pair; do
+  corpus="build-fuzz/corpus/$target"
+  mkdir -p "$corpus"
+  echo "== fuzz_$target, $seconds s"
+  # -close_fd_mask=1: the parser prints --help to stdout whenever the input asks for it
+  "./build-fuzz/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -rss_limit_mb=4096 -close_fd_mask=1 \
+    "$corpus" "tests/fuzz/seeds/$target" 2>&1 | tail -2
 done
