@@ -1,21 +1,12 @@
 #include "engine/image_analogy.hpp"
 
-#include <chrono>
 #include <opencv2/imgproc.hpp>
 
 #include "engine/color.hpp"
 #include "engine/pyramid.hpp"
+#include "engine/timing.hpp"
 
 namespace analogies {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
-}  // namespace
 
 cv::Mat sourceMapToXY(const cv::Mat& source_map, int source_width) {
     cv::Mat xy(source_map.size(), CV_32SC2);

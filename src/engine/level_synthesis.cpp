@@ -2,18 +2,16 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <optional>
 #include <thread>
 #include <vector>
 
 #include "engine/best_match.hpp"
+#include "engine/timing.hpp"
 
 namespace analogies {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 struct Decision {
     int source;
@@ -147,7 +145,7 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
         stats.coherent_pixels += p.coherent_pixels;
         for (int m = 0; m < kPixelModes; ++m) stats.mode_pixels[m] += p.mode_pixels[m];
     }
-    stats.synthesis_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    stats.synthesis_ms = msSince(start);
 }
 
 }  // namespace analogies

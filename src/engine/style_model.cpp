@@ -1,12 +1,12 @@
 #include "engine/style_model.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 
 #include "engine/pyramid.hpp"
+#include "engine/timing.hpp"
 
 namespace analogies {
 namespace {
@@ -45,7 +45,7 @@ cv::Size workingSizeFor(cv::Size example_size, cv::Size target_size, float examp
 
 StyleModel::StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target_size,
                        const LumaStats& target_luma, const AnalogyParams& params) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     CV_Assert(a.type() == CV_8UC3 && a_prime.type() == CV_8UC3);
     if (a.size() != a_prime.size())
         throw InputError(InputError::Subject::Example, "A is " + sizeText(a.size()) + " but A' is " + sizeText(a_prime.size()) +
@@ -85,7 +85,7 @@ StyleModel::StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target
         level.index = std::make_unique<AnnIndex>(level.pca.projectRows(level.features), params.ann_eps);
         levels_.push_back(std::move(level));
     }
-    build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    build_ms_ = msSince(start);
 }
 
 }  // namespace analogies

@@ -1,19 +1,13 @@
 #include "engine/temporal_synthesizer.hpp"
 
-#include <chrono>
 #include <optional>
 
 #include "engine/image_analogy.hpp"
 #include "engine/pyramid.hpp"
+#include "engine/timing.hpp"
 
 namespace analogies {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 bool samePreparation(const AnalogyParams& a, const AnalogyParams& b) {
     return a.levels == b.levels && a.pca_dims == b.pca_dims && a.ann_eps == b.ann_eps &&
