@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 #include <opencv2/imgproc.hpp>
 
 #include "engine/pyramid.hpp"
@@ -106,7 +107,7 @@ TemporalParams readTemporalParams(const ArgParser& parser) {
 
 void requireTargetSize(const std::string& path, cv::Size size) {
     if (size.width <= kMaxTargetSide_px && size.height <= kMaxTargetSide_px) return;
-    throw UsageError(path + ": " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+    throw std::runtime_error(path + ": " + std::to_string(size.width) + "x" + std::to_string(size.height) +
                      " is larger than the " + std::to_string(kMaxTargetSide_px) + "x" +
                      std::to_string(kMaxTargetSide_px) + " this tool synthesises; scale it down (or use --size)");
 }

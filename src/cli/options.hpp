@@ -34,7 +34,7 @@ void addTemporalOptions(ArgParser& parser);
 TemporalParams readTemporalParams(const ArgParser& parser);
 
 // The largest target this tool synthesises (memory and time grow with it; example pairs are
-// scaled to their working size instead). Throws UsageError naming `path` beyond it.
+// scaled to their working size instead). Throws std::runtime_error naming `path` beyond it.
 constexpr int kMaxTargetSide_px = 4096;
 void requireTargetSize(const std::string& path, cv::Size size);
 

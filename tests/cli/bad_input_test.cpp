@@ -62,7 +62,7 @@ TEST_F(BadInput, AOnePixelImageIsTooSmall) {
 TEST_F(BadInput, AHugeTargetIsRefusedWithItsSize) {
     cv::imwrite(path("huge.png"), cv::Mat(20000, 20000, CV_8U, cv::Scalar(90)), {cv::IMWRITE_PNG_COMPRESSION, 1});
     const test::Outcome r = test::runCli("image " + style() + " --b " + path("huge.png") + " -o " + path("out.png"));
-    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find(path("huge.png") + ": 20000x20000 is larger than the 4096x4096"), std::string::npos)
         << r.output;
     EXPECT_FALSE(fs::exists(path("out.png")));
