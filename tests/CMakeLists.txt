@@ -5,7 +5,8 @@ set(ANALOGIES_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "real foo
 
 add_library(test_support STATIC support/test_data.cpp)
 target_include_directories(test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(test_support PUBLIC GTest::gtest ${OpenCV_LIBS} analogies_io PRIVATE project_warnings)
+target_link_libraries(test_support PUBLIC GTest::gtest ${OpenCV_LIBS} analogies_io PRIVATE analogies_cli_options
+                      project_warnings)
 target_compile_definitions(test_support PRIVATE ANALOGIES_DATA_DIR="${ANALOGIES_DATA_DIR}")
 target_compile_definitions(test_support PUBLIC ANALOGIES_STYLES_DIR="${CMAKE_SOURCE_DIR}/styles")
 

@@ -36,7 +36,6 @@ public:
     explicit FeatureLayout(bool has_coarser_level);
 
     int dims() const { return has_coarser_ ? kFineDims + kCoarseDims : kFineDims; }
-    bool hasCoarserLevel() const { return has_coarser_; }
 
     // Writes dims() floats for pixel (x, y); pixels outside the planes read clamp-to-edge.
     void gather(const LevelPlanes& planes, int x, int y, float* out) const;

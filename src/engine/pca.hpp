@@ -11,7 +11,6 @@ public:
     // Fits on the rows of `samples` (CV_32F); keeps min(dims, samples.cols) components.
     PcaProjection(const cv::Mat& samples, int dims);
 
-    int inputDims() const { return mean_.cols; }
     int outputDims() const { return basis_.rows; }
 
     void project(const float* in, float* out) const;
@@ -19,8 +18,8 @@ public:
     cv::Mat backProjectRows(const cv::Mat& projected) const;
 
 private:
-    cv::Mat mean_;   // 1 x inputDims
-    cv::Mat basis_;  // outputDims x inputDims, one component per row
+    cv::Mat mean_;   // 1 x input dimensions
+    cv::Mat basis_;  // outputDims x input dimensions, one component per row
 };
 
 }  // namespace analogies

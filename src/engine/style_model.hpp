@@ -47,7 +47,6 @@ public:
     int levels() const { return static_cast<int>(levels_.size()); }
     const SourceLevel& level(int index) const { return levels_[index]; }  // 0 = coarsest
     const SourceLevel& finest() const { return levels_.back(); }
-    cv::Size workingSize() const { return a_prime_bgr_.size(); }
     // A' at its working size in its original colours (for `style` colour mode).
     const cv::Mat& filteredColour() const { return a_prime_bgr_; }
     double buildMs() const { return build_ms_; }

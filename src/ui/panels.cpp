@@ -86,7 +86,8 @@ void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions
     actions.toggle_record |= ImGui::Button(live.recording ? "stop recording" : "record");
     if (live.recording) {
         ImGui::SameLine();
-        ImGui::Text("%s: %d frames, queue %d", live.record_path.c_str(), live.record_written, live.record_queued);
+        ImGui::Text("%s: %d frames, queue %d, synthesis waited %.0f ms", live.record_path.c_str(), live.record_written,
+                    live.record_queued, live.record_blocked_ms);
     }
     ImGui::SliderFloat("mode overlay", &state.overlay, 0.0f, 1.0f, "%.2f");
     ImGui::Checkbox("input beside output", &state.side_by_side);

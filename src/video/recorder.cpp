@@ -26,7 +26,6 @@ void Recorder::push(const cv::Mat& frame) {
     if (frame.size() == size_) copy = frame.clone();
     else cv::resize(frame, copy, size_, 0, 0, cv::INTER_AREA);
     queue_.push_back(std::move(copy));
-    ++pushed_;
     not_empty_.notify_one();
 }
 
@@ -61,11 +60,6 @@ void Recorder::stop() {
 int Recorder::written() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return written_;
-}
-
-int Recorder::pushed() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return pushed_;
 }
 
 int Recorder::queued() const {

@@ -33,7 +33,6 @@ public:
 
     const std::string& path() const { return writer_.path(); }
     int written() const;
-    int pushed() const;
     int queued() const;
     double blockedMs() const;
 
@@ -47,7 +46,7 @@ private:
     std::condition_variable not_empty_, not_full_;
     std::deque<cv::Mat> queue_;
     bool stopping_ = false;
-    int written_ = 0, pushed_ = 0;
+    int written_ = 0;
     double blocked_ms_ = 0.0;
     std::thread thread_;
 };

@@ -1,5 +1,6 @@
 #include "support/test_data.hpp"
 
+#include "cli/options.hpp"
 #include "io/video_io.hpp"
 
 #include <filesystem>
@@ -45,15 +46,7 @@ std::vector<cv::Mat> decodeVideo(const std::string& path) {
 }
 
 std::vector<cv::Mat> loadClip(const std::string& relative, int max_frames, cv::Size size) {
-    VideoReader reader(dataPath(relative));
-    std::vector<cv::Mat> frames;
-    cv::Mat frame;
-    while (static_cast<int>(frames.size()) < max_frames && reader.read(frame)) {
-        cv::Mat scaled;
-        cv::resize(frame, scaled, size, 0, 0, cv::INTER_AREA);
-        frames.push_back(scaled);
-    }
-    return frames;
+    return cli::readClip(dataPath(relative), max_frames, size);
 }
 
 }  // namespace analogies::test
