@@ -1,8 +1,29 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds the Release configuration and runs the whole test suite.
+# The README's test command, and what CI runs. Installs what is missing, then:
+#   1. Release: the whole suite;
+#   2. Asan (AddressSanitizer + UndefinedBehaviorSanitizer): every test but the quality
+#      measurements, which run the same engine code on larger frames and take a quarter of an
+#      hour under ASan;
+#   3. Tsan (ThreadSanitizer): the pipeline's in-process thread tests.
+# Each build keeps its own folder, so a second run rebuilds only what changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+
+stage() { printf '\n== %s\n' "$*"; }
+
+stage "Release: the whole suite"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2
 ctest --test-dir build --output-on-failure
+
+stage "AddressSanitizer + UndefinedBehaviorSanitizer: all but the quality tests"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Asan
+cmake --build build-asan -j2
+ctest --test-dir build-asan --output-on-failure -LE quality
+
+stage "ThreadSanitizer: the live pipeline's threads"
+cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Tsan
+cmake --build build-tsan -j2 --target pipeline_tests
+TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp halt_on_error=1" \
+  ctest --test-dir build-tsan --output-on-failure -L pipeline -R '^(Mailbox|Pipeline|FrameSource)'

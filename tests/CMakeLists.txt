@@ -10,11 +10,14 @@ target_link_libraries(test_support PUBLIC GTest::gtest ${OpenCV_LIBS} analogies_
 target_compile_definitions(test_support PRIVATE ANALOGIES_DATA_DIR="${ANALOGIES_DATA_DIR}")
 target_compile_definitions(test_support PUBLIC ANALOGIES_STYLES_DIR="${CMAKE_SOURCE_DIR}/styles")
 
+# Each executable's tests carry its name as a ctest label (unit, quality, cli, pipeline), so
+# that the sanitizer passes of scripts/test.sh can choose: ctest -L pipeline, ctest -LE quality.
 function(analogies_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE test_support analogies_engine analogies_eval analogies_io
                         flann::flann_cpp PkgConfig::LZ4 GTest::gtest_main project_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  string(REPLACE "_tests" "" label ${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${label})
 endfunction()
 
 analogies_test(unit_tests

@@ -92,7 +92,8 @@ int runVideo(const std::vector<std::string>& args) {
     ProgressLine progress("video", max_frames == INT_MAX ? -1 : max_frames);
     cv::Mat frame;
     FrameStats last;
-    bool size_change_noted = false;
+    bool size_change_noted = false, irregular_rate_noted = false;
+    std::string disk_full;
     while (writer.framesWritten() < max_frames && !interrupted() && reader.read(frame)) {
         if (frame.size() != reader.frameSize() && !size_change_noted) {
             std::fprintf(stderr, "\n%s: frame %d is %dx%d, not %dx%d: frames of a new size are scaled to %dx%d\n",
@@ -100,14 +101,26 @@ int runVideo(const std::vector<std::string>& args) {
                          reader.frameSize().height, size.width, size.height);
             size_change_noted = true;
         }
+        if (reader.irregularGapMs() > 0 && !irregular_rate_noted) {
+            std::fprintf(stderr, "\n%s: variable frame rate (frame %d comes %.0f ms after the one before, not %.0f): "
+                                 "every frame is kept once, in order, and the output plays at a constant %.2f fps\n",
+                         input.c_str(), reader.framesRead() - 1, reader.irregularGapMs(), 1000.0 / reader.fps(),
+                         reader.fps());
+            irregular_rate_noted = true;
+        }
         FrameResult result;
         try {
             result = synthesizer.process(fitFrame(frame, size));
         } catch (const InputError& e) {
             throw std::runtime_error((e.subject == InputError::Subject::Target ? input : style.a_path) + ": " + e.what());
         }
-        writer.write(result.output);
-        if (modes_writer) modes_writer->write(modeMapImage(result.modes));
+        try {
+            writer.write(result.output);
+            if (modes_writer) modes_writer->write(modeMapImage(result.modes));
+        } catch (const DiskFullError& e) {
+            disk_full = e.what();
+            break;
+        }
         sheet.offer(result.stats.frame, fitFrame(frame, size), result.output);
         if (csv.empty()) csv = csvHeader(static_cast<int>(result.stats.levels.size()));
         csv += csvRow(result.stats);
@@ -115,8 +128,16 @@ int runVideo(const std::vector<std::string>& args) {
         progress.update(writer.framesWritten(), modeNote(last));
     }
     progress.finish(writer.framesWritten(), modeNote(last));
+    if (disk_full.empty() && !interrupted() && writer.framesWritten() < max_frames &&
+        reader.framesRead() < reader.claimedFrames())
+        std::fprintf(stderr, "%s: the stream ended after %d frames, where the container suggests %d (a damaged or "
+                             "cut file, or a wrong header): the output holds every frame that could be decoded\n",
+                     input.c_str(), reader.framesRead(), reader.claimedFrames());
     writer.close();
     if (modes_writer) modes_writer->close();
+    if (!disk_full.empty())
+        throw IoError(disk_full + "; stopped after " + std::to_string(writer.framesWritten()) +
+                      " frames, which the file keeps");
     if (parser.has("--stats")) writeTextFile(parser.text("--stats"), csv);
     if (parser.has("--contact-sheet")) writeImage(parser.text("--contact-sheet"), sheet.image());
     std::printf("%s: %d frames %dx%d%s\n", output.c_str(), writer.framesWritten(), size.width, size.height,

@@ -1,12 +1,15 @@
 #include "io/video_io.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <unistd.h>
 
-#include "io/image_io.hpp"
 
 namespace analogies {
 namespace fs = std::filesystem;
@@ -34,6 +37,30 @@ int fourccFor(const std::string& path) {
     return 0;
 }
 
+double mib(std::uintmax_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
+
+std::uintmax_t availableBytes(const fs::path& file) {
+    std::error_code ec;
+    const fs::space_info space = fs::space(file.parent_path().empty() ? fs::path(".") : file.parent_path(), ec);
+    return ec ? std::numeric_limits<std::uintmax_t>::max() : space.available;
+}
+
+// Frames of either codec that the encoder still holds (x264's lookahead, FFmpeg's I/O buffer)
+// and the container's index take far less than four raw frames and a MiB.
+std::uintmax_t reserveFor(cv::Size size) { return (1u << 20) + 4u * 3u * static_cast<std::uintmax_t>(size.area()); }
+
+int countFrames(const std::string& path) {
+    cv::VideoCapture capture;
+    try {
+        if (!capture.open(path, cv::CAP_FFMPEG)) return 0;
+        int frames = 0;
+        while (capture.grab()) ++frames;
+        return frames;
+    } catch (const cv::Exception&) {
+        return 0;
+    }
+}
+
 }  // namespace
 
 VideoReader::VideoReader(const std::string& path) : path_(path) {
@@ -56,19 +83,34 @@ VideoReader::VideoReader(const std::string& path) : path_(path) {
         throw fileError(path, isPattern(path) ? "no image matches this sequence pattern" : "not a video that can be decoded");
     const double fps = capture_.get(cv::CAP_PROP_FPS);
     if (fps > 0.5 && fps < 1000.0) fps_ = fps;
+    const double claimed = capture_.get(cv::CAP_PROP_FRAME_COUNT);
+    if (claimed > 0 && claimed < 1e9) claimed_frames_ = static_cast<int>(claimed);
     if (!decode(first_)) throw fileError(path, "holds no decodable frame");
+    first_timestamp_ms_ = decodedTimestampMs();
     size_ = first_.size();
 }
 
 bool VideoReader::read(cv::Mat& frame) {
+    double timestamp_ms = 0.0;
     if (!first_.empty()) {
         frame = first_;
         first_.release();
-    } else if (!decode(frame)) {
+    } else if (decode(frame)) {
+        timestamp_ms = decodedTimestampMs();
+    } else {
         return false;
     }
+    const double gap_ms = timestamp_ms - timestamp_ms_, nominal_ms = 1000.0 / fps_;
+    irregular_gap_ms_ = frames_read_ > 0 && std::abs(gap_ms - nominal_ms) > 0.5 * nominal_ms ? gap_ms : 0.0;
+    timestamp_ms_ = timestamp_ms;
     ++frames_read_;
     return true;
+}
+
+double VideoReader::decodedTimestampMs() {
+    // Image sequences and streams without timestamps are regular by definition.
+    const double ms = isPattern(path_) ? 0.0 : capture_.get(cv::CAP_PROP_POS_MSEC) - first_timestamp_ms_;
+    return ms > 0.0 || frames_read_ == 0 ? std::max(ms, 0.0) : timestamp_ms_ + 1000.0 / fps_;
 }
 
 bool VideoReader::decode(cv::Mat& frame) {
@@ -98,6 +140,8 @@ VideoWriter::VideoWriter(const std::string& path, cv::Size size, double fps) : p
     partial_ = (target.parent_path() / ("." + target.stem().string() + ".partial" + target.extension().string())).string();
     // H.264 in 4:2:0 needs even sides; odd frames get one replicated column or row.
     const cv::Size even(size.width + size.width % 2, size.height + size.height % 2);
+    reserve_bytes_ = reserveFor(even);
+    requireRoom();
     if (!writer_.open(partial_, cv::CAP_FFMPEG, fourccFor(path), fps, even, true))
         throw fileError(path, "the encoder could not be opened");
 }
@@ -109,8 +153,18 @@ VideoWriter::~VideoWriter() {
     fs::remove(partial_, ec);
 }
 
+void VideoWriter::requireRoom() const {
+    const std::uintmax_t available = availableBytes(path_);
+    if (available >= reserve_bytes_) return;
+    char problem[160];
+    std::snprintf(problem, sizeof problem, "the disk is nearly full (%.1f MiB left; %.1f MiB is kept to finish the file)",
+                  mib(available), mib(reserve_bytes_));
+    throw DiskFullError(fileError(path_, problem).what());
+}
+
 void VideoWriter::write(const cv::Mat& frame) {
     CV_Assert(frame.size() == size_);
+    requireRoom();
     cv::Mat bgr = frame;
     if (frame.type() == CV_8UC1) cv::cvtColor(frame, bgr, cv::COLOR_GRAY2BGR);
     if (size_.width % 2 || size_.height % 2)
@@ -123,12 +177,22 @@ void VideoWriter::close() {
     if (closed_) return;
     writer_.release();
     closed_ = true;
+    // The encoder does not report failed writes; where the device ran out of room after all,
+    // count what the file really holds (only then: decoding it all is slow for long files).
+    const int playable = frames_ > 0 && availableBytes(partial_) < (64u << 10) ? countFrames(partial_) : frames_;
     std::error_code ec;
+    if (frames_ > 0 && playable == 0) {
+        fs::remove(partial_, ec);
+        throw fileError(path_, "the disk filled up: the file could not be finished");
+    }
     fs::rename(partial_, path_, ec);
     if (ec) {
         fs::remove(partial_, ec);
         throw fileError(path_, "could not be written: " + ec.message());
     }
+    if (playable < frames_)
+        throw fileError(path_, "the disk filled up: the file holds " + std::to_string(playable) + " of the " +
+                                   std::to_string(frames_) + " frames written");
 }
 
 }  // namespace analogies

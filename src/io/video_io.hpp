@@ -1,10 +1,12 @@
 // Reading and writing videos through OpenCV's FFmpeg backend (and image sequences such as
 // frames/%04d.png). Errors name the file and the problem in one line.
 #pragma once
-#include <memory>
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 #include <string>
+
+#include "io/image_io.hpp"
 
 namespace analogies {
 
@@ -21,40 +23,65 @@ public:
     cv::Size frameSize() const { return size_; }  // of the first frame
     double fps() const { return fps_; }  // the container's rate, 25 where it has none
     int framesRead() const { return frames_read_; }
+    // The frame count the container's header gives (an estimate for some formats); 0 if none.
+    int claimedFrames() const { return claimed_frames_; }
+    // When the frame last read is due, from the first frame on: the container's timestamps.
+    double timestampMs() const { return timestamp_ms_; }
+    // The gap between the two frames last read, where it strays from 1 / fps() by more than half
+    // of that (a variable-frame-rate file); 0 while the timing is regular.
+    double irregularGapMs() const { return irregular_gap_ms_; }
 
 private:
     bool decode(cv::Mat& frame);
+    double decodedTimestampMs();
 
     std::string path_;
     cv::VideoCapture capture_;
     cv::Mat first_;  // read ahead at open, to fail early on a file with no decodable frame
+    double first_timestamp_ms_ = 0.0;
     cv::Size size_;
     double fps_ = 25.0;
-    int frames_read_ = 0;
+    int frames_read_ = 0, claimed_frames_ = 0;
+    double timestamp_ms_ = 0.0, irregular_gap_ms_ = 0.0;
 };
 
 // Throws IoError unless `path` names a writable place and a supported container (.mp4 for
 // H.264, .mkv or .avi for lossless FFV1).
 void checkVideoWritable(const std::string& path);
 
+// The device that holds the output is nearly full. write() throws it before the frame reaches
+// the encoder, while there is still room for close() to finish a playable file that holds every
+// frame written so far.
+class DiskFullError : public IoError {
+public:
+    using IoError::IoError;
+};
+
 class VideoWriter {
 public:
     // Frames go to a hidden file beside `path`, renamed onto it by close(): a run that fails
-    // never leaves a partial file under the final name. Throws IoError.
+    // never leaves a partial file under the final name. Throws IoError, or DiskFullError where
+    // the device has less room than one frame's reserve.
     VideoWriter(const std::string& path, cv::Size size, double fps);
     ~VideoWriter();  // without close(): the partial file is removed
     VideoWriter(const VideoWriter&) = delete;
     VideoWriter& operator=(const VideoWriter&) = delete;
 
-    void write(const cv::Mat& frame);  // BGR 8-bit, or 8-bit grey, of the size given
+    // BGR 8-bit, or 8-bit grey, of the size given. Throws DiskFullError, writing nothing.
+    void write(const cv::Mat& frame);
     // Finishes the container and gives the file its name; it plays with every frame written.
+    // Throws IoError where the device filled up all the same (another writer took the room):
+    // the file is kept if it holds any frame, and the error says how many.
     void close();
     int framesWritten() const { return frames_; }
     const std::string& path() const { return path_; }
 
 private:
+    void requireRoom() const;
+
     std::string path_, partial_;
     cv::Size size_;
+    std::uintmax_t reserve_bytes_ = 0;
     cv::VideoWriter writer_;
     int frames_ = 0;
     bool closed_ = false;

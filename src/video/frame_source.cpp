@@ -34,18 +34,22 @@ private:
 class FileSource : public FrameSource {
 public:
     explicit FileSource(const SourceSpec& spec)
-        : spec_(spec), reader_(std::make_unique<VideoReader>(spec.file)), next_(Clock::now()) {}
+        : spec_(spec), reader_(std::make_unique<VideoReader>(spec.file)), pass_start_(Clock::now()) {}
 
+    // Paced replay follows the file's own timestamps, so a variable-frame-rate file plays as
+    // recorded; a reader that falls behind by more than 100 ms starts counting again from now.
     bool read(cv::Mat& frame) override {
         if (!reader_->read(frame)) {
             if (!spec_.loop || reader_->framesRead() == 0) return false;
+            const double pass_ms = reader_->timestampMs() + 1000.0 / reader_->fps();
             reader_ = std::make_unique<VideoReader>(spec_.file);
             if (!reader_->read(frame)) return false;
+            pass_start_ += since(pass_ms);
         }
         if (spec_.paced) {
-            std::this_thread::sleep_until(next_);
-            next_ = std::max(next_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / fps())),
-                             Clock::now() - std::chrono::milliseconds(100));
+            const Clock::time_point due = pass_start_ + since(reader_->timestampMs());
+            if (Clock::now() - due > std::chrono::milliseconds(100)) pass_start_ = Clock::now() - since(reader_->timestampMs());
+            else std::this_thread::sleep_until(due);
         }
         return true;
     }
@@ -53,9 +57,13 @@ public:
     std::string describe() const override { return spec_.file; }
 
 private:
+    static Clock::duration since(double ms) {
+        return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(ms));
+    }
+
     SourceSpec spec_;
     std::unique_ptr<VideoReader> reader_;
-    Clock::time_point next_;
+    Clock::time_point pass_start_;  // when the current pass through the file began
 };
 
 }  // namespace

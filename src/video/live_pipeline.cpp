@@ -121,7 +121,15 @@ void LivePipeline::synthesisLoop() {
             std::lock_guard<std::mutex> lock(mutex_);
             recorder = recorder_;
         }
-        if (recorder) recorder->push(out.output);
+        if (recorder) {
+            recorder->push(out.output);
+            const std::string failure = recorder->failure();
+            if (!failure.empty()) {
+                std::lock_guard<std::mutex> lock(mutex_);
+                error_ = failure;
+                if (recorder_ == recorder) recorder_.reset();
+            }
+        }
         const LiveClock::time_point now = LiveClock::now();
         {
             std::lock_guard<std::mutex> lock(mutex_);

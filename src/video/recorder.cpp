@@ -40,10 +40,30 @@ void Recorder::run() {
             queue_.pop_front();
             not_full_.notify_one();
         }
-        writer_.write(frame);
+        try {
+            writer_.write(frame);
+        } catch (const DiskFullError& e) {
+            fail(e.what());
+            return;
+        }
         std::lock_guard<std::mutex> lock(mutex_);
         ++written_;
     }
+}
+
+void Recorder::fail(const std::string& why) {
+    std::string failure = why;
+    try {
+        writer_.close();
+        failure += "; the recording was stopped and keeps its " + std::to_string(writer_.framesWritten()) + " frames";
+    } catch (const IoError& e) {
+        failure = e.what();
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    failure_ = failure;
+    stopping_ = true;
+    queue_.clear();
+    not_full_.notify_all();
 }
 
 void Recorder::stop() {
@@ -65,6 +85,11 @@ int Recorder::written() const {
 int Recorder::queued() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return static_cast<int>(queue_.size());
+}
+
+std::string Recorder::failure() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return failure_;
 }
 
 double Recorder::blockedMs() const {

@@ -2,7 +2,9 @@
 //
 // Policy when the encoder falls behind: push() blocks the caller (the synthesis thread) until
 // the queue has room, so that no frame synthesised while recording is ever lost; the time spent
-// blocked is counted and shown. stop() drains the queue and closes a playable file.
+// blocked is counted and shown. stop() drains the queue and closes a playable file. Where the
+// disk fills up, the recording ends by itself: the file is closed with every frame written so
+// far, failure() says why, and later pushes are ignored.
 #pragma once
 #include <condition_variable>
 #include <deque>
@@ -35,9 +37,11 @@ public:
     int written() const;
     int queued() const;
     double blockedMs() const;
+    std::string failure() const;  // empty while recording goes well
 
 private:
     void run();
+    void fail(const std::string& why);  // on the thread: closes the file, ends the recording
 
     VideoWriter writer_;
     const cv::Size size_;
@@ -46,6 +50,7 @@ private:
     std::condition_variable not_empty_, not_full_;
     std::deque<cv::Mat> queue_;
     bool stopping_ = false;
+    std::string failure_;
     int written_ = 0;
     double blocked_ms_ = 0.0;
     std::thread thread_;

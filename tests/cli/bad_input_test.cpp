@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <regex>
 
 #include "support/cli_runner.hpp"
 #include "support/test_data.hpp"
@@ -90,6 +91,39 @@ TEST_F(BadInput, AHeaderThatLiesAboutItsLengthYieldsEveryDecodableFrame) {
                                          path("tree.mkv") + " --size 64x48");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(test::decodeVideo(path("tree.mkv")).size(), 68u);
+}
+
+TEST_F(BadInput, ADecodeErrorMidStreamKeepsTheFramesBeforeItAndSaysSo) {
+    std::ifstream in(kClip, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::fill(bytes.begin() + bytes.size() / 2, bytes.begin() + bytes.size() / 2 + bytes.size() / 20, '\xA5');
+    std::ofstream(path("damaged.mp4"), std::ios::binary) << bytes;
+    const test::Outcome r = test::runCli("video " + style() + " -i " + path("damaged.mp4") + " -o " + path("out.mkv") +
+                                         " --size 64x48");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::smatch m;
+    const std::regex ended(path("damaged.mp4") + ": the stream ended after (\\d+) frames, where the container suggests 36");
+    ASSERT_TRUE(std::regex_search(r.output, m, ended)) << r.output;
+    const size_t kept = std::stoul(m[1]);
+    EXPECT_GT(kept, 0u);
+    EXPECT_LT(kept, 36u);
+    EXPECT_EQ(test::decodeVideo(path("out.mkv")).size(), kept);
+}
+
+TEST_F(BadInput, VariableFrameRateKeepsEveryFrameOnceAndSaysSo) {
+    const std::string make = "ffmpeg -v error -y -i " + kClip + " -vf \"setpts='N*N/900/TB'\" -fps_mode passthrough -c:v ffv1 " +
+                             path("vfr.mkv");
+    ASSERT_EQ(test::runShell(make).exit_code, 0) << "ffmpeg could not make the clip";
+    const test::Outcome r = test::runCli("video " + style() + " -i " + path("vfr.mkv") + " -o " + path("out.mkv") +
+                                         " --size 64x48");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string note = path("vfr.mkv") + ": variable frame rate";
+    const size_t at = r.output.find(note);
+    EXPECT_NE(at, std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find(note, at + 1), std::string::npos) << "said once: " << r.output;
+    const std::vector<cv::Mat> in_frames = test::decodeVideo(path("vfr.mkv"));
+    EXPECT_EQ(in_frames.size(), 36u);
+    EXPECT_EQ(test::decodeVideo(path("out.mkv")).size(), in_frames.size());
 }
 
 TEST_F(BadInput, AChangeOfResolutionMidStreamIsScaledAndSaidOnce) {

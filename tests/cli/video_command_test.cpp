@@ -53,6 +53,36 @@ TEST_F(VideoCommand, LosslessMkvAndAFrameLimit) {
     EXPECT_EQ(countFrames(path("out.mkv")), 5);
 }
 
+TEST_F(VideoCommand, ADiskThatFillsUpStopsTheRunAndTheFileKeepsEveryFrameWritten) {
+    const std::optional<test::Outcome> r = test::runOnSmallDisk(
+        path("disk"), "1600k",
+        std::string(ANALOGIES_EXE) + " video --style pastel -i " + kClip + " --size 160x120 -o " + path("disk/out.mkv") +
+            "; code=$?; ls -A " + path("disk") + "; cp " + path("disk/out.mkv") + " " + path("kept.mkv") + "; exit $code");
+    if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
+    EXPECT_EQ(r->exit_code, 1) << r->output;
+    std::smatch m;
+    const std::regex stopped(path("disk/out.mkv") + ": the disk is nearly full .*; stopped after (\\d+) frames, which the file keeps");
+    ASSERT_TRUE(std::regex_search(r->output, m, stopped)) << r->output;
+    const int kept = std::stoi(m[1]);
+    EXPECT_GT(kept, 0);
+    EXPECT_LT(kept, 36);
+    EXPECT_EQ(countFrames(path("kept.mkv")), kept);
+    EXPECT_EQ(r->output.find(".partial"), std::string::npos) << "no partial file left: " << r->output;
+}
+
+TEST_F(VideoCommand, ADiskWithNoRoomIsRefusedBeforeTheWork) {
+    const std::optional<test::Outcome> r = test::runOnSmallDisk(
+        path("disk"), "512k",
+        std::string(ANALOGIES_EXE) + " video --style pastel -i " + kClip + " --size 160x120 -o " + path("disk/out.mkv") +
+            "; code=$?; ls -A " + path("disk") + "; exit $code");
+    if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
+    EXPECT_EQ(r->exit_code, 1) << r->output;
+    EXPECT_NE(r->output.find(path("disk/out.mkv") + ": the disk is nearly full (0.5 MiB left"), std::string::npos)
+        << r->output;
+    EXPECT_EQ(r->output.find("frames"), std::string::npos) << "no frame was made: " << r->output;
+    EXPECT_EQ(r->output.find("out.mkv\n"), std::string::npos) << "nothing left on the disk: " << r->output;
+}
+
 TEST_F(VideoCommand, MissingInputIsNamedAndNothingIsWritten) {
     const test::Outcome r = test::runCli("video -i " + path("none.mp4") + " -o " + path("out.mp4"));
     EXPECT_EQ(r.exit_code, 1);

@@ -44,6 +44,23 @@ TEST_F(LiveCommand, SigintMidRecordingLeavesAPlayableFileWithEveryFrame) {
     EXPECT_FALSE(std::filesystem::exists(path(".rec.partial.mp4")));
 }
 
+TEST_F(LiveCommand, ADiskThatFillsUpEndsTheRecordingWithAPlayableFile) {
+    const std::optional<test::Outcome> r = test::runOnSmallDisk(
+        path("disk"), "1600k",
+        std::string(ANALOGIES_EXE) + " live --headless --lock-step -i " + kClip + " --size 160x120 --frames 100 --record " +
+            path("disk/rec.mkv") + "; code=$?; ls -A " + path("disk") + "; cp " + path("disk/rec.mkv") + " " +
+            path("kept.mkv") + "; exit $code");
+    if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
+    EXPECT_EQ(r->exit_code, 1) << r->output;
+    std::smatch m;
+    const std::regex stopped(path("disk/rec.mkv") + ": the disk is nearly full .*; the recording was stopped and keeps its (\\d+) frames");
+    ASSERT_TRUE(std::regex_search(r->output, m, stopped)) << r->output;
+    const int kept = std::stoi(m[1]);
+    EXPECT_GT(kept, 0);
+    EXPECT_EQ(static_cast<int>(test::decodeVideo(path("kept.mkv")).size()), kept);
+    EXPECT_EQ(r->output.find(".partial"), std::string::npos) << r->output;
+}
+
 TEST_F(LiveCommand, WithoutADisplayItSuggestsHeadless) {
     const test::Outcome r = test::runCli("live -i " + kClip + " --frames 3", "env -u DISPLAY");
     EXPECT_EQ(r.exit_code, 2);

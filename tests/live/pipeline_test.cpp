@@ -190,6 +190,28 @@ TEST_F(Pipeline, ASourceThatEndsCanBeReopenedAndTheRecordingGoesOn) {
     EXPECT_EQ(test::decodeVideo(path("both.mkv")).size(), 72u);
 }
 
+// Paced replay of a variable-frame-rate file keeps the file's own timing: frame n of this clip
+// is due at n^2 / 900 s, so the gaps grow from 1 ms to 78 ms.
+TEST_F(Pipeline, PacedReplayFollowsTheTimestampsOfAVariableFrameRateFile) {
+    const std::string clip = path("vfr.mkv");
+    ASSERT_EQ(test::runShell("ffmpeg -v error -y -i " + kClip + " -vf \"setpts='N*N/900/TB'\" -fps_mode passthrough -c:v ffv1 " +
+                             clip).exit_code, 0);
+    SourceSpec spec;
+    spec.file = clip;
+    spec.loop = false;
+    const std::unique_ptr<FrameSource> source = openSource(spec);
+    cv::Mat frame;
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<double> arrival_ms;
+    while (source->read(frame))
+        arrival_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    ASSERT_EQ(arrival_ms.size(), 36u);
+    for (int n : {10, 20, 30, 35}) {
+        const double due_ms = 1000.0 * n * n / 900.0;
+        EXPECT_NEAR(arrival_ms[n] - arrival_ms[0], due_ms, 40.0) << "frame " << n;
+    }
+}
+
 TEST(FrameSourceTest, AMissingCameraIsAClearError) {
     SourceSpec spec;
     spec.camera = "/dev/video-none";

@@ -21,6 +21,27 @@ Outcome runShell(const std::string& command_line) {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 
+namespace {
+
+// `text` inside a shell's double quotes, read as it is.
+std::string doubleQuoted(const std::string& text) {
+    std::string quoted = "\"";
+    for (char c : text) {
+        if (c == '"' || c == '$' || c == '`' || c == '\\') quoted += '\\';
+        quoted += c;
+    }
+    return quoted + "\"";
+}
+
+}  // namespace
+
+std::optional<Outcome> runOnSmallDisk(const std::string& folder, const std::string& size, const std::string& command) {
+    std::filesystem::create_directories(folder);
+    const std::string mount = "mount -t tmpfs -o size=" + size + " tmpfs '" + folder + "'";
+    if (runShell("unshare -m sh -c " + doubleQuoted(mount)).exit_code != 0) return std::nullopt;
+    return runShell("unshare -m sh -c " + doubleQuoted(mount + " && " + command));
+}
+
 void TempFolderTest::SetUp() {
     dir_ = std::filesystem::temp_directory_path() /
            ("analogies-cli-" + std::to_string(::getpid()) + "-" +
