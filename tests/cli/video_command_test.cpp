@@ -54,8 +54,8 @@ TEST_F(VideoCommand, LosslessMkvAndAFrameLimit) {
 }
 
 TEST_F(VideoCommand, ADiskThatFillsUpStopsTheRunAndTheFileKeepsEveryFrameWritten) {
-    const std::optional<test::Outcome> r = test::runOnSmallDisk(
-        path("disk"), "1600k",
+    const std::optional<test::Outcome> r = test::runOnRamDisk(
+        path("disk"), "size=1600k",
         std::string(ANALOGIES_EXE) + " video --style pastel -i " + kClip + " --size 160x120 -o " + path("disk/out.mkv") +
             "; code=$?; ls -A " + path("disk") + "; cp " + path("disk/out.mkv") + " " + path("kept.mkv") + "; exit $code");
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
@@ -71,8 +71,8 @@ TEST_F(VideoCommand, ADiskThatFillsUpStopsTheRunAndTheFileKeepsEveryFrameWritten
 }
 
 TEST_F(VideoCommand, ADiskWithNoRoomIsRefusedBeforeTheWork) {
-    const std::optional<test::Outcome> r = test::runOnSmallDisk(
-        path("disk"), "512k",
+    const std::optional<test::Outcome> r = test::runOnRamDisk(
+        path("disk"), "size=512k",
         std::string(ANALOGIES_EXE) + " video --style pastel -i " + kClip + " --size 160x120 -o " + path("disk/out.mkv") +
             "; code=$?; ls -A " + path("disk") + "; exit $code");
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
@@ -81,6 +81,15 @@ TEST_F(VideoCommand, ADiskWithNoRoomIsRefusedBeforeTheWork) {
         << r->output;
     EXPECT_EQ(r->output.find("frames"), std::string::npos) << "no frame was made: " << r->output;
     EXPECT_EQ(r->output.find("out.mkv\n"), std::string::npos) << "nothing left on the disk: " << r->output;
+}
+
+TEST_F(VideoCommand, AReadOnlyDiskIsRefusedBeforeTheWork) {
+    const std::optional<test::Outcome> r = test::runOnRamDisk(
+        path("disk"), "ro", std::string(ANALOGIES_EXE) + " video --style pastel -i " + kClip + " -o " + path("disk/out.mkv"));
+    if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
+    EXPECT_EQ(r->exit_code, 1) << r->output;
+    EXPECT_NE(r->output.find(path("disk/out.mkv") + ": folder " + path("disk") + " is not writable"), std::string::npos)
+        << r->output;
 }
 
 TEST_F(VideoCommand, MissingInputIsNamedAndNothingIsWritten) {

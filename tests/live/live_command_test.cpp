@@ -45,8 +45,8 @@ TEST_F(LiveCommand, SigintMidRecordingLeavesAPlayableFileWithEveryFrame) {
 }
 
 TEST_F(LiveCommand, ADiskThatFillsUpEndsTheRecordingWithAPlayableFile) {
-    const std::optional<test::Outcome> r = test::runOnSmallDisk(
-        path("disk"), "1600k",
+    const std::optional<test::Outcome> r = test::runOnRamDisk(
+        path("disk"), "size=1600k",
         std::string(ANALOGIES_EXE) + " live --headless --lock-step -i " + kClip + " --size 160x120 --frames 100 --record " +
             path("disk/rec.mkv") + "; code=$?; ls -A " + path("disk") + "; cp " + path("disk/rec.mkv") + " " +
             path("kept.mkv") + "; exit $code");

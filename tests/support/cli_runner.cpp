@@ -35,9 +35,9 @@ std::string doubleQuoted(const std::string& text) {
 
 }  // namespace
 
-std::optional<Outcome> runOnSmallDisk(const std::string& folder, const std::string& size, const std::string& command) {
+std::optional<Outcome> runOnRamDisk(const std::string& folder, const std::string& options, const std::string& command) {
     std::filesystem::create_directories(folder);
-    const std::string mount = "mount -t tmpfs -o size=" + size + " tmpfs '" + folder + "'";
+    const std::string mount = "mount -t tmpfs -o " + options + " tmpfs '" + folder + "'";
     if (runShell("unshare -m sh -c " + doubleQuoted(mount)).exit_code != 0) return std::nullopt;
     return runShell("unshare -m sh -c " + doubleQuoted(mount + " && " + command));
 }

@@ -17,11 +17,12 @@ Outcome runCli(const std::string& args, const std::string& prefix = "");
 // Any shell command line, with its output.
 Outcome runShell(const std::string& command);
 
-// Runs a shell command line with a RAM disk of `size` ("1600k", as mount(8) takes it) mounted on
-// `folder` in a mount namespace of its own: a disk that fills up, while the real one stays as it
-// is. The RAM disk is gone when the command ends, so the command copies out what is to be looked
-// at. nullopt where this machine gives no mount namespace (it takes root, as in CI).
-std::optional<Outcome> runOnSmallDisk(const std::string& folder, const std::string& size, const std::string& command);
+// Runs a shell command line with a RAM disk (tmpfs mounted with `options`, as mount(8) takes them:
+// "size=1600k", "ro") on `folder`, in a mount namespace of its own: a disk that fills up or that
+// cannot be written, while the real one stays as it is. The RAM disk is gone when the command
+// ends, so the command copies out what is to be looked at. nullopt where this machine gives no
+// mount namespace (it takes root, as in CI).
+std::optional<Outcome> runOnRamDisk(const std::string& folder, const std::string& options, const std::string& command);
 
 // A temporary folder for each test, removed afterwards.
 class TempFolderTest : public ::testing::Test {
