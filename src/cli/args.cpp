@@ -6,15 +6,12 @@
 #include <sstream>
 
 namespace analogies::cli {
-namespace {
 
 std::string formatNumber(double v) {
     std::ostringstream out;
     out << v;
     return out.str();
 }
-
-}  // namespace
 
 ArgParser::ArgParser(std::string usage, std::string summary)
     : usage_(std::move(usage)), summary_(std::move(summary)) {

@@ -8,6 +8,9 @@
 
 namespace analogies::cli {
 
+// A number as a user would type it: 2, 0.5, 1e+06.
+std::string formatNumber(double v);
+
 // Bad usage: printed as one line, exit code 2.
 class UsageError : public std::runtime_error {
 public:

@@ -61,8 +61,10 @@ void addAnalogyOptions(ArgParser& parser) {
         .option("--levels", "L", "pyramid levels, 1-5 (default: coarsest short side >= 24 px)")
         .option("--color", "style|luminance", "output colour from A' (style) or Y from A', I/Q from B")
         .option("--remap", "on|off", "match A's luminance statistics to B's (default on; off for label maps)")
-        .option("--pca", "D", "dimensions the ANN index searches in, 4-55 (default 20)")
-        .option("--ann-eps", "E", "ANN approximation: matches within (1 + E) of the nearest, 0-10 (default 2)")
+        .option("--pca", "D", "dimensions the ANN index searches in, 4-55 (default " +
+                                  std::to_string(AnalogyParams().pca_dims) + ")")
+        .option("--ann-eps", "E", "ANN approximation: matches within (1 + E) of the nearest, 0-10 (default " +
+                                      formatNumber(AnalogyParams().ann_eps) + ")")
         .option("--threads", "N", "worker threads, 1-64 (default: all cores); the output does not depend on it");
 }
 

@@ -12,8 +12,8 @@ struct AnalogyParams {
     float kappa = 2.0f;              // coherence bias; 0 for filters, 2-15 for textures and styles
     int levels = 0;                  // pyramid levels; 0 = as many as keep the coarsest short side >= 24 px, at most 5
     ColorMode color = ColorMode::Style;
-    int pca_dims = 20;               // dimensions the ANN index searches in
-    float ann_eps = 2.0f;            // FLANN's approximation: a match within (1 + eps) of the true distance
+    int pca_dims = 16;               // dimensions the ANN index searches in
+    float ann_eps = 4.0f;            // FLANN's approximation: a match within (1 + eps) of the true distance
     bool remap_luminance = true;     // match A's luminance statistics to B's before building features
     float example_scale = 1.5f;      // example pair's working size: long side at most this times B's
 };
