@@ -12,15 +12,14 @@ namespace {
 using FlannIndex = flann::KDTreeSingleIndex<flann::L2<float>>;
 
 // The single nearest point; ties keep the smaller row so the answer never depends on visit order.
-class NearestResult : public flann::ResultSet<float> {
+class NearestResult {
 public:
     explicit NearestResult(float bound) : dist_(bound) {}
-    bool full() const override { return true; }
-    float worstDist() const override { return dist_; }
-    void addPoint(float dist, size_t index) override {
-        if (dist < dist_ || (dist == dist_ && static_cast<int>(index) < index_)) {
+    float worstDist() const { return dist_; }
+    void addPoint(float dist, int index) {
+        if (dist < dist_ || (dist == dist_ && index < index_)) {
             dist_ = dist;
-            index_ = static_cast<int>(index);
+            index_ = index;
         }
     }
     int index() const { return index_; }
@@ -29,6 +28,23 @@ private:
     float dist_;
     int index_ = -1;
 };
+
+// FLANN's L2<float>: squared distance four dimensions at a time, in FLANN's order of operations
+// (so that every distance, and so every answer, is FLANN's own), given up once past `worst`.
+inline float flannL2(const float* a, const float* b, int size, float worst) {
+    float result = 0.0f;
+    int i = 0;
+    for (; i + 3 < size; i += 4) {
+        const float d0 = a[i] - b[i], d1 = a[i + 1] - b[i + 1], d2 = a[i + 2] - b[i + 2], d3 = a[i + 3] - b[i + 3];
+        result += d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3;
+        if (worst > 0 && result > worst) return result;
+    }
+    for (; i < size; ++i) {
+        const float d = a[i] - b[i];
+        result += d * d;
+    }
+    return result;
+}
 
 // One node of the view: a leaf holds positions [begin, end) of the tree's permutation; an inner
 // node's children split dimension `divfeat` between divlow and divhigh. Every subtree is one
@@ -95,7 +111,8 @@ private:
 struct AnnIndex::Impl {
     cv::Mat points;
     FlannIndex index;
-    flann::SearchParams search;
+    float eps_factor;  // 1 + eps, as FLANN computes it
+    std::vector<float> low, high;  // the bounding box of all points: the root's cell
     // The tree view
     std::vector<TreeNode> nodes;  // nodes[0] is the root
     const int* permutation = nullptr;  // position -> row
@@ -107,8 +124,13 @@ struct AnnIndex::Impl {
         : points(source.isContinuous() ? source : source.clone()),
           index(flann::Matrix<float>(points.ptr<float>(), points.rows, points.cols),
                 flann::KDTreeSingleIndexParams(kLeafSize)),
-          search(flann::FLANN_CHECKS_UNLIMITED, eps) {
+          eps_factor(1.0f + eps) {
         index.buildIndex();
+        cv::Mat low_row, high_row;
+        cv::reduce(points, low_row, 0, cv::REDUCE_MIN);
+        cv::reduce(points, high_row, 0, cv::REDUCE_MAX);
+        low.assign(low_row.begin<float>(), low_row.end<float>());
+        high.assign(high_row.begin<float>(), high_row.end<float>());
         TreeCapture capture;
         capture & index;
         CV_Assert(capture.permutation && capture.points && !capture.nodes.empty());
@@ -133,37 +155,36 @@ struct AnnIndex::Impl {
         }
     }
 
-    // FLANN's own walk (searchLevel) from `node`: `distance` is a lower bound of the squared
-    // distance to the node's cell, kept per axis in `axis`; a branch is skipped when even its
-    // bound, shrunk by (1 + eps), cannot beat the best so far.
-    void searchNode(int node, const float* query, float distance, float* axis, float eps_factor,
-                    NearestResult& result) const {
+    // FLANN's own walk (KDTreeSingleIndex::searchLevel) from `node`, without its virtual calls
+    // and per-query allocation: `distance` is a lower bound of the squared distance to the
+    // node's cell, kept per axis in `axis`; a branch is skipped when even its bound, grown by
+    // (1 + eps), cannot beat the best so far. From the root this answers as FLANN's
+    // findNeighbors does, point for point.
+    void searchNode(int node, const float* query, float distance, float* axis, NearestResult& result) const {
         const TreeNode& n = nodes[node];
         if (n.child1 < 0) {
+            const float worst = result.worstDist();
             for (int k = n.begin; k < n.end; ++k) {
-                const float* p = reordered + k * stride;
-                float d = 0.0f;
-                for (int i = 0; i < points.cols; ++i) d += (query[i] - p[i]) * (query[i] - p[i]);
-                result.addPoint(d, permutation[k]);
+                const float d = flannL2(query, reordered + k * stride, points.cols, worst);
+                if (d < worst) result.addPoint(d, permutation[k]);
             }
             return;
         }
         const float value = query[n.divfeat];
         const bool low_side = (value - n.divlow) + (value - n.divhigh) < 0;
         const float gap = low_side ? value - n.divhigh : value - n.divlow;
-        searchNode(low_side ? n.child1 : n.child2, query, distance, axis, eps_factor, result);
+        searchNode(low_side ? n.child1 : n.child2, query, distance, axis, result);
         const float saved = axis[n.divfeat];
         const float far_distance = distance + gap * gap - saved;
-        if (far_distance * eps_factor <= result.worstDist()) {
-            axis[n.divfeat] = gap * gap;
-            searchNode(low_side ? n.child2 : n.child1, query, far_distance, axis, eps_factor, result);
-            axis[n.divfeat] = saved;
-        }
+        axis[n.divfeat] = gap * gap;
+        if (far_distance * eps_factor <= result.worstDist())
+            searchNode(low_side ? n.child2 : n.child1, query, far_distance, axis, result);
+        axis[n.divfeat] = saved;
     }
 };
 
 AnnIndex::AnnIndex(const cv::Mat& points, float eps) {
-    CV_Assert(points.type() == CV_32F && points.rows > 0);
+    CV_Assert(points.type() == CV_32F && points.rows > 0 && points.cols <= kMaxDims);
     impl_ = std::make_unique<Impl>(points, eps);
 }
 
@@ -175,16 +196,28 @@ int AnnIndex::size() const { return impl_->points.rows; }
 int AnnIndex::dims() const { return impl_->points.cols; }
 
 int AnnIndex::nearest(const float* query, float bound) const {
+    // The distance to the root's cell, per axis, as FLANN's computeInitialDistances gives it.
+    float axis[kMaxDims] = {};
+    float distance = 0.0f;
+    for (int i = 0; i < dims(); ++i) {
+        if (query[i] < impl_->low[i]) {
+            axis[i] = (query[i] - impl_->low[i]) * (query[i] - impl_->low[i]);
+            distance += axis[i];
+        }
+        if (query[i] > impl_->high[i]) {
+            axis[i] = (query[i] - impl_->high[i]) * (query[i] - impl_->high[i]);
+            distance += axis[i];
+        }
+    }
     NearestResult result(bound);
-    impl_->index.findNeighbors(result, query, impl_->search);
+    impl_->searchNode(0, query, distance, axis, result);
     return result.index();
 }
 
 int AnnIndex::nearestInSubtree(const float* query, int point, int min_size, float bound) const {
     NearestResult result(bound);
-    float axis[64] = {};  // per-axis bounds; the subtree's own cell is not known, so they start at 0
-    CV_Assert(dims() <= 64);
-    impl_->searchNode(impl_->subtreeAround(point, min_size), query, 0.0f, axis, 1.0f + impl_->search.eps, result);
+    float axis[kMaxDims] = {};  // per-axis bounds; the subtree's own cell is not known, so they start at 0
+    impl_->searchNode(impl_->subtreeAround(point, min_size), query, 0.0f, axis, result);
     return result.index();
 }
 

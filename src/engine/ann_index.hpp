@@ -1,6 +1,7 @@
 // Approximate nearest neighbour index over one level's PCA-reduced source vectors: FLANN's
-// KDTreeSingleIndex (ALGORITHM.md section 1, "ANN index"), with a read-only view of its tree for
-// searching one subtree (ALGORITHM.md 2d).
+// KDTreeSingleIndex (ALGORITHM.md section 1, "ANN index"), built by FLANN and searched through a
+// read-only view of its tree: the whole tree exactly as FLANN's findNeighbors would, or one
+// subtree (ALGORITHM.md 2d).
 #pragma once
 #include <limits>
 #include <memory>
@@ -12,6 +13,7 @@ namespace analogies {
 class AnnIndex {
 public:
     static constexpr int kLeafSize = 10;
+    static constexpr int kMaxDims = 64;
 
     // `points`: one CV_32F row per source pixel; the index keeps its own reordered copy.
     // eps: a returned point is within (1 + eps) of the true nearest distance.
