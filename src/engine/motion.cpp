@@ -33,68 +33,78 @@ std::vector<Displacement> windowOrder(int radius) {
     return order;
 }
 
-// For one displacement d, the n x n sum of absolute differences at every p of rows [y_begin,
-// y_end) whose u = p + d lies inside the frame, kept where it beats the best so far. A running
-// vertical sum over a ring of n difference rows, then an n-tap horizontal sum, in 16-bit lanes
-// the compiler vectorises (n <= 9 keeps 81 * 255 plus the penalty in range). Frames are padded by `pad`.
+// For one displacement d, the N x N sum of absolute differences at every p of rows [y_begin,
+// y_end) whose u = p + d lies inside the frame, kept where it beats the best so far. Per row two
+// fused passes in 16-bit lanes the compiler vectorises: the column sums over a ring of N
+// difference rows take in the newest row and drop the oldest, then an N-tap horizontal sum is
+// compared with the best (N <= 9 keeps 81 * 255 plus the penalty in range). Frames are padded
+// by `pad`. N is a template parameter so that the horizontal taps unroll.
+template <int N>
 class SadPass {
 public:
-    SadPass(const cv::Mat& current_padded, const cv::Mat& previous_padded, cv::Size size, int n, int pad)
-        : cur_(current_padded), prev_(previous_padded), size_(size), n_(n), pad_(pad),
-          columns_(size.width + n - 1), ring_(n, std::vector<uint16_t>(size.width + n - 1)), sad_(size.width) {}
+    SadPass(const cv::Mat& current_padded, const cv::Mat& previous_padded, cv::Size size, int pad)
+        : cur_(current_padded), prev_(previous_padded), size_(size), pad_(pad), columns_(size.width + N - 1),
+          ring_(N, std::vector<uint16_t>(size.width + N - 1)) {}
 
     ANALOGIES_AVX2_CLONE
     void run(const Displacement& d, int16_t index, int y_begin, int y_end, uint16_t penalty, cv::Mat& best_cost,
              cv::Mat& best_index) {
-        const int r = n_ / 2;
+        constexpr int r = N / 2;
         const int x0 = std::max(0, -d.dx), x1 = std::min(size_.width, size_.width - d.dx);
         const int y0 = std::max(y_begin, -d.dy), y1 = std::min(y_end, size_.height - d.dy);
         if (x0 >= x1 || y0 >= y1) return;
-        const int count = x1 - x0, span = count + n_ - 1;
+        const int count = x1 - x0, span = count + N - 1;
         std::fill(columns_.begin(), columns_.begin() + span, 0);
-        for (int k = 0; k < n_ - 1; ++k) addRow(y0 - r + k, d, x0, span, k);
+        for (auto& row : ring_) std::fill(row.begin(), row.begin() + span, 0);
+        for (int k = 0; k < N - 1; ++k) replaceRow(y0 - r + k, d, x0, span, k);
         for (int y = y0; y < y1; ++y) {
-            addRow(y + r, d, x0, span, (y - y0 + n_ - 1) % n_);
-            uint16_t* __restrict sad = sad_.data();
+            // The slot of row y - r - 1, the oldest, is where row y + r goes.
+            replaceRow(y + r, d, x0, span, (y - y0 + N - 1) % N);
             const uint16_t* __restrict columns = columns_.data();
-            for (int i = 0; i < count; ++i) sad[i] = static_cast<uint16_t>(penalty + columns[i]);
-            for (int k = 1; k < n_; ++k)
-                for (int i = 0; i < count; ++i) sad[i] = static_cast<uint16_t>(sad[i] + columns[i + k]);
             uint16_t* __restrict cost = best_cost.ptr<uint16_t>(y) + x0;
             int16_t* __restrict chosen = best_index.ptr<int16_t>(y) + x0;
             for (int i = 0; i < count; ++i) {
-                const bool better = sad[i] < cost[i];
-                cost[i] = better ? sad[i] : cost[i];
+                uint16_t sad = penalty;
+                for (int k = 0; k < N; ++k) sad = static_cast<uint16_t>(sad + columns[i + k]);
+                const bool better = sad < cost[i];
+                cost[i] = better ? sad : cost[i];
                 chosen[i] = better ? index : chosen[i];
             }
-            const uint16_t* __restrict oldest = ring_[(y - y0) % n_].data();
-            uint16_t* __restrict sums = columns_.data();
-            for (int i = 0; i < span; ++i) sums[i] = static_cast<uint16_t>(sums[i] - oldest[i]);
         }
     }
 
 private:
-    // |current(y) - previous(y + dy)| from column x0 - n/2 on, into ring slot `slot` and the sums.
-    void addRow(int y, const Displacement& d, int x0, int span, int slot) {
-        const uint8_t* __restrict c = cur_.ptr<uint8_t>(y + pad_) + pad_ + x0 - n_ / 2;
-        const uint8_t* __restrict p = prev_.ptr<uint8_t>(y + d.dy + pad_) + pad_ + x0 + d.dx - n_ / 2;
+    // |current(y) - previous(y + dy)| from column x0 - N/2 on replaces ring slot `slot` in the
+    // column sums (a slot not yet filled holds zeros).
+    void replaceRow(int y, const Displacement& d, int x0, int span, int slot) {
+        const uint8_t* __restrict c = cur_.ptr<uint8_t>(y + pad_) + pad_ + x0 - N / 2;
+        const uint8_t* __restrict p = prev_.ptr<uint8_t>(y + d.dy + pad_) + pad_ + x0 + d.dx - N / 2;
         uint16_t* __restrict row = ring_[slot].data();
         uint16_t* __restrict sums = columns_.data();
         for (int i = 0; i < span; ++i) {
             const uint16_t diff = static_cast<uint16_t>(c[i] > p[i] ? c[i] - p[i] : p[i] - c[i]);
+            sums[i] = static_cast<uint16_t>(sums[i] + diff - row[i]);
             row[i] = diff;
-            sums[i] = static_cast<uint16_t>(sums[i] + diff);
         }
     }
 
     const cv::Mat& cur_;
     const cv::Mat& prev_;
     cv::Size size_;
-    int n_, pad_;
+    int pad_;
     std::vector<uint16_t> columns_;
     std::vector<std::vector<uint16_t>> ring_;
-    std::vector<uint16_t> sad_;
 };
+
+// Every displacement of the window over rows [y_begin, y_end), in tie-break order.
+template <int N>
+void searchWindow(const cv::Mat& cur_padded, const cv::Mat& prev_padded, cv::Size size, int pad,
+                  const std::vector<Displacement>& order, const std::vector<uint16_t>& penalties, int y_begin,
+                  int y_end, cv::Mat& best_cost, cv::Mat& best_index) {
+    SadPass<N> pass(cur_padded, prev_padded, size, pad);
+    for (size_t k = 0; k < order.size(); ++k)
+        pass.run(order[k], static_cast<int16_t>(k), y_begin, y_end, penalties[k], best_cost, best_index);
+}
 
 }  // namespace
 
@@ -131,20 +141,19 @@ MotionField estimateMotion(const cv::Mat& current, const cv::Mat& previous, int 
 
     const std::vector<Displacement> order = windowOrder(radius);
     // The smoothness term in sum-of-differences units (the sums run over n * n pixels).
-    auto penalty = [&](const Displacement& d) {
-        return static_cast<uint16_t>(std::lround(smoothness * n * n * (std::abs(d.dx) + std::abs(d.dy))));
-    };
+    std::vector<uint16_t> penalties;
+    for (const Displacement& d : order)
+        penalties.push_back(static_cast<uint16_t>(std::lround(smoothness * n * n * (std::abs(d.dx) + std::abs(d.dy)))));
     cv::Mat best_cost(current.size(), CV_16U, cv::Scalar(std::numeric_limits<uint16_t>::max()));
     cv::Mat best_index(current.size(), CV_16S, cv::Scalar(0));
+    const auto search = n == 1 ? searchWindow<1> : n == 3 ? searchWindow<3> : n == 5 ? searchWindow<5>
+                      : n == 7 ? searchWindow<7> : searchWindow<9>;
     // Row stripes are independent, and a fixed count keeps the split independent of threads.
     const int stripes = 8;
     cv::parallel_for_(cv::Range(0, stripes), [&](const cv::Range& range) {
-        SadPass pass(cur_padded, prev_padded, current.size(), n, pad);
-        for (int s = range.start; s < range.end; ++s) {
-            const int y0 = current.rows * s / stripes, y1 = current.rows * (s + 1) / stripes;
-            for (size_t k = 0; k < order.size(); ++k)
-                pass.run(order[k], static_cast<int16_t>(k), y0, y1, penalty(order[k]), best_cost, best_index);
-        }
+        for (int s = range.start; s < range.end; ++s)
+            search(cur_padded, prev_padded, current.size(), pad, order, penalties, current.rows * s / stripes,
+                   current.rows * (s + 1) / stripes, best_cost, best_index);
     });
 
     MotionField field;
