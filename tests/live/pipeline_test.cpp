@@ -191,7 +191,9 @@ TEST_F(Pipeline, ASourceThatEndsCanBeReopenedAndTheRecordingGoesOn) {
 }
 
 // Paced replay of a variable-frame-rate file keeps the file's own timing: frame n of this clip
-// is due at n^2 / 900 s, so the gaps grow from 1 ms to 78 ms.
+// is due at n^2 / 900 s, so the gaps grow from 1 ms to 78 ms. Compared where the gaps are far
+// longer than a decode, even in a sanitizer build (a constant rate would give 10 and 5 frame
+// periods there).
 TEST_F(Pipeline, PacedReplayFollowsTheTimestampsOfAVariableFrameRateFile) {
     const std::string clip = path("vfr.mkv");
     ASSERT_EQ(test::runShell("ffmpeg -v error -y -i " + kClip + " -vf \"setpts='N*N/900/TB'\" -fps_mode passthrough -c:v ffv1 " +
@@ -206,10 +208,9 @@ TEST_F(Pipeline, PacedReplayFollowsTheTimestampsOfAVariableFrameRateFile) {
     while (source->read(frame))
         arrival_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     ASSERT_EQ(arrival_ms.size(), 36u);
-    for (int n : {10, 20, 30, 35}) {
-        const double due_ms = 1000.0 * n * n / 900.0;
-        EXPECT_NEAR(arrival_ms[n] - arrival_ms[0], due_ms, 40.0) << "frame " << n;
-    }
+    auto due_ms = [](int n) { return 1000.0 * n * n / 900.0; };
+    for (const auto& [from, to] : {std::pair{20, 30}, std::pair{30, 35}})
+        EXPECT_NEAR(arrival_ms[to] - arrival_ms[from], due_ms(to) - due_ms(from), 40.0) << from << " to " << to;
 }
 
 TEST(FrameSourceTest, AMissingCameraIsAClearError) {
