@@ -13,6 +13,9 @@ add_library(analogies_engine STATIC
   temporal_synthesizer.cpp
 )
 target_include_directories(analogies_engine PUBLIC ${CMAKE_SOURCE_DIR}/src)
+# No fused multiply-add behind the code's back: the SIMD clones (simd.hpp) and the baseline
+# must round alike for the output to be the same on every machine.
+target_compile_options(analogies_engine PRIVATE -ffp-contract=off)
 target_link_libraries(analogies_engine
   PUBLIC ${OpenCV_LIBS}
   PRIVATE flann::flann_cpp PkgConfig::LZ4 project_warnings)

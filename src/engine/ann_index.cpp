@@ -1,7 +1,10 @@
 #include "engine/ann_index.hpp"
 
+#include <algorithm>
 #include <flann/flann.hpp>
 #include <type_traits>
+
+#include "engine/simd.hpp"
 
 static_assert(FLANN_VERSION_MAJOR_ == 1 && FLANN_VERSION_MINOR_ == 9,
               "the tree view reads FLANN 1.9's KDTreeSingleIndex layout (Debian 12's libflann-dev 1.9.2)");
@@ -29,31 +32,39 @@ private:
     int index_ = -1;
 };
 
-// FLANN's L2<float>: squared distance four dimensions at a time, in FLANN's order of operations
-// (so that every distance, and so every answer, is FLANN's own), given up once past `worst`.
-inline float flannL2(const float* a, const float* b, int size, float worst) {
-    float result = 0.0f;
+// Eight points of a leaf, dimension by dimension: lane i holds the leaf's point 8b + i.
+using Lanes = float __attribute__((vector_size(32)));
+constexpr int kLanes = 8;
+
+// The squared distances from `query` to the eight points of `block` (`dims` Lanes), in the order
+// of operations of FLANN's L2<float> (four dimensions a group, then one at a time), so that every
+// distance, and so every answer, is FLANN's own. FLANN gives up on a point once its partial sum
+// passes the best so far; the full sum is larger still, so it loses all the same.
+ANALOGIES_AVX2_CLONE
+void leafDistances(const Lanes* block, const float* query, int dims, float* out) {
+    Lanes result = {};
     int i = 0;
-    for (; i + 3 < size; i += 4) {
-        const float d0 = a[i] - b[i], d1 = a[i + 1] - b[i + 1], d2 = a[i + 2] - b[i + 2], d3 = a[i + 3] - b[i + 3];
+    for (; i + 3 < dims; i += 4) {
+        const Lanes d0 = block[i] - query[i], d1 = block[i + 1] - query[i + 1], d2 = block[i + 2] - query[i + 2],
+                    d3 = block[i + 3] - query[i + 3];
         result += d0 * d0 + d1 * d1 + d2 * d2 + d3 * d3;
-        if (worst > 0 && result > worst) return result;
     }
-    for (; i < size; ++i) {
-        const float d = a[i] - b[i];
+    for (; i < dims; ++i) {
+        const Lanes d = block[i] - query[i];
         result += d * d;
     }
-    return result;
+    for (int lane = 0; lane < kLanes; ++lane) out[lane] = result[lane];
 }
 
-// One node of the view: a leaf holds positions [begin, end) of the tree's permutation; an inner
-// node's children split dimension `divfeat` between divlow and divhigh. Every subtree is one
-// contiguous range of the permutation.
+// One node of the view: a leaf holds positions [begin, end) of the tree's permutation, its points
+// in Lanes blocks from `block` on; an inner node's children split dimension `divfeat` between
+// divlow and divhigh. Every subtree is one contiguous range of the permutation.
 struct TreeNode {
     int begin = 0, end = 0;
     int divfeat = 0;
     float divlow = 0.0f, divhigh = 0.0f;
     int child1 = -1, child2 = -1;
+    int block = -1;
 };
 
 // FLANN keeps its tree private; its one public door is serialize(Archive&), which hands an
@@ -109,22 +120,19 @@ private:
 }  // namespace
 
 struct AnnIndex::Impl {
-    cv::Mat points;
-    FlannIndex index;
+    int size, dims;
     float eps_factor;  // 1 + eps, as FLANN computes it
     std::vector<float> low, high;  // the bounding box of all points: the root's cell
     // The tree view
     std::vector<TreeNode> nodes;  // nodes[0] is the root
-    const int* permutation = nullptr;  // position -> row
-    const float* reordered = nullptr;  // the points in permutation order, `stride` floats apart
-    size_t stride = 0;
-    std::vector<int> position;  // row -> position
+    std::vector<int> permutation;  // position -> row
+    std::vector<int> position;     // row -> position
+    cv::Mat blocks;                // each leaf's points: a row of dims Lanes per eight points
 
-    Impl(const cv::Mat& source, float eps)
-        : points(source.isContinuous() ? source : source.clone()),
-          index(flann::Matrix<float>(points.ptr<float>(), points.rows, points.cols),
-                flann::KDTreeSingleIndexParams(kLeafSize)),
-          eps_factor(1.0f + eps) {
+    Impl(const cv::Mat& source, float eps) : size(source.rows), dims(source.cols), eps_factor(1.0f + eps) {
+        const cv::Mat points = source.isContinuous() ? source : source.clone();
+        FlannIndex index(flann::Matrix<float>(const_cast<float*>(points.ptr<float>()), size, dims),
+                         flann::KDTreeSingleIndexParams(kLeafSize));
         index.buildIndex();
         cv::Mat low_row, high_row;
         cv::reduce(points, low_row, 0, cv::REDUCE_MIN);
@@ -134,14 +142,29 @@ struct AnnIndex::Impl {
         TreeCapture capture;
         capture & index;
         CV_Assert(capture.permutation && capture.points && !capture.nodes.empty());
-        CV_Assert(static_cast<int>(capture.permutation->size()) == points.rows && capture.nodes[0].end == points.rows);
+        CV_Assert(static_cast<int>(capture.permutation->size()) == size && capture.nodes[0].end == size);
         nodes = std::move(capture.nodes);
-        permutation = capture.permutation->data();
-        reordered = (*capture.points)[0];
-        stride = capture.points->stride / sizeof(float);
-        position.resize(points.rows);
-        for (int k = 0; k < points.rows; ++k) position[permutation[k]] = k;
+        permutation = *capture.permutation;
+        position.resize(size);
+        for (int k = 0; k < size; ++k) position[permutation[k]] = k;
+        int rows = 0;
+        for (TreeNode& n : nodes)
+            if (n.child1 < 0) {
+                n.block = rows;
+                rows += (n.end - n.begin + kLanes - 1) / kLanes;
+            }
+        blocks = cv::Mat::zeros(rows, dims * kLanes, CV_32F);  // OpenCV aligns rows of dims x 32 bytes
+        for (const TreeNode& n : nodes)
+            for (int k = 0; n.child1 < 0 && k < n.end - n.begin; ++k) {
+                const float* point = points.ptr<float>(permutation[n.begin + k]);
+                float* block = blocks.ptr<float>(n.block + k / kLanes);
+                for (int i = 0; i < dims; ++i) block[i * kLanes + k % kLanes] = point[i];
+            }
     }
+
+    // The distance from `query` to the root's cell, per axis into `axis`, as FLANN's
+    // computeInitialDistances gives it.
+    float rootDistance(const float* query, float* axis) const;
 
     int subtreeAround(int point, int min_size) const {
         const int pos = position[point];
@@ -164,9 +187,11 @@ struct AnnIndex::Impl {
         const TreeNode& n = nodes[node];
         if (n.child1 < 0) {
             const float worst = result.worstDist();
-            for (int k = n.begin; k < n.end; ++k) {
-                const float d = flannL2(query, reordered + k * stride, points.cols, worst);
-                if (d < worst) result.addPoint(d, permutation[k]);
+            float distances[kLanes];
+            for (int first = n.begin; first < n.end; first += kLanes) {
+                leafDistances(blocks.ptr<Lanes>(n.block + (first - n.begin) / kLanes), query, dims, distances);
+                for (int k = first; k < std::min(first + kLanes, n.end); ++k)
+                    if (distances[k - first] < worst) result.addPoint(distances[k - first], permutation[k]);
             }
             return;
         }
@@ -192,23 +217,28 @@ AnnIndex::~AnnIndex() = default;
 AnnIndex::AnnIndex(AnnIndex&&) noexcept = default;
 AnnIndex& AnnIndex::operator=(AnnIndex&&) noexcept = default;
 
-int AnnIndex::size() const { return impl_->points.rows; }
-int AnnIndex::dims() const { return impl_->points.cols; }
+int AnnIndex::size() const { return impl_->size; }
+int AnnIndex::dims() const { return impl_->dims; }
 
-int AnnIndex::nearest(const float* query, float bound) const {
-    // The distance to the root's cell, per axis, as FLANN's computeInitialDistances gives it.
-    float axis[kMaxDims] = {};
+float AnnIndex::Impl::rootDistance(const float* query, float* axis) const {
     float distance = 0.0f;
-    for (int i = 0; i < dims(); ++i) {
-        if (query[i] < impl_->low[i]) {
-            axis[i] = (query[i] - impl_->low[i]) * (query[i] - impl_->low[i]);
+    for (int i = 0; i < dims; ++i) {
+        axis[i] = 0.0f;
+        if (query[i] < low[i]) {
+            axis[i] = (query[i] - low[i]) * (query[i] - low[i]);
             distance += axis[i];
         }
-        if (query[i] > impl_->high[i]) {
-            axis[i] = (query[i] - impl_->high[i]) * (query[i] - impl_->high[i]);
+        if (query[i] > high[i]) {
+            axis[i] = (query[i] - high[i]) * (query[i] - high[i]);
             distance += axis[i];
         }
     }
+    return distance;
+}
+
+int AnnIndex::nearest(const float* query, float bound) const {
+    float axis[kMaxDims];
+    const float distance = impl_->rootDistance(query, axis);
     NearestResult result(bound);
     impl_->searchNode(0, query, distance, axis, result);
     return result.index();
@@ -223,7 +253,7 @@ int AnnIndex::nearestInSubtree(const float* query, int point, int min_size, floa
 
 std::vector<int> AnnIndex::subtreeMembers(int point, int min_size) const {
     const TreeNode& n = impl_->nodes[impl_->subtreeAround(point, min_size)];
-    return std::vector<int>(impl_->permutation + n.begin, impl_->permutation + n.end);
+    return std::vector<int>(impl_->permutation.begin() + n.begin, impl_->permutation.begin() + n.end);
 }
 
 }  // namespace analogies

@@ -7,13 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-// An AVX2 copy of the hot loop beside the baseline one, picked at load time by an ifunc. The
-// resolver runs before the sanitizers' runtimes start, so sanitizer builds keep one version.
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define ANALOGIES_AVX2_CLONE
-#else
-#define ANALOGIES_AVX2_CLONE __attribute__((target_clones("avx2", "default")))
-#endif
+#include "engine/simd.hpp"
 
 namespace analogies {
 namespace {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <flann/flann.hpp>
 
 #include "engine/ann_index.hpp"
 #include "engine/style_model.hpp"
@@ -69,6 +70,37 @@ TEST(AnnIndex, ApproximateSearchStaysWithinItsBound) {
     const double recall = static_cast<double>(exact) / total;
     std::printf("ANN recall@1 at eps %.1f: %.4f over %d queries of %d points\n", eps, recall, total, points.rows);
     EXPECT_GE(recall, 0.8);
+}
+
+// The tree view's walk is FLANN's own: at the default eps every query finds a point exactly as
+// near as FLANN's findNeighbors finds (ties may name another point at that distance).
+TEST(AnnIndex, WholeTreeSearchAnswersAsFlannDoes) {
+    REQUIRE_SHARED_DATA();
+    cv::Mat queries;
+    cv::Mat points = realPoints(queries);
+    const float eps = AnalogyParams().ann_eps;
+    const AnnIndex index(points, eps);
+    flann::KDTreeSingleIndex<flann::L2<float>> flann_index(
+        flann::Matrix<float>(points.ptr<float>(), points.rows, points.cols),
+        flann::KDTreeSingleIndexParams(AnnIndex::kLeafSize));
+    flann_index.buildIndex();
+    flann::SearchParams search;
+    search.eps = eps;
+    int checked = 0;
+    for (int q = 0; q < queries.rows; q += 7, ++checked) {
+        float* query = queries.ptr<float>(q);
+        int flann_row = -1;
+        float flann_distance = 0.0f;
+        flann::Matrix<int> rows(&flann_row, 1, 1);
+        flann::Matrix<float> distances(&flann_distance, 1, 1);
+        flann_index.knnSearch(flann::Matrix<float>(query, 1, points.cols), rows, distances, 1, search);
+        const int ours = index.nearest(query);
+        ASSERT_GE(ours, 0);
+        EXPECT_EQ(squaredDistance(query, points.ptr<float>(ours), points.cols),
+                  squaredDistance(query, points.ptr<float>(flann_row), points.cols))
+            << "query " << q;
+    }
+    EXPECT_GT(checked, 2000);
 }
 
 TEST(AnnIndex, SubtreeSearchReturnsTheTrueBestOfItsSubtree) {
