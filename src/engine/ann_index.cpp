@@ -32,14 +32,11 @@ private:
     int index_ = -1;
 };
 
-// Eight points of a leaf, dimension by dimension: lane i holds the leaf's point 8b + i.
-using Lanes = float __attribute__((vector_size(32)));
-constexpr int kLanes = 8;
-
-// The squared distances from `query` to the eight points of `block` (`dims` Lanes), in the order
-// of operations of FLANN's L2<float> (four dimensions a group, then one at a time), so that every
-// distance, and so every answer, is FLANN's own. FLANN gives up on a point once its partial sum
-// passes the best so far; the full sum is larger still, so it loses all the same.
+// The squared distances from `query` to the eight points of a leaf's `block` (`dims` Lanes; lane
+// i holds its point 8b + i), in the order of operations of FLANN's L2<float> (four dimensions a
+// group, then one at a time), so that every distance, and so every answer, is FLANN's own. FLANN
+// gives up on a point once its partial sum passes the best so far; the full sum is larger still,
+// so it loses all the same.
 ANALOGIES_AVX2_CLONE
 void leafDistances(const Lanes* block, const float* query, int dims, float* out) {
     Lanes result = {};

@@ -1,5 +1,7 @@
 #include "engine/best_match.hpp"
 
+#include <algorithm>
+#include <array>
 #include <limits>
 
 namespace analogies {
@@ -19,7 +21,14 @@ Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::M
                      int temporal) {
     Match best{-1, std::numeric_limits<float>::max()};
     const int dims = level.layout.dims();
-    if (temporal >= 0) best = {temporal, squaredDistance(feature, level.feature(temporal), dims)};
+    // Where the neighbourhood is coherent its pixels propose one candidate many times: each is
+    // measured once (a repeat could not win, as only a strictly nearer candidate replaces the best).
+    std::array<int, kCausalOffsets.size() + 1> measured;
+    int count = 0;
+    if (temporal >= 0) {
+        best = {temporal, squaredDistance(feature, level.feature(temporal), dims)};
+        measured[count++] = temporal;
+    }
     for (const Offset& o : kCausalOffsets) {
         const int rx = x + o.dx, ry = y + o.dy;
         if (rx < 0 || ry < 0 || rx >= source_map.cols) continue;
@@ -28,7 +37,8 @@ Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::M
         const int cx = s % level.width() - o.dx, cy = s / level.width() - o.dy;
         if (cx < 0 || cy < 0 || cx >= level.width() || cy >= level.height()) continue;
         const int candidate = cy * level.width() + cx;
-        if (candidate == best.source) continue;
+        if (std::find(measured.begin(), measured.begin() + count, candidate) != measured.begin() + count) continue;
+        measured[count++] = candidate;
         const float d = squaredDistance(feature, level.feature(candidate), dims);
         if (d < best.distance) best = {candidate, d};
     }

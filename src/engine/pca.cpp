@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "engine/simd.hpp"
+
 namespace analogies {
 namespace {
 
@@ -24,15 +26,20 @@ PcaProjection::PcaProjection(const cv::Mat& samples, int dims) {
                       std::min(dims, samples.cols));
     pca.mean.convertTo(mean_, CV_32F);
     pca.eigenvectors.convertTo(basis_, CV_32F);
+    columns_ = cv::Mat::zeros(basis_.cols, (basis_.rows + kLanes - 1) / kLanes * kLanes, CV_32F);
+    cv::Mat(basis_.t()).copyTo(columns_.colRange(0, basis_.rows));
 }
 
+// Eight components at a time, each summed over the input dimensions in order as a plain dot
+// product would be.
+ANALOGIES_AVX2_CLONE
 void PcaProjection::project(const float* in, float* out) const {
     const float* mean = mean_.ptr<float>();
-    for (int k = 0; k < basis_.rows; ++k) {
-        const float* axis = basis_.ptr<float>(k);
-        float sum = 0.0f;
-        for (int j = 0; j < basis_.cols; ++j) sum += axis[j] * (in[j] - mean[j]);
-        out[k] = sum;
+    const int blocks = columns_.cols / kLanes;
+    for (int b = 0; b < blocks; ++b) {
+        Lanes sum = {};
+        for (int j = 0; j < columns_.rows; ++j) sum += columns_.ptr<Lanes>(j)[b] * (in[j] - mean[j]);
+        for (int k = b * kLanes; k < std::min((b + 1) * kLanes, basis_.rows); ++k) out[k] = sum[k - b * kLanes];
     }
 }
 

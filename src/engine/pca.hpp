@@ -20,6 +20,7 @@ public:
 private:
     cv::Mat mean_;   // 1 x input dimensions
     cv::Mat basis_;  // outputDims x input dimensions, one component per row
+    cv::Mat columns_;  // basis_ transposed, its rows padded with zeros to whole Lanes
 };
 
 }  // namespace analogies

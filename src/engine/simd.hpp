@@ -9,3 +9,12 @@
 #else
 #define ANALOGIES_AVX2_CLONE __attribute__((target_clones("avx2", "default")))
 #endif
+
+namespace analogies {
+
+// Eight floats, for loops written lane by lane (GCC's vector extension). Their storage must be
+// 32-byte aligned: cv::Mat rows of a multiple of 32 bytes are.
+using Lanes = float __attribute__((vector_size(32)));
+constexpr int kLanes = 8;
+
+}  // namespace analogies
