@@ -65,6 +65,8 @@ void addAnalogyOptions(ArgParser& parser) {
                                   std::to_string(AnalogyParams().pca_dims) + ")")
         .option("--ann-eps", "E", "ANN approximation: matches within (1 + E) of the nearest, 0-10 (default " +
                                       formatNumber(AnalogyParams().ann_eps) + ")")
+        .option("--ann-leaves", "N", "leaves the ANN search reads at most per pixel, 0 = no limit (default " +
+                                         std::to_string(AnalogyParams().ann_leaves) + ")")
         .option("--threads", "N", "worker threads, 1-64 (default: all cores); the output does not depend on it");
 }
 
@@ -76,6 +78,7 @@ AnalogyParams readAnalogyParams(const ArgParser& parser) {
     params.pca_dims = parser.integer("--pca", params.pca_dims, 4, 55);
     params.remap_luminance = parser.choice("--remap", {"on", "off"}) == "on";
     params.ann_eps = static_cast<float>(parser.number("--ann-eps", params.ann_eps, 0.0, 10.0));
+    params.ann_leaves = parser.integer("--ann-leaves", params.ann_leaves, 0, 1000000);
     if (parser.has("--threads")) cv::setNumThreads(parser.integer("--threads", 0, 1, 64));
     return params;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <flann/flann.hpp>
+#include <limits>
 #include <type_traits>
 
 #include "engine/simd.hpp"
@@ -15,10 +16,13 @@ namespace {
 using FlannIndex = flann::KDTreeSingleIndex<flann::L2<float>>;
 
 // The single nearest point; ties keep the smaller row so the answer never depends on visit order.
+// The walk reads at most `leaves` leaves.
 class NearestResult {
 public:
-    explicit NearestResult(float bound) : dist_(bound) {}
+    NearestResult(float bound, int leaves) : dist_(bound), leaves_left_(leaves) {}
     float worstDist() const { return dist_; }
+    bool leavesLeft() const { return leaves_left_ > 0; }
+    void readLeaf() { --leaves_left_; }
     void addPoint(float dist, int index) {
         if (dist < dist_ || (dist == dist_ && index < index_)) {
             dist_ = dist;
@@ -29,6 +33,7 @@ public:
 
 private:
     float dist_;
+    int leaves_left_;
     int index_ = -1;
 };
 
@@ -119,6 +124,7 @@ private:
 struct AnnIndex::Impl {
     int size, dims;
     float eps_factor;  // 1 + eps, as FLANN computes it
+    int max_leaves;
     std::vector<float> low, high;  // the bounding box of all points: the root's cell
     // The tree view
     std::vector<TreeNode> nodes;  // nodes[0] is the root
@@ -126,7 +132,9 @@ struct AnnIndex::Impl {
     std::vector<int> position;     // row -> position
     cv::Mat blocks;                // each leaf's points: a row of dims Lanes per eight points
 
-    Impl(const cv::Mat& source, float eps) : size(source.rows), dims(source.cols), eps_factor(1.0f + eps) {
+    Impl(const cv::Mat& source, float eps, int leaves)
+        : size(source.rows), dims(source.cols), eps_factor(1.0f + eps),
+          max_leaves(leaves > 0 ? leaves : std::numeric_limits<int>::max()) {
         const cv::Mat points = source.isContinuous() ? source : source.clone();
         FlannIndex index(flann::Matrix<float>(const_cast<float*>(points.ptr<float>()), size, dims),
                          flann::KDTreeSingleIndexParams(kLeafSize));
@@ -163,7 +171,11 @@ struct AnnIndex::Impl {
     // computeInitialDistances gives it.
     float rootDistance(const float* query, float* axis) const;
 
-    int subtreeAround(int point, int min_size) const {
+    // The smallest subtree that holds `point` and at least `min_size` points. With a query, the
+    // walk also keeps its `distance` and `axis` as the whole-tree search would have them on
+    // arriving there, from their values at the root: a bound of the distance to the subtree's cell.
+    int subtreeAround(int point, int min_size, const float* query = nullptr, float* distance = nullptr,
+                      float* axis = nullptr) const {
         const int pos = position[point];
         int node = 0;
         for (;;) {
@@ -171,6 +183,15 @@ struct AnnIndex::Impl {
             if (n.child1 < 0) return node;
             const int child = pos < nodes[n.child1].end ? n.child1 : n.child2;
             if (nodes[child].end - nodes[child].begin < min_size) return node;
+            if (query) {
+                const float value = query[n.divfeat];
+                const bool low_side = (value - n.divlow) + (value - n.divhigh) < 0;
+                if ((child == n.child1) != low_side) {
+                    const float gap = low_side ? value - n.divhigh : value - n.divlow;
+                    *distance += gap * gap - axis[n.divfeat];
+                    axis[n.divfeat] = gap * gap;
+                }
+            }
             node = child;
         }
     }
@@ -178,11 +199,13 @@ struct AnnIndex::Impl {
     // FLANN's own walk (KDTreeSingleIndex::searchLevel) from `node`, without its virtual calls
     // and per-query allocation: `distance` is a lower bound of the squared distance to the
     // node's cell, kept per axis in `axis`; a branch is skipped when even its bound, grown by
-    // (1 + eps), cannot beat the best so far. From the root this answers as FLANN's
-    // findNeighbors does, point for point.
+    // (1 + eps), cannot beat the best so far. Without a leaf limit, from the root this answers
+    // as FLANN's findNeighbors does, point for point. The limit ends the walk's backtracking;
+    // the first leaf, the query's own cell, is always read.
     void searchNode(int node, const float* query, float distance, float* axis, NearestResult& result) const {
         const TreeNode& n = nodes[node];
         if (n.child1 < 0) {
+            result.readLeaf();
             const float worst = result.worstDist();
             float distances[kLanes];
             for (int first = n.begin; first < n.end; first += kLanes) {
@@ -199,15 +222,15 @@ struct AnnIndex::Impl {
         const float saved = axis[n.divfeat];
         const float far_distance = distance + gap * gap - saved;
         axis[n.divfeat] = gap * gap;
-        if (far_distance * eps_factor <= result.worstDist())
+        if (far_distance * eps_factor <= result.worstDist() && result.leavesLeft())
             searchNode(low_side ? n.child2 : n.child1, query, far_distance, axis, result);
         axis[n.divfeat] = saved;
     }
 };
 
-AnnIndex::AnnIndex(const cv::Mat& points, float eps) {
+AnnIndex::AnnIndex(const cv::Mat& points, float eps, int max_leaves) {
     CV_Assert(points.type() == CV_32F && points.rows > 0 && points.cols <= kMaxDims);
-    impl_ = std::make_unique<Impl>(points, eps);
+    impl_ = std::make_unique<Impl>(points, eps, max_leaves);
 }
 
 AnnIndex::~AnnIndex() = default;
@@ -236,15 +259,17 @@ float AnnIndex::Impl::rootDistance(const float* query, float* axis) const {
 int AnnIndex::nearest(const float* query, float bound) const {
     float axis[kMaxDims];
     const float distance = impl_->rootDistance(query, axis);
-    NearestResult result(bound);
+    NearestResult result(bound, impl_->max_leaves);
     impl_->searchNode(0, query, distance, axis, result);
     return result.index();
 }
 
 int AnnIndex::nearestInSubtree(const float* query, int point, int min_size, float bound) const {
-    NearestResult result(bound);
-    float axis[kMaxDims] = {};  // per-axis bounds; the subtree's own cell is not known, so they start at 0
-    impl_->searchNode(impl_->subtreeAround(point, min_size), query, 0.0f, axis, result);
+    float axis[kMaxDims];
+    float distance = impl_->rootDistance(query, axis);
+    const int node = impl_->subtreeAround(point, min_size, query, &distance, axis);
+    NearestResult result(bound, impl_->max_leaves);
+    if (distance * impl_->eps_factor <= bound) impl_->searchNode(node, query, distance, axis, result);
     return result.index();
 }
 

@@ -16,8 +16,9 @@ public:
     static constexpr int kMaxDims = 64;
 
     // `points`: one CV_32F row per source pixel; the index keeps its own reordered copy.
-    // eps: a returned point is within (1 + eps) of the true nearest distance.
-    AnnIndex(const cv::Mat& points, float eps);
+    // eps: a returned point is within (1 + eps) of the true nearest distance, where the walk
+    // reads no more than max_leaves leaves per query (0: no limit, FLANN's own search).
+    AnnIndex(const cv::Mat& points, float eps, int max_leaves = 0);
     ~AnnIndex();
     AnnIndex(AnnIndex&&) noexcept;
     AnnIndex& operator=(AnnIndex&&) noexcept;

@@ -14,6 +14,7 @@ struct AnalogyParams {
     ColorMode color = ColorMode::Style;
     int pca_dims = 16;               // dimensions the ANN index searches in
     float ann_eps = 4.0f;            // FLANN's approximation: a match within (1 + eps) of the true distance
+    int ann_leaves = 32;             // leaves the ANN walk reads at most per query; 0: no limit
     bool remap_luminance = true;     // match A's luminance statistics to B's before building features
     float example_scale = 1.5f;      // example pair's working size: long side at most this times B's
 };

@@ -82,7 +82,8 @@ StyleModel::StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target
         }
         level.features = level.layout.gatherAll(planes);
         level.pca = PcaProjection(level.features, params.pca_dims);
-        level.index = std::make_unique<AnnIndex>(level.pca.projectRows(level.features), params.ann_eps);
+        level.index = std::make_unique<AnnIndex>(level.pca.projectRows(level.features), params.ann_eps,
+                                                  params.ann_leaves);
         levels_.push_back(std::move(level));
     }
     build_ms_ = msSince(start);

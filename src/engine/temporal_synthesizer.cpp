@@ -11,6 +11,7 @@ namespace {
 
 bool samePreparation(const AnalogyParams& a, const AnalogyParams& b) {
     return a.levels == b.levels && a.pca_dims == b.pca_dims && a.ann_eps == b.ann_eps &&
+           a.ann_leaves == b.ann_leaves &&
            a.remap_luminance == b.remap_luminance && a.example_scale == b.example_scale && a.color == b.color;
 }
 

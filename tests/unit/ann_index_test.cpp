@@ -103,6 +103,31 @@ TEST(AnnIndex, WholeTreeSearchAnswersAsFlannDoes) {
     EXPECT_GT(checked, 2000);
 }
 
+// A limit on the leaves a query reads trades recall for work: the tighter the limit, the fewer
+// exact answers; a limit no query reaches changes nothing.
+TEST(AnnIndex, ALeafLimitTradesRecallForWork) {
+    REQUIRE_SHARED_DATA();
+    cv::Mat queries;
+    const cv::Mat points = realPoints(queries);
+    const AnnIndex exact(points, 0.0f);
+    auto recall = [&](const AnnIndex& index) {
+        int same = 0, total = 0;
+        for (int q = 0; q < queries.rows; q += 31, ++total) {
+            const float* query = queries.ptr<float>(q);
+            same += squaredDistance(query, points.ptr<float>(index.nearest(query)), points.cols) <=
+                    squaredDistance(query, points.ptr<float>(exact.nearest(query)), points.cols);
+        }
+        return static_cast<double>(same) / total;
+    };
+    const double one = recall(AnnIndex(points, 0.0f, 1)), eight = recall(AnnIndex(points, 0.0f, 8)),
+                 many = recall(AnnIndex(points, 0.0f, 64)), all = recall(AnnIndex(points, 0.0f, points.rows));
+    std::printf("recall@1 at eps 0 reading at most 1 / 8 / 64 / all leaves: %.3f / %.3f / %.3f / %.3f\n", one, eight,
+                many, all);
+    EXPECT_LT(one, eight);
+    EXPECT_LT(eight, many);
+    EXPECT_EQ(all, 1.0);
+}
+
 TEST(AnnIndex, SubtreeSearchReturnsTheTrueBestOfItsSubtree) {
     REQUIRE_SHARED_DATA();
     cv::Mat queries;
