@@ -1,5 +1,6 @@
 // analogies: learn a style from an example pair A : A' and apply it to images and videos.
 #include <cstdio>
+#include <malloc.h>
 #include <exception>
 #include <map>
 #include <string>
@@ -31,6 +32,10 @@ void printUsage(std::FILE* to) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // Two malloc arenas instead of glibc's one per thread: frames pass between the capture,
+    // synthesis, recorder and OpenCV worker threads, and per-thread arenas left the resident
+    // memory creeping (live, 320x240, 5,000 frames: +1 MiB over the last 3,000; flat with two).
+    mallopt(M_ARENA_MAX, 2);
     if (argc < 2) {
         printUsage(stderr);
         return 2;

@@ -36,23 +36,27 @@ CoherenceDegree::CoherenceDegree(const PreviousLevel& previous, const LevelPlane
 }
 
 float CoherenceDegree::operator()(int x, int y) const {
-    if (prev_.motion.prev.at<int>(y, x) < 0) return 0.0f;
-    const cv::Vec2s d = prev_.motion.displacement.at<cv::Vec2s>(y, x);
+    if (prev_.motion.prev.ptr<int>(y)[x] < 0) return 0.0f;
+    const cv::Vec2s d = prev_.motion.displacement.ptr<cv::Vec2s>(y)[x];
     const int r = prev_.thresholds.n / 2;
     const float tau = prev_.thresholds.tau;
     const float* prev_filtered = prev_.filtered.ptr<float>();
-    int inside = 0, unchanged = 0;
-    for (int ry = std::max(0, y - r); ry <= std::min(h_ - 1, y + r); ++ry)
-        for (int rx = std::max(0, x - r); rx <= std::min(w_ - 1, x + r); ++rx) {
-            ++inside;
-            if (!stable_.at<uchar>(ry, rx) || prev_.motion.displacement.at<cv::Vec2s>(ry, rx) != d) continue;
-            const bool synthesised = ry < y || (ry == y && rx < x);
-            if (synthesised &&
-                std::abs(target_.filtered.at<float>(ry, rx) - prev_filtered[prev_.motion.prev.at<int>(ry, rx)]) > tau)
-                continue;
+    const int x0 = std::max(0, x - r), x1 = std::min(w_ - 1, x + r);
+    const int y0 = std::max(0, y - r), y1 = std::min(h_ - 1, y + r);
+    int unchanged = 0;
+    for (int ry = y0; ry <= y1; ++ry) {
+        const uchar* stable = stable_.ptr<uchar>(ry);
+        const cv::Vec2s* displacement = prev_.motion.displacement.ptr<cv::Vec2s>(ry);
+        const int* prev = prev_.motion.prev.ptr<int>(ry);
+        const float* filtered = target_.filtered.ptr<float>(ry);
+        const int synthesised_end = ry < y ? x1 + 1 : ry == y ? x : x0;  // r before p in scan order
+        for (int rx = x0; rx <= x1; ++rx) {
+            if (!stable[rx] || displacement[rx] != d) continue;
+            if (rx < synthesised_end && std::abs(filtered[rx] - prev_filtered[prev[rx]]) > tau) continue;
             ++unchanged;
         }
-    return static_cast<float>(unchanged) / inside;
+    }
+    return static_cast<float>(unchanged) / ((x1 - x0 + 1) * (y1 - y0 + 1));
 }
 
 int shortcutSubtreeSize(int points, float coh) {
