@@ -67,11 +67,17 @@ struct TreeNode {
     float divlow = 0.0f, divhigh = 0.0f;
     int child1 = -1, child2 = -1;
     int block = -1;
+
+    // Whether a query with `value` on the split axis is nearer child1's side, as FLANN decides
+    // it, and its distance along that axis to the other child's cell.
+    bool nearIsChild1(float value) const { return (value - divlow) + (value - divhigh) < 0; }
+    float farGap(float value) const { return nearIsChild1(value) ? value - divhigh : value - divlow; }
 };
 
 // FLANN keeps its tree private; its one public door is serialize(Archive&), which hands an
-// archive every member in order. This archive keeps the permutation and the reordered points
-// and copies the node structure, ignoring everything else.
+// archive every member in order. This archive keeps the permutation (and notes the reordered
+// points, to check that the layout is the one expected) and copies the node structure, ignoring
+// everything else.
 template <typename T, typename = void>
 struct IsKdNode : std::false_type {};
 template <typename T>
@@ -183,14 +189,10 @@ struct AnnIndex::Impl {
             if (n.child1 < 0) return node;
             const int child = pos < nodes[n.child1].end ? n.child1 : n.child2;
             if (nodes[child].end - nodes[child].begin < min_size) return node;
-            if (query) {
-                const float value = query[n.divfeat];
-                const bool low_side = (value - n.divlow) + (value - n.divhigh) < 0;
-                if ((child == n.child1) != low_side) {
-                    const float gap = low_side ? value - n.divhigh : value - n.divlow;
-                    *distance += gap * gap - axis[n.divfeat];
-                    axis[n.divfeat] = gap * gap;
-                }
+            if (query && (child == n.child1) != n.nearIsChild1(query[n.divfeat])) {
+                const float gap = n.farGap(query[n.divfeat]);
+                *distance += gap * gap - axis[n.divfeat];
+                axis[n.divfeat] = gap * gap;
             }
             node = child;
         }
@@ -215,9 +217,8 @@ struct AnnIndex::Impl {
             }
             return;
         }
-        const float value = query[n.divfeat];
-        const bool low_side = (value - n.divlow) + (value - n.divhigh) < 0;
-        const float gap = low_side ? value - n.divhigh : value - n.divlow;
+        const bool low_side = n.nearIsChild1(query[n.divfeat]);
+        const float gap = n.farGap(query[n.divfeat]);
         searchNode(low_side ? n.child1 : n.child2, query, distance, axis, result);
         const float saved = axis[n.divfeat];
         const float far_distance = distance + gap * gap - saved;
