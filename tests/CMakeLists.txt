@@ -26,6 +26,7 @@ analogies_test(unit_tests
   unit/features_test.cpp
   unit/kappa_test.cpp
   unit/pca_test.cpp
+  unit/huge_pages_test.cpp
   unit/ann_index_test.cpp
   unit/determinism_test.cpp
   unit/motion_test.cpp

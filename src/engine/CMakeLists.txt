@@ -2,6 +2,7 @@
 add_library(analogies_engine STATIC
   color.cpp
   pyramid.cpp
+  huge_pages.cpp
   features.cpp
   pca.cpp
   ann_index.cpp

@@ -5,6 +5,7 @@
 #include <limits>
 #include <type_traits>
 
+#include "engine/huge_pages.hpp"
 #include "engine/simd.hpp"
 
 static_assert(FLANN_VERSION_MAJOR_ == 1 && FLANN_VERSION_MINOR_ == 9,
@@ -164,7 +165,8 @@ struct AnnIndex::Impl {
                 n.block = rows;
                 rows += (n.end - n.begin + kLanes - 1) / kLanes;
             }
-        blocks = cv::Mat::zeros(rows, dims * kLanes, CV_32F);  // OpenCV aligns rows of dims x 32 bytes
+        blocks = hugePageMat(rows, dims * kLanes, CV_32F);  // rows of dims x 32 bytes stay 32-byte aligned
+        blocks.setTo(0.0f);
         for (const TreeNode& n : nodes)
             for (int k = 0; n.child1 < 0 && k < n.end - n.begin; ++k) {
                 const float* point = points.ptr<float>(permutation[n.begin + k]);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/huge_pages.hpp"
+
 namespace analogies {
 namespace {
 
@@ -63,7 +65,7 @@ void FeatureLayout::gather(const LevelPlanes& planes, int x, int y, float* out) 
 
 cv::Mat FeatureLayout::gatherAll(const LevelPlanes& planes) const {
     const int w = planes.unfiltered.cols, h = planes.unfiltered.rows;
-    cv::Mat vectors(w * h, dims(), CV_32F);
+    cv::Mat vectors = hugePageMat(w * h, dims(), CV_32F);
     cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& range) {
         for (int y = range.start; y < range.end; ++y)
             for (int x = 0; x < w; ++x) gather(planes, x, y, vectors.ptr<float>(y * w + x));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/huge_pages.hpp"
 #include "engine/simd.hpp"
 
 namespace analogies {
@@ -44,7 +45,7 @@ void PcaProjection::project(const float* in, float* out) const {
 }
 
 cv::Mat PcaProjection::projectRows(const cv::Mat& rows) const {
-    cv::Mat out(rows.rows, outputDims(), CV_32F);
+    cv::Mat out = hugePageMat(rows.rows, outputDims(), CV_32F);
     cv::parallel_for_(cv::Range(0, rows.rows), [&](const cv::Range& range) {
         for (int i = range.start; i < range.end; ++i) project(rows.ptr<float>(i), out.ptr<float>(i));
     });
