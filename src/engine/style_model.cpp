@@ -73,19 +73,24 @@ StyleModel::StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target
     const Pyramid a_pyr = gaussianPyramid(a_y, levels), ap_pyr = gaussianPyramid(ap_y, levels);
 
     levels_.reserve(levels);
-    for (int i = 0; i < levels; ++i) {
-        SourceLevel level{a_pyr[i], ap_pyr[i], FeatureLayout(i > 0), {}, {}, {}};
-        LevelPlanes planes{a_pyr[i], ap_pyr[i], {}, {}};
-        if (i > 0) {
-            planes.coarse_unfiltered = a_pyr[i - 1];
-            planes.coarse_filtered = ap_pyr[i - 1];
+    for (int i = 0; i < levels; ++i) levels_.push_back({a_pyr[i], ap_pyr[i], FeatureLayout(i > 0), {}, {}, {}});
+    // The levels are independent, so they are built side by side, the finest (three quarters of
+    // the work) first; the loops inside each build then run on its one thread.
+    cv::parallel_for_(cv::Range(0, levels), [&](const cv::Range& range) {
+        for (int k = range.start; k < range.end; ++k) {
+            const int i = levels - 1 - k;
+            SourceLevel& level = levels_[i];
+            LevelPlanes planes{level.unfiltered, level.filtered, {}, {}};
+            if (i > 0) {
+                planes.coarse_unfiltered = levels_[i - 1].unfiltered;
+                planes.coarse_filtered = levels_[i - 1].filtered;
+            }
+            level.features = level.layout.gatherAll(planes);
+            level.pca = PcaProjection(level.features, params.pca_dims);
+            level.index = std::make_unique<AnnIndex>(level.pca.projectRows(level.features), params.ann_eps,
+                                                      params.ann_leaves);
         }
-        level.features = level.layout.gatherAll(planes);
-        level.pca = PcaProjection(level.features, params.pca_dims);
-        level.index = std::make_unique<AnnIndex>(level.pca.projectRows(level.features), params.ann_eps,
-                                                  params.ann_leaves);
-        levels_.push_back(std::move(level));
-    }
+    }, levels);
     build_ms_ = msSince(start);
 }
 
