@@ -33,7 +33,7 @@ int benchVideo(const std::vector<std::string>& args) {
     std::vector<std::vector<double>> level_ms;
     std::array<double, kPixelModes> modes{};
     const int warmup = 3;
-    FrameStats last;
+    FrameStats last, first;
     for (int t = 0; t < count; ++t) {
         // Looping plays the clip forwards then backwards, so that no frame jumps.
         const int period = 2 * static_cast<int>(frames.size()) - 2;
@@ -41,6 +41,7 @@ int benchVideo(const std::vector<std::string>& args) {
         const cv::Mat& frame = frames[k < static_cast<int>(frames.size()) ? k : period - k];
         last = synthesizer.process(frame).stats;
         std::fprintf(stderr, "\rframe %d/%d", t + 1, count);
+        if (t == 0) first = last;
         if (t < warmup) continue;
         total.push_back(last.total_ms);
         motion.push_back(last.motion_ms);
@@ -60,6 +61,8 @@ int benchVideo(const std::vector<std::string>& args) {
     std::printf("%s\n", summaryRow("synthesis (all levels)", summarize(synthesis)).c_str());
     const Summary frame = summarize(total);
     std::printf("%s\n", summaryRow("whole frame", frame).c_str());
+    std::printf("first frame %.1f ms, of which the style model %.1f ms (one sample)\n", first.total_ms,
+                first.build_ms);
     std::printf("steady state %.1f fps (median), modes copy %.1f%% shortcut %.1f%% full %.1f%%, peak RSS %.0f MiB\n",
                 1000.0 / frame.median, 100 * modes[static_cast<int>(PixelMode::Copy)] / steady,
                 100 * modes[static_cast<int>(PixelMode::Shortcut)] / steady,
