@@ -15,21 +15,14 @@ class HugePageAllocator : public cv::MatAllocator {
 public:
     cv::UMatData* allocate(int dims, const int* sizes, int type, void* data0, size_t* step, cv::AccessFlag,
                            cv::UMatUsageFlags) const override {
+        CV_Assert(!data0);  // only hugePageMat's create() comes here, never a user's buffer
         size_t total = CV_ELEM_SIZE(type);
         for (int i = dims - 1; i >= 0; --i) {
-            if (step) {
-                if (data0 && step[i] != cv::Mat::AUTO_STEP) total = step[i];
-                else step[i] = total;
-            }
+            if (step) step[i] = total;
             total *= sizes[i];
         }
         auto* u = new cv::UMatData(this);
         u->size = total;
-        if (data0) {
-            u->data = u->origdata = static_cast<uchar*>(data0);
-            u->flags |= cv::UMatData::USER_ALLOCATED;
-            return u;
-        }
         const size_t rounded = (total + kHugePage - 1) / kHugePage * kHugePage;
         void* data = std::aligned_alloc(kHugePage, rounded);
         if (!data) {
@@ -48,7 +41,7 @@ public:
     void deallocate(cv::UMatData* u) const override {
         if (!u) return;
         CV_Assert(u->urefcount == 0 && u->refcount == 0);
-        if (!(u->flags & cv::UMatData::USER_ALLOCATED)) std::free(u->origdata);
+        std::free(u->origdata);
         delete u;
     }
 };
