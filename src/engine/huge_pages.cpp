@@ -49,9 +49,11 @@ public:
 }  // namespace
 
 cv::Mat hugePageMat(int rows, int cols, int type) {
-    static HugePageAllocator allocator;
+    // Never destroyed, as OpenCV's own allocator is not: a Mat may be freed during static destruction.
+    static HugePageAllocator* const allocator = new HugePageAllocator;
     cv::Mat m;
-    if (static_cast<size_t>(rows) * cols * CV_ELEM_SIZE(type) >= kHugePage) m.allocator = &allocator;
+    if (static_cast<size_t>(rows) * cols * CV_ELEM_SIZE(type) >= kHugePage)
+        m.allocator = allocator;
     m.create(rows, cols, type);
     return m;
 }
