@@ -76,9 +76,8 @@ struct TreeNode {
 };
 
 // FLANN keeps its tree private; its one public door is serialize(Archive&), which hands an
-// archive every member in order. This archive keeps the permutation (and notes the reordered
-// points, to check that the layout is the one expected) and copies the node structure, ignoring
-// everything else.
+// archive every member in order. This archive keeps the permutation and copies the node
+// structure, ignoring everything else.
 template <typename T, typename = void>
 struct IsKdNode : std::false_type {};
 template <typename T>
@@ -90,14 +89,9 @@ class TreeCapture : public flann::serialization::OutputArchive<TreeCapture> {
 public:
     std::vector<TreeNode> nodes;
     const std::vector<int>* permutation = nullptr;
-    const flann::Matrix<float>* points = nullptr;
 
     TreeCapture& operator&(const std::vector<int>& v) {
         permutation = &v;
-        return *this;
-    }
-    TreeCapture& operator&(const flann::Matrix<float>& m) {
-        points = &m;
         return *this;
     }
     template <typename T>
@@ -143,8 +137,9 @@ struct AnnIndex::Impl {
         : size(source.rows), dims(source.cols), eps_factor(1.0f + eps),
           max_leaves(leaves > 0 ? leaves : std::numeric_limits<int>::max()) {
         const cv::Mat points = source.isContinuous() ? source : source.clone();
+        // Not reordered: the view keeps its own copy of the points, in leaf blocks.
         FlannIndex index(flann::Matrix<float>(const_cast<float*>(points.ptr<float>()), size, dims),
-                         flann::KDTreeSingleIndexParams(kLeafSize));
+                         flann::KDTreeSingleIndexParams(kLeafSize, false));
         index.buildIndex();
         cv::Mat low_row, high_row;
         cv::reduce(points, low_row, 0, cv::REDUCE_MIN);
@@ -152,8 +147,9 @@ struct AnnIndex::Impl {
         low.assign(low_row.begin<float>(), low_row.end<float>());
         high.assign(high_row.begin<float>(), high_row.end<float>());
         TreeCapture capture;
+        capture.nodes.reserve(2 * size);  // at most 2n - 1 nodes; a page is touched only once used
         capture & index;
-        CV_Assert(capture.permutation && capture.points && !capture.nodes.empty());
+        CV_Assert(capture.permutation && !capture.nodes.empty());
         CV_Assert(static_cast<int>(capture.permutation->size()) == size && capture.nodes[0].end == size);
         nodes = std::move(capture.nodes);
         permutation = *capture.permutation;

@@ -14,7 +14,7 @@ constexpr int kMaxFitRows = 16384;
 cv::Mat strideSample(const cv::Mat& rows) {
     if (rows.rows <= kMaxFitRows) return rows;
     const int stride = (rows.rows + kMaxFitRows - 1) / kMaxFitRows;
-    cv::Mat sample((rows.rows + stride - 1) / stride, rows.cols, rows.type());
+    cv::Mat sample = hugePageMat((rows.rows + stride - 1) / stride, rows.cols, rows.type());
     for (int i = 0; i < sample.rows; ++i) rows.row(i * stride).copyTo(sample.row(i));
     return sample;
 }
