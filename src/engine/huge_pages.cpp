@@ -1,14 +1,32 @@
 #include "engine/huge_pages.hpp"
 
-#include <cstdlib>
-#if defined(__linux__)
 #include <sys/mman.h>
-#endif
+
+#include <cstdint>
 
 namespace analogies {
 namespace {
 
 constexpr size_t kHugePage = size_t{2} << 20;
+
+size_t roundedToHugePages(size_t bytes) { return (bytes + kHugePage - 1) / kHugePage * kHugePage; }
+
+// Whole 2 MiB-aligned pages mapped for this buffer alone and unmapped when it is freed: from
+// malloc's heap, a freed huge-page region would go on holding whole 2 MiB pages for the small
+// allocations that reuse it.
+void* mapHugePages(size_t bytes) {
+    const size_t span = bytes + kHugePage;  // room to slide to a 2 MiB boundary
+    void* mapped = mmap(nullptr, span, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (mapped == MAP_FAILED) return nullptr;
+    auto* const start = static_cast<uchar*>(mapped);
+    auto* const aligned = reinterpret_cast<uchar*>((reinterpret_cast<uintptr_t>(start) + kHugePage - 1) & ~(kHugePage - 1));
+    if (aligned > start) munmap(start, aligned - start);
+    if (aligned + bytes < start + span) munmap(aligned + bytes, start + span - (aligned + bytes));
+#if defined(MADV_HUGEPAGE)
+    madvise(aligned, bytes, MADV_HUGEPAGE);  // a hint: without huge pages the buffer still works
+#endif
+    return aligned;
+}
 
 // OpenCV's own allocator, except for where the bytes come from.
 class HugePageAllocator : public cv::MatAllocator {
@@ -21,17 +39,10 @@ public:
             if (step) step[i] = total;
             total *= sizes[i];
         }
+        void* data = mapHugePages(roundedToHugePages(total));
+        if (!data) CV_Error(cv::Error::StsNoMem, "out of memory for a huge-page buffer");
         auto* u = new cv::UMatData(this);
         u->size = total;
-        const size_t rounded = (total + kHugePage - 1) / kHugePage * kHugePage;
-        void* data = std::aligned_alloc(kHugePage, rounded);
-        if (!data) {
-            delete u;
-            CV_Error(cv::Error::StsNoMem, "out of memory for a huge-page buffer");
-        }
-#if defined(__linux__)
-        madvise(data, rounded, MADV_HUGEPAGE);  // a hint: without huge pages the buffer still works
-#endif
         u->data = u->origdata = static_cast<uchar*>(data);
         return u;
     }
@@ -41,7 +52,7 @@ public:
     void deallocate(cv::UMatData* u) const override {
         if (!u) return;
         CV_Assert(u->urefcount == 0 && u->refcount == 0);
-        std::free(u->origdata);
+        munmap(u->origdata, roundedToHugePages(u->size));
         delete u;
     }
 };
