@@ -41,7 +41,7 @@ int benchImage(const std::vector<std::string>& args) {
         last = synthesizeImage(a, ap, b, params);
         build.push_back(last.stats.build_ms);
         synthesis.push_back(last.stats.synthesis_ms);
-        total.push_back(last.stats.build_ms + last.stats.synthesis_ms);
+        total.push_back(last.stats.total_ms);
         per_level.resize(last.stats.levels.size());
         for (size_t l = 0; l < last.stats.levels.size(); ++l) per_level[l].push_back(last.stats.levels[l].synthesis_ms);
         std::fprintf(stderr, "\rrun %d/%d", run + 1, runs);
@@ -58,6 +58,8 @@ int benchImage(const std::vector<std::string>& args) {
         std::printf("%s\n", summaryRow(name, summarize(per_level[l])).c_str());
     }
     std::printf("%s\n", summaryRow("synthesis (all levels)", summarize(synthesis)).c_str());
+    std::printf("(levels 1 to %zu are synthesised while level %zu's index is built)\n", per_level.size() - 1,
+                per_level.size());
     std::printf("%s\n", summaryRow("whole frame", summarize(total)).c_str());
     std::printf("coherence share %.1f %%, peak RSS %.0f MiB\n", 100.0 * last.stats.coherentShare(), peakRssMiB());
     return 0;

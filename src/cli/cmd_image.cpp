@@ -50,7 +50,7 @@ int runImage(const std::vector<std::string>& args) {
     if (parser.has("--save-source-map")) writeImage(parser.text("--save-source-map"), sourceMapImage(result.source_map));
     std::printf("%s: %dx%d, %zu levels, %.0f ms (example pair %.0f ms), %.0f%% of pixels from coherence\n",
                 out_path.c_str(), b.cols, b.rows, result.stats.levels.size(),
-                result.stats.build_ms + result.stats.synthesis_ms, result.stats.build_ms,
+                result.stats.total_ms, result.stats.build_ms,
                 100.0 * result.stats.coherentShare());
     return 0;
 }

@@ -3,8 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "engine/color.hpp"
-#include "engine/pyramid.hpp"
-#include "engine/timing.hpp"
+#include "engine/temporal_synthesizer.hpp"
 
 namespace analogies {
 
@@ -50,35 +49,17 @@ cv::Mat targetLuminance(const cv::Mat& b_bgr) {
     return y;
 }
 
+// A still is synthesised as a clip's first frame, which prepares the example pair for it and
+// synthesises the coarse levels while the finest level's index is still being built.
 AnalogyResult synthesizeImage(const cv::Mat& a, const cv::Mat& a_prime, const cv::Mat& b,
                               const AnalogyParams& params) {
-    const StyleModel model(a, a_prime, b.size(), measureLuma(targetLuminance(b)), params);
-    return synthesizeImage(model, b, params);
-}
-
-AnalogyResult synthesizeImage(const StyleModel& model, const cv::Mat& b, const AnalogyParams& params) {
     CV_Assert(b.type() == CV_8UC3);
-    const auto start = Clock::now();
-    const int levels = model.levels();
-    const Pyramid b_pyr = gaussianPyramid(targetLuminance(b), levels);
-    AnalogyResult result;
-    result.stats.build_ms = model.buildMs();
-    result.stats.levels.resize(levels);
-    cv::Mat filtered, source_map, modes;
-    for (int i = 0; i < levels; ++i) {
-        LevelPlanes target{b_pyr[i], b_pyr[i].clone(), {}, {}};
-        if (i > 0) {
-            target.coarse_unfiltered = b_pyr[i - 1];
-            target.coarse_filtered = filtered;
-        }
-        synthesizeLevel(model.level(i), target, source_map, modes, coherenceFactor(params.kappa, i + 1, levels),
-                        nullptr, result.stats.levels[i]);
-        filtered = target.filtered;
-    }
-    result.output = composeOutput(model, source_map, b, filtered, params.color);
-    result.source_map = sourceMapToXY(source_map, model.finest().width());
-    result.stats.synthesis_ms = msSince(start);
-    return result;
+    TemporalParams still;
+    still.analogy = params;
+    TemporalSynthesizer synthesizer(a, a_prime, still);
+    FrameResult frame = synthesizer.process(b);
+    return {frame.output, frame.source_map,
+            {frame.stats.build_ms, frame.stats.synthesis_ms, frame.stats.total_ms, frame.stats.levels}};
 }
 
 }  // namespace analogies

@@ -11,7 +11,8 @@ namespace analogies {
 
 struct AnalogyStats {
     double build_ms = 0.0;      // preparing the example pair (features, PCA, indexes)
-    double synthesis_ms = 0.0;  // all levels
+    double synthesis_ms = 0.0;  // all levels, summed (the coarse ones run during the build)
+    double total_ms = 0.0;      // the whole image, from the example pair to B'
     std::vector<LevelStats> levels;  // coarsest first
 
     double coherentShare() const;
@@ -26,9 +27,6 @@ struct AnalogyResult {
 // a, a_prime, b: BGR 8-bit. Throws InputError on sizes that cannot work.
 AnalogyResult synthesizeImage(const cv::Mat& a, const cv::Mat& a_prime, const cv::Mat& b,
                               const AnalogyParams& params);
-
-// The same with an example pair prepared already (for b's size and luminance statistics).
-AnalogyResult synthesizeImage(const StyleModel& model, const cv::Mat& b, const AnalogyParams& params);
 
 // The luminance of B, the statistics the example pair is remapped to.
 cv::Mat targetLuminance(const cv::Mat& b_bgr);

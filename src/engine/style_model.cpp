@@ -1,6 +1,7 @@
 #include "engine/style_model.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
@@ -31,7 +32,11 @@ cv::Mat luminance(const cv::Mat& bgr8) {
 }  // namespace
 
 int levelsFor(cv::Size target_size, const AnalogyParams& params) {
-    return params.levels > 0 ? params.levels : defaultLevels(target_size);
+    const int levels = params.levels > 0 ? params.levels : defaultLevels(target_size);
+    if (levels < 1 || levels > kMaxLevels)
+        throw InputError(InputError::Subject::Target, "levels must be in 1.." + std::to_string(kMaxLevels));
+    requireFits(InputError::Subject::Target, target_size, levels);
+    return levels;
 }
 
 cv::Size workingSizeFor(cv::Size example_size, cv::Size target_size, float example_scale) {
@@ -44,16 +49,14 @@ cv::Size workingSizeFor(cv::Size example_size, cv::Size target_size, float examp
 }
 
 StyleModel::StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target_size,
-                       const LumaStats& target_luma, const AnalogyParams& params) {
+                       const LumaStats& target_luma, const AnalogyParams& params,
+                       const std::function<void(const StyleModel&)>& with_coarse_levels) {
     const auto start = Clock::now();
     CV_Assert(a.type() == CV_8UC3 && a_prime.type() == CV_8UC3);
     if (a.size() != a_prime.size())
         throw InputError(InputError::Subject::Example, "A is " + sizeText(a.size()) + " but A' is " + sizeText(a_prime.size()) +
                                     ": the example pair must have one size");
     const int levels = levelsFor(target_size, params);
-    if (levels < 1 || levels > kMaxLevels)
-        throw InputError(InputError::Subject::Target, "levels must be in 1.." + std::to_string(kMaxLevels));
-    requireFits(InputError::Subject::Target, target_size, levels);
 
     const cv::Size working = workingSizeFor(a.size(), target_size, params.example_scale);
     cv::Mat a_work = a, ap_work = a_prime;
@@ -75,7 +78,9 @@ StyleModel::StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target
     levels_.reserve(levels);
     for (int i = 0; i < levels; ++i) levels_.push_back({a_pyr[i], ap_pyr[i], FeatureLayout(i > 0), {}, {}, {}});
     // The levels are independent, so they are built side by side, the finest (three quarters of
-    // the work) first; the loops inside each build then run on its one thread.
+    // the work) first; the loops inside each build then run on its one thread. Once every
+    // coarser level is ready, `with_coarse_levels` runs beside the finest level's build.
+    std::atomic<int> coarse_left{levels - 1};
     cv::parallel_for_(cv::Range(0, levels), [&](const cv::Range& range) {
         for (int k = range.start; k < range.end; ++k) {
             const int i = levels - 1 - k;
@@ -89,6 +94,8 @@ StyleModel::StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target
             level.pca = PcaProjection(level.features, params.pca_dims);
             level.index = std::make_unique<AnnIndex>(level.pca.projectRows(level.features), params.ann_eps,
                                                       params.ann_leaves);
+            if (i < levels - 1 && coarse_left.fetch_sub(1, std::memory_order_acq_rel) == 1 && with_coarse_levels)
+                with_coarse_levels(*this);
         }
     }, levels);
     build_ms_ = msSince(start);

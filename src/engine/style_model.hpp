@@ -2,6 +2,7 @@
 // luminance-remapped to the target's statistics, and per level its source vectors, their PCA and
 // the ANN index. Built once per target (per shot for video) and read-only afterwards.
 #pragma once
+#include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <stdexcept>
@@ -41,8 +42,12 @@ class StyleModel {
 public:
     // a, a_prime: BGR 8-bit, same size. The target's size fixes the working size and the number
     // of levels; its luminance statistics drive the remap. Throws InputError.
+    // with_coarse_levels, if given, runs once every level but the finest is ready (never, with
+    // one level), while the finest level's index may still be being built on another thread: it
+    // may read those levels, and a first frame's coarse levels are synthesised there meanwhile.
     StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target_size,
-               const LumaStats& target_luma, const AnalogyParams& params);
+               const LumaStats& target_luma, const AnalogyParams& params,
+               const std::function<void(const StyleModel&)>& with_coarse_levels = {});
 
     int levels() const { return static_cast<int>(levels_.size()); }
     const SourceLevel& level(int index) const { return levels_[index]; }  // 0 = coarsest
@@ -58,6 +63,7 @@ private:
 };
 
 // Levels for a target of this size under these parameters (params.levels or the default).
+// Throws InputError where the target is too small for them.
 int levelsFor(cv::Size target_size, const AnalogyParams& params);
 // The example pair's working size for a target: long side at most example_scale x the target's.
 cv::Size workingSizeFor(cv::Size example_size, cv::Size target_size, float example_scale);

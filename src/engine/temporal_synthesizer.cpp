@@ -63,20 +63,15 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
 
     const cv::Mat b_y = targetLuminance(frame);
     if (model_ && frame.size() != shot_size_) reset();
-    if (!model_) {
-        model_ = std::make_unique<StyleModel>(a_, a_prime_, frame.size(), measureLuma(b_y), params_.analogy);
-        shot_size_ = frame.size();
-        stats.build_ms = model_->buildMs();
-    }
-    const int levels = model_->levels();
     const bool first = !params_.temporal || previous_.empty();
+    const int levels = model_ ? model_->levels() : levelsFor(frame.size(), params_.analogy);
     stats.first = first;
     stats.levels.resize(levels);
 
     const Pyramid b_pyr = gaussianPyramid(b_y, levels);
     std::vector<Level> current(levels);
     cv::Mat modes;
-    for (int i = 0; i < levels; ++i) {
+    auto synthesize = [&](const StyleModel& model, int i) {
         Level& level = current[i];
         level.unfiltered = b_pyr[i];
         level.unfiltered.convertTo(level.unfiltered_u8, CV_8U);
@@ -92,15 +87,29 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
             motion = estimateMotion(level.unfiltered_u8, previous_[i].unfiltered_u8, params_.coherence.n,
                                     params_.motion_smoothness);
             stats.levels[i].motion_ms = msSince(motion_start);
-            stats.motion_ms += stats.levels[i].motion_ms;
             previous.emplace(PreviousLevel{previous_[i].unfiltered, previous_[i].filtered, previous_[i].source_map,
                                            *motion, params_.coherence});
         }
-        synthesizeLevel(model_->level(i), target, level.source_map, modes,
+        synthesizeLevel(model.level(i), target, level.source_map, modes,
                         coherenceFactor(params_.analogy.kappa, i + 1, levels), previous ? &*previous : nullptr,
                         stats.levels[i]);
-        stats.synthesis_ms += stats.levels[i].synthesis_ms;
         level.filtered = target.filtered;
+    };
+    int synthesised = 0;
+    if (!model_) {
+        // A new shot: its coarse levels are synthesised while the finest level's index is built.
+        model_ = std::make_unique<StyleModel>(a_, a_prime_, frame.size(), measureLuma(b_y), params_.analogy,
+                                              [&](const StyleModel& coarse) {
+                                                  for (; synthesised < levels - 1; ++synthesised)
+                                                      synthesize(coarse, synthesised);
+                                              });
+        shot_size_ = frame.size();
+        stats.build_ms = model_->buildMs();
+    }
+    for (; synthesised < levels; ++synthesised) synthesize(*model_, synthesised);
+    for (const LevelStats& l : stats.levels) {
+        stats.motion_ms += l.motion_ms;
+        stats.synthesis_ms += l.synthesis_ms;
     }
     result.output = composeOutput(*model_, current.back().source_map, frame, current.back().filtered,
                                   params_.analogy.color);
