@@ -76,8 +76,8 @@ struct TreeNode {
 };
 
 // FLANN keeps its tree private; its one public door is serialize(Archive&), which hands an
-// archive every member in order. This archive keeps the permutation and copies the node
-// structure, ignoring everything else.
+// archive every member in order. This archive keeps the permutation and copies the root's
+// bounding box and the node structure, ignoring everything else.
 template <typename T, typename = void>
 struct IsKdNode : std::false_type {};
 template <typename T>
@@ -85,10 +85,17 @@ struct IsKdNode<T, std::void_t<decltype(std::declval<const T&>().child1), declty
                                decltype(std::declval<const T&>().divhigh), decltype(std::declval<const T&>().right)>>
     : std::true_type {};
 
+template <typename T, typename = void>
+struct IsInterval : std::false_type {};
+template <typename T>
+struct IsInterval<T, std::void_t<decltype(std::declval<const T&>().low), decltype(std::declval<const T&>().high)>>
+    : std::true_type {};
+
 class TreeCapture : public flann::serialization::OutputArchive<TreeCapture> {
 public:
     std::vector<TreeNode> nodes;
     const std::vector<int>* permutation = nullptr;
+    std::vector<float> low, high;  // the root's bounding box, one interval per dimension
 
     TreeCapture& operator&(const std::vector<int>& v) {
         permutation = &v;
@@ -96,8 +103,14 @@ public:
     }
     template <typename T>
     TreeCapture& operator&(const T& value) {
-        if constexpr (IsKdNode<T>::value) copyNode(value);
-        else flann::serialization::Serializer<T>::save(*this, value);
+        if constexpr (IsKdNode<T>::value) {
+            copyNode(value);
+        } else if constexpr (IsInterval<T>::value) {
+            low.push_back(value.low);
+            high.push_back(value.high);
+        } else {
+            flann::serialization::Serializer<T>::save(*this, value);
+        }
         return *this;
     }
     template <typename T>
@@ -126,7 +139,7 @@ struct AnnIndex::Impl {
     int size, dims;
     float eps_factor;  // 1 + eps, as FLANN computes it
     int max_leaves;
-    std::vector<float> low, high;  // the bounding box of all points: the root's cell
+    std::vector<float> low, high;  // the bounding box of all points (FLANN's): the root's cell
     // The tree view
     std::vector<TreeNode> nodes;  // nodes[0] is the root
     std::vector<int> permutation;  // position -> row
@@ -141,17 +154,14 @@ struct AnnIndex::Impl {
         FlannIndex index(flann::Matrix<float>(const_cast<float*>(points.ptr<float>()), size, dims),
                          flann::KDTreeSingleIndexParams(kLeafSize, false));
         index.buildIndex();
-        cv::Mat low_row, high_row;
-        cv::reduce(points, low_row, 0, cv::REDUCE_MIN);
-        cv::reduce(points, high_row, 0, cv::REDUCE_MAX);
-        low.assign(low_row.begin<float>(), low_row.end<float>());
-        high.assign(high_row.begin<float>(), high_row.end<float>());
         TreeCapture capture;
         capture.nodes.reserve(2 * size);  // at most 2n - 1 nodes; a page is touched only once used
         capture & index;
-        CV_Assert(capture.permutation && !capture.nodes.empty());
+        CV_Assert(capture.permutation && !capture.nodes.empty() && static_cast<int>(capture.low.size()) == dims);
         CV_Assert(static_cast<int>(capture.permutation->size()) == size && capture.nodes[0].end == size);
         nodes = std::move(capture.nodes);
+        low = std::move(capture.low);
+        high = std::move(capture.high);
         permutation = *capture.permutation;
         position.resize(size);
         for (int k = 0; k < size; ++k) position[permutation[k]] = k;
