@@ -28,6 +28,7 @@ analogies_test(unit_tests
   unit/pca_test.cpp
   unit/huge_pages_test.cpp
   unit/ann_index_test.cpp
+  unit/style_model_test.cpp
   unit/determinism_test.cpp
   unit/motion_test.cpp
   unit/temporal_test.cpp
