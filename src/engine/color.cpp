@@ -2,8 +2,6 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "engine/huge_pages.hpp"
-
 namespace analogies {
 namespace {
 
@@ -16,7 +14,7 @@ const cv::Matx33f kBgrToYiq(0.114f, 0.587f, 0.299f,
 
 cv::Mat bgrToYiq(const cv::Mat& bgr8) {
     CV_Assert(bgr8.type() == CV_8UC3);
-    cv::Mat bgr = hugePageMat(bgr8.rows, bgr8.cols, CV_32FC3), yiq = hugePageMat(bgr8.rows, bgr8.cols, CV_32FC3);
+    cv::Mat bgr, yiq;
     bgr8.convertTo(bgr, CV_32FC3);
     cv::transform(bgr, yiq, kBgrToYiq);
     return yiq;
