@@ -14,19 +14,18 @@ Match ApproximateSearch::operator()(const float* feature, float bound, int aroun
     const int source = around < 0 ? level_.index->nearest(projected_.data(), bound)
                                   : level_.index->nearestInSubtree(projected_.data(), around, subtree_size, bound);
     if (source < 0) return {};
-    return {source, squaredDistance(feature, level_.feature(source), level_.layout.dims())};
+    return {source, level_.distanceTo(feature, source)};
 }
 
 Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::Mat& source_map, int x, int y,
                      int temporal) {
     Match best{-1, std::numeric_limits<float>::max()};
-    const int dims = level.layout.dims();
     // Where the neighbourhood is coherent its pixels propose one candidate many times: each is
     // measured once (a repeat could not win, as only a strictly nearer candidate replaces the best).
     std::array<int, kCausalOffsets.size() + 1> measured;
     int count = 0;
     if (temporal >= 0) {
-        best = {temporal, squaredDistance(feature, level.feature(temporal), dims)};
+        best = {temporal, level.distanceTo(feature, temporal)};
         measured[count++] = temporal;
     }
     for (const Offset& o : kCausalOffsets) {
@@ -39,7 +38,7 @@ Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::M
         const int candidate = cy * level.width() + cx;
         if (std::find(measured.begin(), measured.begin() + count, candidate) != measured.begin() + count) continue;
         measured[count++] = candidate;
-        const float d = squaredDistance(feature, level.feature(candidate), dims);
+        const float d = level.distanceTo(feature, candidate);
         if (d < best.distance) best = {candidate, d};
     }
     return best;

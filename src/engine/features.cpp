@@ -63,12 +63,11 @@ void FeatureLayout::gather(const LevelPlanes& planes, int x, int y, float* out) 
         }
 }
 
-cv::Mat FeatureLayout::gatherAll(const LevelPlanes& planes) const {
-    const int w = planes.unfiltered.cols, h = planes.unfiltered.rows;
-    cv::Mat vectors = hugePageMat(w * h, dims(), CV_32F);
-    cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& range) {
-        for (int y = range.start; y < range.end; ++y)
-            for (int x = 0; x < w; ++x) gather(planes, x, y, vectors.ptr<float>(y * w + x));
+cv::Mat FeatureLayout::gatherAll(const LevelPlanes& planes, int step) const {
+    const int w = planes.unfiltered.cols, pixels = w * planes.unfiltered.rows;
+    cv::Mat vectors = hugePageMat((pixels + step - 1) / step, dims(), CV_32F);
+    cv::parallel_for_(cv::Range(0, vectors.rows), [&](const cv::Range& range) {
+        for (int i = range.start; i < range.end; ++i) gather(planes, i * step % w, i * step / w, vectors.ptr<float>(i));
     });
     return vectors;
 }

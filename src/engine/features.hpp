@@ -40,8 +40,8 @@ public:
     // Writes dims() floats for pixel (x, y); pixels outside the planes read clamp-to-edge.
     void gather(const LevelPlanes& planes, int x, int y, float* out) const;
 
-    // One row per pixel, in scan-line order: the source vectors of a fully known level.
-    cv::Mat gatherAll(const LevelPlanes& planes) const;
+    // One row per `step`-th pixel, in scan-line order: source vectors of a fully known level.
+    cv::Mat gatherAll(const LevelPlanes& planes, int step = 1) const;
 
 private:
     bool has_coarser_;

@@ -81,7 +81,7 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
     source_map.create(h, w, CV_32S);
     source_map.setTo(-1);
     modes.create(h, w, CV_8U);
-    const float* a_filtered = source.filtered.ptr<float>();
+    const float* a_filtered = source.planes.filtered.ptr<float>();
     std::optional<CoherenceDegree> coherence;
     if (previous) coherence.emplace(*previous, target);
 

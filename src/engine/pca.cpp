@@ -6,25 +6,15 @@
 #include "engine/simd.hpp"
 
 namespace analogies {
-namespace {
 
-// Enough rows to estimate a 55 x 55 covariance well; a fixed stride keeps the fit deterministic.
-constexpr int kMaxFitRows = 16384;
-
-cv::Mat strideSample(const cv::Mat& rows) {
-    if (rows.rows <= kMaxFitRows) return rows;
-    const int stride = (rows.rows + kMaxFitRows - 1) / kMaxFitRows;
-    cv::Mat sample = hugePageMat((rows.rows + stride - 1) / stride, rows.cols, rows.type());
-    for (int i = 0; i < sample.rows; ++i) rows.row(i * stride).copyTo(sample.row(i));
-    return sample;
+int PcaProjection::fitStep(int rows) {
+    constexpr int kMaxFitRows = 16384;  // enough to estimate a 55 x 55 covariance well
+    return (rows + kMaxFitRows - 1) / kMaxFitRows;
 }
-
-}  // namespace
 
 PcaProjection::PcaProjection(const cv::Mat& samples, int dims) {
     CV_Assert(samples.type() == CV_32F && samples.rows > 0);
-    const cv::PCA pca(strideSample(samples), cv::noArray(), cv::PCA::DATA_AS_ROW,
-                      std::min(dims, samples.cols));
+    const cv::PCA pca(samples, cv::noArray(), cv::PCA::DATA_AS_ROW, std::min(dims, samples.cols));
     pca.mean.convertTo(mean_, CV_32F);
     pca.eigenvectors.convertTo(basis_, CV_32F);
     columns_ = cv::Mat::zeros(basis_.cols, (basis_.rows + kLanes - 1) / kLanes * kLanes, CV_32F);

@@ -10,6 +10,9 @@ public:
     PcaProjection() = default;
     // Fits on the rows of `samples` (CV_32F); keeps min(dims, samples.cols) components.
     PcaProjection(const cv::Mat& samples, int dims);
+    // Of `rows` vectors, a fit reads every fitStep(rows)-th: at most 16384 of them, and a fixed
+    // stride keeps the fit deterministic.
+    static int fitStep(int rows);
 
     int outputDims() const { return basis_.rows; }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "engine/huge_pages.hpp"
 #include "engine/pyramid.hpp"
 #include "engine/timing.hpp"
 
@@ -27,6 +28,22 @@ cv::Mat luminance(const cv::Mat& bgr8) {
     cv::Mat y;
     cv::extractChannel(bgrToYiq(bgr8), y, 0);
     return y;
+}
+
+// F_l(q) of every q, projected by the level's PCA, a row each in scan-line order. The vectors
+// themselves are gathered one at a time and not kept.
+cv::Mat projectedSourceVectors(const SourceLevel& level) {
+    const int w = level.width(), h = level.height();
+    cv::Mat projected = hugePageMat(w * h, level.pca.outputDims(), CV_32F);
+    cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& range) {
+        float vector[FeatureLayout::kFineDims + FeatureLayout::kCoarseDims];
+        for (int y = range.start; y < range.end; ++y)
+            for (int x = 0; x < w; ++x) {
+                level.layout.gather(level.planes, x, y, vector);
+                level.pca.project(vector, projected.ptr<float>(y * w + x));
+            }
+    });
+    return projected;
 }
 
 }  // namespace
@@ -76,7 +93,14 @@ StyleModel::StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target
     const Pyramid a_pyr = gaussianPyramid(a_y, levels), ap_pyr = gaussianPyramid(ap_y, levels);
 
     levels_.reserve(levels);
-    for (int i = 0; i < levels; ++i) levels_.push_back({a_pyr[i], ap_pyr[i], FeatureLayout(i > 0), {}, {}, {}});
+    for (int i = 0; i < levels; ++i) {
+        LevelPlanes planes{a_pyr[i], ap_pyr[i], {}, {}};
+        if (i > 0) {
+            planes.coarse_unfiltered = a_pyr[i - 1];
+            planes.coarse_filtered = ap_pyr[i - 1];
+        }
+        levels_.push_back({planes, FeatureLayout(i > 0), {}, {}});
+    }
     // The levels are independent, so they are built side by side, the finest (three quarters of
     // the work) first; the loops inside each build then run on its one thread. Once every
     // coarser level is ready, `with_coarse_levels` runs beside the finest level's build.
@@ -85,14 +109,10 @@ StyleModel::StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target
         for (int k = range.start; k < range.end; ++k) {
             const int i = levels - 1 - k;
             SourceLevel& level = levels_[i];
-            LevelPlanes planes{level.unfiltered, level.filtered, {}, {}};
-            if (i > 0) {
-                planes.coarse_unfiltered = levels_[i - 1].unfiltered;
-                planes.coarse_filtered = levels_[i - 1].filtered;
-            }
-            level.features = level.layout.gatherAll(planes);
-            level.pca = PcaProjection(level.features, params.pca_dims);
-            level.index = std::make_unique<AnnIndex>(level.pca.projectRows(level.features), params.ann_eps,
+            const int pixels = level.width() * level.height();
+            level.pca = PcaProjection(level.layout.gatherAll(level.planes, PcaProjection::fitStep(pixels)),
+                                      params.pca_dims);
+            level.index = std::make_unique<AnnIndex>(projectedSourceVectors(level), params.ann_eps,
                                                       params.ann_leaves);
             if (i < levels - 1 && coarse_left.fetch_sub(1, std::memory_order_acq_rel) == 1 && with_coarse_levels)
                 with_coarse_levels(*this);

@@ -1,6 +1,6 @@
 // The example pair A : A' made ready for matching one target: scaled to its working size,
-// luminance-remapped to the target's statistics, and per level its source vectors, their PCA and
-// the ANN index. Built once per target (per shot for video) and read-only afterwards.
+// luminance-remapped to the target's statistics, and per level the PCA of its source vectors and
+// the ANN index over them. Built once per target (per shot for video) and read-only afterwards.
 #pragma once
 #include <functional>
 #include <memory>
@@ -26,16 +26,22 @@ public:
 };
 
 struct SourceLevel {
-    cv::Mat unfiltered;        // A_l luminance, remapped (CV_32F)
-    cv::Mat filtered;          // A'_l luminance, remapped (CV_32F)
+    // A_l and A'_l luminance, remapped (CV_32F), and the coarser level's pair (empty at level 1)
+    LevelPlanes planes;
     FeatureLayout layout;
-    cv::Mat features;          // F_l(q) for every q of A_l, one row each in scan-line order
     PcaProjection pca;
-    std::unique_ptr<AnnIndex> index;  // over features projected by pca
+    std::unique_ptr<AnnIndex> index;  // over F_l(q) for every q of A_l, projected by pca
 
-    int width() const { return unfiltered.cols; }
-    int height() const { return unfiltered.rows; }
-    const float* feature(int source) const { return features.ptr<float>(source); }
+    int width() const { return planes.unfiltered.cols; }
+    int height() const { return planes.unfiltered.rows; }
+    // The squared distance from `vector` to F_l(source). Source vectors are gathered again from
+    // the planes when asked for, not stored: the planes stay in cache, tens of MiB of vectors
+    // would not.
+    float distanceTo(const float* vector, int source) const {
+        float gathered[FeatureLayout::kFineDims + FeatureLayout::kCoarseDims];
+        layout.gather(planes, source % width(), source / width(), gathered);
+        return squaredDistance(vector, gathered, layout.dims());
+    }
 };
 
 class StyleModel {

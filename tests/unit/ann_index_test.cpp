@@ -35,8 +35,8 @@ cv::Mat realPoints(cv::Mat& queries) {
     const SourceLevel& level = model.finest();
     // Queries: source vectors of a different image, as the synthesis would ask.
     const StyleModel other(b, gaussianBlur(b), b.size(), LumaStats{120.0, 50.0}, params);
-    queries = level.pca.projectRows(other.finest().features);
-    return level.pca.projectRows(level.features);
+    queries = level.pca.projectRows(other.finest().layout.gatherAll(other.finest().planes));
+    return level.pca.projectRows(level.layout.gatherAll(level.planes));
 }
 
 TEST(AnnIndex, ExactSearchAgreesWithBruteForce) {

@@ -15,12 +15,12 @@ cv::Mat colourTexture(cv::Size size, int seed) {
     return bgr;
 }
 
-// Whether every level coarser than the finest has its source vectors and an index over them.
+// Whether every level coarser than the finest has an index over all its source vectors.
 bool coarseLevelsReady(const StyleModel& model) {
     for (int i = 0; i + 1 < model.levels(); ++i) {
         const SourceLevel& level = model.level(i);
         const int pixels = level.width() * level.height();
-        if (!level.index || level.index->size() != pixels || level.features.rows != pixels) return false;
+        if (!level.index || level.index->size() != pixels) return false;
     }
     return true;
 }
