@@ -1,4 +1,4 @@
-// Large buffers of a style model (its source vectors and ANN leaves, tens of MiB) on transparent
+// Large buffers of a style model (its projected source vectors and ANN leaves, MiB each) on transparent
 // huge pages where the system offers them. First touching 4 KiB pages costs one page fault each,
 // and on the development machine's VM those faults were half the time of building a style.
 #pragma once
