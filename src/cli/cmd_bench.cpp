@@ -58,8 +58,9 @@ int benchImage(const std::vector<std::string>& args) {
         std::printf("%s\n", summaryRow(name, summarize(per_level[l])).c_str());
     }
     std::printf("%s\n", summaryRow("synthesis (all levels)", summarize(synthesis)).c_str());
-    std::printf("(levels 1 to %zu are synthesised while level %zu's index is built)\n", per_level.size() - 1,
-                per_level.size());
+    if (per_level.size() > 1)
+        std::printf("(levels 1 to %zu are synthesised while level %zu's index is built)\n", per_level.size() - 1,
+                    per_level.size());
     std::printf("%s\n", summaryRow("whole frame", summarize(total)).c_str());
     std::printf("coherence share %.1f %%, peak RSS %.0f MiB\n", 100.0 * last.stats.coherentShare(), peakRssMiB());
     return 0;

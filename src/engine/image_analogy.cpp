@@ -53,7 +53,6 @@ cv::Mat targetLuminance(const cv::Mat& b_bgr) {
 // synthesises the coarse levels while the finest level's index is still being built.
 AnalogyResult synthesizeImage(const cv::Mat& a, const cv::Mat& a_prime, const cv::Mat& b,
                               const AnalogyParams& params) {
-    CV_Assert(b.type() == CV_8UC3);
     TemporalParams still;
     still.analogy = params;
     TemporalSynthesizer synthesizer(a, a_prime, still);
