@@ -16,7 +16,7 @@ int benchImage(const std::vector<std::string>& args) {
                      "Times whole still-image syntheses (example pair preparation included) and prints\n"
                      "the median, min and max per stage over --runs runs.");
     addStyleOptions(parser);
-    parser.option("--b", "B.png", "target image (default: the bundled style's B.png)")
+    parser.option("--b", "B.png", "target image (default: the demo clip's first frame, recordings/demo.png)")
         .option("--size", "WxH", "target size (default 320x240)")
         .option("--example-size", "WxH", "example pair size (default: the target size)")
         .option("--runs", "N", "number of runs, 1-1000 (default 20)");
@@ -27,10 +27,9 @@ int benchImage(const std::vector<std::string>& args) {
     int ex_width = width, ex_height = height;
     if (parser.has("--example-size")) parseSize("--example-size", parser.text("--example-size"), ex_width, ex_height);
     const int runs = parser.integer("--runs", 20, 1, 1000);
-    const AnalogyParams params = readAnalogyParams(parser);
     const StylePair style = loadStyle(parser);
-    const std::string b_path = parser.has("--b") ? parser.text("--b")
-                                                 : bundledStyleDir(parser.text("--style", kDefaultStyle)) + "/B.png";
+    const AnalogyParams params = readAnalogyParams(parser, style.settings);
+    const std::string b_path = parser.text("--b", kDemoStill);
     const cv::Mat b = fitFrame(readImage(b_path), {width, height});
     const cv::Mat a = fitFrame(style.a, {ex_width, ex_height}), ap = fitFrame(style.a_prime, {ex_width, ex_height});
 

@@ -32,40 +32,42 @@ void bar(const char* what, double value, const char* relation, double limit, boo
 int benchQuality(const std::vector<std::string>& args) {
     ArgParser parser("analogies bench quality [options]",
                      "Runs the temporal method and the --independent baseline on vtest.avi (static camera, 60\n"
-                     "frames) and realshort.mp4 (handheld, 36 frames) at 320x240, with the bundled pastel style\n"
-                     "and a learned Gaussian blur (A = stills/baboon.jpg), and prints every figure beside its bar.");
+                     "frames) and realshort.mp4 (handheld, 36 frames) at 320x240, with a style (--style, default\n"
+                     "the default style) and a learned Gaussian blur (A = stills/baboon.jpg), and prints every figure beside its bar.");
     parser.option("--data", "DIR", "the shared data folder (default: ../shared/data beside the checkout)")
         .option("--clip", "NAME", "vtest, realshort or all (default all)")
-        .option("--pair", "NAME", "pastel, blur or all (default all)")
+        .option("--pair", "NAME", "style, blur or all (default all)")
         .option("--frames", "N", "frames per clip instead of 60 / 36")
         .option("--temporal-candidate", "on|off", "offer s_t-1(prev(p)) to searched pixels (default on)");
+    addStyleOptions(parser);
     addTemporalOptions(parser);
     if (!parser.parse(args)) return 0;
     const std::string data = parser.text("--data", ANALOGIES_DATA_DIR);
     const std::string clip_choice = parser.choice("--clip", {"all", "vtest", "realshort"});
-    const std::string pair_choice = parser.choice("--pair", {"all", "pastel", "blur"});
-    TemporalParams base = readTemporalParams(parser);
-    base.coherence.temporal_candidate = parser.choice("--temporal-candidate", {"on", "off"}) == "on";
+    const std::string pair_choice = parser.choice("--pair", {"all", "style", "blur"});
+    const StylePair style = loadStyle(parser);
+    TemporalParams base = readTemporalParams(parser, style.settings);
+    TemporalParams blur_base = readTemporalParams(parser);  // the learned filter takes no style's settings
+    base.coherence.temporal_candidate = blur_base.coherence.temporal_candidate =
+        parser.choice("--temporal-candidate", {"on", "off"}) == "on";
     const cv::Size size(320, 240);
-    const std::string style_dir = bundledStyleDir("pastel");
-    const cv::Mat pastel_a = readImage(style_dir + "/A.png"), pastel_ap = readImage(style_dir + "/Ap.png");
     const cv::Mat photo = fitFrame(readImage(data + "/stills/baboon.jpg"), size);
 
     for (const ClipSpec& clip : kClips) {
         if (clip_choice != "all" && clip_choice != clip.name) continue;
         const int count = parser.integer("--frames", clip.frames, 2, 10000);
         const std::vector<cv::Mat> frames = readClip(data + "/" + clip.path, count, size);
-        for (const char* pair : {"pastel", "blur"}) {
+        for (const char* pair : {"style", "blur"}) {
             if (pair_choice != "all" && pair_choice != pair) continue;
             const bool blur = std::string(pair) == "blur";
-            TemporalParams params = base;
+            TemporalParams params = blur ? blur_base : base;
             if (blur) {
                 params.analogy.kappa = 0.0f;
                 params.analogy.color = ColorMode::Luminance;
             }
             std::fprintf(stderr, "%s / %s: %zu frames, temporal and independent...\n", clip.name, pair, frames.size());
             const ClipQuality q = blur ? evaluateClip(frames, photo, gaussianBlur(photo), params, gaussianBlur)
-                                       : evaluateClip(frames, pastel_a, pastel_ap, params);
+                                       : evaluateClip(frames, style.a, style.a_prime, params);
             std::printf("%s, %s, %zu frames at 320x240 (temporal vs independent)\n", clip.name, pair, frames.size());
             std::printf("    flicker on static pixels           %.3f vs %.3f\n", q.temporal.flicker.mean_change,
                         q.independent.flicker.mean_change);

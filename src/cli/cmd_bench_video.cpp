@@ -24,8 +24,8 @@ int benchVideo(const std::vector<std::string>& args) {
     const std::string clip = parser.text("-i", std::string(ANALOGIES_DATA_DIR) + "/video/vtest.avi");
     const cv::Size size = readSize(parser, "--size", {320, 240});
     const int count = parser.integer("--frames", 100, 4, 100000);
-    const TemporalParams params = readTemporalParams(parser);
     const StylePair style = loadStyle(parser);
+    const TemporalParams params = readTemporalParams(parser, style.settings);
 
     const std::vector<cv::Mat> frames = readClip(clip, count, size);
     TemporalSynthesizer synthesizer(style.a, style.a_prime, params);

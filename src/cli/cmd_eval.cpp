@@ -1,6 +1,7 @@
 // analogies eval: the quality measures of QUALITY.md on files, as a table or JSON.
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -9,7 +10,9 @@
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
 #include "engine/motion.hpp"
+#include "engine/label_map.hpp"
 #include "eval/metrics.hpp"
+#include "eval/style_quality.hpp"
 #include "eval/video_metrics.hpp"
 #include "io/flow_io.hpp"
 #include "io/image_io.hpp"
@@ -135,17 +138,83 @@ int epe(const std::vector<std::string>& args) {
     return 0;
 }
 
+void styleBar(const char* what, double value, const char* relation, double limit, bool holds, int& missed) {
+    std::printf("  %-40s %8.3f   bar %s %-5.3g %s\n", what, value, relation, limit, holds ? "holds" : "MISSED");
+    missed += !holds;
+}
+
+int style(const std::vector<std::string>& args) {
+    ArgParser parser("analogies eval style [--style NAME|DIR | --a A --ap Ap] -i CLIP [--size WxH] [--frames N] [options]",
+                     "Runs a style over a clip (temporal and --independent) and prints the style bars: content and\n"
+                     "contrast kept (blurred luminance of B' against B), texture taken (residual histogram of B'\n"
+                     "against A', over that of B), flicker and warping error against --independent (bars meant\n"
+                     "for a static camera) and speed. A texture-by-numbers style (style.ini: labels = K) turns\n"
+                     "the clip into label maps first and measures the share of pixels that keep their label.\n"
+                     "Exit code 0 with every bar held, 3 with any missed.");
+    addStyleOptions(parser);
+    parser.option("-i", "CLIP", "real footage the style was not tuned on")
+        .option("--size", "WxH", "working size (default 320x240)")
+        .option("--frames", "N", "frames, 2-10000 (default 30)")
+        .flag("--json", "print one JSON object instead of a table");
+    addTemporalOptions(parser);
+    if (!parser.parse(args)) return 0;
+    const StylePair pair = loadStyle(parser);
+    const TemporalParams params = readTemporalParams(parser, pair.settings);
+    const cv::Size size = readSize(parser, "--size", {320, 240});
+    std::vector<cv::Mat> frames = readClip(parser.required("-i"), parser.integer("--frames", 30, 2, 10000), size);
+    if (frames.size() < 2) throw UsageError(parser.text("-i") + ": needs at least two frames");
+    std::optional<LabelClasses> classes;
+    if (pair.settings.labels) {
+        classes = fitLabelClasses(frames.front(), *pair.settings.labels);
+        for (cv::Mat& f : frames) f = labelMap(f, *classes);
+    }
+    const StyleQuality q = evaluateStyle(frames, pair.a, pair.a_prime, params, classes);
+    const bool painterly = !classes;
+    int missed = 0;
+    if (parser.has("--json")) {
+        std::printf("{\"measure\": \"style\", \"frames\": %d, \"content\": %.6g, \"contrast\": %.6g, "
+                    "\"texture_ratio\": %.6g, \"flicker_ratio\": %.6g, \"warp_ratio\": %.6g, "
+                    "\"median_frame_ms\": %.6g, \"copy_share\": %.6g",
+                    q.frames, q.content, q.contrast, q.textureRatio(), q.flicker_ratio, q.warp_ratio,
+                    q.median_frame_ms, q.copy_share);
+        if (q.own_labels) std::printf(", \"own_labels\": %.6g", *q.own_labels);
+        std::printf("}\n");
+    } else {
+        std::printf("style %s on %s, %d frames at %dx%d\n", pair.dir.empty() ? pair.a_prime_path.c_str() : pair.dir.c_str(),
+                    parser.text("-i").c_str(), q.frames, size.width, size.height);
+        if (painterly) {
+            styleBar("content kept (ZNCC, blurred Y)", q.content, ">=", StyleBars::kContentMin,
+                     q.content >= StyleBars::kContentMin, missed);
+            styleBar("contrast kept (std of blurred Y, B'/B)", q.contrast, ">=", StyleBars::kContrastMin,
+                     q.contrast >= StyleBars::kContrastMin, missed);
+            styleBar("texture taken (chi2 B'-A' / chi2 B-A')", q.textureRatio(), "<=", StyleBars::kTextureMax,
+                     q.textureRatio() <= StyleBars::kTextureMax, missed);
+        } else {
+            styleBar("own-label share (unambiguous pixels)", *q.own_labels, ">=", StyleBars::kLabelsMin,
+                     *q.own_labels >= StyleBars::kLabelsMin, missed);
+        }
+        styleBar("flicker, over --independent", q.flicker_ratio, "<=", StyleBars::kFlickerMax,
+                 q.flicker_ratio <= StyleBars::kFlickerMax, missed);
+        if (painterly)
+            styleBar("warping error, over --independent", q.warp_ratio, "<=", StyleBars::kWarpMax,
+                     q.warp_ratio <= StyleBars::kWarpMax, missed);
+        std::printf("  median %.1f ms a frame (%.1f fps), copy %.0f %%\n", q.median_frame_ms,
+                    q.median_frame_ms > 0 ? 1000.0 / q.median_frame_ms : 0.0, 100 * q.copy_share);
+    }
+    return missed ? 3 : 0;
+}
+
 }  // namespace
 
 int runEval(const std::vector<std::string>& args) {
     static const std::map<std::string, int (*)(const std::vector<std::string>&)> measures = {
-        {"flicker", flicker}, {"warp", warp}, {"psnr", psnr}, {"epe", epe}};
+        {"flicker", flicker}, {"warp", warp}, {"psnr", psnr}, {"epe", epe}, {"style", style}};
     if (args.empty() || args[0] == "--help") {
-        std::printf("usage: analogies eval flicker|warp|psnr|epe [options]   (analogies eval MEASURE --help)\n");
+        std::printf("usage: analogies eval flicker|warp|psnr|epe|style [options]   (analogies eval MEASURE --help)\n");
         return args.empty() ? 2 : 0;
     }
     const auto m = measures.find(args[0]);
-    if (m == measures.end()) throw UsageError("unknown measure '" + args[0] + "' (known: flicker, warp, psnr, epe)");
+    if (m == measures.end()) throw UsageError("unknown measure '" + args[0] + "' (known: flicker, warp, psnr, epe, style)");
     return m->second({args.begin() + 1, args.end()});
 }
 

@@ -32,10 +32,10 @@ int runImage(const std::vector<std::string>& args) {
     parser.option("--save-source-map", "map.png", "also write s: 16-bit PNG, red = x, green = y in A'");
     if (!parser.parse(args)) return 0;
     const std::string b_path = parser.required("--b"), out_path = parser.required("-o");
-    const AnalogyParams params = readAnalogyParams(parser);
     checkImageWritable(out_path);
     if (parser.has("--save-source-map")) checkImageWritable(parser.text("--save-source-map"));
     const StylePair style = loadStyle(parser);
+    const AnalogyParams params = readAnalogyParams(parser, style.settings);
     const cv::Mat b = readImage(b_path);
     requireTargetSize(b_path, b.size());
 

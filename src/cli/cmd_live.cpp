@@ -16,8 +16,6 @@
 namespace analogies::cli {
 namespace {
 
-constexpr const char* kDemoClip = ANALOGIES_SOURCE_DIR "/recordings/demo.mp4";
-
 void printStats(double seconds, const LiveStats& s, const FrameStats& frame) {
     std::printf("t=%5.1fs  in %5.1f fps  out %5.1f fps  latency %4.0f ms (p95 %4.0f)  dropped %ld  "
                 "copy %3.0f%% shortcut %3.0f%% full %3.0f%%",
@@ -103,10 +101,10 @@ int runLive(const std::vector<std::string>& args) {
     options.lock_step = parser.has("--lock-step");
     const long max_frames = parser.integer("--frames", 1 << 30, 1, 1 << 30);
     const double max_seconds = parser.number("--seconds", 1e9, 0.1, 1e9);
-    const TemporalParams params = readTemporalParams(parser);
+    const StylePair style = loadStyle(parser);
+    const TemporalParams params = readTemporalParams(parser, style.settings);
     if (parser.has("--record")) checkVideoWritable(parser.text("--record"));
     if (parser.has("--screenshot")) checkImageWritable(parser.text("--screenshot"));
-    const StylePair style = loadStyle(parser);
 
     LivePipeline pipeline(spec, style.a, style.a_prime, params, options);
     installInterruptHandler();

@@ -71,13 +71,13 @@ int runVideo(const std::vector<std::string>& args) {
         .option("--contact-sheet", "sheet.png", "four frames, input beside output, as one image");
     if (!parser.parse(args)) return 0;
     const std::string input = parser.required("-i"), output = parser.required("-o");
-    const TemporalParams params = readTemporalParams(parser);
+    const StylePair style = loadStyle(parser);
+    const TemporalParams params = readTemporalParams(parser, style.settings);
     const int max_frames = parser.integer("--frames", INT_MAX, 1, INT_MAX);
     checkVideoWritable(output);
     if (parser.has("--save-modes")) checkVideoWritable(parser.text("--save-modes"));
     if (parser.has("--stats")) checkFolderWritable(parser.text("--stats"));
     if (parser.has("--contact-sheet")) checkImageWritable(parser.text("--contact-sheet"));
-    const StylePair style = loadStyle(parser);
     VideoReader reader(input);
     const cv::Size size = readSize(parser, "--size", reader.frameSize());
     requireTargetSize(input, size);

@@ -6,11 +6,18 @@
 
 namespace analogies::cli {
 
+// The bundled demo clip, and its first frame as the demo still.
+constexpr const char* kDemoClip = ANALOGIES_SOURCE_DIR "/recordings/demo.mp4";
+constexpr const char* kDemoStill = ANALOGIES_SOURCE_DIR "/recordings/demo.png";
+
 int runImage(const std::vector<std::string>& args);
 int runVideo(const std::vector<std::string>& args);
 int runEval(const std::vector<std::string>& args);
 int runLive(const std::vector<std::string>& args);
 int runBench(const std::vector<std::string>& args);
+int runStyles(const std::vector<std::string>& args);
+int runStyle(const std::vector<std::string>& args);
+int runLabels(const std::vector<std::string>& args);
 // bench subcommands
 int benchQuality(const std::vector<std::string>& args);
 int benchVideo(const std::vector<std::string>& args);

@@ -20,6 +20,9 @@ const std::map<std::string, std::pair<Command, const char*>>& commands() {
         {"live", {analogies::cli::runLive, "stylize a camera or a file live (window or --headless), and record"}},
         {"eval", {analogies::cli::runEval, "measure quality: flicker, warp, psnr, epe"}},
         {"bench", {analogies::cli::runBench, "measure speed and quality (bench image|video|quality)"}},
+        {"styles", {analogies::cli::runStyles, "list the bundled styles"}},
+        {"style", {analogies::cli::runStyle, "make a style folder from a painting or a pair (style make)"}},
+        {"labels", {analogies::cli::runLabels, "turn a video into a label video for texture by numbers"}},
     };
     return table;
 }

@@ -8,46 +8,52 @@
 
 #include "engine/pyramid.hpp"
 #include "io/image_io.hpp"
+#include "io/style_folder.hpp"
 #include "io/video_io.hpp"
 
 namespace analogies::cli {
 namespace fs = std::filesystem;
-namespace {
 
-fs::path stylesRoot() {
+std::string stylesRoot() {
     const char* env = std::getenv("ANALOGIES_STYLES");
-    return env && *env ? fs::path(env) : fs::path(ANALOGIES_STYLES_DIR);
+    return env && *env ? env : ANALOGIES_STYLES_DIR;
 }
-
-}  // namespace
 
 void addStyleOptions(ArgParser& parser) {
     parser.option("--a", "A.png", "the unfiltered example A")
         .option("--ap", "Ap.png", "the filtered example A' (same size as A)")
-        .option("--style", "NAME", std::string("a bundled style instead of --a/--ap (default: ") + kDefaultStyle + ")");
+        .option("--style", "NAME|DIR", std::string("a bundled style (analogies styles lists them) or a style folder, "
+                                                   "instead of --a/--ap (default: ") + kDefaultStyle + ")");
 }
 
-std::string bundledStyleDir(const std::string& name) {
-    const fs::path dir = stylesRoot() / name;
-    std::error_code ec;
-    if (name.find('/') == std::string::npos && fs::exists(dir / "A.png", ec)) return dir.string();
+std::string styleDir(const std::string& name_or_path) {
+    const bool path = name_or_path.find('/') != std::string::npos || name_or_path == "." || name_or_path == "..";
+    if (path) return openStyleFolder(name_or_path).dir;
+    const std::string bundled = stylesRoot() + "/" + name_or_path;
+    if (!name_or_path.empty() && isStyleFolder(bundled)) return bundled;
+    if (!name_or_path.empty() && isStyleFolder(name_or_path)) return name_or_path;
     std::string known;
+    std::error_code ec;
     for (const auto& entry : fs::directory_iterator(stylesRoot(), ec))
-        if (fs::exists(entry.path() / "A.png", ec)) known += (known.empty() ? "" : ", ") + entry.path().filename().string();
-    throw UsageError("unknown style '" + name + "' (bundled: " + (known.empty() ? "none found" : known) + ")");
+        if (isStyleFolder(entry.path().string())) known += (known.empty() ? "" : ", ") + entry.path().filename().string();
+    throw UsageError("unknown style '" + name_or_path + "' (bundled: " + (known.empty() ? "none found" : known) +
+                     "; or give a style folder's path)");
 }
 
 StylePair loadStyle(const ArgParser& parser) {
     const bool a = parser.has("--a"), ap = parser.has("--ap");
     if (a != ap) throw UsageError("--a and --ap go together: give both, or --style NAME");
     if (a && parser.has("--style")) throw UsageError("give either --a/--ap or --style, not both");
-    std::string a_path = parser.text("--a"), ap_path = parser.text("--ap");
+    std::string a_path = parser.text("--a"), ap_path = parser.text("--ap"), dir;
+    StyleSettings settings;
     if (!a) {
-        const std::string dir = bundledStyleDir(parser.text("--style", kDefaultStyle));
-        a_path = dir + "/A.png";
-        ap_path = dir + "/Ap.png";
+        const StyleFolder folder = openStyleFolder(styleDir(parser.text("--style", kDefaultStyle)));
+        dir = folder.dir;
+        settings = folder.settings;
+        a_path = folder.aPath();
+        ap_path = folder.aPrimePath();
     }
-    StylePair pair{readImage(a_path), readImage(ap_path), a_path, ap_path};
+    StylePair pair{readImage(a_path), readImage(ap_path), a_path, ap_path, dir, settings};
     if (pair.a.size() != pair.a_prime.size())
         throw UsageError(ap_path + ": A' is " + std::to_string(pair.a_prime.cols) + "x" +
                          std::to_string(pair.a_prime.rows) + " but A (" + a_path + ") is " +
@@ -70,13 +76,16 @@ void addAnalogyOptions(ArgParser& parser) {
         .option("--threads", "N", "worker threads, 1-64 (default: all cores); the output does not depend on it");
 }
 
-AnalogyParams readAnalogyParams(const ArgParser& parser) {
-    AnalogyParams params;
+AnalogyParams readAnalogyParams(const ArgParser& parser, const StyleSettings& style) {
+    TemporalParams styled;
+    applyStyleSettings(style, styled);
+    AnalogyParams params = styled.analogy;
     params.kappa = static_cast<float>(parser.number("--kappa", params.kappa, 0.0, 100.0));
-    params.levels = parser.integer("--levels", 0, 1, kMaxLevels);
-    params.color = parser.choice("--color", {"style", "luminance"}) == "style" ? ColorMode::Style : ColorMode::Luminance;
+    params.levels = parser.integer("--levels", params.levels, 1, kMaxLevels);
+    if (parser.has("--color"))
+        params.color = parser.choice("--color", {"style", "luminance"}) == "style" ? ColorMode::Style : ColorMode::Luminance;
     params.pca_dims = parser.integer("--pca", params.pca_dims, 4, 55);
-    params.remap_luminance = parser.choice("--remap", {"on", "off"}) == "on";
+    if (parser.has("--remap")) params.remap_luminance = parser.choice("--remap", {"on", "off"}) == "on";
     params.ann_eps = static_cast<float>(parser.number("--ann-eps", params.ann_eps, 0.0, 10.0));
     params.ann_leaves = parser.integer("--ann-leaves", params.ann_leaves, 0, 1000000);
     if (parser.has("--threads")) cv::setNumThreads(parser.integer("--threads", 0, 1, 64));
@@ -92,9 +101,10 @@ void addTemporalOptions(ArgParser& parser) {
     addAnalogyOptions(parser);
 }
 
-TemporalParams readTemporalParams(const ArgParser& parser) {
+TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& style) {
     TemporalParams params;
-    params.analogy = readAnalogyParams(parser);
+    applyStyleSettings(style, params);
+    params.analogy = readAnalogyParams(parser, style);
     params.temporal = !parser.has("--independent");
     CoherenceThresholds& c = params.coherence;
     c.eps1 = static_cast<float>(parser.number("--eps1", c.eps1, 0.0, 1.01));

@@ -7,31 +7,39 @@
 #include "cli/args.hpp"
 #include "engine/params.hpp"
 #include "engine/temporal_synthesizer.hpp"
+#include "io/style_settings.hpp"
 
 namespace analogies::cli {
 
-constexpr const char* kDefaultStyle = "pastel";
+constexpr const char* kDefaultStyle = "oil";
 
 struct StylePair {
     cv::Mat a, a_prime;  // BGR 8-bit, same size
     std::string a_path, a_prime_path;
+    std::string dir;         // the style folder; empty for --a/--ap
+    StyleSettings settings;  // its style.ini; empty for --a/--ap
 };
+
+// The bundled styles' folder: $ANALOGIES_STYLES, or the source tree's styles/.
+std::string stylesRoot();
 
 // --a, --ap, --style
 void addStyleOptions(ArgParser& parser);
-// The pair named by --a/--ap, or the bundled --style (the default style when neither is given).
+// The pair named by --a/--ap, or --style (the default style when neither is given).
 StylePair loadStyle(const ArgParser& parser);
-// Folder of a bundled style; throws UsageError for an unknown name, listing the known ones.
-std::string bundledStyleDir(const std::string& name);
+// --style's folder: a bundled name, or a path to a style folder. Throws UsageError for an unknown
+// name (listing the bundled ones), IoError for a folder that is not a style.
+std::string styleDir(const std::string& name_or_path);
 
 // --kappa, --levels, --color, --remap, --pca, --threads
 void addAnalogyOptions(ArgParser& parser);
-// Reads them, and applies --threads to OpenCV's pool (output does not depend on it).
-AnalogyParams readAnalogyParams(const ArgParser& parser);
+// Reads them over the style's settings (an option given wins), and applies --threads to
+// OpenCV's pool (output does not depend on it).
+AnalogyParams readAnalogyParams(const ArgParser& parser, const StyleSettings& style = {});
 
 // --independent, --eps1, --eps2, --tau, --motion-n, and the analogy options
 void addTemporalOptions(ArgParser& parser);
-TemporalParams readTemporalParams(const ArgParser& parser);
+TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& style = {});
 
 // The largest target this tool synthesises (memory and time grow with it; example pairs are
 // scaled to their working size instead). Throws std::runtime_error naming `path` beyond it.

@@ -12,6 +12,8 @@ add_library(analogies_engine STATIC
   motion.cpp
   level_synthesis.cpp
   temporal_synthesizer.cpp
+  painting_pair.cpp
+  label_map.cpp
 )
 target_include_directories(analogies_engine PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # No fused multiply-add behind the code's back: the SIMD clones (simd.hpp) and the baseline

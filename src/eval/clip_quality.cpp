@@ -15,7 +15,8 @@ double median(std::vector<double> v) {
 }
 
 RunFigures run(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::Mat& a_prime,
-               const TemporalParams& params, const ReferenceFlow& flow, const Filter& filter) {
+               const TemporalParams& params, const ReferenceFlow& flow, const Filter& filter,
+               const FrameObserver& observe) {
     TemporalSynthesizer synthesizer(a, a_prime, params);
     std::vector<cv::Mat> outputs;
     std::vector<double> frame_ms;
@@ -29,6 +30,7 @@ RunFigures run(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::M
             for (int m = 0; m < kPixelModes; ++m) modes[m] += pixels[m];
         }
         if (filter) psnr_sum += psnrLuma(r.output, filter(frames[t]));
+        if (observe) observe(t, r);
         outputs.push_back(r.output);
     }
     RunFigures f;
@@ -58,7 +60,7 @@ double ClipQuality::warpRatio() const {
 }
 
 ClipQuality evaluateClip(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::Mat& a_prime,
-                         const TemporalParams& params, const Filter& filter) {
+                         const TemporalParams& params, const Filter& filter, const FrameObserver& observe_temporal) {
     const ReferenceFlow flow(frames);
     ClipQuality q;
     q.input_warping_error = flow.warpingError(frames);
@@ -66,8 +68,8 @@ ClipQuality evaluateClip(const std::vector<cv::Mat>& frames, const cv::Mat& a, c
     TemporalParams temporal = params, independent = params;
     temporal.temporal = true;
     independent.temporal = false;
-    q.temporal = run(frames, a, a_prime, temporal, flow, filter);
-    q.independent = run(frames, a, a_prime, independent, flow, filter);
+    q.temporal = run(frames, a, a_prime, temporal, flow, filter, observe_temporal);
+    q.independent = run(frames, a, a_prime, independent, flow, filter, {});
     return q;
 }
 

@@ -12,6 +12,8 @@
 namespace analogies {
 
 using Filter = std::function<cv::Mat(const cv::Mat&)>;
+// Sees every frame of the temporal run: its index and what the synthesizer made of it.
+using FrameObserver = std::function<void(size_t t, const FrameResult& result)>;
 
 struct RunFigures {
     Flicker flicker;
@@ -33,6 +35,7 @@ struct ClipQuality {
 // Runs both methods over `frames` (BGR 8-bit, one size). filter: the known f behind A' = f(A),
 // or empty for a painted style (fidelity is then not measured).
 ClipQuality evaluateClip(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::Mat& a_prime,
-                         const TemporalParams& params, const Filter& filter = {});
+                         const TemporalParams& params, const Filter& filter = {},
+                         const FrameObserver& observe_temporal = {});
 
 }  // namespace analogies

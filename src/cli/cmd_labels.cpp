@@ -1,0 +1,58 @@
+// analogies labels: a video (or an image) as a label map, for texture by numbers.
+#include <climits>
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "cli/progress.hpp"
+#include "engine/label_map.hpp"
+#include "io/image_io.hpp"
+#include "io/video_io.hpp"
+
+namespace analogies::cli {
+
+int runLabels(const std::vector<std::string>& args) {
+    ArgParser parser("analogies labels -i INPUT -o OUTPUT [--classes K] [--size WxH] [--frames N]",
+                     "Draws every frame as a label map: K luminance classes of equal area (fitted on the first\n"
+                     "frame, then kept, so a region keeps its label), each one grey level. The result is a B for\n"
+                     "a texture-by-numbers style (one made with analogies style make --labels K). INPUT and\n"
+                     "OUTPUT: videos, or two images.");
+    parser.option("-i", "INPUT", "the video or image").option("-o", "OUTPUT", "the label video or image")
+        .option("--classes", "K", "label classes, 2-16 (default 4; match the style's)")
+        .option("--size", "WxH", "scale frames to this size first (default: the input's)")
+        .option("--frames", "N", "stop after N frames (default: all)");
+    if (!parser.parse(args)) return 0;
+    const std::string input = parser.required("-i"), output = parser.required("-o");
+    const int classes = parser.integer("--classes", 4, 2, 16);
+    const int max_frames = parser.integer("--frames", INT_MAX, 1, INT_MAX);
+    if (cv::haveImageWriter(output) && input.find('%') == std::string::npos && cv::haveImageReader(input)) {
+        checkImageWritable(output);
+        const cv::Mat image = readImage(input);
+        const cv::Mat frame = fitFrame(image, readSize(parser, "--size", image.size()));
+        writeImage(output, labelMap(frame, fitLabelClasses(frame, classes)));
+        std::printf("%s: label map %dx%d, %d classes\n", output.c_str(), frame.cols, frame.rows, classes);
+        return 0;
+    }
+    checkVideoWritable(output);
+    VideoReader reader(input);
+    const cv::Size size = readSize(parser, "--size", reader.frameSize());
+    requireTargetSize(input, size);
+    VideoWriter writer(output, size, reader.fps());
+    ProgressLine progress("labels", max_frames == INT_MAX ? -1 : max_frames);
+    LabelClasses fitted;
+    cv::Mat frame;
+    while (writer.framesWritten() < max_frames && reader.read(frame)) {
+        const cv::Mat fitted_frame = fitFrame(frame, size);
+        if (writer.framesWritten() == 0) fitted = fitLabelClasses(fitted_frame, classes);
+        writer.write(labelMap(fitted_frame, fitted));
+        progress.update(writer.framesWritten(), "");
+    }
+    progress.finish(writer.framesWritten(), "");
+    writer.close();
+    std::printf("%s: %d label frames %dx%d, %d classes\n", output.c_str(), writer.framesWritten(), size.width,
+                size.height, classes);
+    return 0;
+}
+
+}  // namespace analogies::cli

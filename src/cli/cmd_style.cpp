@@ -1,0 +1,176 @@
+// analogies styles: the bundled styles. analogies style make: a style folder from a painting
+// (A made by smoothing it) or from a pair.
+#include <cstdio>
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/options.hpp"
+#include "engine/label_map.hpp"
+#include "engine/painting_pair.hpp"
+#include "io/image_io.hpp"
+#include "io/style_folder.hpp"
+
+namespace analogies::cli {
+namespace {
+
+constexpr int kDefaultMaxSide_px = 800;
+
+// "x,y,w,h" inside an image of `size`; throws UsageError naming what is wrong.
+cv::Rect parseCrop(const std::string& text, cv::Size size, const std::string& image_path) {
+    cv::Rect r;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%d,%d,%d,%d%c", &r.x, &r.y, &r.width, &r.height, &tail) != 4)
+        throw UsageError("--crop must be x,y,w,h in pixels, got '" + text + "'");
+    if (r.width < 16 || r.height < 16) throw UsageError("--crop must be at least 16x16, got '" + text + "'");
+    if (r.x < 0 || r.y < 0 || r.x + r.width > size.width || r.y + r.height > size.height)
+        throw UsageError("--crop " + text + " lies outside " + image_path + " (" + std::to_string(size.width) + "x" +
+                         std::to_string(size.height) + ")");
+    return r;
+}
+
+cv::Mat fitLongSide(const cv::Mat& image, int max_side) {
+    const int side = std::max(image.cols, image.rows);
+    if (side <= max_side) return image;
+    const double scale = static_cast<double>(max_side) / side;
+    cv::Mat out;
+    cv::resize(image, out, cv::Size(), scale, scale, cv::INTER_AREA);
+    return out;
+}
+
+// Settings given on the command line, in the settings file's keys.
+StyleSettings settingsFromOptions(const ArgParser& parser) {
+    std::ostringstream ini;
+    const std::pair<const char*, const char*> keys[] = {
+        {"--description", "description"}, {"--kappa", "kappa"}, {"--color", "color"},  {"--remap", "remap"},
+        {"--levels", "levels"},           {"--example-scale", "example_scale"},         {"--eps1", "eps1"},
+        {"--eps2", "eps2"},               {"--tau", "tau"},     {"--motion-n", "motion_n"}};
+    for (const auto& [option, key] : keys)
+        if (parser.has(option)) ini << key << " = " << parser.text(option) << "\n";
+    try {
+        return parseStyleSettings(ini.str(), "the command line");
+    } catch (const IoError& e) {
+        throw UsageError(e.what());
+    }
+}
+
+std::string noticeTemplate(const std::string& name, const std::string& source, const std::string& how_a) {
+    return "# " + name + "\n\n"
+           "- Artwork: (title, year)\n"
+           "- Artist: (name, and the year they died)\n"
+           "- Source: " + source + " (where the file came from)\n"
+           "- Licence: (public domain? state the basis)\n"
+           "- How A was made: " + how_a + "\n";
+}
+
+int listStyles(const std::vector<std::string>& args) {
+    ArgParser parser("analogies styles", "Lists the bundled styles (from " + stylesRoot() + "), with a line on each.");
+    if (!parser.parse(args)) return 0;
+    const std::vector<StyleFolder> styles = listStyleFolders(stylesRoot());
+    if (styles.empty()) std::printf("no styles found in %s\n", stylesRoot().c_str());
+    for (const StyleFolder& s : styles)
+        std::printf("  %-20s %s%s\n", s.name.c_str(), s.settings.description.c_str(),
+                    s.name == kDefaultStyle ? " (the default)" : "");
+    return 0;
+}
+
+int makeStyle(const std::vector<std::string>& args) {
+    ArgParser parser("analogies style make (--painting P.jpg | --a A.png --ap Ap.png) -o DIR [options]",
+                     "Writes a style folder (A.png, Ap.png, style.ini, thumb.png, NOTICE.md) that --style DIR uses.\n"
+                     "From a painting alone, A is the painting smoothed (--smooth); with --labels K it is instead\n"
+                     "the painting's label map in K classes, for texture by numbers on label videos.");
+    parser.option("--painting", "P.jpg", "the painting: A' (A is made from it)")
+        .option("--a", "A.png", "the unfiltered example, with --ap")
+        .option("--ap", "Ap.png", "the filtered example, with --a")
+        .option("-o", "DIR", "the style folder to write")
+        .flag("--force", "replace the style files of a folder that exists")
+        .option("--crop", "x,y,w,h", "use this part of the painting (or of both A and A')")
+        .option("--max-side", "N", "scale down to this long side, 64-4096 (default " +
+                                       std::to_string(kDefaultMaxSide_px) + ")")
+        .option("--smooth", "KIND", "how A is made from the painting: median (default), gaussian, bilateral, meanshift")
+        .option("--radius", "R", "the smoothing's radius in pixels, 1-50 (default 4)")
+        .option("--labels", "K", "A = the painting's label map in K luminance classes, 2-16 (texture by numbers)")
+        .option("--description", "TEXT", "the style's one line in analogies styles")
+        .option("--kappa", "K", "settings written to style.ini (each optional; see analogies video --help)")
+        .option("--color", "style|luminance", "")
+        .option("--remap", "on|off", "")
+        .option("--levels", "L", "")
+        .option("--example-scale", "S", "working size: A's long side at most S times the target's")
+        .option("--eps1", "E", "")
+        .option("--eps2", "E", "")
+        .option("--tau", "T", "")
+        .option("--motion-n", "N", "");
+    if (!parser.parse(args)) return 0;
+    const std::string dir = parser.required("-o");
+    const bool painting = parser.has("--painting");
+    if (painting == (parser.has("--a") || parser.has("--ap")))
+        throw UsageError("give either --painting P or --a A --ap Ap");
+    if (!painting && !(parser.has("--a") && parser.has("--ap"))) throw UsageError("--a and --ap go together");
+    if (!painting && (parser.has("--smooth") || parser.has("--radius") || parser.has("--labels")))
+        throw UsageError("--smooth, --radius and --labels make A from a --painting; with --a/--ap, A is given");
+    if (parser.has("--labels") && (parser.has("--smooth") || parser.has("--radius")))
+        throw UsageError("--labels makes A a label map: --smooth and --radius do not apply");
+    const int max_side = parser.integer("--max-side", kDefaultMaxSide_px, 64, 4096);
+    const int radius = parser.integer("--radius", 4, 1, 50);
+    const int labels = parser.integer("--labels", 0, 2, 16);
+    Smoothing smoothing = Smoothing::Median;
+    try {
+        if (parser.has("--smooth")) smoothing = smoothingFromName(parser.text("--smooth"));
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--smooth: ") + e.what());
+    }
+    StyleSettings settings = settingsFromOptions(parser);
+    if (labels) {
+        settings.labels = labels;
+        if (!settings.remap) settings.remap = false;  // label greys are labels, not tones to match
+    }
+    checkFolderWritable(dir);
+
+    const std::string source = painting ? parser.text("--painting") : parser.text("--ap");
+    NewStyle style;
+    style.a_prime = readImage(source);
+    cv::Mat a = painting ? cv::Mat() : readImage(parser.text("--a"));
+    if (!painting && a.size() != style.a_prime.size())
+        throw UsageError(parser.text("--ap") + ": A' differs in size from A (" + parser.text("--a") + ")");
+    if (parser.has("--crop")) {
+        const cv::Rect crop = parseCrop(parser.text("--crop"), style.a_prime.size(), source);
+        style.a_prime = style.a_prime(crop).clone();
+        if (!a.empty()) a = a(crop).clone();
+    }
+    style.a_prime = fitLongSide(style.a_prime, max_side);
+    std::string how_a;
+    if (!painting) {
+        style.a = fitLongSide(a, max_side);
+        how_a = "given (" + parser.text("--a") + ")";
+    } else if (labels) {
+        style.a = labelMap(style.a_prime, fitLabelClasses(style.a_prime, labels));
+        how_a = "the painting's label map: " + std::to_string(labels) + " luminance classes of equal area";
+    } else {
+        style.a = smoothPainting(style.a_prime, smoothing, radius);
+        how_a = "the painting smoothed: " + smoothingNames()[static_cast<int>(smoothing)] + ", radius " +
+                std::to_string(radius) + " px";
+    }
+    if (parser.has("--crop")) how_a += "; crop " + parser.text("--crop") + " of the source";
+    style.settings = settings;
+    style.notice = noticeTemplate(std::filesystem::path(dir).filename().string(), source, how_a);
+    writeStyleFolder(dir, style, parser.has("--force"));
+    std::printf("%s: style %dx%d (%s); use it with --style %s\n", dir.c_str(), style.a.cols, style.a.rows,
+                how_a.c_str(), dir.find('/') == std::string::npos ? ("./" + dir).c_str() : dir.c_str());
+    return 0;
+}
+
+}  // namespace
+
+int runStyles(const std::vector<std::string>& args) { return listStyles(args); }
+
+int runStyle(const std::vector<std::string>& args) {
+    if (args.empty() || args[0] == "--help") {
+        std::printf("usage: analogies style make [options]   (analogies style make --help)\n");
+        return args.empty() ? 2 : 0;
+    }
+    if (args[0] == "make") return makeStyle({args.begin() + 1, args.end()});
+    throw UsageError("unknown style command '" + args[0] + "' (known: make)");
+}
+
+}  // namespace analogies::cli

@@ -1,0 +1,28 @@
+// Texture by numbers (Hertzmann et al. 2001, section 4.4; the seed's flower field): a label map
+// paints each region of an image in one of a few flat tones, so that A = labels of a painting,
+// A' = the painting, and B = labels of a new scene give B' = the painting's textures laid out as
+// B's regions. The classes are luminance bands (matching reads luminance only), each drawn as
+// one grey level, evenly spaced from black to white.
+#pragma once
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace analogies {
+
+struct LabelClasses {
+    std::vector<float> thresholds;  // ascending luminance bounds between classes (count - 1)
+    int count() const { return static_cast<int>(thresholds.size()) + 1; }
+    // Class k's grey level in a label map.
+    int grey(int k) const { return count() > 1 ? (255 * k) / (count() - 1) : 0; }
+    // The class of a grey level in a label map (the nearest class grey).
+    int classOfGrey(int grey) const;
+};
+
+// Classes of equal area over the image's smoothed luminance (its quantiles). image: BGR 8-bit.
+LabelClasses fitLabelClasses(const cv::Mat& image, int classes);
+
+// The label map of an image (BGR 8-bit): smoothed so that regions are blobs, not noise, then
+// each pixel drawn as its class's grey. BGR 8-bit out, like every image the engine takes.
+cv::Mat labelMap(const cv::Mat& image, const LabelClasses& classes);
+
+}  // namespace analogies

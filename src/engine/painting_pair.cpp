@@ -1,0 +1,41 @@
+#include "engine/painting_pair.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+namespace analogies {
+
+const std::vector<std::string>& smoothingNames() {
+    static const std::vector<std::string> names = {"gaussian", "median", "bilateral", "meanshift"};
+    return names;
+}
+
+Smoothing smoothingFromName(const std::string& name) {
+    const std::vector<std::string>& names = smoothingNames();
+    for (size_t i = 0; i < names.size(); ++i)
+        if (names[i] == name) return static_cast<Smoothing>(i);
+    throw std::invalid_argument("unknown smoothing '" + name + "' (known: gaussian, median, bilateral, meanshift)");
+}
+
+cv::Mat smoothPainting(const cv::Mat& painting, Smoothing how, int radius_px) {
+    CV_Assert(painting.type() == CV_8UC3 && radius_px >= 1);
+    cv::Mat a;
+    switch (how) {
+        case Smoothing::Gaussian: cv::GaussianBlur(painting, a, cv::Size(), radius_px / 2.0); break;
+        case Smoothing::Median: cv::medianBlur(painting, a, 2 * radius_px + 1); break;
+        case Smoothing::Bilateral: {
+            // Three passes of a small filter flatten texture the way one large pass cannot,
+            // at a fraction of its cost.
+            cv::Mat pass = painting;
+            for (int i = 0; i < 3; ++i) {
+                cv::bilateralFilter(pass, a, 2 * radius_px + 1, 40.0, radius_px);
+                pass = a.clone();
+            }
+            break;
+        }
+        case Smoothing::MeanShift: cv::pyrMeanShiftFiltering(painting, a, radius_px, 30.0); break;
+    }
+    return a;
+}
+
+}  // namespace analogies

@@ -1,0 +1,25 @@
+// Example pairs from a painting alone (Image Analogies' "artistic filters", Hertzmann et al.
+// 2001, section 4.3): A' is the painting and A the same painting with its strokes smoothed away,
+// so that A : A' teaches how a plain picture becomes strokes.
+#pragma once
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace analogies {
+
+enum class Smoothing {
+    Gaussian,   // blur: softens strokes and edges alike
+    Median,     // removes strokes, keeps edges
+    Bilateral,  // edge-preserving: flattens texture inside regions, keeps their boundaries
+    MeanShift,  // flattens into regions of one colour (pyrMeanShiftFiltering)
+};
+
+// "gaussian", "median", "bilateral", "meanshift"; throws std::invalid_argument for any other.
+Smoothing smoothingFromName(const std::string& name);
+const std::vector<std::string>& smoothingNames();
+
+// A from A' = painting (BGR 8-bit). radius_px: the size of the strokes to remove.
+cv::Mat smoothPainting(const cv::Mat& painting, Smoothing how, int radius_px);
+
+}  // namespace analogies

@@ -1,0 +1,111 @@
+#include "eval/style_quality.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include "engine/style_model.hpp"
+#include "eval/clip_quality.hpp"
+#include "eval/metrics.hpp"
+
+namespace analogies {
+namespace {
+
+cv::Mat blurredLuma(const cv::Mat& bgr) {
+    cv::Mat y;
+    cv::GaussianBlur(lumaOf(bgr), y, cv::Size(), StyleBars::kBlurSigma_px);
+    return y;
+}
+
+}  // namespace
+
+double blurredContent(const cv::Mat& b, const cv::Mat& b_prime) {
+    CV_Assert(b.size() == b_prime.size());
+    cv::Mat x = blurredLuma(b), y = blurredLuma(b_prime);
+    x -= cv::mean(x)[0];
+    y -= cv::mean(y)[0];
+    const double denom = std::sqrt(x.dot(x) * y.dot(y));
+    return denom > 0 ? x.dot(y) / denom : 0.0;
+}
+
+double blurredContrast(const cv::Mat& b, const cv::Mat& b_prime) {
+    cv::Scalar mean, sd_b, sd_bp;
+    cv::meanStdDev(blurredLuma(b), mean, sd_b);
+    cv::meanStdDev(blurredLuma(b_prime), mean, sd_bp);
+    return sd_b[0] > 0 ? sd_bp[0] / sd_b[0] : 0.0;
+}
+
+TextureHistogram textureHistogram(const cv::Mat& bgr) {
+    const cv::Mat y = lumaOf(bgr);
+    cv::Mat smooth, residual;
+    cv::GaussianBlur(y, smooth, cv::Size(), 1.5);
+    cv::absdiff(y, smooth, residual);
+    TextureHistogram h{};
+    for (int r = 0; r < residual.rows; ++r) {
+        const float* row = residual.ptr<float>(r);
+        for (int c = 0; c < residual.cols; ++c) h[std::min(39, static_cast<int>(row[c]))] += 1.0;
+    }
+    for (double& bin : h) bin /= static_cast<double>(residual.total());
+    return h;
+}
+
+double chiSquare(const TextureHistogram& p, const TextureHistogram& q) {
+    double d = 0.0;
+    for (size_t i = 0; i < p.size(); ++i)
+        if (p[i] + q[i] > 0) d += (p[i] - q[i]) * (p[i] - q[i]) / (p[i] + q[i]);
+    return d;
+}
+
+double ownLabelShare(const cv::Mat& b_labels, const cv::Mat& a_labels, const cv::Mat& source_map,
+                     const LabelClasses& classes) {
+    CV_Assert(b_labels.size() == source_map.size() && source_map.type() == CV_32SC2);
+    cv::Mat b_grey, a_grey, low, high;
+    cv::cvtColor(b_labels, b_grey, cv::COLOR_BGR2GRAY);
+    cv::cvtColor(a_labels, a_grey, cv::COLOR_BGR2GRAY);
+    const cv::Mat box = cv::Mat::ones(5, 5, CV_8U);
+    cv::erode(b_grey, low, box);
+    cv::dilate(b_grey, high, box);
+    long unambiguous = 0, own = 0;
+    for (int y = 0; y < b_grey.rows; ++y)
+        for (int x = 0; x < b_grey.cols; ++x) {
+            if (low.at<uchar>(y, x) != high.at<uchar>(y, x)) continue;
+            const cv::Vec2i s = source_map.at<cv::Vec2i>(y, x);
+            ++unambiguous;
+            own += classes.classOfGrey(a_grey.at<uchar>(s[1], s[0])) == classes.classOfGrey(b_grey.at<uchar>(y, x));
+        }
+    return unambiguous ? static_cast<double>(own) / unambiguous : 0.0;
+}
+
+StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::Mat& a_prime,
+                           const TemporalParams& params, const std::optional<LabelClasses>& labels) {
+    CV_Assert(!frames.empty());
+    const TextureHistogram style_texture = textureHistogram(a_prime);
+    cv::Mat a_labels;
+    if (labels) {
+        // A at the working size the source map points into; nearest, so labels stay labels.
+        cv::resize(a, a_labels, workingSizeFor(a.size(), frames.front().size(), params.analogy.example_scale), 0, 0,
+                   cv::INTER_NEAREST);
+    }
+    StyleQuality q;
+    double own_labels = 0.0;
+    const FrameObserver observe = [&](size_t t, const FrameResult& r) {
+        q.content += blurredContent(frames[t], r.output);
+        q.contrast += blurredContrast(frames[t], r.output);
+        q.texture_output += chiSquare(textureHistogram(r.output), style_texture);
+        q.texture_input += chiSquare(textureHistogram(frames[t]), style_texture);
+        if (labels) own_labels += ownLabelShare(frames[t], a_labels, r.source_map, *labels);
+    };
+    const ClipQuality clip = evaluateClip(frames, a, a_prime, params, {}, observe);
+    const double n = static_cast<double>(frames.size());
+    q.frames = static_cast<int>(frames.size());
+    q.content /= n;
+    q.contrast /= n;
+    q.texture_output /= n;
+    q.texture_input /= n;
+    if (labels) q.own_labels = own_labels / n;
+    q.flicker_ratio = clip.flickerRatio();
+    q.warp_ratio = clip.warpRatio();
+    q.median_frame_ms = clip.temporal.median_frame_ms;
+    q.copy_share = clip.temporal.copy_share;
+    return q;
+}
+
+}  // namespace analogies

@@ -1,0 +1,65 @@
+// Does a style keep the scene and take the style? The bars of the styles issue, measured on a
+// clip at a working size: content and contrast of B' against B, texture of B' against A', the
+// temporal figures against the frame-by-frame baseline, and for texture by numbers whether each
+// pixel took its colour from a region of A' with its own label. Shared by `analogies eval style`
+// and the quality tests.
+#pragma once
+#include <array>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <vector>
+
+#include "engine/label_map.hpp"
+#include "engine/temporal_synthesizer.hpp"
+
+namespace analogies {
+
+// The bars (each figure's limit); the tests and eval style share them.
+struct StyleBars {
+    static constexpr double kContentMin = 0.80;   // ZNCC of blurred luminance, B' vs B
+    static constexpr double kContrastMin = 0.6;   // std of blurred luminance, B' over B
+    static constexpr double kTextureMax = 0.5;    // chi2(B', A') over chi2(B, A')
+    static constexpr double kFlickerMax = 0.2;    // over --independent
+    static constexpr double kWarpMax = 0.7;       // over --independent
+    static constexpr double kLabelsMin = 0.90;    // texture by numbers: own-label share
+    static constexpr double kBlurSigma_px = 3.0;  // for content and contrast
+};
+
+// Zero-mean normalised cross-correlation of the two images' luminances, Gaussian-blurred by
+// StyleBars::kBlurSigma_px: is the scene still there?
+double blurredContent(const cv::Mat& b, const cv::Mat& b_prime);
+// The standard deviation of b_prime's blurred luminance over b's: is it still visible?
+double blurredContrast(const cv::Mat& b, const cv::Mat& b_prime);
+
+using TextureHistogram = std::array<double, 40>;
+// The normalised histogram of |Y - G_1.5 * Y|, one bin per grey level, 0 to 39 (larger values
+// in the last bin): the image's fine texture, strokes and grain.
+TextureHistogram textureHistogram(const cv::Mat& bgr);
+// Chi-square distance, sum (p - q)^2 / (p + q) over the bins where p + q > 0.
+double chiSquare(const TextureHistogram& p, const TextureHistogram& q);
+
+// Share of the pixels whose whole 5x5 neighbourhood has one label (the unambiguous ones) that
+// copied a pixel of A' whose label in A is their own. b_labels: the target's label map;
+// a_labels: A's label map at the working size the source map points into; source_map: CV_32SC2.
+double ownLabelShare(const cv::Mat& b_labels, const cv::Mat& a_labels, const cv::Mat& source_map,
+                     const LabelClasses& classes);
+
+struct StyleQuality {
+    int frames = 0;
+    double content = 0.0, contrast = 0.0;  // means over frames
+    double texture_output = 0.0, texture_input = 0.0;  // chi2(B', A') and chi2(B, A'), means
+    double flicker_ratio = 0.0, warp_ratio = 0.0;
+    std::optional<double> own_labels;  // texture by numbers only
+    double median_frame_ms = 0.0;
+    double copy_share = 0.0;
+
+    double textureRatio() const { return texture_input > 0 ? texture_output / texture_input : 0.0; }
+};
+
+// Runs the temporal method and the --independent baseline over `frames` (BGR 8-bit, one size).
+// labels: the example pair is a label map (A) and its painting (A'), and `frames` are label maps
+// drawn with these classes: the own-label share is measured too.
+StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::Mat& a_prime,
+                           const TemporalParams& params, const std::optional<LabelClasses>& labels = {});
+
+}  // namespace analogies

@@ -1,0 +1,69 @@
+#include "io/style_folder.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <unistd.h>
+
+#include "io/image_io.hpp"
+
+namespace analogies {
+namespace fs = std::filesystem;
+
+bool isStyleFolder(const std::string& dir) {
+    std::error_code ec;
+    return fs::is_regular_file(fs::path(dir) / "A.png", ec) && fs::is_regular_file(fs::path(dir) / "Ap.png", ec);
+}
+
+StyleFolder openStyleFolder(const std::string& dir) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw IoError(dir + ": no such style folder");
+    if (!isStyleFolder(dir)) throw IoError(dir + ": not a style folder (it needs A.png and Ap.png)");
+    StyleFolder folder;
+    folder.dir = dir;
+    folder.name = fs::path(dir).lexically_normal().filename().string();
+    if (folder.name.empty()) folder.name = fs::path(dir).lexically_normal().parent_path().filename().string();
+    if (fs::exists(folder.settingsPath(), ec)) folder.settings = readStyleSettings(folder.settingsPath());
+    return folder;
+}
+
+std::vector<StyleFolder> listStyleFolders(const std::string& root) {
+    std::vector<std::string> dirs;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(root, ec))
+        if (isStyleFolder(entry.path().string())) dirs.push_back(entry.path().string());
+    std::sort(dirs.begin(), dirs.end());
+    std::vector<StyleFolder> folders;
+    for (const std::string& dir : dirs) folders.push_back(openStyleFolder(dir));
+    return folders;
+}
+
+cv::Mat styleThumbnail(const cv::Mat& a_prime) {
+    const double scale = 160.0 / std::max(a_prime.cols, a_prime.rows);
+    cv::Mat thumb;
+    cv::resize(a_prime, thumb, cv::Size(), scale, scale, cv::INTER_AREA);
+    return thumb;
+}
+
+void writeStyleFolder(const std::string& dir, const NewStyle& style, bool replace) {
+    std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw IoError(dir + ": exists and is not a folder");
+    if (fs::exists(dir, ec) && !replace) throw IoError(dir + ": the folder exists (--force replaces its style files)");
+    if (style.a.size() != style.a_prime.size()) throw IoError(dir + ": A and A' differ in size");
+    checkFolderWritable(dir);
+    if (!fs::exists(dir, ec) && !fs::create_directory(dir, ec))
+        throw IoError(dir + ": the folder could not be made: " + ec.message());
+    if (access(dir.c_str(), W_OK) != 0) throw IoError(dir + ": the folder is not writable");
+    const std::string base = dir + "/";
+    writeImage(base + "A.png", style.a);
+    writeImage(base + "Ap.png", style.a_prime);
+    writeImage(base + "thumb.png", styleThumbnail(style.a_prime));
+    writeTextFile(base + "style.ini", formatStyleSettings(style.settings));
+    writeTextFile(base + "NOTICE.md", style.notice);
+}
+
+void saveStyleSettings(const StyleFolder& folder, const StyleSettings& settings) {
+    writeTextFile(folder.settingsPath(), formatStyleSettings(settings));
+}
+
+}  // namespace analogies

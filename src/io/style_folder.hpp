@@ -1,0 +1,49 @@
+// A style folder: the example pair and what goes with it.
+//   A.png, Ap.png   the unfiltered and the filtered example (one size)
+//   style.ini       settings (style_settings.hpp); optional
+//   thumb.png       a small picture of A' for galleries
+//   NOTICE.md       the artwork, its artist, origin and licence, and how A was made
+#pragma once
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "io/style_settings.hpp"
+
+namespace analogies {
+
+struct StyleFolder {
+    std::string dir;   // as given, or found under the styles root
+    std::string name;  // the folder's own name
+    StyleSettings settings;
+
+    std::string aPath() const { return dir + "/A.png"; }
+    std::string aPrimePath() const { return dir + "/Ap.png"; }
+    std::string settingsPath() const { return dir + "/style.ini"; }
+    std::string thumbnailPath() const { return dir + "/thumb.png"; }
+};
+
+// True where `dir` holds an A.png and an Ap.png.
+bool isStyleFolder(const std::string& dir);
+// Reads the folder's settings; throws IoError naming what is missing or malformed.
+StyleFolder openStyleFolder(const std::string& dir);
+// The style folders directly under `root`, by name. Throws IoError for a malformed one.
+std::vector<StyleFolder> listStyleFolders(const std::string& root);
+
+// Long side 160 px, from A'.
+cv::Mat styleThumbnail(const cv::Mat& a_prime);
+
+struct NewStyle {
+    cv::Mat a, a_prime;  // BGR 8-bit, one size
+    StyleSettings settings;
+    std::string notice;  // NOTICE.md's text
+};
+
+// Writes every file of a style folder at `dir`, creating it. An existing folder is refused
+// (IoError) unless `replace`; the files are written beside their names and renamed, so a failed
+// write leaves the old files.
+void writeStyleFolder(const std::string& dir, const NewStyle& style, bool replace);
+// Rewrites only style.ini (the gallery's "save these settings").
+void saveStyleSettings(const StyleFolder& folder, const StyleSettings& settings);
+
+}  // namespace analogies
