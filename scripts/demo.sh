@@ -12,7 +12,7 @@ if [ -n "${DISPLAY:-}" ]; then
   ./build/analogies live "$@"
 else
   echo "demo: no display, running headless (see README)"
-  ./build/analogies image --style pastel --b styles/pastel/B.png -o out/demo.png
+  ./build/analogies image --b recordings/demo.png -o out/demo.png
   ./build/analogies live --headless --seconds 10 --record out/demo.mkv "$@"
   echo "demo: wrote out/demo.png and out/demo.mkv"
 fi

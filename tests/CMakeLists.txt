@@ -32,15 +32,21 @@ analogies_test(unit_tests
   unit/determinism_test.cpp
   unit/motion_test.cpp
   unit/temporal_test.cpp
+  unit/style_settings_test.cpp
+  unit/label_map_test.cpp
+  unit/style_quality_test.cpp
 )
 analogies_test(quality_tests
   quality/learned_filters_test.cpp
   quality/texture_by_numbers_test.cpp
   quality/motion_test.cpp
   quality/temporal_quality_test.cpp
+  quality/styles_test.cpp
 )
+target_compile_definitions(quality_tests PRIVATE ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 analogies_test(cli_tests support/cli_runner.cpp cli/image_command_test.cpp cli/video_command_test.cpp
-               cli/bad_input_test.cpp)
+               cli/bad_input_test.cpp
+               cli/style_command_test.cpp)
 target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                              ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_tests analogies)

@@ -90,6 +90,7 @@ int makeStyle(const std::vector<std::string>& args) {
                                        std::to_string(kDefaultMaxSide_px) + ")")
         .option("--smooth", "KIND", "how A is made from the painting: median (default), gaussian, bilateral, meanshift")
         .option("--radius", "R", "the smoothing's radius in pixels, 1-50 (default 4)")
+        .flag("--stretch", "stretch the painting's tones to black and white first (pale scans)")
         .option("--labels", "K", "A = the painting's label map in K luminance classes, 2-16 (texture by numbers)")
         .option("--description", "TEXT", "the style's one line in analogies styles")
         .option("--kappa", "K", "settings written to style.ini (each optional; see analogies video --help)")
@@ -107,8 +108,8 @@ int makeStyle(const std::vector<std::string>& args) {
     if (painting == (parser.has("--a") || parser.has("--ap")))
         throw UsageError("give either --painting P or --a A --ap Ap");
     if (!painting && !(parser.has("--a") && parser.has("--ap"))) throw UsageError("--a and --ap go together");
-    if (!painting && (parser.has("--smooth") || parser.has("--radius") || parser.has("--labels")))
-        throw UsageError("--smooth, --radius and --labels make A from a --painting; with --a/--ap, A is given");
+    if (!painting && (parser.has("--smooth") || parser.has("--radius") || parser.has("--labels") || parser.has("--stretch")))
+        throw UsageError("--smooth, --radius, --stretch and --labels make A from a --painting; with --a/--ap, A is given");
     if (parser.has("--labels") && (parser.has("--smooth") || parser.has("--radius")))
         throw UsageError("--labels makes A a label map: --smooth and --radius do not apply");
     const int max_side = parser.integer("--max-side", kDefaultMaxSide_px, 64, 4096);
@@ -139,6 +140,7 @@ int makeStyle(const std::vector<std::string>& args) {
         if (!a.empty()) a = a(crop).clone();
     }
     style.a_prime = fitLongSide(style.a_prime, max_side);
+    if (parser.has("--stretch")) style.a_prime = stretchTones(style.a_prime);
     std::string how_a;
     if (!painting) {
         style.a = fitLongSide(a, max_side);
@@ -152,6 +154,7 @@ int makeStyle(const std::vector<std::string>& args) {
                 std::to_string(radius) + " px";
     }
     if (parser.has("--crop")) how_a += "; crop " + parser.text("--crop") + " of the source";
+    if (parser.has("--stretch")) how_a += "; the painting's tones stretched to black and white (A' too)";
     style.settings = settings;
     style.notice = noticeTemplate(std::filesystem::path(dir).filename().string(), source, how_a);
     writeStyleFolder(dir, style, parser.has("--force"));

@@ -38,4 +38,20 @@ cv::Mat smoothPainting(const cv::Mat& painting, Smoothing how, int radius_px) {
     return a;
 }
 
+cv::Mat stretchTones(const cv::Mat& painting) {
+    CV_Assert(painting.type() == CV_8UC3);
+    cv::Mat grey;
+    cv::cvtColor(painting, grey, cv::COLOR_BGR2GRAY);
+    int histogram[256] = {};
+    for (auto it = grey.begin<uchar>(); it != grey.end<uchar>(); ++it) ++histogram[*it];
+    const long tail = static_cast<long>(grey.total() / 100);
+    int low = 0, high = 255;
+    for (long seen = 0; low < 255 && (seen += histogram[low]) <= tail;) ++low;
+    for (long seen = 0; high > 0 && (seen += histogram[high]) <= tail;) --high;
+    if (high <= low) return painting.clone();
+    cv::Mat stretched;
+    painting.convertTo(stretched, CV_8UC3, 255.0 / (high - low), -255.0 * low / (high - low));
+    return stretched;
+}
+
 }  // namespace analogies

@@ -28,7 +28,7 @@ int countFrames(const std::string& path) {
 }
 
 TEST_F(VideoCommand, WritesEveryFramePlayableWithStatsAndModes) {
-    const test::Outcome r = test::runCli("video --style pastel -i " + kClip + " -o " + path("out.mp4") +
+    const test::Outcome r = test::runCli("video --style oil -i " + kClip + " -o " + path("out.mp4") +
                                          " --size 80x60 --stats " + path("stats.csv") + " --save-modes " +
                                          path("modes.mkv"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -47,7 +47,7 @@ TEST_F(VideoCommand, WritesEveryFramePlayableWithStatsAndModes) {
 }
 
 TEST_F(VideoCommand, LosslessMkvAndAFrameLimit) {
-    const test::Outcome r = test::runCli("video --style pastel -i " + kClip + " -o " + path("out.mkv") +
+    const test::Outcome r = test::runCli("video --style oil -i " + kClip + " -o " + path("out.mkv") +
                                          " --size 64x48 --frames 5 --independent");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(countFrames(path("out.mkv")), 5);
@@ -56,7 +56,7 @@ TEST_F(VideoCommand, LosslessMkvAndAFrameLimit) {
 TEST_F(VideoCommand, ADiskThatFillsUpStopsTheRunAndTheFileKeepsEveryFrameWritten) {
     const std::optional<test::Outcome> r = test::runOnRamDisk(
         path("disk"), "size=1600k",
-        std::string(ANALOGIES_EXE) + " video --style pastel -i " + kClip + " --size 160x120 -o " + path("disk/out.mkv") +
+        std::string(ANALOGIES_EXE) + " video --style oil -i " + kClip + " --size 160x120 -o " + path("disk/out.mkv") +
             "; code=$?; ls -A " + path("disk") + "; cp " + path("disk/out.mkv") + " " + path("kept.mkv") + "; exit $code");
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     EXPECT_EQ(r->exit_code, 1) << r->output;
@@ -73,7 +73,7 @@ TEST_F(VideoCommand, ADiskThatFillsUpStopsTheRunAndTheFileKeepsEveryFrameWritten
 TEST_F(VideoCommand, ADiskWithNoRoomIsRefusedBeforeTheWork) {
     const std::optional<test::Outcome> r = test::runOnRamDisk(
         path("disk"), "size=512k",
-        std::string(ANALOGIES_EXE) + " video --style pastel -i " + kClip + " --size 160x120 -o " + path("disk/out.mkv") +
+        std::string(ANALOGIES_EXE) + " video --style oil -i " + kClip + " --size 160x120 -o " + path("disk/out.mkv") +
             "; code=$?; ls -A " + path("disk") + "; exit $code");
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     EXPECT_EQ(r->exit_code, 1) << r->output;
@@ -85,7 +85,7 @@ TEST_F(VideoCommand, ADiskWithNoRoomIsRefusedBeforeTheWork) {
 
 TEST_F(VideoCommand, AReadOnlyDiskIsRefusedBeforeTheWork) {
     const std::optional<test::Outcome> r = test::runOnRamDisk(
-        path("disk"), "ro", std::string(ANALOGIES_EXE) + " video --style pastel -i " + kClip + " -o " + path("disk/out.mkv"));
+        path("disk"), "ro", std::string(ANALOGIES_EXE) + " video --style oil -i " + kClip + " -o " + path("disk/out.mkv"));
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     EXPECT_EQ(r->exit_code, 1) << r->output;
     EXPECT_NE(r->output.find(path("disk/out.mkv") + ": folder " + path("disk") + " is not writable"), std::string::npos)
@@ -132,7 +132,7 @@ TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
 
 TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrame) {
     REQUIRE_SHARED_DATA();  // vtest.avi: 795 frames, far more than 4 s make at 160x120
-    const test::Outcome r = test::runCli("video --style pastel -i " + test::dataPath("video/vtest.avi") +
+    const test::Outcome r = test::runCli("video --style oil -i " + test::dataPath("video/vtest.avi") +
                                              " --size 160x120 -o " + path("cut.mp4"),
                                          "timeout --preserve-status -s INT 4");
     EXPECT_EQ(r.exit_code, 130) << r.output;

@@ -32,9 +32,10 @@ struct Style {
     cv::Mat a, a_prime;
 };
 
-Style pastel() {
-    return {cv::imread(std::string(ANALOGIES_SOURCE_DIR) + "/styles/pastel/A.png"),
-            cv::imread(std::string(ANALOGIES_SOURCE_DIR) + "/styles/pastel/Ap.png")};
+// The default bundled style.
+Style bundledStyle() {
+    return {cv::imread(std::string(ANALOGIES_SOURCE_DIR) + "/styles/oil/A.png"),
+            cv::imread(std::string(ANALOGIES_SOURCE_DIR) + "/styles/oil/Ap.png")};
 }
 
 void waitFinished(const LivePipeline& pipeline) {
@@ -86,7 +87,7 @@ TEST(MailboxTest, LockStepWaitsInsteadOfDropping) {
 
 // Lock-step replay through the live pipeline records exactly the frames the batch path makes.
 TEST_F(Pipeline, LockStepReplayRecordsWhatTheTemporalSynthesizerMakes) {
-    const Style style = pastel();
+    const Style style = bundledStyle();
     const TemporalParams params;
     LivePipeline pipeline(replay(false), style.a, style.a_prime, params, lockStep());
     pipeline.startRecording(path("live.mkv"));
@@ -112,7 +113,7 @@ TEST_F(Pipeline, LockStepReplayRecordsWhatTheTemporalSynthesizerMakes) {
 }
 
 TEST_F(Pipeline, RecordingHoldsEveryFrameSynthesisedWhileItWasOn) {
-    const Style style = pastel();
+    const Style style = bundledStyle();
     PipelineOptions options;
     options.size = kSize;
     SourceSpec spec;
@@ -136,7 +137,7 @@ TEST_F(Pipeline, RecordingHoldsEveryFrameSynthesisedWhileItWasOn) {
 }
 
 TEST_F(Pipeline, ParameterChangesReachTheNextFrames) {
-    const Style style = pastel();
+    const Style style = bundledStyle();
     LivePipeline pipeline(replay(true), style.a, style.a_prime, TemporalParams(), lockStep());
     pipeline.start();
     LiveFrame frame;
@@ -161,7 +162,7 @@ TEST_F(Pipeline, ParameterChangesReachTheNextFrames) {
 }
 
 TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
-    const Style style = pastel();
+    const Style style = bundledStyle();
     SourceSpec spec;
     spec.file = kClip;
     LivePipeline idle(spec, style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
@@ -174,7 +175,7 @@ TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
 }
 
 TEST_F(Pipeline, ASourceThatEndsCanBeReopenedAndTheRecordingGoesOn) {
-    const Style style = pastel();
+    const Style style = bundledStyle();
     // A file without looping stands in for a camera that stops returning frames.
     LivePipeline pipeline(replay(false), style.a, style.a_prime, TemporalParams(), lockStep());
     pipeline.startRecording(path("both.mkv"));

@@ -7,6 +7,8 @@
 
 #include "eval/clip_quality.hpp"
 #include "eval/known_filters.hpp"
+#include "io/image_io.hpp"
+#include "io/style_folder.hpp"
 #include "support/test_data.hpp"
 
 namespace analogies {
@@ -37,10 +39,11 @@ void print(const char* clip, const char* style, const ClipQuality& q) {
 ClipQuality paintedStyle(const Clip& clip) {
     const std::vector<cv::Mat> frames = test::loadClip(clip.path, clip.frames, kSize);
     EXPECT_EQ(static_cast<int>(frames.size()), clip.frames);
-    const cv::Mat a = cv::imread(std::string(ANALOGIES_STYLES_DIR) + "/pastel/A.png");
-    const cv::Mat ap = cv::imread(std::string(ANALOGIES_STYLES_DIR) + "/pastel/Ap.png");
-    const ClipQuality q = evaluateClip(frames, a, ap, TemporalParams());
-    print(clip.name, "pastel", q);
+    const StyleFolder style = openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/oil");
+    TemporalParams params;
+    applyStyleSettings(style.settings, params);
+    const ClipQuality q = evaluateClip(frames, readImage(style.aPath()), readImage(style.aPrimePath()), params);
+    print(clip.name, "oil", q);
     return q;
 }
 

@@ -1,0 +1,141 @@
+// Style folders on the command line: `styles`, `style make`, and --style DIR with its settings
+// under the command line's options.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "support/cli_runner.hpp"
+
+namespace analogies {
+namespace {
+namespace fs = std::filesystem;
+
+using test::Outcome;
+using test::runCli;
+
+class StyleCommand : public test::TempFolderTest {
+protected:
+    void SetUp() override {
+        TempFolderTest::SetUp();
+        cv::Mat painting(90, 120, CV_8UC3);
+        cv::randu(painting, 0, 255);
+        cv::GaussianBlur(painting, painting, cv::Size(), 1.0);
+        cv::imwrite(path("painting.png"), painting);
+        cv::Mat b(48, 64, CV_8UC3);
+        cv::randu(b, 40, 200);
+        cv::imwrite(path("b.png"), b);
+    }
+    void writeText(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
+    bool same(const std::string& x, const std::string& y) const {
+        const cv::Mat a = cv::imread(path(x)), b = cv::imread(path(y));
+        return !a.empty() && a.size() == b.size() && cv::norm(a, b, cv::NORM_INF) == 0;
+    }
+};
+
+TEST_F(StyleCommand, StylesListsEveryBundledStyleWithItsLine) {
+    const Outcome r = runCli("styles");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    for (const char* name : {"oil", "watercolour", "pen-and-ink", "woodblock", "pointillism", "ink-wash", "pastel",
+                             "texture-by-numbers"})
+        EXPECT_NE(r.output.find(std::string("  ") + name + " "), std::string::npos) << name << "\n" << r.output;
+    EXPECT_NE(r.output.find("(the default)"), std::string::npos) << r.output;
+}
+
+TEST_F(StyleCommand, MakesAFolderFromAPaintingThatStyleUses) {
+    const Outcome made = runCli("style make --painting " + path("painting.png") + " --crop 10,5,100,80 --smooth bilateral"
+                                " --radius 3 --kappa 4 --color luminance --description 'a test style' -o " + path("mine"));
+    ASSERT_EQ(made.exit_code, 0) << made.output;
+    for (const char* file : {"A.png", "Ap.png", "style.ini", "thumb.png", "NOTICE.md"})
+        EXPECT_TRUE(fs::exists(path("mine/") + file)) << file;
+    const cv::Mat a = cv::imread(path("mine/A.png")), ap = cv::imread(path("mine/Ap.png"));
+    EXPECT_EQ(a.size(), cv::Size(100, 80));
+    EXPECT_EQ(ap.size(), cv::Size(100, 80));
+    EXPECT_GT(cv::norm(a, ap, cv::NORM_L1), 0.0) << "A must be the painting smoothed, not the painting";
+    const cv::Mat painting = cv::imread(path("painting.png"));
+    EXPECT_EQ(cv::norm(ap, painting(cv::Rect(10, 5, 100, 80)), cv::NORM_INF), 0.0) << "A' is the crop itself";
+    std::ifstream ini(path("mine/style.ini"));
+    const std::string settings((std::istreambuf_iterator<char>(ini)), std::istreambuf_iterator<char>());
+    EXPECT_NE(settings.find("kappa = 4"), std::string::npos) << settings;
+    EXPECT_NE(settings.find("color = luminance"), std::string::npos) << settings;
+    EXPECT_NE(settings.find("description = a test style"), std::string::npos) << settings;
+
+    const Outcome used = runCli("image --style " + path("mine") + " --b " + path("b.png") + " -o " + path("out.png"));
+    EXPECT_EQ(used.exit_code, 0) << used.output;
+    // The folder's settings are the run's: the same as giving them on the command line.
+    ASSERT_EQ(runCli("image --a " + path("mine/A.png") + " --ap " + path("mine/Ap.png") + " --kappa 4 --color luminance"
+                     " --b " + path("b.png") + " -o " + path("given.png")).exit_code, 0);
+    EXPECT_TRUE(same("out.png", "given.png"));
+    ASSERT_EQ(runCli("image --a " + path("mine/A.png") + " --ap " + path("mine/Ap.png") + " --b " + path("b.png") +
+                     " -o " + path("plain.png")).exit_code, 0);
+    EXPECT_FALSE(same("out.png", "plain.png")) << "the settings must change the result";
+    // The command line overrides the folder.
+    ASSERT_EQ(runCli("image --style " + path("mine") + " --kappa 2 --color style --b " + path("b.png") + " -o " +
+                     path("overridden.png")).exit_code, 0);
+    EXPECT_TRUE(same("overridden.png", "plain.png"));
+}
+
+TEST_F(StyleCommand, MakesALabelStyleForTextureByNumbers) {
+    const Outcome made = runCli("style make --painting " + path("painting.png") + " --labels 3 -o " + path("tbn"));
+    ASSERT_EQ(made.exit_code, 0) << made.output;
+    const cv::Mat a = cv::imread(path("tbn/A.png"), cv::IMREAD_GRAYSCALE);
+    for (auto it = a.begin<uchar>(); it != a.end<uchar>(); ++it) ASSERT_TRUE(*it == 0 || *it == 127 || *it == 255);
+    std::ifstream ini(path("tbn/style.ini"));
+    const std::string settings((std::istreambuf_iterator<char>(ini)), std::istreambuf_iterator<char>());
+    EXPECT_NE(settings.find("labels = 3"), std::string::npos) << settings;
+    EXPECT_NE(settings.find("remap = off"), std::string::npos) << settings;
+}
+
+TEST_F(StyleCommand, BadInputGetsOneLine) {
+    writeText("not-an-image.png", "hello");
+    struct Case {
+        std::string args, message;
+        int exit_code;
+    };
+    const Case cases[] = {
+        {"--painting " + path("nosuch.jpg") + " -o " + path("s"), "nosuch.jpg: no such file", 1},
+        {"--painting " + path("not-an-image.png") + " -o " + path("s"), "not an image that can be decoded", 1},
+        {"--painting " + path("painting.png") + " --crop 50,50,100,100 -o " + path("s"), "lies outside", 2},
+        {"--painting " + path("painting.png") + " --crop 1,2,3 -o " + path("s"), "--crop must be x,y,w,h", 2},
+        {"--painting " + path("painting.png") + " --smooth sharpen -o " + path("s"), "unknown smoothing 'sharpen'", 2},
+        {"--painting " + path("painting.png") + " --kappa -3 -o " + path("s"), "kappa must be in [0, 100]", 2},
+        {"--painting " + path("painting.png") + " --a " + path("painting.png") + " -o " + path("s"), "either --painting", 2},
+        {"--painting " + path("painting.png") + " -o " + path("no/such/dir/s"), "does not exist", 1},
+    };
+    for (const Case& c : cases) {
+        const Outcome r = runCli("style make " + c.args);
+        EXPECT_EQ(r.exit_code, c.exit_code) << c.args << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+        EXPECT_FALSE(fs::exists(path("s"))) << c.args;
+    }
+}
+
+TEST_F(StyleCommand, AnExistingFolderIsKeptUnlessForced) {
+    ASSERT_EQ(runCli("style make --painting " + path("painting.png") + " -o " + path("s")).exit_code, 0);
+    const auto written = fs::last_write_time(path("s/A.png"));
+    const Outcome again = runCli("style make --painting " + path("painting.png") + " --radius 8 -o " + path("s"));
+    EXPECT_EQ(again.exit_code, 1);
+    EXPECT_NE(again.output.find("the folder exists (--force replaces"), std::string::npos) << again.output;
+    EXPECT_EQ(fs::last_write_time(path("s/A.png")), written);
+    const cv::Mat before = cv::imread(path("s/A.png"));
+    EXPECT_EQ(runCli("style make --painting " + path("painting.png") + " --radius 8 --force -o " + path("s")).exit_code, 0);
+    EXPECT_GT(cv::norm(before, cv::imread(path("s/A.png")), cv::NORM_L1), 0.0);
+}
+
+TEST_F(StyleCommand, AMalformedSettingsFileIsNamedWithItsLine) {
+    ASSERT_EQ(runCli("style make --painting " + path("painting.png") + " -o " + path("s")).exit_code, 0);
+    writeText("s/style.ini", "kappa = 3\neps2 = high\n");
+    const Outcome r = runCli("image --style " + path("s") + " --b " + path("b.png") + " -o " + path("out.png"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find("style.ini:2: eps2 must be a number, got 'high'"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.png")));
+    const Outcome missing = runCli("image --style " + path("painting.png") + " --b " + path("b.png") + " -o " + path("o.png"));
+    EXPECT_NE(missing.exit_code, 0);
+    EXPECT_NE(missing.output.find("no such style folder"), std::string::npos) << missing.output;
+}
+
+}  // namespace
+}  // namespace analogies

@@ -1,0 +1,81 @@
+// Every bundled style on real footage it was not tuned on (vtest.avi, static camera, and
+// realshort.mp4, handheld; the styles were tuned on box.mp4), at 320x240, temporal output: the
+// scene kept, the style taken, no flicker (the styles issue's bars, StyleBars). Texture by
+// numbers on a label clip of real footage: pixels keep their label.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "eval/style_quality.hpp"
+#include "io/image_io.hpp"
+#include "io/style_folder.hpp"
+#include "support/test_data.hpp"
+
+namespace analogies {
+namespace {
+
+const cv::Size kSize(320, 240);
+constexpr int kFrames = 30;
+
+StyleQuality measure(const StyleFolder& style, const std::vector<cv::Mat>& frames,
+                     const std::optional<LabelClasses>& labels = {}) {
+    TemporalParams params;
+    applyStyleSettings(style.settings, params);
+    const StyleQuality q = evaluateStyle(frames, readImage(style.aPath()), readImage(style.aPrimePath()), params, labels);
+    std::printf("%-20s content %.3f contrast %.3f texture %.3f flicker x%.3f warp x%.3f%s  %.0f ms/frame\n",
+                style.name.c_str(), q.content, q.contrast, q.textureRatio(), q.flicker_ratio, q.warp_ratio,
+                q.own_labels ? (" own labels " + std::to_string(*q.own_labels)).c_str() : "", q.median_frame_ms);
+    return q;
+}
+
+std::vector<StyleFolder> painterlyStyles() {
+    std::vector<StyleFolder> styles;
+    for (const StyleFolder& s : listStyleFolders(ANALOGIES_STYLES_DIR))
+        if (!s.settings.labels) styles.push_back(s);
+    return styles;
+}
+
+TEST(BundledStyles, AtLeastSixPainterlyStylesAndTextureByNumbers) {
+    EXPECT_GE(painterlyStyles().size(), 7u);
+    EXPECT_TRUE(openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/texture-by-numbers").settings.labels);
+}
+
+TEST(BundledStyles, KeepTheSceneAndTakeTheStyleOnAStaticCamera) {
+    REQUIRE_SHARED_DATA();
+    const std::vector<cv::Mat> frames = test::loadClip("video/vtest.avi", kFrames, kSize);
+    for (const StyleFolder& style : painterlyStyles()) {
+        const StyleQuality q = measure(style, frames);
+        EXPECT_GE(q.content, StyleBars::kContentMin) << style.name;
+        EXPECT_GE(q.contrast, StyleBars::kContrastMin) << style.name;
+        EXPECT_LE(q.textureRatio(), StyleBars::kTextureMax) << style.name;
+        EXPECT_LE(q.flicker_ratio, StyleBars::kFlickerMax) << style.name;
+        EXPECT_LE(q.warp_ratio, StyleBars::kWarpMax) << style.name;
+    }
+}
+
+TEST(BundledStyles, KeepTheSceneAndTakeTheStyleHandheld) {
+    REQUIRE_SHARED_DATA();
+    const std::vector<cv::Mat> frames = test::loadClip("video/realshort.mp4", kFrames, kSize);
+    for (const StyleFolder& style : painterlyStyles()) {
+        const StyleQuality q = measure(style, frames);
+        EXPECT_GE(q.content, StyleBars::kContentMin) << style.name;
+        EXPECT_GE(q.contrast, StyleBars::kContrastMin) << style.name;
+        EXPECT_LE(q.textureRatio(), StyleBars::kTextureMax) << style.name;
+    }
+}
+
+// tests/data/labels_vtest.mkv: vtest.avi's frames 0-29 at 320x240 through
+// `analogies labels --classes 4` (the clip is ours; the footage is OpenCV's, Apache-2.0).
+TEST(BundledStyles, TextureByNumbersKeepsEveryRegionsLabel) {
+    const StyleFolder style = openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/texture-by-numbers");
+    const std::vector<cv::Mat> frames = test::decodeVideo(ANALOGIES_SOURCE_DIR "/tests/data/labels_vtest.mkv");
+    ASSERT_EQ(frames.size(), 30u);
+    LabelClasses classes;
+    for (int k = 1; k < *style.settings.labels; ++k) classes.thresholds.push_back(static_cast<float>(k));
+    const StyleQuality q = measure(style, frames, classes);
+    EXPECT_GE(*q.own_labels, StyleBars::kLabelsMin);
+    EXPECT_LE(q.flicker_ratio, StyleBars::kFlickerMax);
+}
+
+}  // namespace
+}  // namespace analogies

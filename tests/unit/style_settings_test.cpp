@@ -1,0 +1,80 @@
+// style.ini: every key read, malformed lines named by file and line, the command line's
+// precedence left to the caller (absent keys leave parameters as they are).
+#include <gtest/gtest.h>
+
+#include "io/image_io.hpp"
+#include "io/style_settings.hpp"
+
+namespace analogies {
+namespace {
+
+TEST(StyleSettings, ReadsEveryKeyAndIgnoresComments) {
+    const StyleSettings s = parseStyleSettings(
+        "# a comment\n\ndescription = oil, thick strokes  \nkappa = 4.5\ncolor = luminance\nremap = off\n"
+        "levels = 3\nexample_scale = 2\neps1 = 0.2 # trailing comment\neps2 = 0.9\ntau = 8\nmotion_n = 3\nlabels = 5\n",
+        "style.ini");
+    EXPECT_EQ(s.description, "oil, thick strokes");
+    EXPECT_FLOAT_EQ(*s.kappa, 4.5f);
+    EXPECT_EQ(*s.color, ColorMode::Luminance);
+    EXPECT_FALSE(*s.remap);
+    EXPECT_EQ(*s.levels, 3);
+    EXPECT_FLOAT_EQ(*s.example_scale, 2.0f);
+    EXPECT_FLOAT_EQ(*s.eps1, 0.2f);
+    EXPECT_FLOAT_EQ(*s.eps2, 0.9f);
+    EXPECT_FLOAT_EQ(*s.tau, 8.0f);
+    EXPECT_EQ(*s.motion_n, 3);
+    EXPECT_EQ(*s.labels, 5);
+}
+
+TEST(StyleSettings, AbsentKeysKeepTheParameters) {
+    TemporalParams params;
+    params.analogy.kappa = 7.0f;
+    applyStyleSettings(parseStyleSettings("eps2 = 0.95\n", "style.ini"), params);
+    EXPECT_FLOAT_EQ(params.analogy.kappa, 7.0f);
+    EXPECT_FLOAT_EQ(params.coherence.eps2, 0.95f);
+    EXPECT_FLOAT_EQ(params.coherence.eps1, CoherenceThresholds().eps1);
+}
+
+TEST(StyleSettings, SavedSettingsReadBackAsTheyWere) {
+    TemporalParams params;
+    params.analogy.kappa = 3.25f;
+    params.analogy.color = ColorMode::Luminance;
+    params.coherence.eps1 = 0.15f;
+    params.coherence.n = 7;
+    const StyleSettings saved = settingsFrom(params, "tuned");
+    TemporalParams read;
+    applyStyleSettings(parseStyleSettings(formatStyleSettings(saved), "style.ini"), read);
+    EXPECT_FLOAT_EQ(read.analogy.kappa, 3.25f);
+    EXPECT_EQ(read.analogy.color, ColorMode::Luminance);
+    EXPECT_FLOAT_EQ(read.coherence.eps1, 0.15f);
+    EXPECT_EQ(read.coherence.n, 7);
+    EXPECT_EQ(parseStyleSettings(formatStyleSettings(saved), "style.ini").description, "tuned");
+}
+
+// Each malformed file gives one line that names the file, the line and the problem.
+TEST(StyleSettings, MalformedLinesAreNamed) {
+    const std::pair<const char*, const char*> cases[] = {
+        {"kappa = 2\nnot a setting\n", "style.ini:2: expected 'key = value'"},
+        {"kappa = lots\n", "style.ini:1: kappa must be a number, got 'lots'"},
+        {"\n\nkappa = -1\n", "style.ini:3: kappa must be in [0, 100], got -1"},
+        {"colour = style\n", "style.ini:1: unknown key 'colour'"},
+        {"color = sepia\n", "style.ini:1: color must be style or luminance"},
+        {"remap = yes\n", "style.ini:1: remap must be on or off"},
+        {"motion_n = 4\n", "style.ini:1: motion_n must be odd"},
+        {"levels = 2.5\n", "style.ini:1: levels must be a whole number"},
+        {"eps1 = 0.9\neps2 = 0.5\n", "style.ini: eps1 must not exceed eps2"},
+        {"tau = nan\n", "style.ini:1: tau must be a number"},
+    };
+    for (const auto& [text, message] : cases) {
+        try {
+            parseStyleSettings(text, "style.ini");
+            ADD_FAILURE() << "accepted: " << text;
+        } catch (const IoError& e) {
+            EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+            EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+        }
+    }
+}
+
+}  // namespace
+}  // namespace analogies
