@@ -16,6 +16,7 @@ add_executable(analogies
   cmd_style.cpp
   cmd_labels.cpp
   contact_sheet.cpp
+  style_sheet.cpp
   interrupt.cpp
   mode_map.cpp
   progress.cpp

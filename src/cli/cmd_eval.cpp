@@ -138,10 +138,13 @@ int epe(const std::vector<std::string>& args) {
     return 0;
 }
 
-void styleBar(const char* what, double value, const char* relation, double limit, bool holds, int& missed) {
-    std::printf("  %-40s %8.3f   bar %s %-5.3g %s\n", what, value, relation, limit, holds ? "holds" : "MISSED");
-    missed += !holds;
-}
+struct StyleBar {
+    const char* what;
+    double value;
+    bool at_least;  // the bar is a minimum (else a maximum)
+    double limit;
+    bool holds() const { return at_least ? value >= limit : value <= limit; }
+};
 
 int style(const std::vector<std::string>& args) {
     ArgParser parser("analogies eval style [--style NAME|DIR | --a A --ap Ap] -i CLIP [--size WxH] [--frames N] [options]",
@@ -169,38 +172,33 @@ int style(const std::vector<std::string>& args) {
         for (cv::Mat& f : frames) f = labelMap(f, *classes);
     }
     const StyleQuality q = evaluateStyle(frames, pair.a, pair.a_prime, params, classes);
-    const bool painterly = !classes;
-    int missed = 0;
-    if (parser.has("--json")) {
-        std::printf("{\"measure\": \"style\", \"frames\": %d, \"content\": %.6g, \"contrast\": %.6g, "
-                    "\"texture_ratio\": %.6g, \"flicker_ratio\": %.6g, \"warp_ratio\": %.6g, "
-                    "\"median_frame_ms\": %.6g, \"copy_share\": %.6g",
-                    q.frames, q.content, q.contrast, q.textureRatio(), q.flicker_ratio, q.warp_ratio,
-                    q.median_frame_ms, q.copy_share);
-        if (q.own_labels) std::printf(", \"own_labels\": %.6g", *q.own_labels);
-        std::printf("}\n");
+    std::vector<StyleBar> bars;
+    if (q.own_labels) {
+        bars.push_back({"own_labels", *q.own_labels, true, StyleBars::kLabelsMin});
     } else {
-        std::printf("style %s on %s, %d frames at %dx%d\n", pair.dir.empty() ? pair.a_prime_path.c_str() : pair.dir.c_str(),
-                    parser.text("-i").c_str(), q.frames, size.width, size.height);
-        if (painterly) {
-            styleBar("content kept (ZNCC, blurred Y)", q.content, ">=", StyleBars::kContentMin,
-                     q.content >= StyleBars::kContentMin, missed);
-            styleBar("contrast kept (std of blurred Y, B'/B)", q.contrast, ">=", StyleBars::kContrastMin,
-                     q.contrast >= StyleBars::kContrastMin, missed);
-            styleBar("texture taken (chi2 B'-A' / chi2 B-A')", q.textureRatio(), "<=", StyleBars::kTextureMax,
-                     q.textureRatio() <= StyleBars::kTextureMax, missed);
-        } else {
-            styleBar("own-label share (unambiguous pixels)", *q.own_labels, ">=", StyleBars::kLabelsMin,
-                     *q.own_labels >= StyleBars::kLabelsMin, missed);
-        }
-        styleBar("flicker, over --independent", q.flicker_ratio, "<=", StyleBars::kFlickerMax,
-                 q.flicker_ratio <= StyleBars::kFlickerMax, missed);
-        if (painterly)
-            styleBar("warping error, over --independent", q.warp_ratio, "<=", StyleBars::kWarpMax,
-                     q.warp_ratio <= StyleBars::kWarpMax, missed);
-        std::printf("  median %.1f ms a frame (%.1f fps), copy %.0f %%\n", q.median_frame_ms,
-                    q.median_frame_ms > 0 ? 1000.0 / q.median_frame_ms : 0.0, 100 * q.copy_share);
+        bars.push_back({"content", q.content, true, StyleBars::kContentMin});
+        bars.push_back({"contrast", q.contrast, true, StyleBars::kContrastMin});
+        bars.push_back({"texture_ratio", q.textureRatio(), false, StyleBars::kTextureMax});
     }
+    bars.push_back({"flicker_ratio", q.flicker_ratio, false, StyleBars::kFlickerMax});
+    if (!q.own_labels) bars.push_back({"warp_ratio", q.warp_ratio, false, StyleBars::kWarpMax});
+    int missed = 0;
+    for (const StyleBar& bar : bars) missed += !bar.holds();
+    Figures figures = {{"frames", static_cast<double>(q.frames)}};
+    for (const StyleBar& bar : bars) figures.emplace_back(bar.what, bar.value);
+    figures.insert(figures.end(), {{"median_frame_ms", q.median_frame_ms}, {"copy_share", q.copy_share},
+                                   {"bars_missed", static_cast<double>(missed)}});
+    if (parser.has("--json")) {
+        report("style", figures, true);
+        return missed ? 3 : 0;
+    }
+    std::printf("style %s on %s, %d frames at %dx%d\n", pair.dir.empty() ? pair.a_prime_path.c_str() : pair.dir.c_str(),
+                parser.text("-i").c_str(), q.frames, size.width, size.height);
+    for (const StyleBar& bar : bars)
+        std::printf("  %-16s %8.3f   bar %s %-5.3g %s\n", bar.what, bar.value, bar.at_least ? ">=" : "<=", bar.limit,
+                    bar.holds() ? "holds" : "MISSED");
+    std::printf("  median %.1f ms a frame (%.1f fps), copy %.0f %%; %d bar(s) missed\n", q.median_frame_ms,
+                q.median_frame_ms > 0 ? 1000.0 / q.median_frame_ms : 0.0, 100 * q.copy_share, missed);
     return missed ? 3 : 0;
 }
 

@@ -3,10 +3,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "cli/progress.hpp"
+#include "cli/style_sheet.hpp"
 #include "engine/label_map.hpp"
 #include "engine/painting_pair.hpp"
 #include "io/image_io.hpp"
@@ -64,14 +67,50 @@ std::string noticeTemplate(const std::string& name, const std::string& source, c
            "- How A was made: " + how_a + "\n";
 }
 
+// Every bundled style over the first `frames` frames of a clip (temporal, as `video` makes them);
+// the sheet keeps the first and the last of them.
+cv::Mat styleSheet(const std::vector<StyleFolder>& styles, const std::vector<cv::Mat>& frames) {
+    StyleSheet sheet;
+    const auto pick = [&](const std::vector<cv::Mat>& all) { return std::vector<cv::Mat>{all.front(), all.back()}; };
+    sheet.addColumn("input", pick(frames));
+    ProgressLine progress("styles", static_cast<int>(styles.size()));
+    for (size_t i = 0; i < styles.size(); ++i) {
+        const StyleFolder& style = styles[i];
+        TemporalParams params;
+        applyStyleSettings(style.settings, params);
+        TemporalSynthesizer synthesizer(readImage(style.aPath()), readImage(style.aPrimePath()), params);
+        std::optional<LabelClasses> classes;
+        if (style.settings.labels) classes = fitLabelClasses(frames.front(), *style.settings.labels);
+        std::vector<cv::Mat> outputs;
+        for (const cv::Mat& frame : frames) outputs.push_back(synthesizer.process(classes ? labelMap(frame, *classes) : frame).output);
+        sheet.addColumn(style.name, pick(outputs));
+        progress.update(static_cast<int>(i + 1), style.name);
+    }
+    progress.finish(static_cast<int>(styles.size()), "");
+    return sheet.image();
+}
+
 int listStyles(const std::vector<std::string>& args) {
-    ArgParser parser("analogies styles", "Lists the bundled styles (from " + stylesRoot() + "), with a line on each.");
+    ArgParser parser("analogies styles [--sheet OUT.png [-i CLIP] [--frames N] [--size WxH]]",
+                     "Lists the bundled styles (from " + stylesRoot() + "), with a line on each. With --sheet,\n"
+                     "runs each over a clip and writes the first and last frame through every style as one image\n"
+                     "(a texture-by-numbers style gets the clip's label maps).");
+    parser.option("--sheet", "OUT.png", "write the style sheet here")
+        .option("-i", "CLIP", "the clip for --sheet (default: the bundled demo clip)")
+        .option("--frames", "N", "frames each style runs over, 1-1000 (default 30)")
+        .option("--size", "WxH", "working size (default 320x240)");
     if (!parser.parse(args)) return 0;
+    if (parser.has("--sheet")) checkImageWritable(parser.text("--sheet"));
     const std::vector<StyleFolder> styles = listStyleFolders(stylesRoot());
     if (styles.empty()) std::printf("no styles found in %s\n", stylesRoot().c_str());
     for (const StyleFolder& s : styles)
         std::printf("  %-20s %s%s\n", s.name.c_str(), s.settings.description.c_str(),
                     s.name == kDefaultStyle ? " (the default)" : "");
+    if (!parser.has("--sheet") || styles.empty()) return 0;
+    const std::vector<cv::Mat> frames = readClip(parser.text("-i", kDemoClip), parser.integer("--frames", 30, 1, 1000),
+                                                 readSize(parser, "--size", {320, 240}));
+    writeImage(parser.text("--sheet"), styleSheet(styles, frames));
+    std::printf("%s: %zu styles, frames 0 and %zu\n", parser.text("--sheet").c_str(), styles.size(), frames.size() - 1);
     return 0;
 }
 

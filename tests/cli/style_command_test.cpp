@@ -9,6 +9,7 @@
 #include <string>
 
 #include "support/cli_runner.hpp"
+#include "support/test_data.hpp"
 
 namespace analogies {
 namespace {
@@ -135,6 +136,21 @@ TEST_F(StyleCommand, AMalformedSettingsFileIsNamedWithItsLine) {
     const Outcome missing = runCli("image --style " + path("painting.png") + " --b " + path("b.png") + " -o " + path("o.png"));
     EXPECT_NE(missing.exit_code, 0);
     EXPECT_NE(missing.output.find("no such style folder"), std::string::npos) << missing.output;
+}
+
+// eval style's exit code says whether every bar held: the bundled default holds them on a static
+// camera; a "style" whose A' is one flat grey keeps no contrast and misses.
+TEST_F(StyleCommand, EvalStyleExitsThreeWhereABarIsMissed) {
+    REQUIRE_SHARED_DATA();
+    const std::string clip = test::dataPath("video/vtest.avi");
+    const Outcome held = runCli("eval style -i " + clip + " --frames 6 --size 160x120");
+    EXPECT_EQ(held.exit_code, 0) << held.output;
+    EXPECT_NE(held.output.find("0 bar(s) missed"), std::string::npos) << held.output;
+    cv::imwrite(path("grey.png"), cv::Mat(90, 120, CV_8UC3, cv::Scalar(128, 128, 128)));
+    const Outcome missed = runCli("eval style --a " + path("painting.png") + " --ap " + path("grey.png") + " -i " + clip +
+                                  " --frames 4 --size 160x120 --json");
+    EXPECT_EQ(missed.exit_code, 3) << missed.output;
+    EXPECT_NE(missed.output.find("\"contrast\": 0,"), std::string::npos) << missed.output;
 }
 
 }  // namespace
