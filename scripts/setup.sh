@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages the build and the tests need, only those missing.
 set -euo pipefail
 packages=(cmake g++ make pkg-config libopencv-dev libflann-dev liblz4-dev libgtest-dev ffmpeg
-          libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool)
+          libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool
+          libx11-dev)  # libx11-dev: the GUI test builds an XDND drag source to drop files on the window
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -118,6 +118,8 @@ int runLive(const std::vector<std::string>& args) {
     window_options.max_seconds = max_seconds;
     window_options.a_path = style.a_path;
     window_options.a_prime_path = style.a_prime_path;
+    window_options.styles_root = stylesRoot();
+    window_options.style_dir = style.dir;
     window_options.working_width = options.size.width;
     if (parser.has("--screenshot-after")) {
         window_options.screenshot_after = parser.integer("--screenshot-after", 1, 1, 1 << 30);

@@ -33,15 +33,6 @@ cv::Rect parseCrop(const std::string& text, cv::Size size, const std::string& im
     return r;
 }
 
-cv::Mat fitLongSide(const cv::Mat& image, int max_side) {
-    const int side = std::max(image.cols, image.rows);
-    if (side <= max_side) return image;
-    const double scale = static_cast<double>(max_side) / side;
-    cv::Mat out;
-    cv::resize(image, out, cv::Size(), scale, scale, cv::INTER_AREA);
-    return out;
-}
-
 // Settings given on the command line, in the settings file's keys.
 StyleSettings settingsFromOptions(const ArgParser& parser) {
     std::ostringstream ini;
@@ -56,15 +47,6 @@ StyleSettings settingsFromOptions(const ArgParser& parser) {
     } catch (const IoError& e) {
         throw UsageError(e.what());
     }
-}
-
-std::string noticeTemplate(const std::string& name, const std::string& source, const std::string& how_a) {
-    return "# " + name + "\n\n"
-           "- Artwork: (title, year)\n"
-           "- Artist: (name, and the year they died)\n"
-           "- Source: " + source + " (where the file came from)\n"
-           "- Licence: (public domain? state the basis)\n"
-           "- How A was made: " + how_a + "\n";
 }
 
 // Every bundled style over the first `frames` frames of a clip (temporal, as `video` makes them);
@@ -195,7 +177,7 @@ int makeStyle(const std::vector<std::string>& args) {
     if (parser.has("--crop")) how_a += "; crop " + parser.text("--crop") + " of the source";
     if (parser.has("--stretch")) how_a += "; the painting's tones stretched to black and white (A' too)";
     style.settings = settings;
-    style.notice = noticeTemplate(std::filesystem::path(dir).filename().string(), source, how_a);
+    style.notice = noticeTemplate(std::filesystem::path(dir).filename().string(), source + " (where the file came from)", how_a);
     writeStyleFolder(dir, style, parser.has("--force"));
     std::printf("%s: style %dx%d (%s); use it with --style %s\n", dir.c_str(), style.a.cols, style.a.rows,
                 how_a.c_str(), dir.find('/') == std::string::npos ? ("./" + dir).c_str() : dir.c_str());

@@ -38,6 +38,15 @@ cv::Mat smoothPainting(const cv::Mat& painting, Smoothing how, int radius_px) {
     return a;
 }
 
+cv::Mat fitLongSide(const cv::Mat& image, int max_side_px) {
+    const int side = std::max(image.cols, image.rows);
+    if (side <= max_side_px) return image;
+    const double scale = static_cast<double>(max_side_px) / side;
+    cv::Mat out;
+    cv::resize(image, out, cv::Size(), scale, scale, cv::INTER_AREA);
+    return out;
+}
+
 cv::Mat stretchTones(const cv::Mat& painting) {
     CV_Assert(painting.type() == CV_8UC3);
     cv::Mat grey;

@@ -22,6 +22,9 @@ const std::vector<std::string>& smoothingNames();
 // A from A' = painting (BGR 8-bit). radius_px: the size of the strokes to remove.
 cv::Mat smoothPainting(const cv::Mat& painting, Smoothing how, int radius_px);
 
+// Scaled down (area averaging) so that its long side is at most max_side_px; as it is if smaller.
+cv::Mat fitLongSide(const cv::Mat& image, int max_side_px);
+
 // The painting with its tones stretched so that its darkest and lightest 1 % reach black and
 // white (one gain for all channels, so hues stay). A pale scan (a watercolour's paper, a faded
 // print) otherwise teaches a washed-out B', or, in luminance mode, strokes exaggerated by the

@@ -22,14 +22,14 @@ double psnrLuma(const cv::Mat& a, const cv::Mat& b) {
     return mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
 }
 
-double znccLuma(const cv::Mat& a, const cv::Mat& b) {
-    CV_Assert(a.size() == b.size());
-    cv::Mat ya = lumaOf(a), yb = lumaOf(b);
-    ya -= cv::mean(ya)[0];
-    yb -= cv::mean(yb)[0];
-    const double denom = std::sqrt(ya.dot(ya) * yb.dot(yb));
-    return denom > 0 ? ya.dot(yb) / denom : 0.0;
+double zncc(const cv::Mat& x_in, const cv::Mat& y_in) {
+    CV_Assert(x_in.size() == y_in.size() && x_in.type() == CV_32F && y_in.type() == CV_32F);
+    const cv::Mat x = x_in - cv::mean(x_in)[0], y = y_in - cv::mean(y_in)[0];
+    const double denom = std::sqrt(x.dot(x) * y.dot(y));
+    return denom > 0 ? x.dot(y) / denom : 0.0;
 }
+
+double znccLuma(const cv::Mat& a, const cv::Mat& b) { return zncc(lumaOf(a), lumaOf(b)); }
 
 double ssimLuma(const cv::Mat& a, const cv::Mat& b) {
     CV_Assert(a.size() == b.size());

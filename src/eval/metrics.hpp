@@ -10,6 +10,9 @@ cv::Mat lumaOf(const cv::Mat& bgr8);
 // PSNR in dB between the luminances of two BGR 8-bit images of one size.
 double psnrLuma(const cv::Mat& a, const cv::Mat& b);
 
+// Zero-mean normalised cross-correlation of two one-channel float images of one size, in
+// [-1, 1]; 0 where either is flat.
+double zncc(const cv::Mat& x, const cv::Mat& y);
 // Zero-mean normalised cross-correlation of the two luminances, in [-1, 1].
 double znccLuma(const cv::Mat& a, const cv::Mat& b);
 

@@ -18,12 +18,7 @@ cv::Mat blurredLuma(const cv::Mat& bgr) {
 }  // namespace
 
 double blurredContent(const cv::Mat& b, const cv::Mat& b_prime) {
-    CV_Assert(b.size() == b_prime.size());
-    cv::Mat x = blurredLuma(b), y = blurredLuma(b_prime);
-    x -= cv::mean(x)[0];
-    y -= cv::mean(y)[0];
-    const double denom = std::sqrt(x.dot(x) * y.dot(y));
-    return denom > 0 ? x.dot(y) / denom : 0.0;
+    return zncc(blurredLuma(b), blurredLuma(b_prime));
 }
 
 double blurredContrast(const cv::Mat& b, const cv::Mat& b_prime) {

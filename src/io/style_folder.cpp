@@ -45,6 +45,15 @@ cv::Mat styleThumbnail(const cv::Mat& a_prime) {
     return thumb;
 }
 
+std::string noticeTemplate(const std::string& name, const std::string& source, const std::string& how_a) {
+    return "# " + name + "\n\n"
+           "- Artwork: (title, year)\n"
+           "- Artist: (name, and the year they died)\n"
+           "- Source: " + source + "\n"
+           "- Licence: (public domain? state the basis)\n"
+           "- How A was made: " + how_a + "\n";
+}
+
 void writeStyleFolder(const std::string& dir, const NewStyle& style, bool replace) {
     std::error_code ec;
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw IoError(dir + ": exists and is not a folder");

@@ -39,6 +39,9 @@ struct NewStyle {
     std::string notice;  // NOTICE.md's text
 };
 
+// A NOTICE.md for a new style, with the blanks a maker fills in: artwork, artist, licence.
+std::string noticeTemplate(const std::string& name, const std::string& source, const std::string& how_a);
+
 // Writes every file of a style folder at `dir`, creating it. An existing folder is refused
 // (IoError) unless `replace`; the files are written beside their names and renamed, so a failed
 // write leaves the old files.

@@ -9,15 +9,19 @@
 
 #include <algorithm>
 #include <chrono>
-#include <vector>
-#include <sys/resource.h>
 #include <cstdio>
+#include <filesystem>
 #include <opencv2/imgproc.hpp>
+#include <sys/resource.h>
 #include <thread>
+#include <vector>
 
 #include "io/image_io.hpp"
 #include "ui/frame_renderer.hpp"
+#include "ui/painting_style.hpp"
 #include "ui/panels.hpp"
+#include "ui/style_gallery.hpp"
+#include "ui/thumbnails.hpp"
 
 namespace analogies::ui {
 namespace {
@@ -39,16 +43,18 @@ struct LiveWindow::Impl {
     WindowOptions options;
     GLFWwindow* window = nullptr;
     std::unique_ptr<FrameRenderer> renderer;
+    std::unique_ptr<Thumbnails> thumbnails;
     UiState state;
+    TemporalParams launch_params;  // the command line's, for what style.ini does not set
     LiveFrame shown;
     long frames_shown = 0;
     long announced_serial = 0;
     bool screenshot_requested = false, paused = false;
-    std::string pending_drop;  // a dropped A waiting for its A'
     std::vector<double> display_latencies_ms;
 
     Impl(LivePipeline& p, const WindowOptions& o) : pipeline(p), options(o) {
-        state.params = pipeline.params();
+        launch_params = pipeline.params();
+        state.params = launch_params;
         state.a_path = o.a_path;
         state.a_prime_path = o.a_prime_path;
         for (int i = 0; i < kWorkingSizeCount; ++i)
@@ -76,11 +82,14 @@ struct LiveWindow::Impl {
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         ImGui_ImplOpenGL3_Init("#version 330 core");
         renderer = std::make_unique<FrameRenderer>(ANALOGIES_SHADERS_DIR);
+        thumbnails = std::make_unique<Thumbnails>();
+        openGallery(o.styles_root, o.style_dir);
         pipeline.onPublish([] { glfwPostEmptyEvent(); });  // thread-safe: wakes the wait below
     }
 
     ~Impl() {
         renderer.reset();
+        thumbnails.reset();
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
@@ -111,36 +120,128 @@ struct LiveWindow::Impl {
                 actions.params_changed = true;
                 break;
             }
-            default: return;
+            default:
+                if (key < GLFW_KEY_1 || key > GLFW_KEY_9) return;
+                actions.choose_style = key - GLFW_KEY_1;
         }
         self.apply(actions);
     }
 
+    // One painting: a new style made of it; two files: A then A', a pair.
     static void onDrop(GLFWwindow* w, int count, const char** paths) {
         Impl& self = of(w);
-        for (int i = 0; i < count; ++i) {
-            if (self.pending_drop.empty()) {
-                self.pending_drop = paths[i];
-                self.state.message = "A: " + self.pending_drop + " - now drop A'";
-                continue;
-            }
-            self.state.a_path = self.pending_drop;
-            self.state.a_prime_path = paths[i];
-            self.pending_drop.clear();
-            UiActions actions;
+        UiActions actions;
+        if (count == 1) {
+            actions.painting = paths[0];
+        } else if (count == 2) {
+            self.state.a_path = paths[0];
+            self.state.a_prime_path = paths[1];
             actions.load_style = true;
-            self.apply(actions);
+        } else {
+            self.state.message = std::to_string(count) + " files dropped: drop one painting, or A and A' together";
+            return;
         }
+        self.apply(actions);
+    }
+
+    // The gallery: the style folders under the styles root and ./analogies-styles, and the
+    // folder it starts with where that is elsewhere.
+    void openGallery(const std::string& styles_root, const std::string& style_dir) {
+        const GalleryListing listing = listGallery({styles_root, kMadeStylesRoot});
+        for (const std::string& problem : listing.problems) noteProblem(problem);
+        for (const StyleFolder& style : listing.styles)
+            if (findCard(style.dir) < 0) addCard(style);
+        if (style_dir.empty()) return;
+        state.style_index = findCard(style_dir);
+        try {
+            if (state.style_index < 0) state.style_index = addCard(openStyleFolder(style_dir));
+        } catch (const IoError& e) {
+            noteProblem(e.what());
+        }
+    }
+
+    void noteProblem(const std::string& problem) {
+        state.style_problems.push_back(problem);
+        std::fprintf(stderr, "%s\n", problem.c_str());
+    }
+
+    int findCard(const std::string& dir) const {
+        std::error_code ec;
+        for (size_t i = 0; i < state.styles.size(); ++i)
+            if (std::filesystem::equivalent(state.styles[i].folder.dir, dir, ec)) return static_cast<int>(i);
+        return -1;
+    }
+
+    // Returns its index, or -1 (said) where its thumbnail cannot be read.
+    int addCard(const StyleFolder& style) {
+        try {
+            const cv::Mat thumbnail = readThumbnail(style);
+            state.styles.push_back({style, thumbnails->add(thumbnail), static_cast<float>(thumbnail.cols) / thumbnail.rows});
+            return static_cast<int>(state.styles.size()) - 1;
+        } catch (const IoError& e) {
+            noteProblem(e.what());
+            return -1;
+        }
+    }
+
+    void printSettings() const {
+        const CoherenceThresholds& c = state.params.coherence;
+        std::printf("settings %ld: eps1 %.2f eps2 %.2f kappa %.1f tau %.0f n %d levels %d\n", pipeline.settingsSerial(),
+                    c.eps1, c.eps2, state.params.analogy.kappa, c.tau, c.n, state.params.analogy.levels);
+        std::fflush(stdout);
+    }
+
+    // A and A', of one size. Throws IoError.
+    static std::pair<cv::Mat, cv::Mat> readPair(const std::string& a_path, const std::string& a_prime_path) {
+        cv::Mat a = readImage(a_path), a_prime = readImage(a_prime_path);
+        if (a.size() != a_prime.size())
+            throw IoError(a_prime_path + ": A' is " + std::to_string(a_prime.cols) + "x" + std::to_string(a_prime.rows) +
+                          " but A (" + a_path + ") is " + std::to_string(a.cols) + "x" + std::to_string(a.rows));
+        return {a, a_prime};
+    }
+
+    // The gallery's style `index` with its settings over the defaults. Its folder is read again,
+    // so that an edited style.ini counts. Throws IoError.
+    void chooseStyle(int index) {
+        if (index >= static_cast<int>(state.styles.size())) {
+            state.message = "no style " + std::to_string(index + 1) + ": the gallery has " +
+                            std::to_string(state.styles.size());
+            return;
+        }
+        StyleCard& card = state.styles[index];
+        card.folder = openStyleFolder(card.folder.dir);
+        auto [a, a_prime] = readPair(card.folder.aPath(), card.folder.aPrimePath());
+        state.params = styleParams(card.folder.settings, launch_params);
+        pipeline.setParams(state.params);  // first: the new style starts with them
+        pipeline.setStyle(std::move(a), std::move(a_prime));
+        state.a_path = card.folder.aPath();
+        state.a_prime_path = card.folder.aPrimePath();
+        state.style_index = index;
+        printSettings();
+        std::printf("style %d: %s (%s)\n", index + 1, card.folder.name.c_str(), card.folder.dir.c_str());
+        std::fflush(stdout);
+        const StyleSettings& settings = card.folder.settings;
+        state.message = "style " + card.folder.name + (settings.description.empty() ? "" : ": " + settings.description);
+        if (settings.labels) state.message += " (it paints label maps: show it a label video, analogies labels)";
+    }
+
+    void saveSettingsToStyle() {
+        if (state.style_index < 0) {
+            state.message = "this pair is no style folder: nothing to save the settings to";
+            return;
+        }
+        StyleCard& card = state.styles[state.style_index];
+        StyleSettings settings = settingsFrom(state.params, card.folder.settings.description);
+        settings.labels = card.folder.settings.labels;  // what A is, not a slider
+        saveStyleSettings(card.folder, settings);
+        card.folder.settings = settings;
+        state.message = "saved these settings to " + card.folder.settingsPath();
     }
 
     void apply(const UiActions& actions) {
         if (actions.params_changed) {
             pipeline.setParams(state.params);
-            const CoherenceThresholds& c = state.params.coherence;
-            std::printf("settings %ld: eps1 %.2f eps2 %.2f kappa %.1f tau %.0f n %d levels %d\n",
-                        pipeline.settingsSerial(), c.eps1, c.eps2, state.params.analogy.kappa, c.tau, c.n,
-                        state.params.analogy.levels);
-            std::fflush(stdout);
+            printSettings();
         }
         if (actions.size_changed)
             pipeline.setSize({kWorkingSizes[state.size_index][0], kWorkingSizes[state.size_index][1]});
@@ -162,9 +263,19 @@ struct LiveWindow::Impl {
                 }
             }
             if (actions.load_style) {
-                pipeline.setStyle(readImage(state.a_path), readImage(state.a_prime_path));
+                auto [a, a_prime] = readPair(state.a_path, state.a_prime_path);
+                pipeline.setStyle(std::move(a), std::move(a_prime));
+                state.style_index = -1;
                 state.message = "style: " + state.a_path + " : " + state.a_prime_path;
+                std::printf("%s\n", state.message.c_str());
+                std::fflush(stdout);
             }
+            if (!actions.painting.empty()) {
+                const int index = addCard(openStyleFolder(makePaintingStyle(actions.painting, kMadeStylesRoot)));
+                if (index >= 0) chooseStyle(index);
+            }
+            if (actions.choose_style >= 0) chooseStyle(actions.choose_style);
+            if (actions.save_style_settings) saveSettingsToStyle();
             if (actions.reopen) {
                 pipeline.reopenSource();
                 state.message = "source reopened";
@@ -177,6 +288,7 @@ struct LiveWindow::Impl {
             }
         } catch (const std::exception& e) {
             state.message = e.what();
+            std::fprintf(stderr, "%s\n", e.what());
         }
     }
 
@@ -240,6 +352,7 @@ struct LiveWindow::Impl {
             UiActions actions;
             ShowStatsPanel(state, live, shown.stats, actions);
             ShowControlsPanel(state, live, actions);
+            ShowStylesPanel(state, actions);
             apply(actions);
             ImGui::Render();
 

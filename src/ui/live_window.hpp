@@ -13,6 +13,8 @@ struct WindowOptions {
     long max_frames = 1L << 30;   // close after this many frames shown
     double max_seconds = 1e9;
     std::string a_path, a_prime_path;
+    std::string styles_root;      // the gallery: the style folders under it, then under ./analogies-styles
+    std::string style_dir;        // the style folder it starts with; empty for --a/--ap
     int working_width = 320;      // the size the working-size control starts at
     std::string screenshot_path;  // with screenshot_after: one screenshot, then go on
     long screenshot_after = -1;   // frames shown

@@ -1,5 +1,6 @@
 #include "ui/panels.hpp"
 
+#include <cstdint>
 #include <imgui.h>
 #include <vector>
 
@@ -21,6 +22,21 @@ bool inputPath(const char* label, std::string& path) {
     const bool changed = ImGui::InputText(label, buffer, sizeof buffer);
     if (changed) path = buffer;
     return changed;
+}
+
+constexpr float kThumbWidth = 56.0f, kThumbHeight = 42.0f, kThumbPadding = 2.0f, kThumbSpacing = 4.0f;
+
+// The centre of a thumbnail of `aspect` (width / height) that fills the gallery's 4:3 box.
+void cropToBox(float aspect, ImVec2& uv0, ImVec2& uv1) {
+    const float box = kThumbWidth / kThumbHeight;
+    const float keep = aspect > box ? box / aspect : aspect / box;
+    uv0 = aspect > box ? ImVec2((1 - keep) / 2, 0) : ImVec2(0, (1 - keep) / 2);
+    uv1 = aspect > box ? ImVec2((1 + keep) / 2, 1) : ImVec2(1, (1 + keep) / 2);
+}
+
+std::string styleLine(int index, const StyleFolder& style) {
+    const std::string& about = style.settings.description;
+    return std::to_string(index + 1) + ": " + style.name + (about.empty() ? "" : " - " + about);
 }
 
 }  // namespace
@@ -92,6 +108,52 @@ void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions
     ImGui::SliderFloat("mode overlay", &state.overlay, 0.0f, 1.0f, "%.2f");
     ImGui::Checkbox("input beside output", &state.side_by_side);
     if (!state.message.empty()) ImGui::TextWrapped("%s", state.message.c_str());
+    ImGui::End();
+}
+
+void ShowStylesPanel(const UiState& state, UiActions& actions) {
+    ImGui::SetNextWindowPos(ImVec2(968, 500), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(302, 210), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Styles");
+    const bool from_folder = state.style_index >= 0;
+    if (from_folder) {
+        const StyleCard& current = state.styles[state.style_index];
+        ImGui::Text("%d: %s", state.style_index + 1, current.folder.name.c_str());
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", styleLine(state.style_index, current.folder).c_str());
+    } else {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("this pair (--a/--ap, or dropped) is no style folder: nothing to save to");
+        ImGui::PopStyleColor();
+    }
+    ImGui::BeginDisabled(!from_folder);
+    actions.save_style_settings |= ImGui::Button("save these settings to the style");
+    ImGui::EndDisabled();
+    ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(kThumbSpacing, kThumbSpacing));
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    const int count = static_cast<int>(state.styles.size());
+    for (int i = 0; i < count; ++i) {
+        const StyleCard& card = state.styles[i];
+        ImVec2 uv0, uv1;
+        cropToBox(card.aspect, uv0, uv1);
+        ImGui::PushID(i);
+        ImGui::PushStyleColor(ImGuiCol_Button, i == state.style_index ? ImVec4(1.0f, 0.6f, 0.1f, 1.0f) : ImVec4(0, 0, 0, 0));
+        if (ImGui::ImageButton(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(card.texture)),
+                               ImVec2(kThumbWidth, kThumbHeight), uv0, uv1, static_cast<int>(kThumbPadding)))
+            actions.choose_style = i;
+        ImGui::PopStyleColor();
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%s\n%s", styleLine(i, card.folder).c_str(), card.folder.dir.c_str());
+        ImGui::PopID();
+        const float next_right = ImGui::GetItemRectMax().x + kThumbSpacing + kThumbWidth + 2 * kThumbPadding;
+        if (i + 1 < count && next_right <= right) ImGui::SameLine();
+    }
+    ImGui::PopStyleVar();
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("keys 1-9 pick; drop a painting: a new style, A and A' at once: a pair");
+    ImGui::PopStyleColor();
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.3f, 0.3f, 1));
+    for (const std::string& problem : state.style_problems) ImGui::TextWrapped("%s", problem.c_str());
+    ImGui::PopStyleColor();
     ImGui::End();
 }
 

@@ -3,11 +3,20 @@
 #pragma once
 #include <deque>
 #include <string>
+#include <vector>
 
 #include "engine/temporal_synthesizer.hpp"
+#include "io/style_folder.hpp"
 #include "video/live_pipeline.hpp"
 
 namespace analogies::ui {
+
+// One style of the gallery: its folder and its thumbnail's texture (Thumbnails).
+struct StyleCard {
+    StyleFolder folder;
+    unsigned texture = 0;
+    float aspect = 1.0f;  // the thumbnail's width / height
+};
 
 struct UiState {
     TemporalParams params;           // what the sliders show; sent to the pipeline on change
@@ -16,6 +25,9 @@ struct UiState {
     float overlay = 0.0f;            // mode colours over the output, 0-1
     std::string a_path, a_prime_path, record_path = "recordings/live.mkv";
     std::string message;             // the last action's outcome, shown in the controls
+    std::vector<StyleCard> styles;   // the gallery, in the order keys 1-9 pick
+    int style_index = -1;            // into styles; -1: a pair that is no style folder
+    std::vector<std::string> style_problems;  // folders left out of the gallery, one line each
     std::deque<float> output_fps, latency_ms;  // short histories for PlotLines
     double display_latency_ms = 0.0;
 };
@@ -27,9 +39,13 @@ extern const int kWorkingSizes[kWorkingSizeCount][2];
 struct UiActions {
     bool params_changed = false, size_changed = false, reset = false, toggle_pause = false, step = false;
     bool toggle_record = false, load_style = false, use_frame_as_a = false, screenshot = false, reopen = false;
+    bool save_style_settings = false;
+    int choose_style = -1;  // into UiState::styles
+    std::string painting;   // dropped: make a style of it
 };
 
 void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStats& frame, UiActions& actions);
 void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions);
+void ShowStylesPanel(const UiState& state, UiActions& actions);
 
 }  // namespace analogies::ui

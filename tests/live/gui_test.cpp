@@ -1,12 +1,15 @@
 // The live window under Xvfb, driven the way a user drives it (xdotool keys).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include "eval/metrics.hpp"
 #include "support/cli_runner.hpp"
@@ -14,33 +17,140 @@
 namespace analogies {
 namespace {
 
-const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
+namespace fs = std::filesystem;
 
-class LiveWindowTest : public test::TempFolderTest {};
+const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
+const std::string kStyles = std::string(ANALOGIES_SOURCE_DIR) + "/styles";
+
+// Pieces of the shell script that drives the window; its output goes to `log`. Under
+// AddressSanitizer the GL driver (Mesa, loaded at run time) leaks a few bytes at exit, so leak
+// checking is off for the windowed process; the headless tests keep it on.
+std::string launch(const std::string& env, const std::string& args, const std::string& log) {
+    return env + " ASAN_OPTIONS=detect_leaks=0 " + std::string(ANALOGIES_EXE) + " live -i " + kClip +
+           " --size 80x60 --seconds 90 " + args + " > " + log + " 2>&1 & pid=$!; ";
+}
+std::string waitFor(const std::string& pattern, const std::string& log) {
+    return "for i in $(seq 1 600); do grep -q \"" + pattern + "\" " + log + " && break; sleep 0.1; done; ";
+}
+const std::string kFocus = "wid=$(xdotool search --sync --name 'analogies live' | head -n 1); xdotool windowfocus --sync $wid; ";
+std::string press(const std::string& key) { return "xdotool key --delay 100 " + key + "; "; }
+// Waits for a frame made with the settings of the last "settings N:" line.
+std::string waitForNewestSettings(const std::string& log) {
+    return "serial=$(sed -n 's/^settings \\([0-9]*\\):.*/\\1/p' " + log + " | tail -n 1); " +
+           waitFor("uses settings $serial\\b", log);
+}
+// Presses Escape and notes the exit code and how long the exit took.
+std::string quit(const std::string& log) {
+    return "start=$(date +%s%N); xdotool key --delay 100 Escape; "
+           "( sleep 20; kill -9 $pid 2>/dev/null ) & watchdog=$!; wait $pid; code=$?; kill $watchdog 2>/dev/null; "
+           "echo \"exit $code after $(( ($(date +%s%N) - start) / 1000000 )) ms\" >> " + log;
+}
+
+// A drag source speaking XDND, the protocol GLFW's drop callback listens to (xdotool has no drag
+// and drop): `xdnd-drop WINDOW URI...` drops the URIs on the window and waits for it to finish.
+const char* const kXdndSource = R"(
+#include <X11/Xlib.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+static Display* d;
+static Window source, target;
+static Atom atom(const char* name) { return XInternAtom(d, name, False); }
+static void message(const char* type, long l1, long l2, long l3, long l4) {
+    XEvent e;
+    memset(&e, 0, sizeof e);
+    e.xclient.type = ClientMessage;
+    e.xclient.window = target;
+    e.xclient.message_type = atom(type);
+    e.xclient.format = 32;
+    e.xclient.data.l[0] = source;
+    e.xclient.data.l[1] = l1;
+    e.xclient.data.l[2] = l2;
+    e.xclient.data.l[3] = l3;
+    e.xclient.data.l[4] = l4;
+    XSendEvent(d, target, False, NoEventMask, &e);
+    XFlush(d);
+}
+int main(int argc, char** argv) {
+    char uris[8192] = "";
+    for (int i = 2; i < argc; ++i) strcat(strcat(uris, argv[i]), "\r\n");
+    d = XOpenDisplay(NULL);
+    target = strtoul(argv[1], 0, 0);
+    source = XCreateSimpleWindow(d, DefaultRootWindow(d), 0, 0, 1, 1, 0, 0, 0);
+    XSetSelectionOwner(d, atom("XdndSelection"), source, CurrentTime);
+    message("XdndEnter", 5L << 24, atom("text/uri-list"), 0, 0);
+    message("XdndPosition", 0, (100L << 16) | 100, CurrentTime, atom("XdndActionCopy"));
+    for (time_t start = time(0); time(0) - start < 10;) {
+        if (!XPending(d)) {
+            struct timespec pause = {0, 10000000};
+            nanosleep(&pause, 0);
+            continue;
+        }
+        XEvent e;
+        XNextEvent(d, &e);
+        if (e.type == ClientMessage && e.xclient.message_type == atom("XdndStatus")) {
+            message("XdndDrop", 0, CurrentTime, 0, 0);
+        } else if (e.type == SelectionRequest) {
+            XSelectionRequestEvent* r = &e.xselectionrequest;
+            XChangeProperty(d, r->requestor, r->property, r->target, 8, PropModeReplace, (unsigned char*)uris, strlen(uris));
+            XEvent n;
+            memset(&n, 0, sizeof n);
+            n.xselection.type = SelectionNotify;
+            n.xselection.requestor = r->requestor;
+            n.xselection.selection = r->selection;
+            n.xselection.target = r->target;
+            n.xselection.property = r->property;
+            n.xselection.time = r->time;
+            XSendEvent(d, r->requestor, False, NoEventMask, &n);
+            XFlush(d);
+        } else if (e.type == ClientMessage && e.xclient.message_type == atom("XdndFinished")) {
+            return 0;
+        }
+    }
+    return 1;
+}
+)";
+
+class LiveWindowTest : public test::TempFolderTest {
+protected:
+    // Runs the script in the test's folder under Xvfb; returns the log (printed).
+    std::string drive(const std::string& script) {
+        std::ofstream(path("drive.sh")) << "cd " << dir_.string() << "\n" << script << "\n";
+        const test::Outcome r = test::runShell("xvfb-run -a -s '-screen 0 1280x800x24' sh " + path("drive.sh"));
+        std::ifstream in(path("log.txt"));
+        std::stringstream text;
+        text << in.rdbuf();
+        std::printf("%s%s", r.output.c_str(), text.str().c_str());
+        return text.str();
+    }
+};
+
+// `text` as a regular expression that matches it alone.
+std::string literal(const std::string& text) {
+    return std::regex_replace(text, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)");
+}
+
+void expectCleanExit(const std::string& out) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(out, m, std::regex("exit (\\d+) after (\\d+) ms"))) << out;
+    EXPECT_EQ(std::stoi(m[1]), 0) << out;
+    EXPECT_LT(std::stoi(m[2]), 5000) << out;
+}
+
+// The settings serial that the line `style N: ...` switched to, and that a frame then used.
+void expectStyleTakesEffect(const std::string& out, const std::string& style_line) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(out, m, std::regex("settings (\\d+): [^\\n]*\\n" + style_line))) << out;
+    EXPECT_TRUE(std::regex_search(out, std::regex("frame \\d+ uses settings " + m[1].str() + "\\b"))) << out;
+}
 
 TEST_F(LiveWindowTest, RendersScreenshotsTakesAKeyChangeAndExitsOnEscape) {
     const std::string log = path("log.txt");
-    // The app runs in the background; the script waits for its screenshot, lowers eps2 with '['
-    // (as the UI's key does), waits for a frame made with it, then presses Escape and times the exit.
-    // Under AddressSanitizer the GL driver (Mesa, loaded at run time) leaks a few bytes at exit,
-    // so leak checking is off for the windowed process; the headless tests keep it on.
-    const std::string script =
-        "ASAN_OPTIONS=detect_leaks=0 " + std::string(ANALOGIES_EXE) + " live -i " + kClip + " --size 80x60 --seconds 90 --screenshot-after 5 --screenshot " +
-        path("shot.png") + " > " + log + " 2>&1 & pid=$!; "
-        "for i in $(seq 1 600); do grep -q '^screenshot' " + log + " && break; sleep 0.1; done; "
-        "wid=$(xdotool search --sync --name 'analogies live' | head -n 1); "
-        "xdotool windowfocus --sync $wid; xdotool key --delay 100 bracketleft; "
-        "for i in $(seq 1 600); do grep -q 'uses settings 1' " + log + " && break; sleep 0.1; done; "
-        "start=$(date +%s%N); xdotool key --delay 100 Escape; "
-        "( sleep 20; kill -9 $pid 2>/dev/null ) & watchdog=$!; wait $pid; code=$?; kill $watchdog 2>/dev/null; "
-        "echo \"exit $code after $(( ($(date +%s%N) - start) / 1000000 )) ms\" >> " + log;
-    std::ofstream(path("drive.sh")) << script << "\n";
-    const test::Outcome r = test::runShell("xvfb-run -a -s '-screen 0 1280x800x24' sh " + path("drive.sh"));
-    std::ifstream in(log);
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string out = text.str();
-    std::printf("%s%s", r.output.c_str(), out.c_str());
+    // The script waits for the screenshot, lowers eps2 with '[' (as the UI's key does), waits for
+    // a frame made with it, then presses Escape and times the exit.
+    const std::string out = drive(launch("", "--screenshot-after 5 --screenshot " + path("shot.png"), log) +
+                                  waitFor("^screenshot", log) + kFocus + press("bracketleft") +
+                                  waitFor("uses settings 1", log) + quit(log));
 
     std::smatch m;
     ASSERT_TRUE(std::regex_search(out, m, std::regex("output panel at (\\d+),(\\d+) (\\d+)x(\\d+), frame (\\d+)"))) << out;
@@ -56,9 +166,100 @@ TEST_F(LiveWindowTest, RendersScreenshotsTakesAKeyChangeAndExitsOnEscape) {
 
     EXPECT_NE(out.find("settings 1: eps1 0.30 eps2 0.75"), std::string::npos) << out;
     ASSERT_TRUE(std::regex_search(out, m, std::regex("frame (\\d+) uses settings 1"))) << out;
-    ASSERT_TRUE(std::regex_search(out, m, std::regex("exit (\\d+) after (\\d+) ms"))) << out;
-    EXPECT_EQ(std::stoi(m[1]), 0) << out;
-    EXPECT_LT(std::stoi(m[2]), 5000) << out;
+    expectCleanExit(out);
+}
+
+TEST_F(LiveWindowTest, NumberKeySwitchesToTheGallerysSecondStyle) {
+    // The gallery lists the bundled styles by name: it starts on the first, key 2 picks the second.
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(kStyles))
+        if (fs::exists(entry.path() / "A.png") && fs::exists(entry.path() / "Ap.png")) names.push_back(entry.path().filename());
+    std::sort(names.begin(), names.end());
+    ASSERT_GE(names.size(), 2u);
+    const std::string log = path("log.txt");
+    const std::string out = drive(launch("", "--style " + names[0] + " --screenshot-after 3 --screenshot " + path("shot.png"), log) +
+                                  waitFor("^screenshot", log) + kFocus + press("2") + waitFor("^style 2: ", log) +
+                                  waitForNewestSettings(log) + quit(log));
+    expectStyleTakesEffect(out, "style 2: " + literal(names[1] + " (" + kStyles + "/" + names[1] + ")"));
+    expectCleanExit(out);
+}
+
+TEST_F(LiveWindowTest, AMalformedStyleIsSaidAndTheOthersStillSwitch) {
+    // A styles root of oil, pastel and, between them, a style whose style.ini has a bad line.
+    const fs::path root = dir_ / "styles";
+    fs::create_directories(root / "broken");
+    fs::create_directory_symlink(kStyles + "/oil", root / "oil");
+    fs::create_directory_symlink(kStyles + "/pastel", root / "pastel");
+    fs::copy_file(kStyles + "/pastel/A.png", root / "broken/A.png");
+    fs::copy_file(kStyles + "/pastel/Ap.png", root / "broken/Ap.png");
+    std::ofstream(root / "broken/style.ini") << "kappa = 3\nthis line has no equals sign\n";
+
+    const std::string log = path("log.txt");
+    const std::string env = "ANALOGIES_STYLES=" + root.string();
+    // Oil at the start, pastel (2), a screenshot of it (s), oil again (1).
+    const std::string out = drive(launch(env, "--screenshot-after 3 --screenshot " + path("shot.png"), log) +
+                                  waitFor("^screenshot", log) + kFocus + press("2") + waitFor("^style 2: ", log) +
+                                  waitForNewestSettings(log) + press("s") + waitFor("analogies-screenshot.png", log) +
+                                  press("1") + waitFor("^style 1: ", log) + waitForNewestSettings(log) + quit(log));
+    EXPECT_NE(out.find((root / "broken/style.ini").string() + ":2: "), std::string::npos) << out;
+    EXPECT_EQ(out.find("broken ("), std::string::npos) << out;
+    expectStyleTakesEffect(out, "style 2: pastel \\(" + literal(root.string() + "/pastel") + "\\)");
+    expectStyleTakesEffect(out, "style 1: oil \\(" + literal(root.string() + "/oil") + "\\)");
+    expectCleanExit(out);
+
+    // Oil's frame and pastel's, of one clip a moment apart: the styles' colours set them apart.
+    const cv::Mat oil = cv::imread(path("shot-output.png")), pastel = cv::imread(path("analogies-screenshot-output.png"));
+    ASSERT_FALSE(oil.empty());
+    ASSERT_FALSE(pastel.empty());
+    const double psnr = psnrLuma(oil, pastel);
+    std::printf("oil's frame vs pastel's: %.1f dB\n", psnr);
+    EXPECT_LT(psnr, 20.0);
+}
+
+TEST_F(LiveWindowTest, ADroppedPaintingBecomesAStyleTwoFilesAPairAndSettingsAreSaved) {
+    std::ofstream(path("xdnd-drop.c")) << kXdndSource;
+    const std::string drop = path("xdnd-drop");
+    if (test::runShell("cc -o " + drop + " " + path("xdnd-drop.c") + " -lX11").exit_code != 0)
+        GTEST_SKIP() << "no C compiler or Xlib headers for the XDND drag source";
+    cv::Mat painting;
+    cv::resize(cv::imread(kStyles + "/oil/Ap.png"), painting, cv::Size(1200, 900), 0, 0, cv::INTER_CUBIC);
+    ASSERT_TRUE(cv::imwrite(path("wheat.png"), painting));
+    std::ofstream(path("notes.txt")) << "not an image\n";
+
+    const std::string log = path("log.txt");
+    const std::string uri = "file://" + dir_.string() + "/";
+    auto dropOn = [&](const std::string& uris) { return drop + " $wid " + uris + "; "; };
+    // A painting twice (wheat, then wheat-2), eps2 raised and saved to wheat-2 with the Styles
+    // panel's button, a pair (A and A' at once), a file that is no image, then key 1.
+    const std::string out = drive(
+        launch("", "--screenshot-after 3 --screenshot " + path("shot.png"), log) + waitFor("^screenshot", log) + kFocus +
+        dropOn(uri + "wheat.png") + waitFor("^style [0-9]*: wheat ", log) + waitForNewestSettings(log) +
+        dropOn(uri + "wheat.png") + waitFor("^style [0-9]*: wheat-2 ", log) + waitForNewestSettings(log) +
+        press("bracketright") +
+        waitForNewestSettings(log) + "xdotool mousemove --window $wid 1090 553; sleep 0.5; xdotool click 1; sleep 0.5; " +
+        dropOn("file://" + kStyles + "/pastel/A.png file://" + kStyles + "/pastel/Ap.png") +
+        waitFor("^style: ", log) + dropOn(uri + "notes.txt") + waitFor("notes.txt: ", log) + press("1") +
+        waitFor("^style 1: ", log) + waitForNewestSettings(log) + quit(log));
+
+    expectStyleTakesEffect(out, "style \\d+: wheat \\(analogies-styles/wheat\\)");
+    expectStyleTakesEffect(out, "style \\d+: wheat-2 \\(analogies-styles/wheat-2\\)");
+    const fs::path made = dir_ / "analogies-styles/wheat";
+    for (const char* file : {"A.png", "Ap.png", "thumb.png", "style.ini", "NOTICE.md"})
+        EXPECT_TRUE(fs::exists(made / file)) << file;
+    EXPECT_EQ(cv::imread((made / "Ap.png").string()).size(), cv::Size(800, 600));
+    EXPECT_EQ(cv::imread((made / "A.png").string()).size(), cv::Size(800, 600));
+
+    std::ifstream saved(dir_ / "analogies-styles/wheat-2/style.ini");
+    std::stringstream ini;
+    ini << saved.rdbuf();
+    EXPECT_NE(ini.str().find("eps2 = 0.85"), std::string::npos) << ini.str();
+    EXPECT_NE(ini.str().find("description = made in the live window from wheat.png"), std::string::npos) << ini.str();
+
+    EXPECT_NE(out.find("style: " + kStyles + "/pastel/A.png : " + kStyles + "/pastel/Ap.png"), std::string::npos) << out;
+    EXPECT_NE(out.find(path("notes.txt") + ": "), std::string::npos) << out;
+    EXPECT_FALSE(fs::exists(dir_ / "analogies-styles/notes"));
+    expectStyleTakesEffect(out, "style 1: \\S+ \\(" + literal(kStyles) + "/\\S+\\)");
+    expectCleanExit(out);
 }
 
 }  // namespace
