@@ -10,6 +10,7 @@
 #include "cli/mode_map.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
+#include "engine/label_map.hpp"
 #include "engine/temporal_synthesizer.hpp"
 #include "io/image_io.hpp"
 #include "io/video_io.hpp"
@@ -53,6 +54,16 @@ std::string modeNote(const FrameStats& s) {
                   100 * s.modeShare(PixelMode::Shortcut),
                   100 * (s.modeShare(PixelMode::Full) + s.modeShare(PixelMode::FirstFrame)));
     return note;
+}
+
+// A texture-by-numbers style paints label maps; a photo given to it makes noise, so say so once.
+void noteUnlabelledInput(const std::string& input, int classes, const cv::Mat& first_frame) {
+    LabelClasses labels;
+    for (int k = 1; k < classes; ++k) labels.thresholds.push_back(static_cast<float>(k));
+    if (offLabelShare(first_frame, labels) < 0.05) return;
+    std::fprintf(stderr, "%s: the style paints label maps of %d classes and this is not one; make one with "
+                         "analogies labels -i %s -o labels.mkv --classes %d\n",
+                 input.c_str(), classes, input.c_str(), classes);
 }
 
 }  // namespace
@@ -108,6 +119,7 @@ int runVideo(const std::vector<std::string>& args) {
                          reader.fps());
             irregular_rate_noted = true;
         }
+        if (writer.framesWritten() == 0 && style.settings.labels) noteUnlabelledInput(input, *style.settings.labels, frame);
         FrameResult result;
         try {
             result = synthesizer.process(fitFrame(frame, size));

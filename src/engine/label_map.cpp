@@ -36,6 +36,16 @@ LabelClasses fitLabelClasses(const cv::Mat& image, int classes) {
     return fitted;
 }
 
+double offLabelShare(const cv::Mat& image, const LabelClasses& classes) {
+    CV_Assert(image.type() == CV_8UC3);
+    long off = 0;
+    for (auto it = image.begin<cv::Vec3b>(); it != image.end<cv::Vec3b>(); ++it) {
+        const cv::Vec3b p = *it;
+        off += p[0] != p[1] || p[1] != p[2] || classes.grey(classes.classOfGrey(p[0])) != p[0];
+    }
+    return image.total() ? static_cast<double>(off) / image.total() : 0.0;
+}
+
 cv::Mat labelMap(const cv::Mat& image, const LabelClasses& classes) {
     CV_Assert(image.type() == CV_8UC3);
     const cv::Mat y = smoothLuma(image);

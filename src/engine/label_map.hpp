@@ -21,6 +21,10 @@ struct LabelClasses {
 // Classes of equal area over the image's smoothed luminance (its quantiles). image: BGR 8-bit.
 LabelClasses fitLabelClasses(const cv::Mat& image, int classes);
 
+// The share of an image's pixels that are not one of the classes' greys: near 0 for a label map
+// drawn with them, large for a photo.
+double offLabelShare(const cv::Mat& image, const LabelClasses& classes);
+
 // The label map of an image (BGR 8-bit): smoothed so that regions are blobs, not noise, then
 // each pixel drawn as its class's grey. BGR 8-bit out, like every image the engine takes.
 cv::Mat labelMap(const cv::Mat& image, const LabelClasses& classes);

@@ -138,6 +138,20 @@ TEST_F(StyleCommand, AMalformedSettingsFileIsNamedWithItsLine) {
     EXPECT_NE(missing.output.find("no such style folder"), std::string::npos) << missing.output;
 }
 
+// A texture-by-numbers style given a photo says so once; given a label clip it does not.
+TEST_F(StyleCommand, TextureByNumbersSaysWhenTheInputIsNoLabelMap) {
+    const std::string source = ANALOGIES_SOURCE_DIR;
+    const Outcome photo = runCli("video --style texture-by-numbers -i " + source + "/recordings/demo.mp4 --frames 2"
+                                 " --size 80x60 -o " + path("photo.mkv"));
+    EXPECT_EQ(photo.exit_code, 0) << photo.output;
+    EXPECT_NE(photo.output.find("the style paints label maps of 4 classes and this is not one"), std::string::npos)
+        << photo.output;
+    const Outcome labels = runCli("video --style texture-by-numbers -i " + source + "/tests/data/labels_vtest.mkv"
+                                  " --frames 2 --size 80x60 -o " + path("labels.mkv"));
+    EXPECT_EQ(labels.exit_code, 0) << labels.output;
+    EXPECT_EQ(labels.output.find("label maps"), std::string::npos) << labels.output;
+}
+
 // eval style's exit code says whether every bar held: the bundled default holds them on a static
 // camera; a "style" whose A' is one flat grey keeps no contrast and misses.
 TEST_F(StyleCommand, EvalStyleExitsThreeWhereABarIsMissed) {

@@ -1,5 +1,6 @@
-# libFuzzer targets over the command-line and parameter parsing and the style-pair loading path.
-foreach(target fuzz_args fuzz_style_pair)
+# libFuzzer targets over the command-line and parameter parsing, the style-pair loading path and
+# style.ini parsing.
+foreach(target fuzz_args fuzz_style_pair fuzz_style_settings)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE analogies_cli_options analogies_engine analogies_io)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
