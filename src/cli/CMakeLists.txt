@@ -1,5 +1,5 @@
 # Argument parsing and the options the subcommands share (a library of its own for the fuzz targets).
-add_library(analogies_cli_options STATIC args.cpp options.cpp)
+add_library(analogies_cli_options STATIC args.cpp options.cpp file_roles.cpp)
 target_include_directories(analogies_cli_options PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(analogies_cli_options PUBLIC analogies_engine analogies_io PRIVATE project_warnings)
 target_compile_definitions(analogies_cli_options PRIVATE ANALOGIES_STYLES_DIR="${CMAKE_SOURCE_DIR}/styles")

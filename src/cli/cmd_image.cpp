@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "cli/commands.hpp"
+#include "cli/file_roles.hpp"
 #include "cli/options.hpp"
 #include "engine/image_analogy.hpp"
 #include "io/image_io.hpp"
@@ -35,6 +36,13 @@ int runImage(const std::vector<std::string>& args) {
     checkImageWritable(out_path);
     if (parser.has("--save-source-map")) checkImageWritable(parser.text("--save-source-map"));
     const StylePair style = loadStyle(parser);
+    FileRoles()
+        .input("--b", b_path)
+        .input(styleOption(style, false), style.a_path)
+        .input(styleOption(style, true), style.a_prime_path)
+        .output("-o", out_path)
+        .output("--save-source-map", parser.text("--save-source-map"))
+        .check();
     const AnalogyParams params = readAnalogyParams(parser, style.settings);
     const cv::Mat b = readImage(b_path);
     requireTargetSize(b_path, b.size());

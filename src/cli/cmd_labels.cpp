@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/file_roles.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "engine/label_map.hpp"
@@ -26,6 +27,7 @@ int runLabels(const std::vector<std::string>& args) {
     const std::string input = parser.required("-i"), output = parser.required("-o");
     const int classes = parser.integer("--classes", 4, 2, 16);
     const int max_frames = parser.integer("--frames", INT_MAX, 1, INT_MAX);
+    FileRoles().input("-i", input).output("-o", output).check();
     if (cv::haveImageWriter(output) && input.find('%') == std::string::npos && cv::haveImageReader(input)) {
         checkImageWritable(output);
         const cv::Mat image = readImage(input);

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/file_roles.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/options.hpp"
 #include "cli/summary.hpp"
@@ -105,6 +106,13 @@ int runLive(const std::vector<std::string>& args) {
     const TemporalParams params = readTemporalParams(parser, style.settings);
     if (parser.has("--record")) checkVideoWritable(parser.text("--record"));
     if (parser.has("--screenshot")) checkImageWritable(parser.text("--screenshot"));
+    FileRoles()
+        .input("-i", spec.file)
+        .input(styleOption(style, false), style.a_path)
+        .input(styleOption(style, true), style.a_prime_path)
+        .output("--record", parser.text("--record"))
+        .output("--screenshot", parser.text("--screenshot"))
+        .check();
 
     LivePipeline pipeline(spec, style.a, style.a_prime, params, options);
     installInterruptHandler();

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/file_roles.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "cli/style_sheet.hpp"
@@ -83,6 +84,7 @@ int listStyles(const std::vector<std::string>& args) {
         .option("--size", "WxH", "working size (default 320x240)");
     if (!parser.parse(args)) return 0;
     if (parser.has("--sheet")) checkImageWritable(parser.text("--sheet"));
+    FileRoles().input("-i", parser.text("-i", kDemoClip)).output("--sheet", parser.text("--sheet")).check();
     const std::vector<StyleFolder> styles = listStyleFolders(stylesRoot());
     if (styles.empty()) std::printf("no styles found in %s\n", stylesRoot().c_str());
     for (const StyleFolder& s : styles)
@@ -148,6 +150,10 @@ int makeStyle(const std::vector<std::string>& args) {
         if (!settings.remap) settings.remap = false;  // label greys are labels, not tones to match
     }
     checkFolderWritable(dir);
+    FileRoles roles;
+    roles.input("--painting", parser.text("--painting")).input("--a", parser.text("--a")).input("--ap", parser.text("--ap"));
+    for (const char* file : {"A.png", "Ap.png", "style.ini", "thumb.png", "NOTICE.md"}) roles.output("-o", dir + "/" + file);
+    roles.check();
 
     const std::string source = painting ? parser.text("--painting") : parser.text("--ap");
     NewStyle style;

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/file_roles.hpp"
 #include "cli/contact_sheet.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/mode_map.hpp"
@@ -89,6 +90,15 @@ int runVideo(const std::vector<std::string>& args) {
     if (parser.has("--save-modes")) checkVideoWritable(parser.text("--save-modes"));
     if (parser.has("--stats")) checkFolderWritable(parser.text("--stats"));
     if (parser.has("--contact-sheet")) checkImageWritable(parser.text("--contact-sheet"));
+    FileRoles()
+        .input("-i", input)
+        .input(styleOption(style, false), style.a_path)
+        .input(styleOption(style, true), style.a_prime_path)
+        .output("-o", output)
+        .output("--save-modes", parser.text("--save-modes"))
+        .output("--stats", parser.text("--stats"))
+        .output("--contact-sheet", parser.text("--contact-sheet"))
+        .check();
     VideoReader reader(input);
     const cv::Size size = readSize(parser, "--size", reader.frameSize());
     requireTargetSize(input, size);

@@ -18,6 +18,7 @@ void installInterruptHandler() {
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, nullptr);
     sigaction(SIGTERM, &action, nullptr);
+    sigaction(SIGHUP, &action, nullptr);  // a closed terminal: keep what is done, as for SIGTERM
 }
 
 bool interrupted() { return g_interrupted.load(); }

@@ -1,4 +1,4 @@
-// SIGINT / SIGTERM as a flag that long-running commands poll between frames, so that they can
+// SIGINT / SIGTERM / SIGHUP as a flag that long-running commands poll between frames, so that they can
 // close their outputs cleanly (exit code 130 says the run was interrupted).
 #pragma once
 

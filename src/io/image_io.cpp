@@ -9,6 +9,8 @@
 #include <opencv2/imgproc.hpp>
 #include <unistd.h>
 
+#include "io/partial_file.hpp"
+
 namespace analogies {
 namespace fs = std::filesystem;
 namespace {
@@ -54,6 +56,7 @@ cv::Mat readImage(const std::string& path) {
 void checkImageWritable(const std::string& path) {
     if (!cv::haveImageWriter(path)) throw fileError(path, "unknown image format (use .png, .jpg, .bmp, .tif)");
     checkFolderWritable(path);
+    checkPartialName(path);
 }
 
 void checkFolderWritable(const std::string& path) {
@@ -65,11 +68,10 @@ void checkFolderWritable(const std::string& path) {
 
 void writeImage(const std::string& path, const cv::Mat& image) {
     checkImageWritable(path);
-    const fs::path target(path);
-    const fs::path temp = target.parent_path() / ("." + target.stem().string() + ".partial" + target.extension().string());
+    const std::string temp = createPartialFile(path);
     bool written = false;
     try {
-        written = cv::imwrite(temp.string(), image);
+        written = cv::imwrite(temp, image);
     } catch (const cv::Exception&) {
         written = false;
     }
@@ -78,10 +80,11 @@ void writeImage(const std::string& path, const cv::Mat& image) {
         fs::remove(temp, ec);
         throw fileError(path, "could not be written (disk full or an image the format cannot hold)");
     }
-    fs::rename(temp, target, ec);
+    fs::rename(temp, path, ec);
     if (ec) {
+        const std::string reason = ec.message();
         fs::remove(temp, ec);
-        throw fileError(path, "could not be written: " + ec.message());
+        throw fileError(path, "could not be written: " + reason);
     }
 }
 
@@ -90,21 +93,24 @@ void writeImage(const std::string& path, const cv::Mat& image) {
 namespace analogies {
 
 void writeTextFile(const std::string& path, const std::string& text) {
-    const fs::path target(path);
-    const fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-    const fs::path temp = parent / ("." + target.filename().string() + ".partial");
+    const std::string temp = createPartialFile(path);
     {
         std::ofstream out(temp, std::ios::binary);
         out << text;
         if (!out.flush()) {
+            const std::string reason = std::strerror(errno);
             std::error_code ec;
             fs::remove(temp, ec);
-            throw IoError(path + ": could not be written");
+            throw IoError(path + ": could not be written: " + reason);
         }
     }
     std::error_code ec;
-    fs::rename(temp, target, ec);
-    if (ec) throw IoError(path + ": could not be written: " + ec.message());
+    fs::rename(temp, path, ec);
+    if (ec) {
+        const std::string reason = ec.message();
+        fs::remove(temp, ec);
+        throw IoError(path + ": could not be written: " + reason);
+    }
 }
 
 }  // namespace analogies

@@ -10,6 +10,7 @@
 #include <limits>
 #include <unistd.h>
 
+#include "io/partial_file.hpp"
 
 namespace analogies {
 namespace fs = std::filesystem;
@@ -131,19 +132,22 @@ bool VideoReader::decode(cv::Mat& frame) {
 void checkVideoWritable(const std::string& path) {
     if (!fourccFor(path)) throw fileError(path, "unknown video container (use .mp4 for H.264, .mkv or .avi for lossless FFV1)");
     checkFolderWritable(path);
+    checkPartialName(path);
 }
 
 VideoWriter::VideoWriter(const std::string& path, cv::Size size, double fps) : path_(path), size_(size) {
     quietFfmpeg();
     checkVideoWritable(path);
-    const fs::path target(path);
-    partial_ = (target.parent_path() / ("." + target.stem().string() + ".partial" + target.extension().string())).string();
     // H.264 in 4:2:0 needs even sides; odd frames get one replicated column or row.
     const cv::Size even(size.width + size.width % 2, size.height + size.height % 2);
     reserve_bytes_ = reserveFor(even);
     requireRoom();
-    if (!writer_.open(partial_, cv::CAP_FFMPEG, fourccFor(path), fps, even, true))
+    partial_ = createPartialFile(path);
+    if (!writer_.open(partial_, cv::CAP_FFMPEG, fourccFor(path), fps, even, true)) {
+        std::error_code ec;
+        fs::remove(partial_, ec);
         throw fileError(path, "the encoder could not be opened");
+    }
 }
 
 VideoWriter::~VideoWriter() {
@@ -187,8 +191,9 @@ void VideoWriter::close() {
     }
     fs::rename(partial_, path_, ec);
     if (ec) {
+        const std::string reason = ec.message();
         fs::remove(partial_, ec);
-        throw fileError(path_, "could not be written: " + ec.message());
+        throw fileError(path_, "could not be written: " + reason);
     }
     if (playable < frames_)
         throw fileError(path_, "the disk filled up: the file holds " + std::to_string(playable) + " of the " +

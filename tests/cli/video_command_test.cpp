@@ -43,7 +43,7 @@ TEST_F(VideoCommand, WritesEveryFramePlayableWithStatsAndModes) {
     while (std::getline(csv, line)) ++rows;
     EXPECT_EQ(rows, input_frames);
     EXPECT_NE(r.output.find("36 frames 80x60"), std::string::npos) << r.output;
-    EXPECT_FALSE(fs::exists(path(".out.partial.mp4")));
+    EXPECT_TRUE(partialFiles().empty());
 }
 
 TEST_F(VideoCommand, LosslessMkvAndAFrameLimit) {
@@ -143,7 +143,7 @@ TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrame) {
     EXPECT_GT(frames, 0);
     EXPECT_LT(frames, 795);
     EXPECT_EQ(countFrames(path("cut.mp4")), frames);
-    EXPECT_FALSE(fs::exists(path(".cut.partial.mp4")));
+    EXPECT_TRUE(partialFiles().empty());
 }
 
 }  // namespace

@@ -41,7 +41,7 @@ TEST_F(LiveCommand, SigintMidRecordingLeavesAPlayableFileWithEveryFrame) {
     const long synthesised = synthesisedCount(r.output);
     EXPECT_GT(synthesised, 5) << r.output;
     EXPECT_EQ(static_cast<long>(test::decodeVideo(path("rec.mp4")).size()), synthesised);
-    EXPECT_FALSE(std::filesystem::exists(path(".rec.partial.mp4")));
+    EXPECT_TRUE(partialFiles().empty());
 }
 
 TEST_F(LiveCommand, ADiskThatFillsUpEndsTheRecordingWithAPlayableFile) {

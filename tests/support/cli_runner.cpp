@@ -51,4 +51,12 @@ void TempFolderTest::SetUp() {
 
 void TempFolderTest::TearDown() { std::filesystem::remove_all(dir_); }
 
+std::vector<std::string> TempFolderTest::partialFiles() const {
+    std::vector<std::string> found;
+    for (const auto& entry : std::filesystem::directory_iterator(dir_))
+        if (entry.path().filename().string().find(".partial") != std::string::npos)
+            found.push_back(entry.path().filename().string());
+    return found;
+}
+
 }  // namespace analogies::test

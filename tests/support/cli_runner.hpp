@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace analogies::test {
 
@@ -30,6 +31,8 @@ protected:
     void SetUp() override;
     void TearDown() override;
     std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    // The partial files (`.NAME.partial-...`) in the folder: none once a run has ended.
+    std::vector<std::string> partialFiles() const;
 
     std::filesystem::path dir_;
 };

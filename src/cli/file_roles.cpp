@@ -1,0 +1,83 @@
+#include "cli/file_roles.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <sys/stat.h>
+
+#include "cli/args.hpp"
+#include "io/partial_file.hpp"
+
+namespace analogies::cli {
+namespace fs = std::filesystem;
+namespace {
+
+fs::path resolved(const std::string& path) {
+    std::error_code ec;
+    const fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+    return ec ? fs::absolute(path) : p;
+}
+
+// "frames/%04d.png" as a regular expression over file names: %d and %0Nd are digits.
+bool matchesPattern(const std::string& pattern_name, const std::string& name) {
+    std::string expression;
+    for (size_t i = 0; i < pattern_name.size(); ++i) {
+        const char c = pattern_name[i];
+        if (c == '%') {
+            size_t j = i + 1;
+            while (j < pattern_name.size() && std::isdigit(static_cast<unsigned char>(pattern_name[j]))) ++j;
+            if (j < pattern_name.size() && pattern_name[j] == 'd') {
+                expression += "[0-9]+";
+                i = j;
+                continue;
+            }
+        }
+        if (std::string("\\^$.|?*+()[]{}").find(c) != std::string::npos) expression += '\\';
+        expression += c;
+    }
+    return std::regex_match(name, std::regex(expression));
+}
+
+bool sameFile(const std::string& a, const std::string& b) {
+    struct stat sa {}, sb {};
+    if (stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    const fs::path ra = resolved(a), rb = resolved(b);
+    if (a.find('%') != std::string::npos && ra.parent_path() == rb.parent_path())
+        return matchesPattern(ra.filename().string(), rb.filename().string());
+    return ra == rb;
+}
+
+}  // namespace
+
+FileRoles& FileRoles::input(const std::string& option, const std::string& path) {
+    if (!path.empty()) inputs_.push_back({option, path});
+    return *this;
+}
+
+FileRoles& FileRoles::output(const std::string& option, const std::string& path) {
+    if (!path.empty()) outputs_.push_back({option, path});
+    return *this;
+}
+
+void FileRoles::check() const {
+    for (size_t i = 0; i < outputs_.size(); ++i) {
+        const Role& out = outputs_[i];
+        for (const Role& in : inputs_)
+            if (sameFile(in.path, out.path))
+                throw UsageError(out.option + " " + out.path + " is the same file as " + in.option + " " + in.path +
+                                 ": an output must not overwrite an input");
+        for (size_t j = 0; j < i; ++j)
+            if (sameFile(outputs_[j].path, out.path))
+                throw UsageError(out.option + " " + out.path + " is the same file as " + outputs_[j].option + " " +
+                                 outputs_[j].path + ": give each output its own name");
+    }
+    for (const Role& out : outputs_)
+        for (const Leftover& left : leftoverPartials(out.path))
+            std::fprintf(stderr, left.writer_alive ? "%s: %s is another run's, still writing it; whichever finishes last "
+                                                     "gives the file its content\n"
+                                                   : "%s: %s was left by a run that was killed; it may hold frames: look "
+                                                     "at it, then remove it\n",
+                         out.path.c_str(), left.path.c_str());
+}
+
+}  // namespace analogies::cli

@@ -1,0 +1,147 @@
+// Outputs never destroy inputs, runs never corrupt each other's output, and an interrupted or
+// killed run leaves nothing broken under the name asked for (the reliability issue's data classes).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <regex>
+#include <string>
+
+#include "io/video_io.hpp"
+#include "support/cli_runner.hpp"
+#include "support/test_data.hpp"
+
+namespace analogies {
+namespace {
+namespace fs = std::filesystem;
+
+using test::Outcome;
+using test::runCli;
+
+const std::string kSource = ANALOGIES_SOURCE_DIR;
+
+std::string contents(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+int countFrames(const std::string& path) {
+    VideoReader reader(path);
+    cv::Mat frame;
+    int n = 0;
+    while (reader.read(frame)) ++n;
+    return n;
+}
+
+class OutputSafety : public test::TempFolderTest {
+protected:
+    void SetUp() override {
+        TempFolderTest::SetUp();
+        fs::copy_file(kSource + "/recordings/demo.png", path("b.png"));
+        fs::copy_file(kSource + "/tests/data/labels_vtest.mkv", path("clip.mkv"));
+        fs::create_symlink(path("b.png"), path("link.png"));
+        fs::create_hard_link(path("clip.mkv"), path("hard.mkv"));
+        fs::create_directory(path("seq"));
+        for (int i = 1; i <= 3; ++i) fs::copy_file(path("b.png"), path("seq/000" + std::to_string(i) + ".png"));
+    }
+};
+
+// Each command line names one file twice; it is refused before any work (exit 2, one line naming
+// both), and every file is as it was.
+TEST_F(OutputSafety, AnOutputIsNeverAnInputNorAnotherOutput) {
+    const std::string b = path("b.png"), clip = path("clip.mkv");
+    struct Case {
+        std::string args, message;
+    };
+    const Case cases[] = {
+        {"image --b " + b + " -o " + b, "-o " + b + " is the same file as --b " + b},
+        {"image --b " + b + " -o " + path("link.png"), "is the same file as --b"},
+        {"image --b " + b + " -o " + path("x.png") + " --save-source-map " + path("./x.png"), "give each output its own name"},
+        {"image --a " + b + " --ap " + path("seq/0001.png") + " --b " + path("seq/0002.png") + " -o " + path("seq/0001.png"),
+         "is the same file as --ap"},
+        {"video -i " + clip + " -o " + clip, "is the same file as -i"},
+        {"video -i " + clip + " -o " + path("hard.mkv"), "is the same file as -i"},
+        {"video -i " + clip + " -o " + path("o.mkv") + " --stats " + clip, "--stats " + clip + " is the same file as -i"},
+        {"video -i " + clip + " -o " + path("o.mkv") + " --save-modes " + path("o.mkv"), "give each output its own name"},
+        {"video -i " + path("seq/%04d.png") + " -o " + path("o.mkv") + " --contact-sheet " + path("seq/0002.png"),
+         "is the same file as -i"},
+        {"image --style " + path("style") + " --b " + b + " -o " + path("style/Ap.png"), "is the same file as --style"},
+        {"live --headless -i " + clip + " --record " + clip, "--record " + clip + " is the same file as -i"},
+        {"labels -i " + clip + " -o " + path("hard.mkv"), "is the same file as -i"},
+        {"styles --sheet " + b + " -i " + b, "is the same file as -i"},
+        {"style make --painting " + path("seq/0003.png") + " -o " + path("seq") + " --force", "is the same file as --painting"},
+    };
+    fs::rename(path("seq/0003.png"), path("seq/Ap.png"));
+    ASSERT_EQ(runCli("style make --painting " + b + " -o " + path("style")).exit_code, 0);
+    const std::string before_b = contents(b), before_clip = contents(clip), before_ap = contents(path("seq/Ap.png"));
+    for (Case c : cases) {
+        c.args = std::regex_replace(c.args, std::regex("seq/0003.png"), "seq/Ap.png");
+        const Outcome r = runCli(c.args);
+        EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    }
+    EXPECT_EQ(contents(b), before_b);
+    EXPECT_EQ(contents(clip), before_clip);
+    EXPECT_EQ(contents(path("seq/Ap.png")), before_ap);
+    EXPECT_FALSE(fs::exists(path("o.mkv")));
+    EXPECT_FALSE(fs::exists(path("x.png")));
+    EXPECT_TRUE(partialFiles().empty());
+}
+
+// Two runs at once onto one output: each writes its own partial file, and the name ends up with
+// one whole, playable file.
+TEST_F(OutputSafety, TwoRunsOntoOneOutputLeaveOneWholeFile) {
+    const std::string run = std::string(ANALOGIES_EXE) + " video -i " + path("clip.mkv") + " --size 160x120 -o " +
+                            path("same.mkv");
+    const Outcome r = test::runShell("(" + run + " > " + path("one.log") + " 2>&1 & " + run + " > " + path("two.log") +
+                                     " 2>&1; wait)");
+    EXPECT_NE(contents(path("one.log")).find("30 frames 160x120"), std::string::npos) << contents(path("one.log"));
+    EXPECT_NE(contents(path("two.log")).find("30 frames 160x120"), std::string::npos) << contents(path("two.log"));
+    EXPECT_EQ(countFrames(path("same.mkv")), 30);
+    EXPECT_TRUE(partialFiles().empty()) << r.output;
+}
+
+TEST_F(OutputSafety, SighupKeepsEveryFinishedFrameAsSigtermDoes) {
+    REQUIRE_SHARED_DATA();  // vtest.avi: far more frames than 4 s make
+    const Outcome r = runCli("video -i " + test::dataPath("video/vtest.avi") + " --size 160x120 -o " + path("cut.mkv"),
+                             "timeout --preserve-status -s HUP 4");
+    EXPECT_EQ(r.exit_code, 130) << r.output;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.output, m, std::regex("(\\d+) frames 160x120 \\(interrupted"))) << r.output;
+    EXPECT_GT(std::stoi(m[1]), 0);
+    EXPECT_EQ(countFrames(path("cut.mkv")), std::stoi(m[1]));
+    EXPECT_TRUE(partialFiles().empty());
+}
+
+// SIGKILL leaves the partial file (nothing can clean up after it); the next run names it, and
+// still writes its own output whole.
+TEST_F(OutputSafety, APartialLeftBySigkillIsNamedByTheNextRun) {
+    REQUIRE_SHARED_DATA();
+    const std::string args = "video -i " + test::dataPath("video/vtest.avi") + " --size 160x120 -o " + path("cut.mkv");
+    runCli(args, "timeout -s KILL 3");
+    ASSERT_EQ(partialFiles().size(), 1u) << "a killed run keeps its partial file";
+    EXPECT_FALSE(fs::exists(path("cut.mkv")));
+    const Outcome next = runCli(args + " --frames 3");
+    EXPECT_EQ(next.exit_code, 0) << next.output;
+    EXPECT_NE(next.output.find("/" + partialFiles().front() + " was left by a run that was killed"), std::string::npos)
+        << next.output;
+    EXPECT_EQ(countFrames(path("cut.mkv")), 3);
+}
+
+TEST_F(OutputSafety, NamesTooLongForTheirPartialFileAndFoldersAreRefusedBeforeWork) {
+    const std::string too_long = path(std::string(240, 'n') + ".png");
+    const Outcome r = runCli("image --b " + path("b.png") + " -o " + too_long);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("the file name is too long: its partial file would need"), std::string::npos) << r.output;
+    const std::string fits = path(std::string(200, 'n') + ".png");
+    EXPECT_EQ(runCli("image --b " + path("b.png") + " -o " + fits).exit_code, 0);
+    EXPECT_TRUE(fs::exists(fits));
+    const Outcome folder = runCli("video -i " + path("clip.mkv") + " -o " + path("seq"));
+    EXPECT_NE(folder.exit_code, 0);
+    EXPECT_NE(folder.output.find(path("seq") + ": "), std::string::npos) << folder.output;
+    EXPECT_TRUE(partialFiles().empty());
+}
+
+}  // namespace
+}  // namespace analogies
