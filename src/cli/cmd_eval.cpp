@@ -161,11 +161,12 @@ int style(const std::vector<std::string>& args) {
         .flag("--json", "print one JSON object instead of a table");
     addTemporalOptions(parser);
     if (!parser.parse(args)) return 0;
+    if (parser.has("--independent")) throw UsageError("--independent: eval style runs both methods itself");
     const StylePair pair = loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, pair.settings);
     const cv::Size size = readSize(parser, "--size", {320, 240});
     std::vector<cv::Mat> frames = readClip(parser.required("-i"), parser.integer("--frames", 30, 2, 10000), size);
-    if (frames.size() < 2) throw UsageError(parser.text("-i") + ": needs at least two frames");
+    if (frames.size() < 2) throw IoError(parser.text("-i") + ": needs at least two frames");
     std::optional<LabelClasses> classes;
     if (pair.settings.labels) {
         classes = fitLabelClasses(frames.front(), *pair.settings.labels);

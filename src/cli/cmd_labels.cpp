@@ -1,6 +1,7 @@
 // analogies labels: a video (or an image) as a label map, for texture by numbers.
 #include <climits>
 #include <cstdio>
+#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli/commands.hpp"
@@ -28,6 +29,11 @@ int runLabels(const std::vector<std::string>& args) {
     const int classes = parser.integer("--classes", 4, 2, 16);
     const int max_frames = parser.integer("--frames", INT_MAX, 1, INT_MAX);
     FileRoles().input("-i", input).output("-o", output).check();
+    std::string extension = std::filesystem::path(output).extension().string();
+    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* lossy : {".mp4", ".jpg", ".jpeg", ".webp"})
+        if (extension == lossy)
+            throw UsageError(output + ": a lossy format blurs a label map's greys into new ones; use .mkv, .avi or .png");
     if (cv::haveImageWriter(output) && input.find('%') == std::string::npos && cv::haveImageReader(input)) {
         checkImageWritable(output);
         const cv::Mat image = readImage(input);

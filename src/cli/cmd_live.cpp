@@ -114,6 +114,11 @@ int runLive(const std::vector<std::string>& args) {
         .output("--screenshot", parser.text("--screenshot"))
         .check();
 
+    if (style.settings.labels) {
+        cv::Mat first;
+        if (!spec.file.empty()) VideoReader(spec.file).read(first);
+        noteUnlabelledInput(spec.file.empty() ? "camera " + spec.camera : spec.file, *style.settings.labels, first);
+    }
     LivePipeline pipeline(spec, style.a, style.a_prime, params, options);
     installInterruptHandler();
     if (parser.has("--record")) pipeline.startRecording(parser.text("--record"));

@@ -1,5 +1,6 @@
 // analogies styles: the bundled styles. analogies style make: a style folder from a painting
 // (A made by smoothing it) or from a pair.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
@@ -20,18 +21,35 @@ namespace analogies::cli {
 namespace {
 
 constexpr int kDefaultMaxSide_px = 800;
+constexpr int kMinSide_px = 48;  // smaller pairs have no room for the pyramid's coarser levels
 
 // "x,y,w,h" inside an image of `size`; throws UsageError naming what is wrong.
 cv::Rect parseCrop(const std::string& text, cv::Size size, const std::string& image_path) {
-    cv::Rect r;
-    char tail = 0;
-    if (std::sscanf(text.c_str(), "%d,%d,%d,%d%c", &r.x, &r.y, &r.width, &r.height, &tail) != 4)
-        throw UsageError("--crop must be x,y,w,h in pixels, got '" + text + "'");
-    if (r.width < 16 || r.height < 16) throw UsageError("--crop must be at least 16x16, got '" + text + "'");
-    if (r.x < 0 || r.y < 0 || r.x + r.width > size.width || r.y + r.height > size.height)
+    long long v[4] = {};
+    size_t at = 0;
+    for (int i = 0; i < 4; ++i) {
+        size_t end = at;
+        while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
+        const bool separator_ok = i < 3 ? end < text.size() && text[end] == ',' : end == text.size();
+        if (end == at || end - at > 9 || !separator_ok)
+            throw UsageError("--crop must be x,y,w,h in whole pixels, got '" + text + "'");
+        v[i] = std::stoll(text.substr(at, end - at));
+        at = end + 1;
+    }
+    if (v[2] < 16 || v[3] < 16) throw UsageError("--crop must be at least 16x16, got '" + text + "'");
+    if (v[0] + v[2] > size.width || v[1] + v[3] > size.height)
         throw UsageError("--crop " + text + " lies outside " + image_path + " (" + std::to_string(size.width) + "x" +
                          std::to_string(size.height) + ")");
-    return r;
+    return cv::Rect(static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), static_cast<int>(v[3]));
+}
+
+// Every class's grey appears in the label map.
+bool hasEveryClass(const cv::Mat& label_map, int classes) {
+    const LabelClasses reading = LabelClasses::readingGreys(classes);
+    std::vector<bool> seen(classes, false);
+    for (auto it = label_map.begin<cv::Vec3b>(); it != label_map.end<cv::Vec3b>(); ++it)
+        seen[reading.classOfGrey((*it)[0])] = true;
+    return std::find(seen.begin(), seen.end(), false) == seen.end();
 }
 
 // Settings given on the command line, in the settings file's keys.
@@ -44,9 +62,11 @@ StyleSettings settingsFromOptions(const ArgParser& parser) {
     for (const auto& [option, key] : keys)
         if (parser.has(option)) ini << key << " = " << parser.text(option) << "\n";
     try {
-        return parseStyleSettings(ini.str(), "the command line");
+        return parseStyleSettings(ini.str(), "");
     } catch (const IoError& e) {
-        throw UsageError(e.what());
+        // "<path>:<line>: problem" with an empty path: the problem alone.
+        const std::string message = e.what();
+        throw UsageError(message.substr(message.find(' ') + 1));
     }
 }
 
@@ -83,18 +103,30 @@ int listStyles(const std::vector<std::string>& args) {
         .option("--frames", "N", "frames each style runs over, 1-1000 (default 30)")
         .option("--size", "WxH", "working size (default 320x240)");
     if (!parser.parse(args)) return 0;
-    if (parser.has("--sheet")) checkImageWritable(parser.text("--sheet"));
-    FileRoles().input("-i", parser.text("-i", kDemoClip)).output("--sheet", parser.text("--sheet")).check();
-    const std::vector<StyleFolder> styles = listStyleFolders(stylesRoot());
-    if (styles.empty()) std::printf("no styles found in %s\n", stylesRoot().c_str());
-    for (const StyleFolder& s : styles)
+    const bool sheet = parser.has("--sheet");
+    for (const char* option : {"-i", "--frames", "--size"})
+        if (!sheet && parser.has(option)) throw UsageError(std::string(option) + " goes with --sheet");
+    const int frame_count = parser.integer("--frames", 30, 1, 1000);
+    const cv::Size size = readSize(parser, "--size", {320, 240});
+    const std::string clip = parser.text("-i", kDemoClip);
+    if (sheet) {
+        checkImageWritable(parser.text("--sheet"));
+        FileRoles().input("-i", clip).output("--sheet", parser.text("--sheet")).check();
+    }
+    std::error_code ec;
+    if (!std::filesystem::is_directory(stylesRoot(), ec))
+        throw IoError(stylesRoot() + ": the styles folder does not exist (or is not a folder; see ANALOGIES_STYLES)");
+    const StyleListing listing = listStyleFolders({stylesRoot()});
+    for (const std::string& problem : listing.problems) std::fprintf(stderr, "%s (left out)\n", problem.c_str());
+    if (listing.styles.empty()) throw IoError(stylesRoot() + ": holds no style folder");
+    const std::vector<cv::Mat> frames = sheet ? readClip(clip, frame_count, size) : std::vector<cv::Mat>();
+    for (const StyleFolder& s : listing.styles)
         std::printf("  %-20s %s%s\n", s.name.c_str(), s.settings.description.c_str(),
                     s.name == kDefaultStyle ? " (the default)" : "");
-    if (!parser.has("--sheet") || styles.empty()) return 0;
-    const std::vector<cv::Mat> frames = readClip(parser.text("-i", kDemoClip), parser.integer("--frames", 30, 1, 1000),
-                                                 readSize(parser, "--size", {320, 240}));
-    writeImage(parser.text("--sheet"), styleSheet(styles, frames));
-    std::printf("%s: %zu styles, frames 0 and %zu\n", parser.text("--sheet").c_str(), styles.size(), frames.size() - 1);
+    if (!sheet) return 0;
+    writeImage(parser.text("--sheet"), styleSheet(listing.styles, frames));
+    std::printf("%s: %zu styles, frames 0 and %zu\n", parser.text("--sheet").c_str(), listing.styles.size(),
+                frames.size() - 1);
     return 0;
 }
 
@@ -126,7 +158,11 @@ int makeStyle(const std::vector<std::string>& args) {
         .option("--tau", "T", "")
         .option("--motion-n", "N", "");
     if (!parser.parse(args)) return 0;
-    const std::string dir = parser.required("-o");
+    std::string dir = parser.required("-o");
+    while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+    const std::string description = parser.text("--description");
+    if (description.find_first_of("\n\r#") != std::string::npos)
+        throw UsageError("--description must be one line without '#' (style.ini's comments), got '" + description + "'");
     const bool painting = parser.has("--painting");
     if (painting == (parser.has("--a") || parser.has("--ap")))
         throw UsageError("give either --painting P or --a A --ap Ap");
@@ -160,13 +196,17 @@ int makeStyle(const std::vector<std::string>& args) {
     style.a_prime = readImage(source);
     cv::Mat a = painting ? cv::Mat() : readImage(parser.text("--a"));
     if (!painting && a.size() != style.a_prime.size())
-        throw UsageError(parser.text("--ap") + ": A' differs in size from A (" + parser.text("--a") + ")");
+        throw IoError(parser.text("--ap") + ": A' differs in size from A (" + parser.text("--a") + ")");
     if (parser.has("--crop")) {
         const cv::Rect crop = parseCrop(parser.text("--crop"), style.a_prime.size(), source);
         style.a_prime = style.a_prime(crop).clone();
         if (!a.empty()) a = a(crop).clone();
     }
     style.a_prime = fitLongSide(style.a_prime, max_side);
+    if (std::min(style.a_prime.cols, style.a_prime.rows) < kMinSide_px)
+        throw IoError(source + ": " + std::to_string(style.a_prime.cols) + "x" + std::to_string(style.a_prime.rows) +
+                      " once scaled to --max-side " + std::to_string(max_side) + ": a style needs at least " +
+                      std::to_string(kMinSide_px) + " px on its short side (crop it, or raise --max-side)");
     if (parser.has("--stretch")) style.a_prime = stretchTones(style.a_prime);
     std::string how_a;
     if (!painting) {
@@ -174,6 +214,9 @@ int makeStyle(const std::vector<std::string>& args) {
         how_a = "given (" + parser.text("--a") + ")";
     } else if (labels) {
         style.a = labelMap(style.a_prime, fitLabelClasses(style.a_prime, labels));
+        if (!hasEveryClass(style.a, labels))
+            throw IoError(source + ": has too few tones for " + std::to_string(labels) + " label classes (a flat or "
+                          "nearly flat image); try fewer --labels");
         how_a = "the painting's label map: " + std::to_string(labels) + " luminance classes of equal area";
     } else {
         style.a = smoothPainting(style.a_prime, smoothing, radius);
@@ -185,7 +228,7 @@ int makeStyle(const std::vector<std::string>& args) {
     style.settings = settings;
     style.notice = noticeTemplate(std::filesystem::path(dir).filename().string(), source + " (where the file came from)", how_a);
     writeStyleFolder(dir, style, parser.has("--force"));
-    std::printf("%s: style %dx%d (%s); use it with --style %s\n", dir.c_str(), style.a.cols, style.a.rows,
+    std::printf("%s: style %dx%d (%s); use it with --style '%s'\n", dir.c_str(), style.a.cols, style.a.rows,
                 how_a.c_str(), dir.find('/') == std::string::npos ? ("./" + dir).c_str() : dir.c_str());
     return 0;
 }

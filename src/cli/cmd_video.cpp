@@ -11,7 +11,6 @@
 #include "cli/mode_map.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
-#include "engine/label_map.hpp"
 #include "engine/temporal_synthesizer.hpp"
 #include "io/image_io.hpp"
 #include "io/video_io.hpp"
@@ -55,16 +54,6 @@ std::string modeNote(const FrameStats& s) {
                   100 * s.modeShare(PixelMode::Shortcut),
                   100 * (s.modeShare(PixelMode::Full) + s.modeShare(PixelMode::FirstFrame)));
     return note;
-}
-
-// A texture-by-numbers style paints label maps; a photo given to it makes noise, so say so once.
-void noteUnlabelledInput(const std::string& input, int classes, const cv::Mat& first_frame) {
-    LabelClasses labels;
-    for (int k = 1; k < classes; ++k) labels.thresholds.push_back(static_cast<float>(k));
-    if (offLabelShare(first_frame, labels) < 0.05) return;
-    std::fprintf(stderr, "%s: the style paints label maps of %d classes and this is not one; make one with "
-                         "analogies labels -i %s -o labels.mkv --classes %d\n",
-                 input.c_str(), classes, input.c_str(), classes);
 }
 
 }  // namespace

@@ -1,11 +1,14 @@
 #include "cli/options.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
 #include <opencv2/imgproc.hpp>
 
+#include "engine/label_map.hpp"
 #include "engine/pyramid.hpp"
 #include "io/image_io.hpp"
 #include "io/style_folder.hpp"
@@ -36,10 +39,13 @@ std::string styleDir(const std::string& name_or_path) {
     const std::string bundled = stylesRoot() + "/" + name_or_path;
     if (!name_or_path.empty() && isStyleFolder(bundled)) return bundled;
     if (!name_or_path.empty() && isStyleFolder(name_or_path)) return name_or_path;
-    std::string known;
+    std::vector<std::string> names;
     std::error_code ec;
     for (const auto& entry : fs::directory_iterator(stylesRoot(), ec))
-        if (isStyleFolder(entry.path().string())) known += (known.empty() ? "" : ", ") + entry.path().filename().string();
+        if (isStyleFolder(entry.path().string())) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    std::string known;
+    for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
     throw UsageError("unknown style '" + name_or_path + "' (bundled: " + (known.empty() ? "none found" : known) +
                      "; or give a style folder's path)");
 }
@@ -59,16 +65,23 @@ StylePair loadStyle(const ArgParser& parser) {
     }
     StylePair pair{readImage(a_path), readImage(ap_path), a_path, ap_path, dir, settings};
     if (pair.a.size() != pair.a_prime.size())
-        throw UsageError(ap_path + ": A' is " + std::to_string(pair.a_prime.cols) + "x" +
+        throw IoError(ap_path + ": A' is " + std::to_string(pair.a_prime.cols) + "x" +
                          std::to_string(pair.a_prime.rows) + " but A (" + a_path + ") is " +
                          std::to_string(pair.a.cols) + "x" + std::to_string(pair.a.rows) +
                          ": the example pair must have one size");
     return pair;
 }
 
+void noteUnlabelledInput(const std::string& input, int classes, const cv::Mat& first_frame) {
+    if (!first_frame.empty() && offLabelShare(first_frame, LabelClasses::readingGreys(classes)) < 0.05) return;
+    std::fprintf(stderr, "%s: the style paints label maps of %d classes and this is not one; make one with "
+                         "analogies labels -i CLIP -o labels.mkv --classes %d\n",
+                 input.c_str(), classes, classes);
+}
+
 void addAnalogyOptions(ArgParser& parser) {
     parser.option("--kappa", "K", "coherence bias, >= 0 (default 2; 0 for filters like blur)")
-        .option("--levels", "L", "pyramid levels, 1-5 (default: coarsest short side >= 24 px)")
+        .option("--levels", "L", "pyramid levels, 1-5, or 0 (the default): as many as keep the coarsest short side >= 24 px")
         .option("--color", "style|luminance", "output colour from A' (style) or Y from A', I/Q from B")
         .option("--remap", "on|off", "match A's luminance statistics to B's (default on; off for label maps)")
         .option("--pca", "D", "dimensions the ANN index searches in, 4-55 (default " +
@@ -77,6 +90,8 @@ void addAnalogyOptions(ArgParser& parser) {
                                       formatNumber(AnalogyParams().ann_eps) + ")")
         .option("--ann-leaves", "N", "leaves the ANN search reads at most per pixel, 0 = no limit (default " +
                                          std::to_string(AnalogyParams().ann_leaves) + ")")
+        .option("--example-scale", "S", "working size: A's long side at most S times the target's, 0.25-4 (default " +
+                                            formatNumber(AnalogyParams().example_scale) + ")")
         .option("--threads", "N", "worker threads, 1-64 (default: all cores); the output does not depend on it");
 }
 
@@ -85,7 +100,8 @@ AnalogyParams readAnalogyParams(const ArgParser& parser, const StyleSettings& st
     applyStyleSettings(style, styled);
     AnalogyParams params = styled.analogy;
     params.kappa = static_cast<float>(parser.number("--kappa", params.kappa, 0.0, 100.0));
-    params.levels = parser.integer("--levels", params.levels, 1, kMaxLevels);
+    params.levels = parser.integer("--levels", params.levels, 0, kMaxLevels);
+    params.example_scale = static_cast<float>(parser.number("--example-scale", params.example_scale, 0.25, 4.0));
     if (parser.has("--color"))
         params.color = parser.choice("--color", {"style", "luminance"}) == "style" ? ColorMode::Style : ColorMode::Luminance;
     params.pca_dims = parser.integer("--pca", params.pca_dims, 4, 55);

@@ -34,6 +34,11 @@ StylePair loadStyle(const ArgParser& parser);
 // name (listing the bundled ones), IoError for a folder that is not a style.
 std::string styleDir(const std::string& name_or_path);
 
+// A texture-by-numbers style (style.ini: labels = K) paints label maps; footage given to it
+// makes noise. Says so once on stderr where `first_frame` is no label map of K classes (or, with
+// no frame, a camera: always).
+void noteUnlabelledInput(const std::string& input, int classes, const cv::Mat& first_frame);
+
 // --kappa, --levels, --color, --remap, --pca, --threads
 void addAnalogyOptions(ArgParser& parser);
 // Reads them over the style's settings (an option given wins), and applies --threads to

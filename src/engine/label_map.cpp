@@ -26,6 +26,12 @@ int LabelClasses::classOfGrey(int grey_level) const {
     return best;
 }
 
+LabelClasses LabelClasses::readingGreys(int classes) {
+    LabelClasses reading;
+    for (int k = 1; k < classes; ++k) reading.thresholds.push_back(static_cast<float>(k));
+    return reading;
+}
+
 LabelClasses fitLabelClasses(const cv::Mat& image, int classes) {
     CV_Assert(image.type() == CV_8UC3 && classes >= 2 && classes <= 16);
     const cv::Mat y = smoothLuma(image);

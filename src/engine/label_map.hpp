@@ -16,6 +16,8 @@ struct LabelClasses {
     int grey(int k) const { return count() > 1 ? (255 * k) / (count() - 1) : 0; }
     // The class of a grey level in a label map (the nearest class grey).
     int classOfGrey(int grey) const;
+    // Classes to read a label map drawn with `classes` classes (its greys), not to draw one.
+    static LabelClasses readingGreys(int classes);
 };
 
 // Classes of equal area over the image's smoothed luminance (its quantiles). image: BGR 8-bit.

@@ -17,25 +17,35 @@ bool isStyleFolder(const std::string& dir) {
 
 StyleFolder openStyleFolder(const std::string& dir) {
     std::error_code ec;
+    if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw IoError(dir + ": a file, not a style folder");
     if (!fs::is_directory(dir, ec)) throw IoError(dir + ": no such style folder");
     if (!isStyleFolder(dir)) throw IoError(dir + ": not a style folder (it needs A.png and Ap.png)");
     StyleFolder folder;
     folder.dir = dir;
     folder.name = fs::path(dir).lexically_normal().filename().string();
     if (folder.name.empty()) folder.name = fs::path(dir).lexically_normal().parent_path().filename().string();
-    if (fs::exists(folder.settingsPath(), ec)) folder.settings = readStyleSettings(folder.settingsPath());
+    if (fs::exists(folder.settingsPath(), ec) || fs::is_symlink(folder.settingsPath(), ec))
+        folder.settings = readStyleSettings(folder.settingsPath());
     return folder;
 }
 
-std::vector<StyleFolder> listStyleFolders(const std::string& root) {
-    std::vector<std::string> dirs;
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(root, ec))
-        if (isStyleFolder(entry.path().string())) dirs.push_back(entry.path().string());
-    std::sort(dirs.begin(), dirs.end());
-    std::vector<StyleFolder> folders;
-    for (const std::string& dir : dirs) folders.push_back(openStyleFolder(dir));
-    return folders;
+StyleListing listStyleFolders(const std::vector<std::string>& roots) {
+    StyleListing listing;
+    for (const std::string& root : roots) {
+        std::vector<std::string> dirs;
+        std::error_code ec;
+        for (const auto& entry : fs::directory_iterator(root, ec))
+            if (isStyleFolder(entry.path().string())) dirs.push_back(entry.path().string());
+        std::sort(dirs.begin(), dirs.end());
+        for (const std::string& dir : dirs) {
+            try {
+                listing.styles.push_back(openStyleFolder(dir));
+            } catch (const IoError& e) {
+                listing.problems.push_back(e.what());
+            }
+        }
+    }
+    return listing;
 }
 
 cv::Mat styleThumbnail(const cv::Mat& a_prime) {
@@ -60,15 +70,20 @@ void writeStyleFolder(const std::string& dir, const NewStyle& style, bool replac
     if (fs::exists(dir, ec) && !replace) throw IoError(dir + ": the folder exists (--force replaces its style files)");
     if (style.a.size() != style.a_prime.size()) throw IoError(dir + ": A and A' differ in size");
     checkFolderWritable(dir);
-    if (!fs::exists(dir, ec) && !fs::create_directory(dir, ec))
-        throw IoError(dir + ": the folder could not be made: " + ec.message());
-    if (access(dir.c_str(), W_OK) != 0) throw IoError(dir + ": the folder is not writable");
-    const std::string base = dir + "/";
-    writeImage(base + "A.png", style.a);
-    writeImage(base + "Ap.png", style.a_prime);
-    writeImage(base + "thumb.png", styleThumbnail(style.a_prime));
-    writeTextFile(base + "style.ini", formatStyleSettings(style.settings));
-    writeTextFile(base + "NOTICE.md", style.notice);
+    const bool created = !fs::exists(dir, ec);
+    if (created && !fs::create_directory(dir, ec)) throw IoError(dir + ": the folder could not be made: " + ec.message());
+    try {
+        if (access(dir.c_str(), W_OK) != 0) throw IoError(dir + ": the folder is not writable");
+        const std::string base = dir + "/";
+        writeImage(base + "A.png", style.a);
+        writeImage(base + "Ap.png", style.a_prime);
+        writeImage(base + "thumb.png", styleThumbnail(style.a_prime));
+        writeTextFile(base + "style.ini", formatStyleSettings(style.settings));
+        if (!fs::exists(base + "NOTICE.md", ec)) writeTextFile(base + "NOTICE.md", style.notice);
+    } catch (const IoError&) {
+        if (created) fs::remove_all(dir, ec);  // no half-made style left to be mistaken for one
+        throw;
+    }
 }
 
 void saveStyleSettings(const StyleFolder& folder, const StyleSettings& settings) {

@@ -27,8 +27,14 @@ struct StyleFolder {
 bool isStyleFolder(const std::string& dir);
 // Reads the folder's settings; throws IoError naming what is missing or malformed.
 StyleFolder openStyleFolder(const std::string& dir);
-// The style folders directly under `root`, by name. Throws IoError for a malformed one.
-std::vector<StyleFolder> listStyleFolders(const std::string& root);
+struct StyleListing {
+    std::vector<StyleFolder> styles;    // root by root, by name within each
+    std::vector<std::string> problems;  // one line per folder left out (its IoError's message)
+};
+
+// The style folders directly under each root, each read on its own so that a malformed one is
+// said and left out instead of hiding the others; a root that does not exist adds nothing.
+StyleListing listStyleFolders(const std::vector<std::string>& roots);
 
 // Long side 160 px, from A'.
 cv::Mat styleThumbnail(const cv::Mat& a_prime);
@@ -43,8 +49,9 @@ struct NewStyle {
 std::string noticeTemplate(const std::string& name, const std::string& source, const std::string& how_a);
 
 // Writes every file of a style folder at `dir`, creating it. An existing folder is refused
-// (IoError) unless `replace`; the files are written beside their names and renamed, so a failed
-// write leaves the old files.
+// (IoError) unless `replace`, and then keeps its NOTICE.md (someone's filled-in credits). The
+// files are written beside their names and renamed, so a failed write leaves the old files; a
+// folder made here is removed again where a write fails.
 void writeStyleFolder(const std::string& dir, const NewStyle& style, bool replace);
 // Rewrites only style.ini (the gallery's "save these settings").
 void saveStyleSettings(const StyleFolder& folder, const StyleSettings& settings);

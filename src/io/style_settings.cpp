@@ -1,6 +1,8 @@
 #include "io/style_settings.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <fstream>
 #include <sstream>
 
@@ -8,6 +10,8 @@
 
 namespace analogies {
 namespace {
+
+constexpr std::uintmax_t kMaxSettingsBytes = 1 << 20;
 
 std::string trim(const std::string& s) {
     const size_t begin = s.find_first_not_of(" \t\r");
@@ -79,7 +83,9 @@ std::string text(double v) {
 
 StyleSettings parseStyleSettings(const std::string& text, const std::string& path) {
     StyleSettings settings;
-    std::istringstream lines(text);
+    const std::string bom = "\xEF\xBB\xBF";  // as some editors begin a UTF-8 file
+    std::istringstream lines(text.rfind(bom, 0) == 0 ? text.substr(bom.size()) : text);
+    std::map<std::string, int> line_of_key;
     std::string line;
     for (int number = 1; std::getline(lines, line); ++number) {
         const std::string content = trim(line.substr(0, line.find('#')));
@@ -87,8 +93,12 @@ StyleSettings parseStyleSettings(const std::string& text, const std::string& pat
         const size_t eq = content.find('=');
         const std::string where = path + ":" + std::to_string(number) + ": ";
         if (eq == std::string::npos) throw IoError(where + "expected 'key = value', got '" + content + "'");
+        const std::string key = trim(content.substr(0, eq));
+        if (line_of_key.count(key))
+            throw IoError(where + key + " is set twice (first on line " + std::to_string(line_of_key[key]) + ")");
+        line_of_key[key] = number;
         try {
-            setKey(settings, trim(content.substr(0, eq)), trim(content.substr(eq + 1)));
+            setKey(settings, key, trim(content.substr(eq + 1)));
         } catch (const std::invalid_argument& e) {
             throw IoError(where + e.what());
         }
@@ -99,6 +109,10 @@ StyleSettings parseStyleSettings(const std::string& text, const std::string& pat
 }
 
 StyleSettings readStyleSettings(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) throw IoError(path + ": not a regular file");
+    if (std::filesystem::file_size(path, ec) > kMaxSettingsBytes)
+        throw IoError(path + ": larger than " + std::to_string(kMaxSettingsBytes >> 10) + " KiB: not a settings file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError(path + ": cannot be read");
     std::ostringstream content;

@@ -147,7 +147,7 @@ struct LiveWindow::Impl {
     // The gallery: the style folders under the styles root and ./analogies-styles, and the
     // folder it starts with where that is elsewhere.
     void openGallery(const std::string& styles_root, const std::string& style_dir) {
-        const GalleryListing listing = listGallery({styles_root, kMadeStylesRoot});
+        const StyleListing listing = listStyleFolders({styles_root, kMadeStylesRoot});
         for (const std::string& problem : listing.problems) noteProblem(problem);
         for (const StyleFolder& style : listing.styles)
             if (findCard(style.dir) < 0) addCard(style);

@@ -1,5 +1,4 @@
-// The styles the live window's gallery offers: the style folders under its roots, each read on
-// its own so that one malformed folder is said and skipped instead of hiding the others.
+// What the live window's gallery shows of a style, and what choosing one runs with.
 #pragma once
 #include <opencv2/core.hpp>
 #include <string>
@@ -9,14 +8,6 @@
 #include "io/style_folder.hpp"
 
 namespace analogies::ui {
-
-struct GalleryListing {
-    std::vector<StyleFolder> styles;    // root by root, by name within each
-    std::vector<std::string> problems;  // one line per folder left out (IoError's message)
-};
-
-// The style folders directly under each root; a root that does not exist adds nothing.
-GalleryListing listGallery(const std::vector<std::string>& roots);
 
 // thumb.png, or a thumbnail made from Ap.png where the folder has none. Throws IoError.
 cv::Mat readThumbnail(const StyleFolder& style);

@@ -74,7 +74,7 @@ TEST_F(ImageCommand, ExamplePairOfDifferentSizesIsRefused) {
     write("small.png", cv::Mat(30, 40, CV_8UC3, cv::Scalar(1, 2, 3)));
     const Outcome r = runCli("image --a " + path("a.png") + " --ap " + path("small.png") + " --b " + path("b.png") +
                              " -o " + path("out.png"));
-    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find("must have one size"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(path("small.png")), std::string::npos) << r.output;
 }
@@ -93,9 +93,9 @@ TEST_F(ImageCommand, BadParametersSayTheAllowedRange) {
     const Outcome kappa = runCli(base + " --kappa -1");
     EXPECT_EQ(kappa.exit_code, 2);
     EXPECT_NE(kappa.output.find("--kappa must be a number in [0, 100]"), std::string::npos) << kappa.output;
-    const Outcome levels = runCli(base + " --levels 0");
+    const Outcome levels = runCli(base + " --levels 6");
     EXPECT_EQ(levels.exit_code, 2);
-    EXPECT_NE(levels.output.find("--levels must be a whole number in [1, 5]"), std::string::npos) << levels.output;
+    EXPECT_NE(levels.output.find("--levels must be a whole number in [0, 5]"), std::string::npos) << levels.output;
     const Outcome color = runCli(base + " --color sepia");
     EXPECT_EQ(color.exit_code, 2);
     EXPECT_NE(color.output.find("--color must be one of style|luminance"), std::string::npos) << color.output;

@@ -92,6 +92,8 @@ TEST_F(StyleCommand, MakesALabelStyleForTextureByNumbers) {
 
 TEST_F(StyleCommand, BadInputGetsOneLine) {
     writeText("not-an-image.png", "hello");
+    cv::imwrite(path("thin.png"), cv::Mat(20, 2000, CV_8UC3, cv::Scalar(9, 99, 199)));
+    cv::imwrite(path("flat.png"), cv::Mat(100, 100, CV_8UC3, cv::Scalar(50, 50, 50)));
     struct Case {
         std::string args, message;
         int exit_code;
@@ -105,6 +107,11 @@ TEST_F(StyleCommand, BadInputGetsOneLine) {
         {"--painting " + path("painting.png") + " --kappa -3 -o " + path("s"), "kappa must be in [0, 100]", 2},
         {"--painting " + path("painting.png") + " --a " + path("painting.png") + " -o " + path("s"), "either --painting", 2},
         {"--painting " + path("painting.png") + " -o " + path("no/such/dir/s"), "does not exist", 1},
+        {"--painting " + path("painting.png") + " --crop 2147483647,0,100,100 -o " + path("s"), "--crop must be x,y,w,h", 2},
+        {"--painting " + path("painting.png") + " --crop 0,0,4294967396,100 -o " + path("s"), "--crop must be x,y,w,h", 2},
+        {"--painting " + path("painting.png") + " --description \"$(printf 'two\\nlabels = 4')\" -o " + path("s"), "must be one line", 2},
+        {"--painting " + path("thin.png") + " -o " + path("s"), "a style needs at least 48 px on its short side", 1},
+        {"--painting " + path("flat.png") + " --labels 3 -o " + path("s"), "too few tones for 3 label classes", 1},
     };
     for (const Case& c : cases) {
         const Outcome r = runCli("style make " + c.args);
@@ -126,6 +133,22 @@ TEST_F(StyleCommand, AnExistingFolderIsKeptUnlessForced) {
     EXPECT_GT(cv::norm(before, cv::imread(path("s/A.png")), cv::NORM_L1), 0.0);
 }
 
+// One malformed style among the bundled ones is named and left out; the others are listed.
+TEST_F(StyleCommand, StylesLeavesOutAMalformedFolderAndNamesIt) {
+    fs::create_directory(path("root"));
+    ASSERT_EQ(runCli("style make --painting " + path("painting.png") + " --description fine -o " + path("root/good")).exit_code, 0);
+    ASSERT_EQ(runCli("style make --painting " + path("painting.png") + " -o " + path("root/bad")).exit_code, 0);
+    writeText("root/bad/style.ini", "kappa = 1\nkappa = 2\n");
+    const Outcome r = runCli("styles", "ANALOGIES_STYLES=" + path("root"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("bad/style.ini:2: kappa is set twice (first on line 1) (left out)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("  good                 fine"), std::string::npos) << r.output;
+    const Outcome nowhere = runCli("styles", "ANALOGIES_STYLES=" + path("nowhere"));
+    EXPECT_EQ(nowhere.exit_code, 1) << nowhere.output;
+    EXPECT_NE(nowhere.output.find("the styles folder does not exist"), std::string::npos) << nowhere.output;
+    EXPECT_EQ(runCli("styles --frames 3").exit_code, 2);
+}
+
 TEST_F(StyleCommand, AMalformedSettingsFileIsNamedWithItsLine) {
     ASSERT_EQ(runCli("style make --painting " + path("painting.png") + " -o " + path("s")).exit_code, 0);
     writeText("s/style.ini", "kappa = 3\neps2 = high\n");
@@ -133,6 +156,12 @@ TEST_F(StyleCommand, AMalformedSettingsFileIsNamedWithItsLine) {
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find("style.ini:2: eps2 must be a number, got 'high'"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(path("out.png")));
+    fs::remove(path("s/style.ini"));
+    ASSERT_EQ(test::runShell("mkfifo " + path("s/style.ini")).exit_code, 0);
+    const Outcome fifo = runCli("image --style " + path("s") + " --b " + path("b.png") + " -o " + path("out.png"),
+                                "timeout 20");
+    EXPECT_EQ(fifo.exit_code, 1) << fifo.output;
+    EXPECT_NE(fifo.output.find("style.ini: not a regular file"), std::string::npos) << fifo.output;
     const Outcome missing = runCli("image --style " + path("painting.png") + " --b " + path("b.png") + " -o " + path("o.png"));
     EXPECT_NE(missing.exit_code, 0);
     EXPECT_NE(missing.output.find("no such style folder"), std::string::npos) << missing.output;

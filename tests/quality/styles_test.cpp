@@ -30,7 +30,7 @@ StyleQuality measure(const StyleFolder& style, const std::vector<cv::Mat>& frame
 
 std::vector<StyleFolder> painterlyStyles() {
     std::vector<StyleFolder> styles;
-    for (const StyleFolder& s : listStyleFolders(ANALOGIES_STYLES_DIR))
+    for (const StyleFolder& s : listStyleFolders({ANALOGIES_STYLES_DIR}).styles)
         if (!s.settings.labels) styles.push_back(s);
     return styles;
 }
@@ -70,9 +70,7 @@ TEST(BundledStyles, TextureByNumbersKeepsEveryRegionsLabel) {
     const StyleFolder style = openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/texture-by-numbers");
     const std::vector<cv::Mat> frames = test::decodeVideo(ANALOGIES_SOURCE_DIR "/tests/data/labels_vtest.mkv");
     ASSERT_EQ(frames.size(), 30u);
-    LabelClasses classes;
-    for (int k = 1; k < *style.settings.labels; ++k) classes.thresholds.push_back(static_cast<float>(k));
-    const StyleQuality q = measure(style, frames, classes);
+    const StyleQuality q = measure(style, frames, LabelClasses::readingGreys(*style.settings.labels));
     EXPECT_GE(*q.own_labels, StyleBars::kLabelsMin);
     EXPECT_LE(q.flicker_ratio, StyleBars::kFlickerMax);
 }

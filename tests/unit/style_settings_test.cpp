@@ -26,6 +26,10 @@ TEST(StyleSettings, ReadsEveryKeyAndIgnoresComments) {
     EXPECT_EQ(*s.labels, 5);
 }
 
+TEST(StyleSettings, AByteOrderMarkIsNoPartOfTheFirstKey) {
+    EXPECT_FLOAT_EQ(*parseStyleSettings("\xEF\xBB\xBFkappa = 3\r\neps2 = 0.9\r\n", "style.ini").kappa, 3.0f);
+}
+
 TEST(StyleSettings, AbsentKeysKeepTheParameters) {
     TemporalParams params;
     params.analogy.kappa = 7.0f;
@@ -64,6 +68,7 @@ TEST(StyleSettings, MalformedLinesAreNamed) {
         {"levels = 2.5\n", "style.ini:1: levels must be a whole number"},
         {"eps1 = 0.9\neps2 = 0.5\n", "style.ini: eps1 must not exceed eps2"},
         {"tau = nan\n", "style.ini:1: tau must be a number"},
+        {"kappa = 1\n\nkappa = 2\n", "style.ini:3: kappa is set twice (first on line 1)"},
     };
     for (const auto& [text, message] : cases) {
         try {
