@@ -164,7 +164,7 @@ TEST_F(StyleCommand, AMalformedSettingsFileIsNamedWithItsLine) {
     EXPECT_NE(fifo.output.find("style.ini: not a regular file"), std::string::npos) << fifo.output;
     const Outcome missing = runCli("image --style " + path("painting.png") + " --b " + path("b.png") + " -o " + path("o.png"));
     EXPECT_NE(missing.exit_code, 0);
-    EXPECT_NE(missing.output.find("no such style folder"), std::string::npos) << missing.output;
+    EXPECT_NE(missing.output.find("painting.png: a file, not a style folder"), std::string::npos) << missing.output;
 }
 
 // A texture-by-numbers style given a photo says so once; given a label clip it does not.
