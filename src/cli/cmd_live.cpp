@@ -17,6 +17,8 @@
 namespace analogies::cli {
 namespace {
 
+constexpr int kMaxCameraIndex = 63;  // V4L2's /dev/video0-63
+
 void printStats(double seconds, const LiveStats& s, const FrameStats& frame) {
     std::printf("t=%5.1fs  in %5.1f fps  out %5.1f fps  latency %4.0f ms (p95 %4.0f)  dropped %ld  "
                 "copy %3.0f%% shortcut %3.0f%% full %3.0f%%",
@@ -37,7 +39,7 @@ void printSummary(const LiveStats& s, double seconds) {
     std::fflush(stdout);
 }
 
-int runHeadless(LivePipeline& pipeline, long max_frames, double max_seconds) {
+int runHeadless(LivePipeline& pipeline, double max_seconds) {
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     double next_report = 1.0;
@@ -46,15 +48,16 @@ int runHeadless(LivePipeline& pipeline, long max_frames, double max_seconds) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
         pipeline.latest(frame, frame.index);
         const LiveStats s = pipeline.stats();
-        if (!s.error.empty()) throw std::runtime_error(s.error);
+        if (!s.error.empty()) break;
         if (elapsed() >= next_report) {
             printStats(elapsed(), s, frame.stats);
             next_report += 1.0;
         }
-        if (s.synthesised >= max_frames || elapsed() >= max_seconds) break;
+        if (elapsed() >= max_seconds) break;
     }
-    pipeline.stop();
+    pipeline.stop();  // closes any recording, playable, before an error is said
     const LiveStats s = pipeline.stats();
+    if (!s.error.empty()) throw std::runtime_error(s.error);
     printStats(elapsed(), s, frame.stats);
     printSummary(s, elapsed());
     return interrupted() ? kInterruptedExitCode : 0;
@@ -94,6 +97,14 @@ int runLive(const std::vector<std::string>& args) {
         throw UsageError("no display found (DISPLAY is not set or cannot be opened); use --headless");
     SourceSpec spec;
     spec.camera = parser.text("--camera");
+    if (parser.has("--camera")) {
+        const std::string& c = spec.camera;
+        const bool index = !c.empty() && c.size() <= 2 && c.find_first_not_of("0123456789") == std::string::npos &&
+                           std::stoi(c) <= kMaxCameraIndex;
+        if (!index && c.find('/') == std::string::npos)
+            throw UsageError("--camera takes a camera's index, 0-" + std::to_string(kMaxCameraIndex) +
+                             ", or its device path (/dev/video2), got '" + c + "' (see --list-cameras)");
+    }
     spec.file = parser.text("-i", spec.camera.empty() ? kDemoClip : "");
     spec.loop = !parser.has("--no-loop");
     spec.paced = !parser.has("--lock-step");
@@ -101,6 +112,7 @@ int runLive(const std::vector<std::string>& args) {
     options.size = readSize(parser, "--size", {320, 240});
     options.lock_step = parser.has("--lock-step");
     const long max_frames = parser.integer("--frames", 1 << 30, 1, 1 << 30);
+    if (parser.has("--frames")) options.max_frames = max_frames;
     const double max_seconds = parser.number("--seconds", 1e9, 0.1, 1e9);
     const StylePair style = loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, style.settings);
@@ -124,7 +136,7 @@ int runLive(const std::vector<std::string>& args) {
     if (parser.has("--record")) pipeline.startRecording(parser.text("--record"));
     if (headless) {
         pipeline.start();
-        return runHeadless(pipeline, max_frames, max_seconds);
+        return runHeadless(pipeline, max_seconds);
     }
     ui::WindowOptions window_options;
     window_options.max_frames = max_frames;

@@ -376,7 +376,10 @@ struct LiveWindow::Impl {
             glfwSwapBuffers(window);
 
             const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-            if (frames_shown >= options.max_frames || seconds >= options.max_seconds) break;
+            // With a frame limit the pipeline stops at it; the window closes once it has shown the last.
+            const bool limit_reached = options.max_frames < (1L << 30) && pipeline.finished() &&
+                                       shown.index + 1 >= options.max_frames;
+            if (frames_shown >= options.max_frames || limit_reached || seconds >= options.max_seconds) break;
             next_frame += frame_period;
             const auto now = Clock::now();
             if (next_frame < now) next_frame = now;

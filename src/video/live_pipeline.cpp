@@ -68,14 +68,21 @@ void LivePipeline::noteRate(std::deque<LiveClock::time_point>& times, LiveClock:
 
 void LivePipeline::captureLoop() {
     cv::Mat frame;
-    while (running_ && source_->read(frame)) {
-        const LiveClock::time_point now = LiveClock::now();
-        {
-            std::lock_guard<std::mutex> lock(mutex_);
-            ++captured_;
-            noteRate(capture_times_, now);
+    try {
+        while (running_ && source_->read(frame)) {
+            const LiveClock::time_point now = LiveClock::now();
+            {
+                std::lock_guard<std::mutex> lock(mutex_);
+                ++captured_;
+                noteRate(capture_times_, now);
+            }
+            if (!mailbox_.put({frame.clone(), now})) break;
         }
-        if (!mailbox_.put({frame.clone(), now})) break;
+    } catch (const std::exception& e) {
+        // A file deleted or damaged while it loops, a camera gone: the source has ended, and
+        // says why; the synthesis thread finishes what it has, and any recording is kept.
+        std::lock_guard<std::mutex> lock(mutex_);
+        error_ = e.what();
     }
     source_ended_ = true;
     mailbox_.close();  // the synthesis thread still takes the last frame
@@ -141,6 +148,11 @@ void LivePipeline::synthesisLoop() {
             if (latencies_ms_.size() > kLatencyWindow) latencies_ms_.pop_front();
         }
         if (on_publish_) on_publish_();
+        if (options_.max_frames > 0 && out.index + 1 >= options_.max_frames) {
+            source_ended_ = true;  // as many frames as were asked for: no more are taken
+            mailbox_.close();
+            break;
+        }
     }
     finished_ = source_ended_.load();
 }

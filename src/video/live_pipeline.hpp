@@ -28,6 +28,7 @@ using LiveClock = std::chrono::steady_clock;
 struct PipelineOptions {
     cv::Size size;           // working frame size; empty: the source's
     bool lock_step = false;  // capture waits for synthesis: every frame processed, none dropped
+    long max_frames = 0;     // stop after this many synthesised frames (0: no limit)
 };
 
 struct LiveFrame {

@@ -72,6 +72,34 @@ TEST_F(LiveCommand, AMissingCameraIsNamed) {
     const test::Outcome r = test::runCli("live --headless --camera /dev/video-none --frames 3");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find("camera /dev/video-none: not found"), std::string::npos) << r.output;
+    for (const char* bad : {"''", "64", "-1", "front", "007"}) {
+        const test::Outcome usage = test::runCli(std::string("live --headless --frames 3 --camera ") + bad);
+        EXPECT_EQ(usage.exit_code, 2) << bad << "\n" << usage.output;
+        EXPECT_NE(usage.output.find("--camera takes a camera's index, 0-63, or its device path"), std::string::npos)
+            << bad << "\n" << usage.output;
+    }
+}
+
+TEST_F(LiveCommand, FramesNMakesNFrames) {
+    const test::Outcome r = test::runCli("live --headless -i " + kClip + " --size 64x48 --frames 7 --record " +
+                                         path("seven.mkv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(synthesisedCount(r.output), 7) << r.output;
+    EXPECT_EQ(test::decodeVideo(path("seven.mkv")).size(), 7u);
+}
+
+// The clip it loops on is deleted mid-run: one line naming it, exit 1, and the recording closed
+// and playable with every frame made before (today's capture thread aborted the process).
+TEST_F(LiveCommand, ASourceThatVanishesEndsTheRunWithAPlayableRecording) {
+    std::filesystem::copy_file(kClip, path("loop.mp4"));
+    const test::Outcome r = test::runShell("(" + std::string(ANALOGIES_EXE) + " live --headless -i " + path("loop.mp4") +
+                                           " --size 64x48 --seconds 20 --record " + path("rec.mkv") +
+                                           " & sleep 2; rm " + path("loop.mp4") + "; wait $!)");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("analogies live: error: " + path("loop.mp4") + ": no such file"), std::string::npos)
+        << r.output;
+    EXPECT_GT(test::decodeVideo(path("rec.mkv")).size(), 10u);
+    EXPECT_TRUE(partialFiles().empty());
 }
 
 }  // namespace
