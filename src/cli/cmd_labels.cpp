@@ -44,7 +44,7 @@ int runLabels(const std::vector<std::string>& args) {
     }
     checkVideoWritable(output);
     VideoReader reader(input);
-    const cv::Size size = readSize(parser, "--size", reader.frameSize());
+    const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
     requireTargetSize(input, size);
     VideoWriter writer(output, size, reader.fps());
     ProgressLine progress("labels", max_frames == INT_MAX ? -1 : max_frames);

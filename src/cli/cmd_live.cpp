@@ -109,7 +109,7 @@ int runLive(const std::vector<std::string>& args) {
     spec.loop = !parser.has("--no-loop");
     spec.paced = !parser.has("--lock-step");
     PipelineOptions options;
-    options.size = readSize(parser, "--size", {320, 240});
+    options.size = readVideoSize(parser, "--size", {320, 240}, "");
     options.lock_step = parser.has("--lock-step");
     const long max_frames = parser.integer("--frames", 1 << 30, 1, 1 << 30);
     if (parser.has("--frames")) options.max_frames = max_frames;

@@ -89,7 +89,7 @@ int runVideo(const std::vector<std::string>& args) {
         .output("--contact-sheet", parser.text("--contact-sheet"))
         .check();
     VideoReader reader(input);
-    const cv::Size size = readSize(parser, "--size", reader.frameSize());
+    const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
     requireTargetSize(input, size);
 
     TemporalSynthesizer synthesizer(style.a, style.a_prime, params);

@@ -154,6 +154,23 @@ cv::Size readSize(const ArgParser& parser, const std::string& option, cv::Size f
     return {width, height};
 }
 
+cv::Size readVideoSize(const ArgParser& parser, const std::string& option, cv::Size input_size,
+                       const std::string& input_path) {
+    const cv::Size size = readSize(parser, option, input_size);
+    if (size.width % 2 == 0 && size.height % 2 == 0) return size;
+    const cv::Size even(size.width - size.width % 2, size.height - size.height % 2);
+    const std::string even_text = std::to_string(even.width) + "x" + std::to_string(even.height);
+    const std::string larger = std::to_string(even.width + 2 * (size.width % 2)) + "x" +
+                               std::to_string(even.height + 2 * (size.height % 2));
+    if (parser.has(option))
+        throw UsageError(option + " " + parser.text(option) + ": video files take even sides only (H.264's 4:2:0 and "
+                         "the writer); use " + option + " " + even_text + " or " + larger);
+    std::fprintf(stderr, "%s: %dx%d has an odd side; video files take even sides only, so the output is %s "
+                         "(%s sets another)\n",
+                 input_path.c_str(), size.width, size.height, even_text.c_str(), option.c_str());
+    return even;
+}
+
 cv::Mat fitFrame(const cv::Mat& frame, cv::Size size) {
     if (frame.size() == size) return frame;
     cv::Mat out;

@@ -56,6 +56,12 @@ void requireTargetSize(const std::string& path, cv::Size size);
 
 // --size WxH, or `fallback` where it is not given.
 cv::Size readSize(const ArgParser& parser, const std::string& option, cv::Size fallback);
+// The size of a video to write: --size (`option`), which must be even (UsageError: H.264's 4:2:0
+// and OpenCV's writer take even sides only), or the input's, rounded down to even sides and said
+// once on stderr where it is odd.
+cv::Size readVideoSize(const ArgParser& parser, const std::string& option, cv::Size input_size,
+                       const std::string& input_path);
+
 // The frame scaled to `size` (area averaging), or itself where it has that size already.
 cv::Mat fitFrame(const cv::Mat& frame, cv::Size size);
 // Up to `max_frames` frames of a clip, each scaled to `size` (an empty size keeps theirs).

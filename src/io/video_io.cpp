@@ -83,7 +83,7 @@ VideoReader::VideoReader(const std::string& path) : path_(path) {
     if (!capture_.isOpened())
         throw fileError(path, isPattern(path) ? "no image matches this sequence pattern" : "not a video that can be decoded");
     const double fps = capture_.get(cv::CAP_PROP_FPS);
-    if (fps > 0.5 && fps < 1000.0) fps_ = fps;
+    if (fps > 0.0 && fps < 1e5) fps_ = fps;  // 0.25 fps time-lapses and 1200 fps high-speed clips too
     const double claimed = capture_.get(cv::CAP_PROP_FRAME_COUNT);
     if (claimed > 0 && claimed < 1e9) claimed_frames_ = static_cast<int>(claimed);
     if (!decode(first_)) throw fileError(path, "holds no decodable frame");
@@ -138,12 +138,13 @@ void checkVideoWritable(const std::string& path) {
 VideoWriter::VideoWriter(const std::string& path, cv::Size size, double fps) : path_(path), size_(size) {
     quietFfmpeg();
     checkVideoWritable(path);
-    // H.264 in 4:2:0 needs even sides; odd frames get one replicated column or row.
-    const cv::Size even(size.width + size.width % 2, size.height + size.height % 2);
-    reserve_bytes_ = reserveFor(even);
+    if (size.width % 2 || size.height % 2)
+        throw fileError(path, std::to_string(size.width) + "x" + std::to_string(size.height) +
+                                  ": video files take even sides only");
+    reserve_bytes_ = reserveFor(size);
     requireRoom();
     partial_ = createPartialFile(path);
-    if (!writer_.open(partial_, cv::CAP_FFMPEG, fourccFor(path), fps, even, true)) {
+    if (!writer_.open(partial_, cv::CAP_FFMPEG, fourccFor(path), fps, size, true)) {
         std::error_code ec;
         fs::remove(partial_, ec);
         throw fileError(path, "the encoder could not be opened");
@@ -171,8 +172,6 @@ void VideoWriter::write(const cv::Mat& frame) {
     requireRoom();
     cv::Mat bgr = frame;
     if (frame.type() == CV_8UC1) cv::cvtColor(frame, bgr, cv::COLOR_GRAY2BGR);
-    if (size_.width % 2 || size_.height % 2)
-        cv::copyMakeBorder(bgr, bgr, 0, size_.height % 2, 0, size_.width % 2, cv::BORDER_REPLICATE);
     writer_.write(bgr);
     ++frames_;
 }

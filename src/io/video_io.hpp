@@ -59,9 +59,10 @@ public:
 
 class VideoWriter {
 public:
-    // Frames go to a hidden file beside `path`, renamed onto it by close(): a run that fails
-    // never leaves a partial file under the final name. Throws IoError, or DiskFullError where
-    // the device has less room than one frame's reserve.
+    // Frames (of even sides: the encoders take no others) go to a hidden file beside `path`,
+    // renamed onto it by close(): a run that fails never leaves a partial file under the final
+    // name. Throws IoError, or DiskFullError where the device has less room than one frame's
+    // reserve.
     VideoWriter(const std::string& path, cv::Size size, double fps);
     ~VideoWriter();  // without close(): the partial file is removed
     VideoWriter(const VideoWriter&) = delete;

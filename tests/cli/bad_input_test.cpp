@@ -149,5 +149,42 @@ TEST_F(BadInput, ExamplePairsThatAreNotImages) {
     EXPECT_NE(r.output.find(path("notes.png") + ": not an image"), std::string::npos) << r.output;
 }
 
+// Video files take even sides only: an odd --size is refused, naming the option and the sizes
+// that work; an odd input is made at its size rounded down to even, said once.
+TEST_F(BadInput, OddVideoSizesAreRefusedOrSaid) {
+    ASSERT_EQ(test::runShell("ffmpeg -loglevel error -f lavfi -i testsrc=size=161x121:rate=10 -frames:v 3 -c:v ffv1 " +
+                             path("odd.mkv")).exit_code, 0);
+    const test::Outcome sized = test::runCli("video " + style() + " -i " + kClip + " --size 161x121 -o " + path("o.mkv"));
+    EXPECT_EQ(sized.exit_code, 2) << sized.output;
+    EXPECT_NE(sized.output.find("--size 161x121: video files take even sides only (H.264's 4:2:0 and the writer); "
+                                "use --size 160x120 or 162x122"), std::string::npos) << sized.output;
+    EXPECT_FALSE(fs::exists(path("o.mkv")));
+    const test::Outcome odd = test::runCli("video " + style() + " -i " + path("odd.mkv") + " -o " + path("even.mp4"));
+    EXPECT_EQ(odd.exit_code, 0) << odd.output;
+    EXPECT_NE(odd.output.find("161x121 has an odd side; video files take even sides only, so the output is 160x120"),
+              std::string::npos) << odd.output;
+    const std::vector<cv::Mat> frames = test::decodeVideo(path("even.mp4"));
+    ASSERT_EQ(frames.size(), 3u);
+    EXPECT_EQ(frames.front().size(), cv::Size(160, 120));
+    const test::Outcome live = test::runCli("live --headless --frames 2 --size 99x75");
+    EXPECT_EQ(live.exit_code, 2) << live.output;
+    EXPECT_NE(live.output.find("--size 99x75: video files take even sides only"), std::string::npos) << live.output;
+}
+
+// A constant rate far from a camera's (a time-lapse, a high-speed camera) is a constant rate:
+// no frame retimed, nothing said, and the output plays at the input's rate.
+TEST_F(BadInput, ConstantRatesFarFromACamerasAreKept) {
+    for (const std::string rate : {"0.25", "1200"}) {
+        const std::string clip = path("r" + rate + ".mp4"), out = path("o" + rate + ".mp4");
+        ASSERT_EQ(test::runShell("ffmpeg -loglevel error -f lavfi -i testsrc=size=80x60:rate=" + rate +
+                                 " -frames:v 4 -c:v libx264 -pix_fmt yuv420p " + clip).exit_code, 0);
+        const test::Outcome r = test::runCli("video " + style() + " -i " + clip + " -o " + out);
+        EXPECT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_EQ(r.output.find("variable frame rate"), std::string::npos) << rate << "\n" << r.output;
+        const test::Outcome probe = test::runShell("ffprobe -v error -show_entries stream=avg_frame_rate -of csv=p=0 " + out);
+        EXPECT_NE(probe.output.find(rate == "1200" ? "1200/1" : "1/4"), std::string::npos) << rate << "\n" << probe.output;
+    }
+}
+
 }  // namespace
 }  // namespace analogies
