@@ -16,6 +16,7 @@
 #include "eval/video_metrics.hpp"
 #include "io/flow_io.hpp"
 #include "io/image_io.hpp"
+#include "io/image_sequence.hpp"
 
 namespace analogies::cli {
 namespace {
@@ -35,7 +36,7 @@ void report(const std::string& title, const Figures& figures, bool json) {
 
 // A still image (as one frame) or every frame of a video, scaled to `size` where it is given.
 std::vector<cv::Mat> loadFrames(const std::string& path, cv::Size size, int max_frames) {
-    if (path.find('%') != std::string::npos || !cv::haveImageReader(path)) return readClip(path, max_frames, size);
+    if (isSequencePattern(path) || !cv::haveImageReader(path)) return readClip(path, max_frames, size);
     const cv::Mat image = readImage(path);
     return {size.area() > 0 ? fitFrame(image, size) : image};
 }

@@ -10,6 +10,7 @@
 #include "cli/progress.hpp"
 #include "engine/label_map.hpp"
 #include "io/image_io.hpp"
+#include "io/image_sequence.hpp"
 #include "io/video_io.hpp"
 
 namespace analogies::cli {
@@ -34,7 +35,7 @@ int runLabels(const std::vector<std::string>& args) {
     for (const char* lossy : {".mp4", ".jpg", ".jpeg", ".webp"})
         if (extension == lossy)
             throw UsageError(output + ": a lossy format blurs a label map's greys into new ones; use .mkv, .avi or .png");
-    if (cv::haveImageWriter(output) && input.find('%') == std::string::npos && cv::haveImageReader(input)) {
+    if (cv::haveImageWriter(output) && !isSequencePattern(input) && cv::haveImageReader(input)) {
         checkImageWritable(output);
         const cv::Mat image = readImage(input);
         const cv::Mat frame = fitFrame(image, readSize(parser, "--size", image.size()));
@@ -51,6 +52,7 @@ int runLabels(const std::vector<std::string>& args) {
     LabelClasses fitted;
     cv::Mat frame;
     while (writer.framesWritten() < max_frames && reader.read(frame)) {
+        for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "\n%s\n", note.c_str());
         const cv::Mat fitted_frame = fitFrame(frame, size);
         if (writer.framesWritten() == 0) fitted = fitLabelClasses(fitted_frame, classes);
         writer.write(labelMap(fitted_frame, fitted));

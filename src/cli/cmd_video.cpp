@@ -105,6 +105,7 @@ int runVideo(const std::vector<std::string>& args) {
     bool size_change_noted = false, irregular_rate_noted = false;
     std::string disk_full;
     while (writer.framesWritten() < max_frames && !interrupted() && reader.read(frame)) {
+        for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "\n%s\n", note.c_str());
         if (frame.size() != reader.frameSize() && !size_change_noted) {
             std::fprintf(stderr, "\n%s: frame %d is %dx%d, not %dx%d: frames of a new size are scaled to %dx%d\n",
                          input.c_str(), reader.framesRead() - 1, frame.cols, frame.rows, reader.frameSize().width,

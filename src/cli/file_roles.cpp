@@ -2,10 +2,10 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <regex>
 #include <sys/stat.h>
 
 #include "cli/args.hpp"
+#include "io/image_sequence.hpp"
 #include "io/partial_file.hpp"
 
 namespace analogies::cli {
@@ -18,32 +18,12 @@ fs::path resolved(const std::string& path) {
     return ec ? fs::absolute(path) : p;
 }
 
-// "frames/%04d.png" as a regular expression over file names: %d and %0Nd are digits.
-bool matchesPattern(const std::string& pattern_name, const std::string& name) {
-    std::string expression;
-    for (size_t i = 0; i < pattern_name.size(); ++i) {
-        const char c = pattern_name[i];
-        if (c == '%') {
-            size_t j = i + 1;
-            while (j < pattern_name.size() && std::isdigit(static_cast<unsigned char>(pattern_name[j]))) ++j;
-            if (j < pattern_name.size() && pattern_name[j] == 'd') {
-                expression += "[0-9]+";
-                i = j;
-                continue;
-            }
-        }
-        if (std::string("\\^$.|?*+()[]{}").find(c) != std::string::npos) expression += '\\';
-        expression += c;
-    }
-    return std::regex_match(name, std::regex(expression));
-}
-
 bool sameFile(const std::string& a, const std::string& b) {
     struct stat sa {}, sb {};
     if (stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
     const fs::path ra = resolved(a), rb = resolved(b);
-    if (a.find('%') != std::string::npos && ra.parent_path() == rb.parent_path())
-        return matchesPattern(ra.filename().string(), rb.filename().string());
+    if (isSequencePattern(a) && ra.parent_path() == rb.parent_path())
+        return matchesSequencePattern(ra.filename().string(), rb.filename().string());
     return ra == rb;
 }
 

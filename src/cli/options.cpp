@@ -182,8 +182,10 @@ std::vector<cv::Mat> readClip(const std::string& path, int max_frames, cv::Size 
     VideoReader reader(path);
     std::vector<cv::Mat> frames;
     cv::Mat frame;
-    while (static_cast<int>(frames.size()) < max_frames && reader.read(frame))
+    while (static_cast<int>(frames.size()) < max_frames && reader.read(frame)) {
+        for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
         frames.push_back(size.area() > 0 ? fitFrame(frame, size) : frame.clone());
+    }
     return frames;
 }
 

@@ -36,11 +36,14 @@ cv::Mat readImage(const std::string& path) {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw fileError(path, "no such file");
     if (fs::is_directory(path, ec)) throw fileError(path, "is a folder, not an image");
+    if (!fs::is_regular_file(path, ec)) throw fileError(path, "is a pipe or a device, not a file (give an image file)");
     if (fs::file_size(path, ec) == 0) throw fileError(path, "the file is empty");
     if (access(path.c_str(), R_OK) != 0) throw fileError(path, std::strerror(errno));
     cv::Mat image;
     try {
-        image = cv::imread(path, cv::IMREAD_UNCHANGED);
+        // Not IMREAD_UNCHANGED, which ignores EXIF orientation: a portrait phone photo is upright
+        // here as in every viewer. Any depth and channel count still come through.
+        image = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
     } catch (const cv::Exception&) {
         image.release();
     }

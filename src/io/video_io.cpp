@@ -23,8 +23,6 @@ IoError fileError(const std::string& path, const std::string& problem) { return 
 // sets OPENCV_FFMPEG_LOGLEVEL (read when the backend first opens a file).
 void quietFfmpeg() { setenv("OPENCV_FFMPEG_LOGLEVEL", "0", 0); }
 
-bool isPattern(const std::string& path) { return path.find('%') != std::string::npos; }
-
 std::string lowerExtension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -67,21 +65,30 @@ int countFrames(const std::string& path) {
 VideoReader::VideoReader(const std::string& path) : path_(path) {
     quietFfmpeg();
     std::error_code ec;
-    if (!isPattern(path)) {
+    if (!isSequencePattern(path)) {
         if (!fs::exists(path, ec)) throw fileError(path, "no such file");
         if (fs::is_directory(path, ec)) throw fileError(path, "is a folder, not a video");
+        if (!fs::is_regular_file(path, ec))
+            throw fileError(path, "is a pipe or a device, not a file (give a video file; a camera: --camera)");
         if (fs::file_size(path, ec) == 0) throw fileError(path, "the file is empty");
         if (access(path.c_str(), R_OK) != 0) throw fileError(path, "cannot be read (permission denied)");
         if (cv::haveImageReader(path) && lowerExtension(path) != ".gif")
             throw fileError(path, "is a still image, not a video (use analogies image, or a pattern like frames/%04d.png)");
     }
+    if (isSequencePattern(path)) {
+        sequence_ = sequenceFrames(path);
+        if (sequence_.empty()) throw fileError(path, "no image matches this sequence pattern");
+        claimed_frames_ = static_cast<int>(sequence_.size());
+        if (!decode(first_)) throw fileError(path, "holds no decodable frame");
+        size_ = first_.size();
+        return;
+    }
     try {
-        capture_.open(path, isPattern(path) ? cv::CAP_IMAGES : cv::CAP_FFMPEG);
+        capture_.open(path, cv::CAP_FFMPEG);
     } catch (const cv::Exception&) {
         capture_.release();
     }
-    if (!capture_.isOpened())
-        throw fileError(path, isPattern(path) ? "no image matches this sequence pattern" : "not a video that can be decoded");
+    if (!capture_.isOpened()) throw fileError(path, "not a video that can be decoded");
     const double fps = capture_.get(cv::CAP_PROP_FPS);
     if (fps > 0.0 && fps < 1e5) fps_ = fps;  // 0.25 fps time-lapses and 1200 fps high-speed clips too
     const double claimed = capture_.get(cv::CAP_PROP_FRAME_COUNT);
@@ -110,11 +117,34 @@ bool VideoReader::read(cv::Mat& frame) {
 
 double VideoReader::decodedTimestampMs() {
     // Image sequences and streams without timestamps are regular by definition.
-    const double ms = isPattern(path_) ? 0.0 : capture_.get(cv::CAP_PROP_POS_MSEC) - first_timestamp_ms_;
+    const double ms = !sequence_.empty() ? 0.0 : capture_.get(cv::CAP_PROP_POS_MSEC) - first_timestamp_ms_;
     return ms > 0.0 || frames_read_ == 0 ? std::max(ms, 0.0) : timestamp_ms_ + 1000.0 / fps_;
 }
 
+std::vector<std::string> VideoReader::takeNotes() {
+    std::vector<std::string> notes;
+    notes.swap(notes_);
+    return notes;
+}
+
 bool VideoReader::decode(cv::Mat& frame) {
+    if (!sequence_.empty()) {
+        while (next_in_sequence_ < sequence_.size()) {
+            const SequenceFrame& file = sequence_[next_in_sequence_++];
+            if (next_in_sequence_ > 1 && file.number > sequence_[next_in_sequence_ - 2].number + 1)
+                notes_.push_back(path_ + ": no frame numbered " + std::to_string(sequence_[next_in_sequence_ - 2].number + 1) +
+                                 (file.number > sequence_[next_in_sequence_ - 2].number + 2
+                                      ? " to " + std::to_string(file.number - 1) : std::string()) +
+                                 ": the sequence goes on from " + file.path);
+            try {
+                frame = readImage(file.path);
+                return true;
+            } catch (const IoError& e) {
+                notes_.push_back(std::string(e.what()) + ": left out of the sequence");
+            }
+        }
+        return false;
+    }
     cv::Mat raw;
     bool ok = false;
     try {

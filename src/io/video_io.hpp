@@ -6,14 +6,18 @@
 #include <opencv2/videoio.hpp>
 #include <string>
 
+#include <vector>
+
 #include "io/image_io.hpp"
+#include "io/image_sequence.hpp"
 
 namespace analogies {
 
 class VideoReader {
 public:
-    // A video file, or a printf-style image sequence pattern (contains '%'). Throws IoError when
-    // the file is missing, empty, or yields no frame.
+    // A video file, or a printf-style image sequence pattern (frames/%04d.png: its files in the
+    // order of their numbers, from the first there is). Throws IoError when the file is missing,
+    // empty, or yields no frame.
     explicit VideoReader(const std::string& path);
 
     // The next frame as BGR 8-bit; false at the end of the stream.
@@ -30,6 +34,9 @@ public:
     // The gap between the two frames last read, where it strays from 1 / fps() by more than half
     // of that (a variable-frame-rate file); 0 while the timing is regular.
     double irregularGapMs() const { return irregular_gap_ms_; }
+    // What a sequence left out since the last call, a line each (a gap in its numbers, a file
+    // that does not decode), for the caller to say.
+    std::vector<std::string> takeNotes();
 
 private:
     bool decode(cv::Mat& frame);
@@ -37,6 +44,9 @@ private:
 
     std::string path_;
     cv::VideoCapture capture_;
+    std::vector<SequenceFrame> sequence_;  // an image sequence's files, instead of capture_
+    size_t next_in_sequence_ = 0;
+    std::vector<std::string> notes_;
     cv::Mat first_;  // read ahead at open, to fail early on a file with no decodable frame
     double first_timestamp_ms_ = 0.0;
     cv::Size size_;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <regex>
 
 #include "support/cli_runner.hpp"
@@ -184,6 +185,69 @@ TEST_F(BadInput, ConstantRatesFarFromACamerasAreKept) {
         const test::Outcome probe = test::runShell("ffprobe -v error -show_entries stream=avg_frame_rate -of csv=p=0 " + out);
         EXPECT_NE(probe.output.find(rate == "1200" ? "1200/1" : "1/4"), std::string::npos) << rate << "\n" << probe.output;
     }
+}
+
+// A JPEG whose EXIF says "rotate 90 degrees clockwise" (orientation 6), as a phone in portrait
+// writes it: `jpeg`'s bytes with an APP1 segment carrying only that tag put after SOI.
+std::vector<uchar> withExifOrientation6(const std::vector<uchar>& jpeg) {
+    const std::vector<uchar> app1 = {0xFF, 0xE1, 0x00, 0x22, 'E', 'x', 'i', 'f', 0, 0,   // APP1, length 34
+                                     'I', 'I', 0x2A, 0x00, 0x08, 0x00, 0x00, 0x00,         // TIFF, IFD at 8
+                                     0x01, 0x00,                                           // one entry
+                                     0x12, 0x01, 0x03, 0x00, 0x01, 0x00, 0x00, 0x00,       // 0x0112, SHORT, 1
+                                     0x06, 0x00, 0x00, 0x00,                               // value 6
+                                     0x00, 0x00, 0x00, 0x00};                              // no next IFD
+    std::vector<uchar> out(jpeg.begin(), jpeg.begin() + 2);
+    out.insert(out.end(), app1.begin(), app1.end());
+    out.insert(out.end(), jpeg.begin() + 2, jpeg.end());
+    return out;
+}
+
+TEST_F(BadInput, ExifOrientationIsHonoured) {
+    cv::Mat landscape(60, 80, CV_8UC3, cv::Scalar(40, 40, 40));
+    landscape(cv::Rect(0, 0, 80, 30)).setTo(cv::Scalar(250, 250, 250));  // white along the top half
+    std::vector<uchar> jpeg;
+    cv::imencode(".jpg", landscape, jpeg);
+    const std::vector<uchar> rotated = withExifOrientation6(jpeg);
+    std::ofstream(path("portrait.jpg"), std::ios::binary).write(reinterpret_cast<const char*>(rotated.data()), rotated.size());
+    const test::Outcome r = test::runCli("image " + style() + " --b " + path("portrait.jpg") + " -o " + path("out.png"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(cv::imread(path("out.png")).size(), cv::Size(60, 80)) << "portrait, as a viewer shows it";
+    // Its two-class label map keeps the band where it is: turned clockwise, on the right.
+    ASSERT_EQ(test::runCli("labels -i " + path("portrait.jpg") + " -o " + path("labels.png") + " --classes 2").exit_code, 0);
+    const cv::Mat out = cv::imread(path("labels.png"));
+    ASSERT_EQ(out.size(), cv::Size(60, 80));
+    cv::Mat grey;
+    cv::cvtColor(out, grey, cv::COLOR_BGR2GRAY);
+    EXPECT_GT(cv::mean(grey(cv::Rect(40, 0, 20, 80)))[0], cv::mean(grey(cv::Rect(0, 0, 20, 80)))[0] + 100);
+}
+
+TEST_F(BadInput, PipesAreRefusedAtOnceNeverAHang) {
+    ASSERT_EQ(test::runShell("mkfifo " + path("pipe.png") + " " + path("pipe.mkv")).exit_code, 0);
+    const test::Outcome image = test::runCli("image " + style() + " --b " + path("pipe.png") + " -o " + path("o.png"), "timeout 20");
+    EXPECT_EQ(image.exit_code, 1) << image.output;
+    EXPECT_NE(image.output.find(path("pipe.png") + ": is a pipe or a device, not a file"), std::string::npos) << image.output;
+    const test::Outcome video = test::runCli("video " + style() + " -i " + path("pipe.mkv") + " -o " + path("o.mkv"), "timeout 20");
+    EXPECT_EQ(video.exit_code, 1) << video.output;
+    EXPECT_NE(video.output.find(path("pipe.mkv") + ": is a pipe or a device, not a file"), std::string::npos) << video.output;
+}
+
+// A sequence that starts at 3, has a gap (7) and a file that does not decode (6): every readable
+// frame, in order, and one line for each hole. A real file whose name has a '%' is that file.
+TEST_F(BadInput, ImageSequencesSayWhatTheyLeaveOut) {
+    fs::create_directory(path("seq"));
+    const cv::Mat a = cv::imread(path("a.png"));
+    for (int n : {3, 4, 5, 8, 9}) cv::imwrite(path("seq/" + std::string(n < 10 ? "000" : "00") + std::to_string(n) + ".png"), a);
+    std::ofstream(path("seq/0006.png")) << "not an image";
+    const test::Outcome r = test::runCli("video " + style() + " -i " + path("seq/%04d.png") + " -o " + path("seq.mkv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("seq/0006.png: not an image that can be decoded (or a truncated one): left out of the sequence"),
+              std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("no frame numbered 7: the sequence goes on from " + path("seq/0008.png")), std::string::npos)
+        << r.output;
+    EXPECT_EQ(test::decodeVideo(path("seq.mkv")).size(), 5u);
+    cv::imwrite(path("100%.png"), a);
+    const test::Outcome percent = test::runCli("image " + style() + " --b " + path("100%.png") + " -o " + path("p.png"));
+    EXPECT_EQ(percent.exit_code, 0) << percent.output;
 }
 
 }  // namespace

@@ -1,0 +1,63 @@
+#include "io/image_sequence.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <regex>
+
+namespace analogies {
+namespace fs = std::filesystem;
+namespace {
+
+// The pattern's file name as a regular expression whose one group is the number.
+std::regex patternExpression(const std::string& pattern_name) {
+    std::string expression;
+    bool numbered = false;
+    for (size_t i = 0; i < pattern_name.size(); ++i) {
+        const char c = pattern_name[i];
+        if (c == '%' && !numbered) {
+            size_t j = i + 1;
+            while (j < pattern_name.size() && std::isdigit(static_cast<unsigned char>(pattern_name[j]))) ++j;
+            if (j < pattern_name.size() && pattern_name[j] == 'd') {
+                expression += "([0-9]+)";
+                numbered = true;
+                i = j;
+                continue;
+            }
+        }
+        if (std::string("\\^$.|?*+()[]{}").find(c) != std::string::npos) expression += '\\';
+        expression += c;
+    }
+    return std::regex(expression);
+}
+
+}  // namespace
+
+bool isSequencePattern(const std::string& path) {
+    std::error_code ec;
+    return path.find('%') != std::string::npos && !fs::exists(path, ec) &&
+           std::regex_search(fs::path(path).filename().string(), std::regex("%[0-9]*d"));
+}
+
+bool matchesSequencePattern(const std::string& pattern_name, const std::string& name) {
+    return std::regex_match(name, patternExpression(pattern_name));
+}
+
+std::vector<SequenceFrame> sequenceFrames(const std::string& pattern) {
+    const fs::path folder = fs::path(pattern).parent_path().empty() ? fs::path(".") : fs::path(pattern).parent_path();
+    const std::regex expression = patternExpression(fs::path(pattern).filename().string());
+    std::vector<SequenceFrame> frames;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+        const std::string name = entry.path().filename().string();
+        std::smatch m;
+        if (!std::regex_match(name, m, expression) || m[1].length() > 15) continue;
+        const std::string path = fs::path(pattern).parent_path().empty() ? name : (fs::path(pattern).parent_path() / name).string();
+        frames.push_back({std::stol(m[1]), path});
+    }
+    std::sort(frames.begin(), frames.end(),
+              [](const SequenceFrame& a, const SequenceFrame& b) { return a.number < b.number || (a.number == b.number && a.path < b.path); });
+    return frames;
+}
+
+}  // namespace analogies

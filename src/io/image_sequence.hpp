@@ -1,0 +1,23 @@
+// Image sequences named by a printf-style pattern (frames/%04d.png): the files it matches, in the
+// order of their numbers, wherever the numbers start and whatever gaps they leave.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace analogies {
+
+// A sequence pattern: it holds a %d or %0Nd, and no file has that very name (a real file name
+// with a '%' in it is that file).
+bool isSequencePattern(const std::string& path);
+
+// `name` is what the pattern's file name part makes of some number (%d and %0Nd: digits).
+bool matchesSequencePattern(const std::string& pattern_name, const std::string& name);
+
+struct SequenceFrame {
+    long number;
+    std::string path;
+};
+// The files in the pattern's folder that it matches, by number.
+std::vector<SequenceFrame> sequenceFrames(const std::string& pattern);
+
+}  // namespace analogies
