@@ -4,7 +4,8 @@
 #   2. Asan (AddressSanitizer + UndefinedBehaviorSanitizer): every test but the quality
 #      measurements, which run the same engine code on larger frames and take a quarter of an
 #      hour under ASan;
-#   3. Tsan (ThreadSanitizer): the pipeline's in-process thread tests.
+#   3. Tsan (ThreadSanitizer): the pipeline's in-process thread tests and the engine's workers
+#      (on two std::threads: tests/support/thread_backend.hpp).
 # Each build keeps its own folder, so a second run rebuilds only what changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,4 +27,4 @@ stage "ThreadSanitizer: the live pipeline's threads"
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Tsan
 cmake --build build-tsan -j2 --target pipeline_tests
 TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp halt_on_error=1" \
-  ctest --test-dir build-tsan --output-on-failure -L pipeline -R '^(Mailbox|Pipeline|FrameSource)'
+  ctest --test-dir build-tsan --output-on-failure -L pipeline -R '^(Mailbox|Pipeline|FrameSource|EngineThreads)'

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 set(ANALOGIES_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "real footage, photos and example pairs")
 
-add_library(test_support STATIC support/test_data.cpp)
+add_library(test_support STATIC support/test_data.cpp support/thread_backend.cpp)
 target_include_directories(test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(test_support PUBLIC GTest::gtest ${OpenCV_LIBS} analogies_io PRIVATE analogies_cli_options
                       project_warnings)
@@ -46,13 +46,13 @@ analogies_test(quality_tests
 target_compile_definitions(quality_tests PRIVATE ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 analogies_test(cli_tests support/cli_runner.cpp cli/image_command_test.cpp cli/video_command_test.cpp
                cli/bad_input_test.cpp
-               cli/style_command_test.cpp cli/output_safety_test.cpp)
+               cli/style_command_test.cpp cli/output_safety_test.cpp cli/eval_command_test.cpp)
 target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                              ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_tests analogies)
 
-analogies_test(pipeline_tests support/cli_runner.cpp live/pipeline_test.cpp live/live_command_test.cpp
-               live/gui_test.cpp)
+analogies_test(pipeline_tests support/cli_runner.cpp live/pipeline_test.cpp live/engine_threads_test.cpp
+               live/live_command_test.cpp live/gui_test.cpp)
 target_link_libraries(pipeline_tests PRIVATE analogies_video)
 target_compile_definitions(pipeline_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                                   ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -82,19 +82,22 @@ int benchQuality(const std::vector<std::string>& args) {
             std::printf("    median ms per frame                %.1f vs %.1f (%.1f vs %.1f fps)\n",
                         q.temporal.median_frame_ms, q.independent.median_frame_ms, 1000 / q.temporal.median_frame_ms,
                         1000 / q.independent.median_frame_ms);
-            bar("flicker ratio", q.flickerRatio(), "<=", 0.2, q.flickerRatio() <= 0.2);
-            bar("warping error ratio", q.warpRatio(), "<=", 0.7, q.warpRatio() <= 0.7);
+            bar("flicker ratio", q.flickerRatio(), "<=", TemporalBars::kFlickerMax,
+                q.flickerRatio() <= TemporalBars::kFlickerMax);
+            bar("warping error ratio", q.warpRatio(), "<=", TemporalBars::kWarpMax, q.warpRatio() <= TemporalBars::kWarpMax);
             if (blur) {
                 const double loss = q.independent.fidelity_db - q.temporal.fidelity_db;
-                bar("fidelity loss, dB", loss, "<=", 1.0, loss <= 1.0);
+                bar("fidelity loss, dB", loss, "<=", TemporalBars::kFidelityLossMax_db,
+                    loss <= TemporalBars::kFidelityLossMax_db);
             }
             if (std::string(clip.name) == "vtest")
-                bar("copy share", q.temporal.copy_share, ">=", 0.7, q.temporal.copy_share >= 0.7);
+                bar("copy share", q.temporal.copy_share, ">=", TemporalBars::kStaticCopyMin,
+                    q.temporal.copy_share >= TemporalBars::kStaticCopyMin);
             std::fflush(stdout);
         }
     }
     std::printf("%d bar(s) missed\n", bars_missed);
-    return 0;
+    return bars_missed ? 3 : 0;
 }
 
 }  // namespace analogies::cli

@@ -1,4 +1,5 @@
 // analogies eval: the quality measures of QUALITY.md on files, as a table or JSON.
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -17,16 +18,26 @@
 #include "io/flow_io.hpp"
 #include "io/image_io.hpp"
 #include "io/image_sequence.hpp"
+#include "io/video_io.hpp"
 
 namespace analogies::cli {
 namespace {
 
 using Figures = std::vector<std::pair<std::string, double>>;
 
+// JSON has no inf or nan: such a figure is null, with a "<name>_note" that says why.
 void report(const std::string& title, const Figures& figures, bool json) {
     if (json) {
         std::printf("{\"measure\": \"%s\"", title.c_str());
-        for (const auto& [name, value] : figures) std::printf(", \"%s\": %.6g", name.c_str(), value);
+        for (const auto& [name, value] : figures) {
+            if (std::isfinite(value)) {
+                std::printf(", \"%s\": %.6g", name.c_str(), value);
+                continue;
+            }
+            std::printf(", \"%s\": null, \"%s_note\": \"%s\"", name.c_str(), name.c_str(),
+                        std::isnan(value) ? "undefined (0 / 0: nothing to measure)"
+                                          : "infinite (the two are identical)");
+        }
         std::printf("}\n");
         return;
     }
@@ -62,6 +73,9 @@ Pair loadPair(const ArgParser& parser) {
     pair.input = loadFrames(parser.required("-i"), pair.result.front().size(), frames);
     const size_t n = std::min(pair.input.size(), pair.result.size());
     if (n < 2) throw UsageError("need at least two frames in both videos");
+    if (pair.input.size() != pair.result.size())
+        std::fprintf(stderr, "%s has %zu frames and %s %zu: compared over the first %zu\n", parser.text("-i").c_str(),
+                     pair.input.size(), parser.text("--result").c_str(), pair.result.size(), n);
     pair.input.resize(n);
     pair.result.resize(n);
     return pair;
@@ -89,20 +103,47 @@ int warp(const std::vector<std::string>& args) {
     return 0;
 }
 
+// A still (one frame) or a video, a frame at a time: two long clips are compared without holding
+// either.
+class FrameStream {
+public:
+    explicit FrameStream(const std::string& path) {
+        if (isSequencePattern(path) || !cv::haveImageReader(path)) reader_.emplace(path);
+        else still_ = readImage(path);
+    }
+    bool next(cv::Mat& frame) {
+        if (reader_) return reader_->read(frame);
+        if (still_.empty()) return false;
+        frame = still_;
+        still_.release();
+        return true;
+    }
+
+private:
+    std::optional<VideoReader> reader_;
+    cv::Mat still_;
+};
+
 int psnr(const std::vector<std::string>& args) {
     ArgParser parser("analogies eval psnr --a X --b Y [--json]", "Luminance PSNR and SSIM of two images or two videos.");
     parser.option("--a", "X", "image or video").option("--b", "Y", "image or video of the same size and length")
         .flag("--json", "print one JSON object instead of a table");
     if (!parser.parse(args)) return 0;
-    const std::vector<cv::Mat> a = loadFrames(parser.required("--a"), {}, 1 << 30);
-    const std::vector<cv::Mat> b = loadFrames(parser.required("--b"), {}, 1 << 30);
-    if (a.front().size() != b.front().size()) throw UsageError("--a and --b differ in size");
-    const size_t n = std::min(a.size(), b.size());
+    const std::string a_path = parser.required("--a"), b_path = parser.required("--b");
+    FrameStream a(a_path), b(b_path);
     double psnr_sum = 0.0, ssim_sum = 0.0;
-    for (size_t i = 0; i < n; ++i) {
-        psnr_sum += psnrLuma(a[i], b[i]);
-        ssim_sum += ssimLuma(a[i], b[i]);
+    long n = 0;
+    cv::Mat fa, fb;
+    bool more_a = a.next(fa), more_b = b.next(fb);
+    for (; more_a && more_b; more_a = a.next(fa), more_b = b.next(fb), ++n) {
+        if (fa.size() != fb.size())
+            throw UsageError(a_path + " and " + b_path + " differ in size at frame " + std::to_string(n));
+        psnr_sum += psnrLuma(fa, fb);
+        ssim_sum += ssimLuma(fa, fb);
     }
+    if (more_a || more_b)
+        std::fprintf(stderr, "%s is longer than %s: compared over the first %ld frames\n",
+                     (more_a ? a_path : b_path).c_str(), (more_a ? b_path : a_path).c_str(), n);
     report("psnr", {{"frames", static_cast<double>(n)}, {"psnr_db", psnr_sum / n}, {"ssim", ssim_sum / n}},
            parser.has("--json"));
     return 0;

@@ -33,15 +33,13 @@ int runImage(const std::vector<std::string>& args) {
     parser.option("--save-source-map", "map.png", "also write s: 16-bit PNG, red = x, green = y in A'");
     if (!parser.parse(args)) return 0;
     const std::string b_path = parser.required("--b"), out_path = parser.required("-o");
-    checkImageWritable(out_path);
-    if (parser.has("--save-source-map")) checkImageWritable(parser.text("--save-source-map"));
     const StylePair style = loadStyle(parser);
     FileRoles()
         .input("--b", b_path)
         .input(styleOption(style, false), style.a_path)
         .input(styleOption(style, true), style.a_prime_path)
-        .output("-o", out_path)
-        .output("--save-source-map", parser.text("--save-source-map"))
+        .output("-o", out_path, OutputKind::Image)
+        .output("--save-source-map", parser.text("--save-source-map"), OutputKind::Image)
         .check();
     const AnalogyParams params = readAnalogyParams(parser, style.settings);
     const cv::Mat b = readImage(b_path);

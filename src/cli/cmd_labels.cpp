@@ -29,21 +29,20 @@ int runLabels(const std::vector<std::string>& args) {
     const std::string input = parser.required("-i"), output = parser.required("-o");
     const int classes = parser.integer("--classes", 4, 2, 16);
     const int max_frames = parser.integer("--frames", INT_MAX, 1, INT_MAX);
-    FileRoles().input("-i", input).output("-o", output).check();
+    const bool still = cv::haveImageWriter(output) && !isSequencePattern(input) && cv::haveImageReader(input);
+    FileRoles().input("-i", input).output("-o", output, still ? OutputKind::Image : OutputKind::Video).check();
     std::string extension = std::filesystem::path(output).extension().string();
     for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     for (const char* lossy : {".mp4", ".jpg", ".jpeg", ".webp"})
         if (extension == lossy)
             throw UsageError(output + ": a lossy format blurs a label map's greys into new ones; use .mkv, .avi or .png");
-    if (cv::haveImageWriter(output) && !isSequencePattern(input) && cv::haveImageReader(input)) {
-        checkImageWritable(output);
+    if (still) {
         const cv::Mat image = readImage(input);
         const cv::Mat frame = fitFrame(image, readSize(parser, "--size", image.size()));
         writeImage(output, labelMap(frame, fitLabelClasses(frame, classes)));
         std::printf("%s: label map %dx%d, %d classes\n", output.c_str(), frame.cols, frame.rows, classes);
         return 0;
     }
-    checkVideoWritable(output);
     VideoReader reader(input);
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
     requireTargetSize(input, size);

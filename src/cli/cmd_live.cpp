@@ -116,14 +116,12 @@ int runLive(const std::vector<std::string>& args) {
     const double max_seconds = parser.number("--seconds", 1e9, 0.1, 1e9);
     const StylePair style = loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, style.settings);
-    if (parser.has("--record")) checkVideoWritable(parser.text("--record"));
-    if (parser.has("--screenshot")) checkImageWritable(parser.text("--screenshot"));
     FileRoles()
         .input("-i", spec.file)
         .input(styleOption(style, false), style.a_path)
         .input(styleOption(style, true), style.a_prime_path)
-        .output("--record", parser.text("--record"))
-        .output("--screenshot", parser.text("--screenshot"))
+        .output("--record", parser.text("--record"), OutputKind::Video)
+        .output("--screenshot", parser.text("--screenshot"), OutputKind::Image)
         .check();
 
     if (style.settings.labels) {

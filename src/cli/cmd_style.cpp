@@ -109,10 +109,7 @@ int listStyles(const std::vector<std::string>& args) {
     const int frame_count = parser.integer("--frames", 30, 1, 1000);
     const cv::Size size = readSize(parser, "--size", {320, 240});
     const std::string clip = parser.text("-i", kDemoClip);
-    if (sheet) {
-        checkImageWritable(parser.text("--sheet"));
-        FileRoles().input("-i", clip).output("--sheet", parser.text("--sheet")).check();
-    }
+    if (sheet) FileRoles().input("-i", clip).output("--sheet", parser.text("--sheet"), OutputKind::Image).check();
     std::error_code ec;
     if (!std::filesystem::is_directory(stylesRoot(), ec))
         throw IoError(stylesRoot() + ": the styles folder does not exist (or is not a folder; see ANALOGIES_STYLES)");
@@ -185,10 +182,11 @@ int makeStyle(const std::vector<std::string>& args) {
         settings.labels = labels;
         if (!settings.remap) settings.remap = false;  // label greys are labels, not tones to match
     }
-    checkFolderWritable(dir);
     FileRoles roles;
     roles.input("--painting", parser.text("--painting")).input("--a", parser.text("--a")).input("--ap", parser.text("--ap"));
-    for (const char* file : {"A.png", "Ap.png", "style.ini", "thumb.png", "NOTICE.md"}) roles.output("-o", dir + "/" + file);
+    roles.output("-o", dir, OutputKind::Folder);
+    for (const char* file : {"A.png", "Ap.png", "style.ini", "thumb.png", "NOTICE.md"})
+        roles.output("-o", dir + "/" + file, OutputKind::Inside);
     roles.check();
 
     const std::string source = painting ? parser.text("--painting") : parser.text("--ap");

@@ -75,18 +75,14 @@ int runVideo(const std::vector<std::string>& args) {
     const StylePair style = loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, style.settings);
     const int max_frames = parser.integer("--frames", INT_MAX, 1, INT_MAX);
-    checkVideoWritable(output);
-    if (parser.has("--save-modes")) checkVideoWritable(parser.text("--save-modes"));
-    if (parser.has("--stats")) checkFolderWritable(parser.text("--stats"));
-    if (parser.has("--contact-sheet")) checkImageWritable(parser.text("--contact-sheet"));
     FileRoles()
         .input("-i", input)
         .input(styleOption(style, false), style.a_path)
         .input(styleOption(style, true), style.a_prime_path)
-        .output("-o", output)
-        .output("--save-modes", parser.text("--save-modes"))
-        .output("--stats", parser.text("--stats"))
-        .output("--contact-sheet", parser.text("--contact-sheet"))
+        .output("-o", output, OutputKind::Video)
+        .output("--save-modes", parser.text("--save-modes"), OutputKind::Video)
+        .output("--stats", parser.text("--stats"), OutputKind::Text)
+        .output("--contact-sheet", parser.text("--contact-sheet"), OutputKind::Image)
         .check();
     VideoReader reader(input);
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);

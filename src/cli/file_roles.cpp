@@ -5,8 +5,10 @@
 #include <sys/stat.h>
 
 #include "cli/args.hpp"
+#include "io/image_io.hpp"
 #include "io/image_sequence.hpp"
 #include "io/partial_file.hpp"
+#include "io/video_io.hpp"
 
 namespace analogies::cli {
 namespace fs = std::filesystem;
@@ -34,12 +36,28 @@ FileRoles& FileRoles::input(const std::string& option, const std::string& path) 
     return *this;
 }
 
-FileRoles& FileRoles::output(const std::string& option, const std::string& path) {
-    if (!path.empty()) outputs_.push_back({option, path});
+FileRoles& FileRoles::output(const std::string& option, const std::string& path, OutputKind kind) {
+    if (!path.empty()) outputs_.push_back({option, path, kind});
     return *this;
 }
 
 void FileRoles::check() const {
+    for (const Role& out : outputs_) {
+        try {
+            switch (out.kind) {
+                case OutputKind::Image: checkImageWritable(out.path); break;
+                case OutputKind::Video: checkVideoWritable(out.path); break;
+                case OutputKind::Text:
+                    checkFolderWritable(out.path);
+                    checkPartialName(out.path);
+                    break;
+                case OutputKind::Folder: checkFolderWritable(out.path); break;
+                case OutputKind::Inside: break;
+            }
+        } catch (const IoError& e) {
+            throw UsageError(e.what());
+        }
+    }
     for (size_t i = 0; i < outputs_.size(); ++i) {
         const Role& out = outputs_[i];
         for (const Role& in : inputs_)

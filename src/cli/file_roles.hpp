@@ -1,19 +1,29 @@
 // What a command reads and what it writes, each under the option that names it, checked before
-// any work: an output is never one of the inputs nor another output (the same file by device
-// and inode, after links; for a file not there yet, the same path once its folders' links are
-// resolved; an image sequence pattern stands for every file it matches), and a partial file
-// that an earlier, killed run left beside an output is named on stderr.
+// any work (bad usage: exit 2): every output can be written (its folder exists and is writable,
+// its name fits beside its partial file, it is no folder, its format has a writer); no output is
+// one of the inputs nor another output (the same file by device and inode, after links; for a
+// file not there yet, the same path once its folders' links are resolved; an image sequence
+// pattern stands for every file it matches); and a partial file that another run left beside
+// an output is named on stderr.
 #pragma once
 #include <string>
 #include <vector>
 
 namespace analogies::cli {
 
+enum class OutputKind {
+    Image,   // a format OpenCV writes (.png, .jpg, ...)
+    Video,   // .mp4, .mkv, .avi
+    Text,    // any name
+    Folder,  // a folder to create (its parent must exist)
+    Inside,  // a file in a folder still to be made: compared, not checked for writing
+};
+
 class FileRoles {
 public:
     // An empty path adds nothing (an option not given).
     FileRoles& input(const std::string& option, const std::string& path);
-    FileRoles& output(const std::string& option, const std::string& path);
+    FileRoles& output(const std::string& option, const std::string& path, OutputKind kind);
 
     // Throws UsageError naming both options and paths where two roles name one file.
     void check() const;
@@ -21,6 +31,7 @@ public:
 private:
     struct Role {
         std::string option, path;
+        OutputKind kind = OutputKind::Inside;
     };
     std::vector<Role> inputs_, outputs_;
 };

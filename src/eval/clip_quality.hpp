@@ -15,6 +15,15 @@ using Filter = std::function<cv::Mat(const cv::Mat&)>;
 // Sees every frame of the temporal run: its index and what the synthesizer made of it.
 using FrameObserver = std::function<void(size_t t, const FrameResult& result)>;
 
+// The temporal bars of QUALITY.md and the issues: `analogies bench quality` prints each figure
+// beside its bar (exit code 3 where any is missed), and the quality tests assert them.
+struct TemporalBars {
+    static constexpr double kFlickerMax = 0.2;         // flicker on static pixels, over --independent
+    static constexpr double kWarpMax = 0.7;            // warping error, over --independent
+    static constexpr double kFidelityLossMax_db = 1.0;  // a learned filter's PSNR, below --independent's
+    static constexpr double kStaticCopyMin = 0.7;      // the copy path's share on a static camera
+};
+
 struct RunFigures {
     Flicker flicker;
     double warping_error = 0.0;

@@ -11,6 +11,7 @@
 
 #include "engine/label_map.hpp"
 #include "engine/temporal_synthesizer.hpp"
+#include "eval/clip_quality.hpp"
 
 namespace analogies {
 
@@ -19,8 +20,8 @@ struct StyleBars {
     static constexpr double kContentMin = 0.80;   // ZNCC of blurred luminance, B' vs B
     static constexpr double kContrastMin = 0.6;   // std of blurred luminance, B' over B
     static constexpr double kTextureMax = 0.5;    // chi2(B', A') over chi2(B, A')
-    static constexpr double kFlickerMax = 0.2;    // over --independent
-    static constexpr double kWarpMax = 0.7;       // over --independent
+    static constexpr double kFlickerMax = TemporalBars::kFlickerMax;
+    static constexpr double kWarpMax = TemporalBars::kWarpMax;
     static constexpr double kLabelsMin = 0.90;    // texture by numbers: own-label share
     static constexpr double kBlurSigma_px = 3.0;  // for content and contrast
 };

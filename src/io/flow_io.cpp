@@ -1,6 +1,7 @@
 #include "io/flow_io.hpp"
 
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 
 #include "io/image_io.hpp"
@@ -16,6 +17,13 @@ cv::Mat readFlo(const std::string& path) {
     if (!in || tag != 202021.25f) throw IoError(path + ": not a Middlebury .flo file (no PIEH tag)");
     if (width <= 0 || height <= 0 || width > 100000 || height > 100000)
         throw IoError(path + ": implausible size " + std::to_string(width) + "x" + std::to_string(height));
+    // The header against the file's length before anything is allocated for it.
+    std::error_code ec;
+    const std::uintmax_t expected = 12 + 8 * static_cast<std::uintmax_t>(width) * static_cast<std::uintmax_t>(height);
+    const std::uintmax_t actual = std::filesystem::file_size(path, ec);
+    if (!ec && actual != expected)
+        throw IoError(path + ": its header says " + std::to_string(width) + "x" + std::to_string(height) + " (" +
+                      std::to_string(expected) + " bytes) but the file has " + std::to_string(actual) + " bytes");
     cv::Mat flow(height, width, CV_32FC2);
     in.read(reinterpret_cast<char*>(flow.data), static_cast<std::streamsize>(flow.total() * flow.elemSize()));
     if (!in) throw IoError(path + ": truncated (fewer flow vectors than its header says)");

@@ -106,7 +106,7 @@ TEST_F(ImageCommand, BadParametersSayTheAllowedRange) {
 
 TEST_F(ImageCommand, UnwritableOutputIsRefusedBeforeWork) {
     const Outcome r = runCli("image " + pair() + " --b " + path("b.png") + " -o " + path("no/such/folder/out.png"));
-    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.output.find("does not exist"), std::string::npos) << r.output;
 }
 

@@ -132,7 +132,7 @@ TEST_F(OutputSafety, APartialLeftBySigkillIsNamedByTheNextRun) {
 TEST_F(OutputSafety, NamesTooLongForTheirPartialFileAndFoldersAreRefusedBeforeWork) {
     const std::string too_long = path(std::string(240, 'n') + ".png");
     const Outcome r = runCli("image --b " + path("b.png") + " -o " + too_long);
-    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("the file name is too long: its partial file would need"), std::string::npos) << r.output;
     const std::string fits = path(std::string(200, 'n') + ".png");
     EXPECT_EQ(runCli("image --b " + path("b.png") + " -o " + fits).exit_code, 0);

@@ -106,7 +106,7 @@ TEST_F(StyleCommand, BadInputGetsOneLine) {
         {"--painting " + path("painting.png") + " --smooth sharpen -o " + path("s"), "unknown smoothing 'sharpen'", 2},
         {"--painting " + path("painting.png") + " --kappa -3 -o " + path("s"), "kappa must be in [0, 100]", 2},
         {"--painting " + path("painting.png") + " --a " + path("painting.png") + " -o " + path("s"), "either --painting", 2},
-        {"--painting " + path("painting.png") + " -o " + path("no/such/dir/s"), "does not exist", 1},
+        {"--painting " + path("painting.png") + " -o " + path("no/such/dir/s"), "does not exist", 2},
         {"--painting " + path("painting.png") + " --crop 2147483647,0,100,100 -o " + path("s"), "--crop must be x,y,w,h", 2},
         {"--painting " + path("painting.png") + " --crop 0,0,4294967396,100 -o " + path("s"), "--crop must be x,y,w,h", 2},
         {"--painting " + path("painting.png") + " --description \"$(printf 'two\\nlabels = 4')\" -o " + path("s"), "must be one line", 2},

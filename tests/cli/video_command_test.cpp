@@ -87,7 +87,7 @@ TEST_F(VideoCommand, AReadOnlyDiskIsRefusedBeforeTheWork) {
     const std::optional<test::Outcome> r = test::runOnRamDisk(
         path("disk"), "ro", std::string(ANALOGIES_EXE) + " video --style oil -i " + kClip + " -o " + path("disk/out.mkv"));
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
-    EXPECT_EQ(r->exit_code, 1) << r->output;
+    EXPECT_EQ(r->exit_code, 2) << r->output;
     EXPECT_NE(r->output.find(path("disk/out.mkv") + ": folder " + path("disk") + " is not writable"), std::string::npos)
         << r->output;
 }
@@ -126,7 +126,7 @@ TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
     EXPECT_EQ(even.exit_code, 2);
     EXPECT_NE(even.output.find("--motion-n must be odd"), std::string::npos) << even.output;
     const test::Outcome container = test::runCli("video -i " + kClip + " -o " + path("out.gif"));
-    EXPECT_EQ(container.exit_code, 1);
+    EXPECT_EQ(container.exit_code, 2);
     EXPECT_NE(container.output.find("unknown video container"), std::string::npos) << container.output;
 }
 

@@ -13,6 +13,7 @@
 #include "io/video_io.hpp"
 #include "support/cli_runner.hpp"
 #include "support/test_data.hpp"
+#include "support/thread_backend.hpp"
 #include "video/live_pipeline.hpp"
 #include "video/mailbox.hpp"
 
@@ -22,9 +23,9 @@ namespace {
 const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
 
 #if defined(__SANITIZE_THREAD__)
-// OpenCV's TBB pool is not instrumented, so its hand-offs read as races: under ThreadSanitizer
-// OpenCV runs on the calling thread, and what is checked is the pipeline's own threads.
-const bool kOpenCvSequential = (cv::setNumThreads(1), true);
+// OpenCV's TBB pool is not instrumented: under ThreadSanitizer the engine's workers are two
+// std::threads instead, so that TSan checks the engine's threads as well as the pipeline's.
+const bool kEngineOnStdThreads = (test::useStdThreadBackend(2), true);
 #endif
 const cv::Size kSize(64, 48);
 
@@ -167,11 +168,19 @@ TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
     spec.file = kClip;
     LivePipeline idle(spec, style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
     idle.stop();
+    EXPECT_EQ(idle.stats().synthesised, 0);
+    EXPECT_EQ(idle.stats().captured, 0);
     LivePipeline running(spec, style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
     running.start();
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
     running.stop();
+    const LiveStats stopped = running.stats();
     running.stop();
-    SUCCEED();
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    // Stopped means stopped: no thread captures or synthesises behind the caller's back.
+    EXPECT_EQ(running.stats().captured, stopped.captured);
+    EXPECT_EQ(running.stats().synthesised, stopped.synthesised);
+    EXPECT_GT(stopped.captured, 0) << "it ran before it stopped";
 }
 
 TEST_F(Pipeline, ASourceThatEndsCanBeReopenedAndTheRecordingGoesOn) {

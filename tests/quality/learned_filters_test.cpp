@@ -73,9 +73,11 @@ TEST(LearnedFilters, ToneFiltersAreReported) {
     for (const auto& [name, filter] : filters)
         for (const Scored& r : learn(filter)) {
             const double learned = psnrLuma(r.b_prime, r.reference), identity = psnrLuma(r.b, r.reference);
-            std::printf("%-11s %-24s B' vs f(B) %.2f dB, identity %.2f dB, gain %+.2f dB (no bar)\n", name,
-                        r.target.c_str(), learned, identity, learned - identity);
-            EXPECT_EQ(r.b_prime.size(), r.b.size());
+            const double zncc = znccLuma(r.b_prime, r.reference);
+            std::printf("%-11s %-24s B' vs f(B) %.2f dB, identity %.2f dB, gain %+.2f dB (no bar), ZNCC %.3f\n", name,
+                        r.target.c_str(), learned, identity, learned - identity, zncc);
+            // No bar on the tone (QUALITY.md); but B' must be f(B)'s picture, not noise nor a copy of A'.
+            EXPECT_GT(zncc, 0.5) << name << " " << r.target;
         }
 }
 

@@ -65,29 +65,29 @@ ClipQuality learnedBlur(const Clip& clip) {
 TEST(TemporalQuality, StaticCameraPaintedStyle) {
     REQUIRE_SHARED_DATA();
     const ClipQuality q = paintedStyle(kStatic);
-    EXPECT_LE(q.flickerRatio(), 0.2);
-    EXPECT_LE(q.warpRatio(), 0.7);
-    EXPECT_GE(q.temporal.copy_share, 0.7) << "the copy path should take most pixels on a static camera";
+    EXPECT_LE(q.flickerRatio(), TemporalBars::kFlickerMax);
+    EXPECT_LE(q.warpRatio(), TemporalBars::kWarpMax);
+    EXPECT_GE(q.temporal.copy_share, TemporalBars::kStaticCopyMin) << "the copy path should take most pixels on a static camera";
 }
 
 TEST(TemporalQuality, HandheldPaintedStyle) {
     REQUIRE_SHARED_DATA();
     const ClipQuality q = paintedStyle(kHandheld);
-    EXPECT_LE(q.warpRatio(), 0.7);
+    EXPECT_LE(q.warpRatio(), TemporalBars::kWarpMax);
 }
 
 TEST(TemporalQuality, StaticCameraLearnedBlurKeepsFidelity) {
     REQUIRE_SHARED_DATA();
     const ClipQuality q = learnedBlur(kStatic);
-    EXPECT_GE(q.temporal.fidelity_db, q.independent.fidelity_db - 1.0);
-    EXPECT_LE(q.warpRatio(), 0.7);
-    EXPECT_GE(q.temporal.copy_share, 0.7);
+    EXPECT_GE(q.temporal.fidelity_db, q.independent.fidelity_db - TemporalBars::kFidelityLossMax_db);
+    EXPECT_LE(q.warpRatio(), TemporalBars::kWarpMax);
+    EXPECT_GE(q.temporal.copy_share, TemporalBars::kStaticCopyMin);
 }
 
 TEST(TemporalQuality, HandheldLearnedBlurKeepsFidelity) {
     REQUIRE_SHARED_DATA();
     const ClipQuality q = learnedBlur(kHandheld);
-    EXPECT_GE(q.temporal.fidelity_db, q.independent.fidelity_db - 1.0);
+    EXPECT_GE(q.temporal.fidelity_db, q.independent.fidelity_db - TemporalBars::kFidelityLossMax_db);
 }
 
 }  // namespace

@@ -49,17 +49,40 @@ TEST(Coherence, OneInsideAPureTranslationAndZeroWhereContentIsNew) {
 }
 
 struct TwoFrames {
+    std::string name;
     cv::Mat a, a_prime, first, second;
 };
 
-TwoFrames shiftedPhotos() {
+// A learned blur, and two frames of a pan by (2, 1) over `wide` (100x74).
+TwoFrames pan(const std::string& name, const cv::Mat& a, const cv::Mat& wide) {
     TwoFrames f;
-    f.a = test::loadPhoto("stills/fruits.jpg", {96, 72});
-    f.a_prime = gaussianBlur(f.a);
-    const cv::Mat wide = test::loadPhoto("stills/home.jpg", {100, 74});
+    f.name = name;
+    f.a = a;
+    f.a_prime = gaussianBlur(a);
     f.first = wide(cv::Rect(0, 0, 96, 72)).clone();
-    f.second = wide(cv::Rect(2, 1, 96, 72)).clone();  // the camera pans by (2, 1)
+    f.second = wide(cv::Rect(2, 1, 96, 72)).clone();
     return f;
+}
+
+// Shapes over blurred grain: edges, flat regions and texture, as footage has.
+cv::Mat syntheticScene(cv::Size size, int seed) {
+    cv::Mat scene(size, CV_8UC3);
+    cv::RNG rng(seed);
+    rng.fill(scene, cv::RNG::UNIFORM, 0, 256);
+    cv::GaussianBlur(scene, scene, cv::Size(), 1.5);
+    for (int i = 0; i < 8; ++i)
+        cv::circle(scene, {rng.uniform(0, size.width), rng.uniform(0, size.height)}, rng.uniform(4, 16),
+                   cv::Scalar(rng.uniform(0, 256), rng.uniform(0, 256), rng.uniform(0, 256)), -1);
+    return scene;
+}
+
+// The riskiest paths run on synthetic frames always, and on photos too where ../shared/data is.
+std::vector<TwoFrames> pans() {
+    std::vector<TwoFrames> all = {pan("synthetic", syntheticScene({96, 72}, 1), syntheticScene({100, 74}, 2))};
+    if (test::haveData())
+        all.push_back(pan("photos", test::loadPhoto("stills/fruits.jpg", {96, 72}),
+                          test::loadPhoto("stills/home.jpg", {100, 74})));
+    return all;
 }
 
 FrameResult secondFrame(const TwoFrames& f, float eps1, float eps2) {
@@ -79,69 +102,77 @@ cv::Mat correspondences(const TwoFrames& f) {
 }
 
 TEST(TemporalModes, ZeroThresholdsCopyEveryPixelWithACorrespondence) {
-    REQUIRE_SHARED_DATA();
-    const TwoFrames f = shiftedPhotos();
-    const FrameResult r = secondFrame(f, 0.0f, 0.0f);
-    const cv::Mat prev = correspondences(f);
-    ASSERT_FALSE(r.stats.first);
-    int without = 0;
-    for (int y = 0; y < prev.rows; ++y)
-        for (int x = 0; x < prev.cols; ++x) {
-            const auto mode = static_cast<PixelMode>(r.modes.at<uchar>(y, x));
-            ASSERT_EQ(mode, prev.at<int>(y, x) >= 0 ? PixelMode::Copy : PixelMode::Full) << x << "," << y;
-            without += prev.at<int>(y, x) < 0;
-        }
-    EXPECT_GT(without, 0) << "the pan uncovers pixels with no correspondence";
+    for (const TwoFrames& f : pans()) {
+        SCOPED_TRACE(f.name);
+        const FrameResult r = secondFrame(f, 0.0f, 0.0f);
+        const cv::Mat prev = correspondences(f);
+        ASSERT_FALSE(r.stats.first);
+        int without = 0;
+        for (int y = 0; y < prev.rows; ++y)
+            for (int x = 0; x < prev.cols; ++x) {
+                const auto mode = static_cast<PixelMode>(r.modes.at<uchar>(y, x));
+                ASSERT_EQ(mode, prev.at<int>(y, x) >= 0 ? PixelMode::Copy : PixelMode::Full) << x << "," << y;
+                without += prev.at<int>(y, x) < 0;
+            }
+        EXPECT_GT(without, 0) << "the pan uncovers pixels with no correspondence";
+    }
 }
 
 TEST(TemporalModes, ThresholdsAboveOneSearchEveryPixelInFull) {
-    REQUIRE_SHARED_DATA();
-    const FrameResult r = secondFrame(shiftedPhotos(), 1.01f, 1.01f);
-    const auto pixels = r.stats.modePixels();
-    long all = 0;
-    for (long p : pixels) all += p;
-    EXPECT_EQ(pixels[static_cast<int>(PixelMode::Full)], all);
+    for (const TwoFrames& f : pans()) {
+        SCOPED_TRACE(f.name);
+        const FrameResult r = secondFrame(f, 1.01f, 1.01f);
+        const auto pixels = r.stats.modePixels();
+        long all = 0;
+        for (long p : pixels) all += p;
+        EXPECT_EQ(pixels[static_cast<int>(PixelMode::Full)], all);
+    }
 }
 
 TEST(TemporalModes, DefaultThresholdsUseAllThreeModesOnAPan) {
-    REQUIRE_SHARED_DATA();
-    const FrameResult r = secondFrame(shiftedPhotos(), 0.3f, 0.8f);
-    const auto pixels = r.stats.modePixels();
-    EXPECT_GT(pixels[static_cast<int>(PixelMode::Copy)], 0);
-    EXPECT_GT(pixels[static_cast<int>(PixelMode::Full)], 0);
-    EXPECT_EQ(pixels[static_cast<int>(PixelMode::FirstFrame)], 0);
+    for (const TwoFrames& f : pans()) {
+        SCOPED_TRACE(f.name);
+        const FrameResult r = secondFrame(f, 0.3f, 0.8f);
+        const auto pixels = r.stats.modePixels();
+        EXPECT_GT(pixels[static_cast<int>(PixelMode::Copy)], 0);
+        EXPECT_GT(pixels[static_cast<int>(PixelMode::Shortcut)], 0);
+        EXPECT_GT(pixels[static_cast<int>(PixelMode::Full)], 0);
+        EXPECT_EQ(pixels[static_cast<int>(PixelMode::FirstFrame)], 0);
+    }
 }
 
 TEST(TemporalSynthesizer, ResetAndANewSizeStartAShot) {
-    REQUIRE_SHARED_DATA();
-    const TwoFrames f = shiftedPhotos();
-    TemporalSynthesizer synthesizer(f.a, f.a_prime, TemporalParams());
-    EXPECT_TRUE(synthesizer.process(f.first).stats.first);
-    EXPECT_FALSE(synthesizer.process(f.second).stats.first);
-    synthesizer.reset();
-    EXPECT_TRUE(synthesizer.process(f.second).stats.first);
-    cv::Mat smaller;
-    cv::resize(f.first, smaller, {64, 48});
-    const FrameResult r = synthesizer.process(smaller);
-    EXPECT_TRUE(r.stats.first);
-    EXPECT_EQ(r.output.size(), smaller.size());
-    EXPECT_FALSE(synthesizer.process(smaller).stats.first);
+    for (const TwoFrames& f : pans()) {
+        SCOPED_TRACE(f.name);
+        TemporalSynthesizer synthesizer(f.a, f.a_prime, TemporalParams());
+        EXPECT_TRUE(synthesizer.process(f.first).stats.first);
+        EXPECT_FALSE(synthesizer.process(f.second).stats.first);
+        synthesizer.reset();
+        EXPECT_TRUE(synthesizer.process(f.second).stats.first);
+        cv::Mat smaller;
+        cv::resize(f.first, smaller, {64, 48});
+        const FrameResult r = synthesizer.process(smaller);
+        EXPECT_TRUE(r.stats.first);
+        EXPECT_EQ(r.output.size(), smaller.size());
+        EXPECT_FALSE(synthesizer.process(smaller).stats.first);
+    }
 }
 
 TEST(TemporalSynthesizer, IdenticalAcrossThreadCounts) {
-    REQUIRE_SHARED_DATA();
-    const TwoFrames f = shiftedPhotos();
-    std::vector<cv::Mat> outputs[2];
-    const int before = cv::getNumThreads();
-    for (int threads : {1, 2}) {
-        cv::setNumThreads(threads);
-        TemporalSynthesizer synthesizer(f.a, f.a_prime, TemporalParams());
-        for (const cv::Mat* frame : {&f.first, &f.second, &f.first})
-            outputs[threads - 1].push_back(synthesizer.process(*frame).output);
+    for (const TwoFrames& f : pans()) {
+        SCOPED_TRACE(f.name);
+        std::vector<cv::Mat> outputs[2];
+        const int before = cv::getNumThreads();
+        for (int threads : {1, 2}) {
+            cv::setNumThreads(threads);
+            TemporalSynthesizer synthesizer(f.a, f.a_prime, TemporalParams());
+            for (const cv::Mat* frame : {&f.first, &f.second, &f.first})
+                outputs[threads - 1].push_back(synthesizer.process(*frame).output);
+        }
+        cv::setNumThreads(before);
+        for (size_t i = 0; i < outputs[0].size(); ++i)
+            EXPECT_EQ(cv::norm(outputs[0][i], outputs[1][i], cv::NORM_INF), 0.0) << "frame " << i;
     }
-    cv::setNumThreads(before);
-    for (size_t i = 0; i < outputs[0].size(); ++i)
-        EXPECT_EQ(cv::norm(outputs[0][i], outputs[1][i], cv::NORM_INF), 0.0) << "frame " << i;
 }
 
 }  // namespace

@@ -1,0 +1,64 @@
+// The engine's worker threads (OpenCV's parallel_for_; two std::threads under ThreadSanitizer,
+// see thread_backend.hpp): the same frames and parameters give the same bits with one worker as
+// with two, every mode of the temporal method included. Synthetic frames: no shared data needed.
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "engine/temporal_synthesizer.hpp"
+
+namespace analogies {
+namespace {
+
+cv::Mat texture(cv::Size size, int seed) {
+    cv::Mat noise(size, CV_8UC3);
+    cv::RNG rng(seed);
+    rng.fill(noise, cv::RNG::UNIFORM, 0, 256);
+    cv::GaussianBlur(noise, noise, cv::Size(), 2.0);
+    return noise;
+}
+
+// A pan over a texture, with a patch that changes in the last frames, so that copy, shortcut
+// and full searches all run.
+std::vector<cv::Mat> pan(int frames) {
+    const cv::Mat scene = texture({160, 100}, 7);
+    std::vector<cv::Mat> out;
+    for (int t = 0; t < frames; ++t) {
+        cv::Mat frame = scene(cv::Rect(2 * t, 0, 120, 90)).clone();
+        if (t >= 2) cv::circle(frame, {30 + 5 * t, 45}, 12, cv::Scalar(250, 30, 30), -1);
+        out.push_back(frame);
+    }
+    return out;
+}
+
+std::vector<FrameResult> run(int threads, const std::vector<cv::Mat>& frames) {
+    const int before = cv::getNumThreads();
+    cv::setNumThreads(threads);
+    const cv::Mat a = texture({100, 80}, 1);
+    cv::Mat a_prime;
+    cv::bitwise_not(texture({100, 80}, 1), a_prime);
+    a_prime = 0.5 * a_prime + 0.5 * texture({100, 80}, 2);
+    TemporalSynthesizer synthesizer(a, a_prime, TemporalParams());
+    std::vector<FrameResult> results;
+    for (const cv::Mat& f : frames) results.push_back(synthesizer.process(f));
+    cv::setNumThreads(before);
+    return results;
+}
+
+TEST(EngineThreads, TwoWorkersGiveTheBitsOfOne) {
+    const std::vector<cv::Mat> frames = pan(5);
+    const std::vector<FrameResult> one = run(1, frames), two = run(2, frames);
+    std::array<long, kPixelModes> modes{};
+    for (size_t t = 0; t < frames.size(); ++t) {
+        EXPECT_EQ(cv::norm(one[t].output, two[t].output, cv::NORM_INF), 0.0) << "frame " << t;
+        EXPECT_EQ(cv::norm(one[t].source_map, two[t].source_map, cv::NORM_INF), 0.0) << "frame " << t;
+        const auto pixels = two[t].stats.modePixels();
+        for (int m = 0; m < kPixelModes; ++m) modes[m] += pixels[m];
+    }
+    for (PixelMode m : {PixelMode::Copy, PixelMode::Shortcut, PixelMode::Full, PixelMode::FirstFrame})
+        EXPECT_GT(modes[static_cast<int>(m)], 0) << "mode " << static_cast<int>(m) << " never ran";
+}
+
+}  // namespace
+}  // namespace analogies
