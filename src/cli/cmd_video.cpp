@@ -141,13 +141,17 @@ int runVideo(const std::vector<std::string>& args) {
         std::fprintf(stderr, "%s: the stream ended after %d frames, where the container suggests %d (a damaged or "
                              "cut file, or a wrong header): the output holds every frame that could be decoded\n",
                      input.c_str(), reader.framesRead(), reader.claimedFrames());
-    writer.close();
-    if (modes_writer) modes_writer->close();
-    if (!disk_full.empty())
+    if (!disk_full.empty()) {
+        writer.close();
+        if (modes_writer) modes_writer->close();
         throw IoError(disk_full + "; stopped after " + std::to_string(writer.framesWritten()) +
                       " frames, which the file keeps");
+    }
+    // The side outputs first: where one fails, nothing is left under OUTPUT's name either.
     if (parser.has("--stats")) writeTextFile(parser.text("--stats"), csv);
     if (parser.has("--contact-sheet")) writeImage(parser.text("--contact-sheet"), sheet.image());
+    if (modes_writer) modes_writer->close();
+    writer.close();
     std::printf("%s: %d frames %dx%d%s\n", output.c_str(), writer.framesWritten(), size.width, size.height,
                 interrupted() ? " (interrupted: every finished frame kept)" : "");
     return interrupted() ? kInterruptedExitCode : 0;

@@ -129,6 +129,20 @@ TEST_F(OutputSafety, APartialLeftBySigkillIsNamedByTheNextRun) {
     EXPECT_EQ(countFrames(path("cut.mkv")), 3);
 }
 
+// A side output that cannot be written at the end (its folder removed mid-run) fails the run,
+// and nothing is left under -o's name.
+TEST_F(OutputSafety, AFailedSideOutputLeavesNothingUnderTheOutputsName) {
+    REQUIRE_SHARED_DATA();
+    fs::create_directory(path("side"));
+    const Outcome r = test::runShell("(" + std::string(ANALOGIES_EXE) + " video -i " + test::dataPath("video/vtest.avi") +
+                                     " --size 160x120 --frames 40 -o " + path("out.mkv") + " --stats " +
+                                     path("side/stats.csv") + " & sleep 1; rm -r " + path("side") + "; wait $!)");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(path("side/stats.csv") + ": could not be created"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.mkv")));
+    EXPECT_TRUE(partialFiles().empty());
+}
+
 TEST_F(OutputSafety, NamesTooLongForTheirPartialFileAndFoldersAreRefusedBeforeWork) {
     const std::string too_long = path(std::string(240, 'n') + ".png");
     const Outcome r = runCli("image --b " + path("b.png") + " -o " + too_long);
