@@ -17,7 +17,11 @@ PcaProjection::PcaProjection(const cv::Mat& samples, int dims) {
     const cv::PCA pca(samples, cv::noArray(), cv::PCA::DATA_AS_ROW, std::min(dims, samples.cols));
     pca.mean.convertTo(mean_, CV_32F);
     pca.eigenvectors.convertTo(basis_, CV_32F);
-    columns_ = cv::Mat::zeros(basis_.cols, (basis_.rows + kLanes - 1) / kLanes * kLanes, CV_32F);
+    // create + setTo, not Mat::zeros: a MatExpr goes through a singleton that OpenCV makes on
+    // first use, and pyramid levels are fitted side by side (ThreadSanitizer cannot see the
+    // uninstrumented library's guard, and reports the race).
+    columns_.create(basis_.cols, (basis_.rows + kLanes - 1) / kLanes * kLanes, CV_32F);
+    columns_.setTo(0);
     cv::Mat(basis_.t()).copyTo(columns_.colRange(0, basis_.rows));
 }
 
