@@ -64,6 +64,7 @@ std::string ArgParser::text(const std::string& name, const std::string& fallback
 
 std::string ArgParser::required(const std::string& name) const {
     if (!has(name)) throw UsageError("missing " + name + " " + specs_.at(name).value_name + " (see --help)");
+    if (text(name).empty()) throw UsageError(name + " needs a " + specs_.at(name).value_name + ", got an empty one");
     return text(name);
 }
 

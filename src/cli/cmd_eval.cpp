@@ -1,5 +1,6 @@
 // analogies eval: the quality measures of QUALITY.md on files, as a table or JSON.
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -31,12 +32,12 @@ void report(const std::string& title, const Figures& figures, bool json) {
         std::printf("{\"measure\": \"%s\"", title.c_str());
         for (const auto& [name, value] : figures) {
             if (std::isfinite(value)) {
-                std::printf(", \"%s\": %.6g", name.c_str(), value);
+                std::printf(", \"%s\": %.6g", name.c_str(), std::abs(value) < 1e-12 ? 0.0 : value);
                 continue;
             }
             std::printf(", \"%s\": null, \"%s_note\": \"%s\"", name.c_str(), name.c_str(),
-                        std::isnan(value) ? "undefined (0 / 0: nothing to measure)"
-                                          : "infinite (the two are identical)");
+                        std::isnan(value) ? "undefined: nothing to measure (0 / 0)"
+                                          : "infinite: a division by zero (for PSNR: the two are identical)");
         }
         std::printf("}\n");
         return;
@@ -47,6 +48,7 @@ void report(const std::string& title, const Figures& figures, bool json) {
 
 // A still image (as one frame) or every frame of a video, scaled to `size` where it is given.
 std::vector<cv::Mat> loadFrames(const std::string& path, cv::Size size, int max_frames) {
+    if (!isSequencePattern(path)) requireRegularFile(path, "an image or a video");
     if (isSequencePattern(path) || !cv::haveImageReader(path)) return readClip(path, max_frames, size);
     const cv::Mat image = readImage(path);
     return {size.area() > 0 ? fitFrame(image, size) : image};
@@ -72,7 +74,8 @@ Pair loadPair(const ArgParser& parser) {
     pair.result = loadFrames(parser.required("--result"), readSize(parser, "--size", {}), frames);
     pair.input = loadFrames(parser.required("-i"), pair.result.front().size(), frames);
     const size_t n = std::min(pair.input.size(), pair.result.size());
-    if (n < 2) throw UsageError("need at least two frames in both videos");
+    if (n < 2)
+        throw IoError(parser.text("-i") + " and " + parser.text("--result") + ": need at least two frames in both");
     if (pair.input.size() != pair.result.size())
         std::fprintf(stderr, "%s has %zu frames and %s %zu: compared over the first %zu\n", parser.text("-i").c_str(),
                      pair.input.size(), parser.text("--result").c_str(), pair.result.size(), n);
@@ -108,6 +111,7 @@ int warp(const std::vector<std::string>& args) {
 class FrameStream {
 public:
     explicit FrameStream(const std::string& path) {
+        if (!isSequencePattern(path)) requireRegularFile(path, "an image or a video");
         if (isSequencePattern(path) || !cv::haveImageReader(path)) reader_.emplace(path);
         else still_ = readImage(path);
     }
@@ -137,7 +141,7 @@ int psnr(const std::vector<std::string>& args) {
     bool more_a = a.next(fa), more_b = b.next(fb);
     for (; more_a && more_b; more_a = a.next(fa), more_b = b.next(fb), ++n) {
         if (fa.size() != fb.size())
-            throw UsageError(a_path + " and " + b_path + " differ in size at frame " + std::to_string(n));
+            throw IoError(a_path + " and " + b_path + " differ in size at frame " + std::to_string(n));
         psnr_sum += psnrLuma(fa, fb);
         ssim_sum += ssimLuma(fa, fb);
     }
@@ -164,7 +168,8 @@ int epe(const std::vector<std::string>& args) {
     cv::cvtColor(readImage(parser.required("--frame0")), f0, cv::COLOR_BGR2GRAY);
     cv::cvtColor(readImage(parser.required("--frame1")), f1, cv::COLOR_BGR2GRAY);
     const cv::Mat truth = readFlo(parser.required("--flow"));
-    if (f0.size() != f1.size() || f0.size() != truth.size()) throw UsageError("the frames and the flow differ in size");
+    if (f0.size() != f1.size() || f0.size() != truth.size())
+        throw IoError(parser.text("--flow") + ": the frames and the flow differ in size");
     cv::Mat estimate;
     estimateMotion(f0, f1, n, TemporalParams().motion_smoothness).displacement.convertTo(estimate, CV_32FC2);
     cv::Mat mask(truth.size(), CV_8U, cv::Scalar(255));
@@ -174,8 +179,11 @@ int epe(const std::vector<std::string>& args) {
                 if (truth.at<cv::Vec2f>(y, x) == cv::Vec2f(1.0f, 0.0f)) mask.at<uchar>(y, x) = 0;
     const EndpointError ours = endpointError(estimate, truth, mask);
     const EndpointError zero = endpointError(cv::Mat::zeros(truth.size(), CV_32FC2), truth, mask);
-    report("epe", {{"endpoint_error_px", ours.mean}, {"zero_flow_error_px", zero.mean},
-                   {"ratio", zero.mean > 0 ? ours.mean / zero.mean : 0.0}, {"pixels", static_cast<double>(ours.pixels)}},
+    const double nothing = std::numeric_limits<double>::quiet_NaN();  // no pixel has a known truth
+    const double ours_px = ours.pixels ? ours.mean : nothing, zero_px = zero.pixels ? zero.mean : nothing;
+    report("epe", {{"endpoint_error_px", ours_px}, {"zero_flow_error_px", zero_px},
+                   {"ratio", zero_px > 0 ? ours_px / zero_px : (ours_px == 0 ? nothing : ours_px / 0.0)},
+                   {"pixels", static_cast<double>(ours.pixels)}},
            parser.has("--json"));
     return 0;
 }

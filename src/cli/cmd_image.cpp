@@ -36,8 +36,7 @@ int runImage(const std::vector<std::string>& args) {
     const StylePair style = loadStyle(parser);
     FileRoles()
         .input("--b", b_path)
-        .input(styleOption(style, false), style.a_path)
-        .input(styleOption(style, true), style.a_prime_path)
+        .style(style.dir, style.a_path, style.a_prime_path)
         .output("-o", out_path, OutputKind::Image)
         .output("--save-source-map", parser.text("--save-source-map"), OutputKind::Image)
         .check();

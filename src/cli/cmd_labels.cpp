@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/file_roles.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "engine/label_map.hpp"
@@ -47,10 +48,11 @@ int runLabels(const std::vector<std::string>& args) {
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
     requireTargetSize(input, size);
     VideoWriter writer(output, size, reader.fps());
+    installInterruptHandler();
     ProgressLine progress("labels", max_frames == INT_MAX ? -1 : max_frames);
     LabelClasses fitted;
     cv::Mat frame;
-    while (writer.framesWritten() < max_frames && reader.read(frame)) {
+    while (writer.framesWritten() < max_frames && !interrupted() && reader.read(frame)) {
         for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "\n%s\n", note.c_str());
         const cv::Mat fitted_frame = fitFrame(frame, size);
         if (writer.framesWritten() == 0) fitted = fitLabelClasses(fitted_frame, classes);
@@ -59,9 +61,9 @@ int runLabels(const std::vector<std::string>& args) {
     }
     progress.finish(writer.framesWritten(), "");
     writer.close();
-    std::printf("%s: %d label frames %dx%d, %d classes\n", output.c_str(), writer.framesWritten(), size.width,
-                size.height, classes);
-    return 0;
+    std::printf("%s: %d label frames %dx%d, %d classes%s\n", output.c_str(), writer.framesWritten(), size.width,
+                size.height, classes, interrupted() ? " (interrupted: every finished frame kept)" : "");
+    return interrupted() ? kInterruptedExitCode : 0;
 }
 
 }  // namespace analogies::cli

@@ -118,10 +118,11 @@ int runLive(const std::vector<std::string>& args) {
     const TemporalParams params = readTemporalParams(parser, style.settings);
     FileRoles()
         .input("-i", spec.file)
-        .input(styleOption(style, false), style.a_path)
-        .input(styleOption(style, true), style.a_prime_path)
+        .style(style.dir, style.a_path, style.a_prime_path)
         .output("--record", parser.text("--record"), OutputKind::Video)
         .output("--screenshot", parser.text("--screenshot"), OutputKind::Image)
+        .output("--screenshot", parser.has("--screenshot") ? ui::screenshotOutputPath(parser.text("--screenshot")) : "",
+                OutputKind::Image)
         .check();
 
     if (style.settings.labels) {

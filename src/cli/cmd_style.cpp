@@ -109,11 +109,16 @@ int listStyles(const std::vector<std::string>& args) {
     const int frame_count = parser.integer("--frames", 30, 1, 1000);
     const cv::Size size = readSize(parser, "--size", {320, 240});
     const std::string clip = parser.text("-i", kDemoClip);
-    if (sheet) FileRoles().input("-i", clip).output("--sheet", parser.text("--sheet"), OutputKind::Image).check();
     std::error_code ec;
     if (!std::filesystem::is_directory(stylesRoot(), ec))
         throw IoError(stylesRoot() + ": the styles folder does not exist (or is not a folder; see ANALOGIES_STYLES)");
     const StyleListing listing = listStyleFolders({stylesRoot()});
+    if (sheet) {
+        FileRoles roles;
+        roles.input("-i", clip).output("--sheet", parser.text("--sheet"), OutputKind::Image);
+        for (const StyleFolder& s : listing.styles) roles.style(s.dir, s.aPath(), s.aPrimePath());
+        roles.check();
+    }
     for (const std::string& problem : listing.problems) std::fprintf(stderr, "%s (left out)\n", problem.c_str());
     if (listing.styles.empty()) throw IoError(stylesRoot() + ": holds no style folder");
     const std::vector<cv::Mat> frames = sheet ? readClip(clip, frame_count, size) : std::vector<cv::Mat>();

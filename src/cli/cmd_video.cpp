@@ -71,14 +71,14 @@ int runVideo(const std::vector<std::string>& args) {
         .option("--save-modes", "modes.mkv", "the finest level's search mode per pixel as a colour video")
         .option("--contact-sheet", "sheet.png", "four frames, input beside output, as one image");
     if (!parser.parse(args)) return 0;
+    installInterruptHandler();  // from the start: a signal during the set-up ends the run as cleanly
     const std::string input = parser.required("-i"), output = parser.required("-o");
     const StylePair style = loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, style.settings);
     const int max_frames = parser.integer("--frames", INT_MAX, 1, INT_MAX);
     FileRoles()
         .input("-i", input)
-        .input(styleOption(style, false), style.a_path)
-        .input(styleOption(style, true), style.a_prime_path)
+        .style(style.dir, style.a_path, style.a_prime_path)
         .output("-o", output, OutputKind::Video)
         .output("--save-modes", parser.text("--save-modes"), OutputKind::Video)
         .output("--stats", parser.text("--stats"), OutputKind::Text)
@@ -94,7 +94,6 @@ int runVideo(const std::vector<std::string>& args) {
     if (parser.has("--save-modes")) modes_writer.emplace(parser.text("--save-modes"), size, reader.fps());
     std::string csv;
     ContactSheet sheet(4, max_frames == INT_MAX ? 10 : std::max(1, max_frames / 4));
-    installInterruptHandler();
     ProgressLine progress("video", max_frames == INT_MAX ? -1 : max_frames);
     cv::Mat frame;
     FrameStats last;
@@ -136,6 +135,10 @@ int runVideo(const std::vector<std::string>& args) {
         progress.update(writer.framesWritten(), modeNote(last));
     }
     progress.finish(writer.framesWritten(), modeNote(last));
+    if (interrupted() && writer.framesWritten() == 0) {
+        std::printf("%s: interrupted before the first frame: nothing written\n", output.c_str());
+        return kInterruptedExitCode;  // the writer's partial file goes with it
+    }
     if (disk_full.empty() && !interrupted() && writer.framesWritten() < max_frames &&
         reader.framesRead() < reader.claimedFrames())
         std::fprintf(stderr, "%s: the stream ended after %d frames, where the container suggests %d (a damaged or "

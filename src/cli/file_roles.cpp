@@ -41,6 +41,12 @@ FileRoles& FileRoles::output(const std::string& option, const std::string& path,
     return *this;
 }
 
+FileRoles& FileRoles::style(const std::string& dir, const std::string& a_path, const std::string& a_prime_path) {
+    if (dir.empty()) return input("--a", a_path).input("--ap", a_prime_path);
+    for (const char* file : {"A.png", "Ap.png", "style.ini", "thumb.png", "NOTICE.md"}) input("--style", dir + "/" + file);
+    return *this;
+}
+
 void FileRoles::check() const {
     for (const Role& out : outputs_) {
         try {

@@ -24,6 +24,8 @@ public:
     // An empty path adds nothing (an option not given).
     FileRoles& input(const std::string& option, const std::string& path);
     FileRoles& output(const std::string& option, const std::string& path, OutputKind kind);
+    // Every file of a style folder (A.png, Ap.png, style.ini, thumb.png, NOTICE.md), or the --a/--ap pair.
+    FileRoles& style(const std::string& dir, const std::string& a_path, const std::string& a_prime_path);
 
     // Throws UsageError naming both options and paths where two roles name one file.
     void check() const;

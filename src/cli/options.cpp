@@ -17,10 +17,6 @@
 namespace analogies::cli {
 namespace fs = std::filesystem;
 
-std::string styleOption(const StylePair& style, bool a_prime) {
-    return style.dir.empty() ? (a_prime ? "--ap" : "--a") : "--style";
-}
-
 std::string stylesRoot() {
     const char* env = std::getenv("ANALOGIES_STYLES");
     return env && *env ? env : ANALOGIES_STYLES_DIR;

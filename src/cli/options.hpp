@@ -20,9 +20,6 @@ struct StylePair {
     StyleSettings settings;  // its style.ini; empty for --a/--ap
 };
 
-// The option a style's files come from, for messages: --a/--ap, or --style.
-std::string styleOption(const StylePair& style, bool a_prime);
-
 // The bundled styles' folder: $ANALOGIES_STYLES, or the source tree's styles/.
 std::string stylesRoot();
 

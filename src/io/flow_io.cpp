@@ -9,6 +9,7 @@
 namespace analogies {
 
 cv::Mat readFlo(const std::string& path) {
+    requireRegularFile(path, "a .flo file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw IoError(path + ": cannot be opened");
     float tag = 0;

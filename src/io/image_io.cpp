@@ -32,11 +32,16 @@ cv::Mat toBgr8(const cv::Mat& image) {
 
 }  // namespace
 
-cv::Mat readImage(const std::string& path) {
+void requireRegularFile(const std::string& path, const std::string& what) {
     std::error_code ec;
     if (!fs::exists(path, ec)) throw fileError(path, "no such file");
-    if (fs::is_directory(path, ec)) throw fileError(path, "is a folder, not an image");
-    if (!fs::is_regular_file(path, ec)) throw fileError(path, "is a pipe or a device, not a file (give an image file)");
+    if (fs::is_directory(path, ec)) throw fileError(path, "is a folder, not " + what);
+    if (!fs::is_regular_file(path, ec)) throw fileError(path, "is a pipe or a device, not a file (give " + what + ")");
+}
+
+cv::Mat readImage(const std::string& path) {
+    requireRegularFile(path, "an image");
+    std::error_code ec;
     if (fs::file_size(path, ec) == 0) throw fileError(path, "the file is empty");
     if (access(path.c_str(), R_OK) != 0) throw fileError(path, std::strerror(errno));
     cv::Mat image;

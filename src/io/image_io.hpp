@@ -11,6 +11,10 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// Throws IoError unless `path` is a regular file (or a link to one): a pipe or a device would
+// hang the reader, a folder is no file. `what` names what was expected ("an image").
+void requireRegularFile(const std::string& path, const std::string& what);
+
 // Any image OpenCV decodes, as BGR 8-bit: grayscale is expanded, 16-bit scaled, alpha dropped.
 cv::Mat readImage(const std::string& path);
 

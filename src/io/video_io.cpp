@@ -66,10 +66,7 @@ VideoReader::VideoReader(const std::string& path) : path_(path) {
     quietFfmpeg();
     std::error_code ec;
     if (!isSequencePattern(path)) {
-        if (!fs::exists(path, ec)) throw fileError(path, "no such file");
-        if (fs::is_directory(path, ec)) throw fileError(path, "is a folder, not a video");
-        if (!fs::is_regular_file(path, ec))
-            throw fileError(path, "is a pipe or a device, not a file (give a video file; a camera: --camera)");
+        requireRegularFile(path, "a video file; a camera: --camera");
         if (fs::file_size(path, ec) == 0) throw fileError(path, "the file is empty");
         if (access(path.c_str(), R_OK) != 0) throw fileError(path, "cannot be read (permission denied)");
         if (cv::haveImageReader(path) && lowerExtension(path) != ".gif")
@@ -145,14 +142,22 @@ bool VideoReader::decode(cv::Mat& frame) {
         }
         return false;
     }
+    // A damaged stretch fails a few reads and then decodes again: go on past it (at the real end
+    // every read fails, and these tries cost nothing).
+    constexpr int kTriesPastDamage = 64;
     cv::Mat raw;
-    bool ok = false;
-    try {
-        ok = capture_.read(raw) && !raw.empty();
-    } catch (const cv::Exception&) {
-        ok = false;
+    int failed = 0;
+    for (bool ok = false; !ok; ++failed) {
+        if (failed == kTriesPastDamage) return false;
+        try {
+            ok = capture_.read(raw) && !raw.empty();
+        } catch (const cv::Exception&) {
+            ok = false;
+        }
     }
-    if (!ok) return false;
+    if (failed > 1 && frames_read_ > 0)
+        notes_.push_back(path_ + ": damaged after frame " + std::to_string(frames_read_ - 1) + " (" +
+                         std::to_string(failed - 1) + " unreadable packets): decoding goes on after it");
     if (raw.type() == CV_8UC1) cv::cvtColor(raw, frame, cv::COLOR_GRAY2BGR);
     else if (raw.type() == CV_8UC4) cv::cvtColor(raw, frame, cv::COLOR_BGRA2BGR);
     else frame = raw;

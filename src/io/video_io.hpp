@@ -34,8 +34,8 @@ public:
     // The gap between the two frames last read, where it strays from 1 / fps() by more than half
     // of that (a variable-frame-rate file); 0 while the timing is regular.
     double irregularGapMs() const { return irregular_gap_ms_; }
-    // What a sequence left out since the last call, a line each (a gap in its numbers, a file
-    // that does not decode), for the caller to say.
+    // What was left out since the last call, a line each (a gap in a sequence's numbers, a file
+    // that does not decode, a damaged stretch of a video), for the caller to say.
     std::vector<std::string> takeNotes();
 
 private:

@@ -310,7 +310,7 @@ struct LiveWindow::Impl {
         cv::flip(rgba, flipped, 0);
         cv::cvtColor(flipped, bgr, cv::COLOR_RGBA2BGR);
         writeImage(path, bgr);
-        const std::string output_path = path.substr(0, path.rfind('.')) + "-output.png";
+        const std::string output_path = screenshotOutputPath(path);
         writeImage(output_path, shown.output);
         std::printf("screenshot %s: output panel at %d,%d %dx%d, frame %ld; its output frame: %s\n", path.c_str(),
                     output.x, output.y, output.width, output.height, shown.index, output_path.c_str());
@@ -401,6 +401,10 @@ struct LiveWindow::Impl {
         return !interrupted();
     }
 };
+
+std::string screenshotOutputPath(const std::string& screenshot_path) {
+    return screenshot_path.substr(0, screenshot_path.rfind('.')) + "-output.png";
+}
 
 bool LiveWindow::displayAvailable() {
     const char* display = std::getenv("DISPLAY");

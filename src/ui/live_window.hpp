@@ -21,6 +21,9 @@ struct WindowOptions {
     double max_fps = 30.0;        // the frame limiter (vsync does nothing under Xvfb)
 };
 
+// Where a screenshot's frame goes beside the screenshot: shot.png -> shot-output.png.
+std::string screenshotOutputPath(const std::string& screenshot_path);
+
 class LiveWindow {
 public:
     // True where a window can be opened: DISPLAY is set and GLFW initialises.

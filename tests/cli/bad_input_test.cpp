@@ -111,6 +111,20 @@ TEST_F(BadInput, ADecodeErrorMidStreamKeepsTheFramesBeforeItAndSaysSo) {
     EXPECT_EQ(test::decodeVideo(path("out.mkv")).size(), kept);
 }
 
+// A short damaged stretch (500 bytes at 30 % of the file) costs the frames it holds, not the rest
+// of the clip: decoding goes on after it, and says where.
+TEST_F(BadInput, DecodingGoesOnPastADamagedStretch) {
+    std::ifstream in(kClip, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::fill(bytes.begin() + bytes.size() * 3 / 10, bytes.begin() + bytes.size() * 3 / 10 + 500, '\xA5');
+    std::ofstream(path("damaged.mp4"), std::ios::binary) << bytes;
+    const test::Outcome r = test::runCli("video " + style() + " -i " + path("damaged.mp4") + " -o " + path("out.mkv") +
+                                         " --size 64x48");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find(path("damaged.mp4") + ": damaged after frame "), std::string::npos) << r.output;
+    EXPECT_GE(test::decodeVideo(path("out.mkv")).size(), 30u) << r.output;
+}
+
 TEST_F(BadInput, VariableFrameRateKeepsEveryFrameOnceAndSaysSo) {
     const std::string make = "ffmpeg -v error -y -i " + kClip + " -vf \"setpts='N*N/900/TB'\" -fps_mode passthrough -c:v ffv1 " +
                              path("vfr.mkv");
@@ -229,6 +243,13 @@ TEST_F(BadInput, PipesAreRefusedAtOnceNeverAHang) {
     const test::Outcome video = test::runCli("video " + style() + " -i " + path("pipe.mkv") + " -o " + path("o.mkv"), "timeout 20");
     EXPECT_EQ(video.exit_code, 1) << video.output;
     EXPECT_NE(video.output.find(path("pipe.mkv") + ": is a pipe or a device, not a file"), std::string::npos) << video.output;
+    for (const std::string& eval : {"psnr --a " + path("a.png") + " --b " + path("pipe.png"),
+                                   "flicker -i " + path("pipe.mkv") + " --result " + path("pipe.mkv"),
+                                   "epe --frame0 " + path("a.png") + " --frame1 " + path("a.png") + " --flow " + path("pipe.png")}) {
+        const test::Outcome e = test::runCli("eval " + eval, "timeout 20");
+        EXPECT_EQ(e.exit_code, 1) << eval << "\n" << e.output;
+        EXPECT_NE(e.output.find("is a pipe or a device, not a file"), std::string::npos) << eval << "\n" << e.output;
+    }
 }
 
 // A sequence that starts at 3, has a gap (7) and a file that does not decode (6): every readable

@@ -30,7 +30,7 @@ TEST_F(EvalCommand, IdenticalInputsGiveNullWithItsReasonNotInf) {
     const Outcome r = runCli("eval psnr --a " + path("x.png") + " --b " + path("x.png") + " --json");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::string json = r.output.substr(0, r.output.find('\n'));
-    EXPECT_NE(json.find("\"psnr_db\": null, \"psnr_db_note\": \"infinite (the two are identical)\""), std::string::npos)
+    EXPECT_NE(json.find("\"psnr_db\": null, \"psnr_db_note\": \"infinite: a division by zero (for PSNR: the two are identical)\""), std::string::npos)
         << json;
     EXPECT_EQ(json.find("inf"), json.find("infinite")) << json;
     EXPECT_TRUE(validJson(json)) << json;

@@ -67,6 +67,9 @@ TEST_F(OutputSafety, AnOutputIsNeverAnInputNorAnotherOutput) {
         {"video -i " + path("seq/%04d.png") + " -o " + path("o.mkv") + " --contact-sheet " + path("seq/0002.png"),
          "is the same file as -i"},
         {"image --style " + path("style") + " --b " + b + " -o " + path("style/Ap.png"), "is the same file as --style"},
+        {"video --style " + path("style") + " -i " + clip + " -o " + path("o.mkv") + " --stats " + path("style/style.ini"),
+         "--stats " + path("style/style.ini") + " is the same file as --style"},
+        {"video -i " + clip + " -o ''", "-o needs a OUTPUT, got an empty one"},
         {"live --headless -i " + clip + " --record " + clip, "--record " + clip + " is the same file as -i"},
         {"labels -i " + clip + " -o " + path("hard.mkv"), "is the same file as -i"},
         {"styles --sheet " + b + " -i " + b, "is the same file as -i"},
@@ -81,6 +84,12 @@ TEST_F(OutputSafety, AnOutputIsNeverAnInputNorAnotherOutput) {
         EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
         EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
     }
+    // A style sheet onto one of the styles it reads.
+    const Outcome sheet = runCli("styles --sheet " + path("style/A.png") + " -i " + clip + " --frames 1",
+                                 "ANALOGIES_STYLES=" + dir_.string());
+    EXPECT_EQ(sheet.exit_code, 2) << sheet.output;
+    EXPECT_NE(sheet.output.find("--sheet " + path("style/A.png") + " is the same file as --style"), std::string::npos)
+        << sheet.output;
     EXPECT_EQ(contents(b), before_b);
     EXPECT_EQ(contents(clip), before_clip);
     EXPECT_EQ(contents(path("seq/Ap.png")), before_ap);
