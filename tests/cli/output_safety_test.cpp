@@ -143,9 +143,12 @@ TEST_F(OutputSafety, APartialLeftBySigkillIsNamedByTheNextRun) {
 TEST_F(OutputSafety, AFailedSideOutputLeavesNothingUnderTheOutputsName) {
     REQUIRE_SHARED_DATA();
     fs::create_directory(path("side"));
+    // The folder goes once the run has made its partial file, long before its 200 frames are done.
     const Outcome r = test::runShell("(" + std::string(ANALOGIES_EXE) + " video -i " + test::dataPath("video/vtest.avi") +
-                                     " --size 160x120 --frames 40 -o " + path("out.mkv") + " --stats " +
-                                     path("side/stats.csv") + " & sleep 1; rm -r " + path("side") + "; wait $!)");
+                                     " --size 160x120 --frames 200 -o " + path("out.mkv") + " --stats " +
+                                     path("side/stats.csv") + " & while ! ls " + dir_.string() +
+                                     "/.out.partial-* >/dev/null 2>&1; do sleep 0.02; done; rm -r " + path("side") +
+                                     "; wait $!)");
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find(path("side/stats.csv") + ": could not be created"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(path("out.mkv")));
