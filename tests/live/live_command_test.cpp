@@ -92,13 +92,15 @@ TEST_F(LiveCommand, FramesNMakesNFrames) {
 // and playable with every frame made before (today's capture thread aborted the process).
 TEST_F(LiveCommand, ASourceThatVanishesEndsTheRunWithAPlayableRecording) {
     std::filesystem::copy_file(kClip, path("loop.mp4"));
+    // The clip goes once the recording has run a while (its partial file is there, then 1.5 s).
     const test::Outcome r = test::runShell("(" + std::string(ANALOGIES_EXE) + " live --headless -i " + path("loop.mp4") +
-                                           " --size 64x48 --seconds 20 --record " + path("rec.mkv") +
-                                           " & sleep 2; rm " + path("loop.mp4") + "; wait $!)");
+                                           " --size 64x48 --seconds 30 --record " + path("rec.mkv") + " & while ! ls " +
+                                           dir_.string() + "/.rec.partial-* >/dev/null 2>&1; do sleep 0.02; done; " +
+                                           "sleep 1.5; rm " + path("loop.mp4") + "; wait $!)");
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find("analogies live: error: " + path("loop.mp4") + ": no such file"), std::string::npos)
         << r.output;
-    EXPECT_GT(test::decodeVideo(path("rec.mkv")).size(), 10u);
+    EXPECT_GT(test::decodeVideo(path("rec.mkv")).size(), 5u);
     EXPECT_TRUE(partialFiles().empty());
 }
 
