@@ -26,14 +26,6 @@ std::string contents(const std::string& path) {
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-int countFrames(const std::string& path) {
-    VideoReader reader(path);
-    cv::Mat frame;
-    int n = 0;
-    while (reader.read(frame)) ++n;
-    return n;
-}
-
 class OutputSafety : public test::TempFolderTest {
 protected:
     void SetUp() override {
@@ -107,7 +99,7 @@ TEST_F(OutputSafety, TwoRunsOntoOneOutputLeaveOneWholeFile) {
                                      " 2>&1; wait)");
     EXPECT_NE(contents(path("one.log")).find("30 frames 160x120"), std::string::npos) << contents(path("one.log"));
     EXPECT_NE(contents(path("two.log")).find("30 frames 160x120"), std::string::npos) << contents(path("two.log"));
-    EXPECT_EQ(countFrames(path("same.mkv")), 30);
+    EXPECT_EQ(test::countFrames(path("same.mkv")), 30);
     EXPECT_TRUE(partialFiles().empty()) << r.output;
 }
 
@@ -119,7 +111,7 @@ TEST_F(OutputSafety, SighupKeepsEveryFinishedFrameAsSigtermDoes) {
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.output, m, std::regex("(\\d+) frames 160x120 \\(interrupted"))) << r.output;
     EXPECT_GT(std::stoi(m[1]), 0);
-    EXPECT_EQ(countFrames(path("cut.mkv")), std::stoi(m[1]));
+    EXPECT_EQ(test::countFrames(path("cut.mkv")), std::stoi(m[1]));
     EXPECT_TRUE(partialFiles().empty());
 }
 
@@ -135,7 +127,7 @@ TEST_F(OutputSafety, APartialLeftBySigkillIsNamedByTheNextRun) {
     EXPECT_EQ(next.exit_code, 0) << next.output;
     EXPECT_NE(next.output.find("/" + partialFiles().front() + " was left by a run that was killed"), std::string::npos)
         << next.output;
-    EXPECT_EQ(countFrames(path("cut.mkv")), 3);
+    EXPECT_EQ(test::countFrames(path("cut.mkv")), 3);
 }
 
 // A side output that cannot be written at the end (its folder removed mid-run) fails the run,

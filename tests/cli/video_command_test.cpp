@@ -19,23 +19,15 @@ const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.
 
 class VideoCommand : public test::TempFolderTest {};
 
-int countFrames(const std::string& path) {
-    VideoReader reader(path);
-    cv::Mat frame;
-    int n = 0;
-    while (reader.read(frame)) ++n;
-    return n;
-}
-
 TEST_F(VideoCommand, WritesEveryFramePlayableWithStatsAndModes) {
     const test::Outcome r = test::runCli("video --style oil -i " + kClip + " -o " + path("out.mp4") +
                                          " --size 80x60 --stats " + path("stats.csv") + " --save-modes " +
                                          path("modes.mkv"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const int input_frames = countFrames(kClip);
+    const int input_frames = test::countFrames(kClip);
     EXPECT_EQ(input_frames, 36);
-    EXPECT_EQ(countFrames(path("out.mp4")), input_frames);
-    EXPECT_EQ(countFrames(path("modes.mkv")), input_frames);
+    EXPECT_EQ(test::countFrames(path("out.mp4")), input_frames);
+    EXPECT_EQ(test::countFrames(path("modes.mkv")), input_frames);
     EXPECT_EQ(VideoReader(path("out.mp4")).frameSize(), cv::Size(80, 60));
     std::ifstream csv(path("stats.csv"));
     std::string line;
@@ -50,7 +42,7 @@ TEST_F(VideoCommand, LosslessMkvAndAFrameLimit) {
     const test::Outcome r = test::runCli("video --style oil -i " + kClip + " -o " + path("out.mkv") +
                                          " --size 64x48 --frames 5 --independent");
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_EQ(countFrames(path("out.mkv")), 5);
+    EXPECT_EQ(test::countFrames(path("out.mkv")), 5);
 }
 
 TEST_F(VideoCommand, ADiskThatFillsUpStopsTheRunAndTheFileKeepsEveryFrameWritten) {
@@ -66,7 +58,7 @@ TEST_F(VideoCommand, ADiskThatFillsUpStopsTheRunAndTheFileKeepsEveryFrameWritten
     const int kept = std::stoi(m[1]);
     EXPECT_GT(kept, 0);
     EXPECT_LT(kept, 36);
-    EXPECT_EQ(countFrames(path("kept.mkv")), kept);
+    EXPECT_EQ(test::countFrames(path("kept.mkv")), kept);
     EXPECT_EQ(r->output.find(".partial"), std::string::npos) << "no partial file left: " << r->output;
 }
 
@@ -142,7 +134,7 @@ TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrame) {
     const int frames = std::stoi(m[1]);
     EXPECT_GT(frames, 0);
     EXPECT_LT(frames, 795);
-    EXPECT_EQ(countFrames(path("cut.mp4")), frames);
+    EXPECT_EQ(test::countFrames(path("cut.mp4")), frames);
     EXPECT_TRUE(partialFiles().empty());
 }
 

@@ -37,6 +37,14 @@ cv::Mat randomTexture(cv::Size size, int seed) {
     return m;
 }
 
+int countFrames(const std::string& path) {
+    VideoReader reader(path);
+    cv::Mat frame;
+    int n = 0;
+    while (reader.read(frame)) ++n;
+    return n;
+}
+
 std::vector<cv::Mat> decodeVideo(const std::string& path) {
     VideoReader reader(path);
     std::vector<cv::Mat> frames;

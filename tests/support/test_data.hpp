@@ -17,6 +17,9 @@ cv::Mat loadPhoto(const std::string& relative, cv::Size size);
 // Uniform random 8-bit texture in [60, 200), reproducible from its seed.
 cv::Mat randomTexture(cv::Size size, int seed);
 
+// How many frames a video file decodes to, through the product's own reader.
+int countFrames(const std::string& path);
+
 // Every frame of a video file, as decoded.
 std::vector<cv::Mat> decodeVideo(const std::string& path);
 
