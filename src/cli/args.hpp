@@ -31,6 +31,7 @@ public:
 
     std::string help() const;
     bool has(const std::string& name) const;
+    bool declares(const std::string& name) const { return specs_.count(name) > 0; }
     std::string text(const std::string& name, const std::string& fallback = "") const;
     std::string required(const std::string& name) const;
     double number(const std::string& name, double fallback, double min, double max) const;

@@ -42,7 +42,7 @@ int runImage(const std::vector<std::string>& args) {
         .check();
     const AnalogyParams params = readAnalogyParams(parser, style.settings);
     const cv::Mat b = readImage(b_path);
-    requireTargetSize(b_path, b.size());
+    requireTargetSize(parser, b_path, b.size());
 
     AnalogyResult result;
     try {

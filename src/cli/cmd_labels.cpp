@@ -46,7 +46,7 @@ int runLabels(const std::vector<std::string>& args) {
     }
     VideoReader reader(input);
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
-    requireTargetSize(input, size);
+    requireTargetSize(parser, input, size);
     VideoWriter writer(output, size, reader.fps());
     installInterruptHandler();
     ProgressLine progress("labels", max_frames == INT_MAX ? -1 : max_frames);

@@ -86,7 +86,7 @@ int runVideo(const std::vector<std::string>& args) {
         .check();
     VideoReader reader(input);
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
-    requireTargetSize(input, size);
+    requireTargetSize(parser, input, size);
 
     TemporalSynthesizer synthesizer(style.a, style.a_prime, params);
     VideoWriter writer(output, size, reader.fps());
@@ -119,6 +119,8 @@ int runVideo(const std::vector<std::string>& args) {
         try {
             result = synthesizer.process(fitFrame(frame, size));
         } catch (const InputError& e) {
+            if (e.subject == InputError::Subject::Target && parser.has("--size"))
+                throw UsageError("--size " + parser.text("--size") + ": " + e.what());
             throw std::runtime_error((e.subject == InputError::Subject::Target ? input : style.a_path) + ": " + e.what());
         }
         try {

@@ -136,11 +136,13 @@ TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& 
     return params;
 }
 
-void requireTargetSize(const std::string& path, cv::Size size) {
+void requireTargetSize(const ArgParser& parser, const std::string& path, cv::Size size) {
     if (size.width <= kMaxTargetSide_px && size.height <= kMaxTargetSide_px) return;
-    throw std::runtime_error(path + ": " + std::to_string(size.width) + "x" + std::to_string(size.height) +
-                     " is larger than the " + std::to_string(kMaxTargetSide_px) + "x" +
-                     std::to_string(kMaxTargetSide_px) + " this tool synthesises; scale it down (or use --size)");
+    const std::string limit = " is larger than the " + std::to_string(kMaxTargetSide_px) + "x" +
+                              std::to_string(kMaxTargetSide_px) + " this tool synthesises";
+    if (parser.has("--size")) throw UsageError("--size " + parser.text("--size") + limit);
+    throw std::runtime_error(path + ": " + std::to_string(size.width) + "x" + std::to_string(size.height) + limit +
+                             "; scale it down" + (parser.declares("--size") ? " (or use --size)" : ""));
 }
 
 cv::Size readSize(const ArgParser& parser, const std::string& option, cv::Size fallback) {

@@ -47,9 +47,10 @@ void addTemporalOptions(ArgParser& parser);
 TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& style = {});
 
 // The largest target this tool synthesises (memory and time grow with it; example pairs are
-// scaled to their working size instead). Throws std::runtime_error naming `path` beyond it.
+// scaled to their working size instead). Beyond it: UsageError naming --size where that set the
+// size, else std::runtime_error naming `path` (suggesting --size only where the command has it).
 constexpr int kMaxTargetSide_px = 4096;
-void requireTargetSize(const std::string& path, cv::Size size);
+void requireTargetSize(const ArgParser& parser, const std::string& path, cv::Size size);
 
 // --size WxH, or `fallback` where it is not given.
 cv::Size readSize(const ArgParser& parser, const std::string& option, cv::Size fallback);

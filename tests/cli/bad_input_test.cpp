@@ -67,7 +67,19 @@ TEST_F(BadInput, AHugeTargetIsRefusedWithItsSize) {
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.output.find(path("huge.png") + ": 20000x20000 is larger than the 4096x4096"), std::string::npos)
         << r.output;
+    EXPECT_EQ(r.output.find("--size"), std::string::npos) << "image has no --size to suggest: " << r.output;
     EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
+// A size set by --size that cannot work is the option's fault: said as bad usage, naming it.
+TEST_F(BadInput, ASizeThatCannotWorkBlamesTheOption) {
+    const test::Outcome large = test::runCli("video " + style() + " -i " + kClip + " --size 5000x4000 -o " + path("o.mkv"));
+    EXPECT_EQ(large.exit_code, 2) << large.output;
+    EXPECT_NE(large.output.find("--size 5000x4000 is larger than the 4096x4096"), std::string::npos) << large.output;
+    const test::Outcome small = test::runCli("video " + style() + " -i " + kClip + " --size 12x8 --levels 3 -o " + path("o.mkv"));
+    EXPECT_EQ(small.exit_code, 2) << small.output;
+    EXPECT_NE(small.output.find("--size 12x8: the target is too small"), std::string::npos) << small.output;
+    EXPECT_FALSE(fs::exists(path("o.mkv")));
 }
 
 TEST_F(BadInput, ATruncatedVideoIsAnErrorOrItsDecodableFrames) {
