@@ -135,9 +135,9 @@ TEST_F(OutputSafety, APartialLeftBySigkillIsNamedByTheNextRun) {
 TEST_F(OutputSafety, AFailedSideOutputLeavesNothingUnderTheOutputsName) {
     REQUIRE_SHARED_DATA();
     fs::create_directory(path("side"));
-    // The folder goes once the run has made its partial file, long before its 200 frames are done.
+    // The folder goes once the run has made its partial file, long before its 60 frames are done.
     const Outcome r = test::runShell("(" + std::string(ANALOGIES_EXE) + " video -i " + test::dataPath("video/vtest.avi") +
-                                     " --size 160x120 --frames 200 -o " + path("out.mkv") + " --stats " +
+                                     " --size 160x120 --frames 60 -o " + path("out.mkv") + " --stats " +
                                      path("side/stats.csv") + " & while ! ls " + dir_.string() +
                                      "/.out.partial-* >/dev/null 2>&1; do sleep 0.02; done; rm -r " + path("side") +
                                      "; wait $!)");
