@@ -1,24 +1,26 @@
 #include "cli/progress.hpp"
 
 #include <cstdio>
+#include <unistd.h>
 
 namespace analogies::cli {
 
 using Clock = std::chrono::steady_clock;
 
 ProgressLine::ProgressLine(std::string label, int total)
-    : label_(std::move(label)), total_(total), start_(Clock::now()), last_draw_(start_) {}
+    : label_(std::move(label)), total_(total), terminal_(isatty(fileno(stderr)) == 1), start_(Clock::now()),
+      last_draw_(start_) {}
 
 void ProgressLine::update(int done, const std::string& note) {
     const auto now = Clock::now();
-    if (now - last_draw_ < std::chrono::milliseconds(200)) return;
+    if (now - last_draw_ < (terminal_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(5000))) return;
     last_draw_ = now;
     draw(done, note);
 }
 
 void ProgressLine::finish(int done, const std::string& note) {
     draw(done, note);
-    std::fputc('\n', stderr);
+    if (terminal_) std::fputc('\n', stderr);
 }
 
 void ProgressLine::draw(int done, const std::string& note) {
@@ -29,8 +31,8 @@ void ProgressLine::draw(int done, const std::string& note) {
     if (total_ > 0)
         for (int i = 0; i < kWidth && i * total_ < done * kWidth; ++i) bar[i] = '=';
     const std::string count = total_ > 0 ? std::to_string(done) + "/~" + std::to_string(total_) : std::to_string(done);
-    std::fprintf(stderr, "\r%s [%s] %s frames, %.1f fps  %s   ", label_.c_str(), bar.c_str(), count.c_str(), fps,
-                 note.c_str());
+    std::fprintf(stderr, terminal_ ? "\r%s [%s] %s frames, %.1f fps  %s   " : "%s [%s] %s frames, %.1f fps  %s\n",
+                 label_.c_str(), bar.c_str(), count.c_str(), fps, note.c_str());
     std::fflush(stderr);
 }
 

@@ -1,4 +1,6 @@
-// A one-line progress bar on stderr for long runs: frames done, rate, and a caller's note.
+// Progress on stderr for long runs: frames done, rate, and a caller's note. On a terminal, one
+// line redrawn in place a few times a second; elsewhere (a log, a pipe) a plain line every few
+// seconds, so that a log holds no carriage returns.
 #pragma once
 #include <chrono>
 #include <string>
@@ -17,6 +19,7 @@ private:
 
     std::string label_;
     int total_;
+    bool terminal_;
     std::chrono::steady_clock::time_point start_, last_draw_;
 };
 

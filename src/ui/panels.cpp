@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <imgui.h>
+#include <imgui_stdlib.h>  // InputText over std::string: paths of any length
 #include <vector>
 
 namespace analogies::ui {
@@ -14,14 +15,6 @@ void plot(const char* label, const std::deque<float>& history, const char* overl
     const std::vector<float> values(history.begin(), history.end());
     ImGui::PlotLines(label, values.empty() ? nullptr : values.data(), static_cast<int>(values.size()), 0, overlay,
                      0.0f, FLT_MAX, ImVec2(0, 40));
-}
-
-bool inputPath(const char* label, std::string& path) {
-    char buffer[512];
-    snprintf(buffer, sizeof buffer, "%s", path.c_str());
-    const bool changed = ImGui::InputText(label, buffer, sizeof buffer);
-    if (changed) path = buffer;
-    return changed;
 }
 
 constexpr float kThumbWidth = 56.0f, kThumbHeight = 42.0f, kThumbPadding = 2.0f, kThumbSpacing = 4.0f;
@@ -93,12 +86,12 @@ void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions
     actions.step |= ImGui::Button("step");
     ImGui::SameLine();
     actions.screenshot |= ImGui::Button("screenshot");
-    inputPath("A", state.a_path);
-    inputPath("A'", state.a_prime_path);
+    ImGui::InputText("A", &state.a_path);
+    ImGui::InputText("A'", &state.a_prime_path);
     actions.load_style |= ImGui::Button("load style");
     ImGui::SameLine();
     actions.use_frame_as_a |= ImGui::Button("use current frame as A");
-    inputPath("record to", state.record_path);
+    ImGui::InputText("record to", &state.record_path);
     actions.toggle_record |= ImGui::Button(live.recording ? "stop recording" : "record");
     if (live.recording) {
         ImGui::SameLine();

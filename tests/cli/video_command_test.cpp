@@ -138,5 +138,18 @@ TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrame) {
     EXPECT_TRUE(partialFiles().empty());
 }
 
+// Progress redraws in place only on a terminal; a log or a pipe gets plain lines.
+TEST_F(VideoCommand, ProgressRedrawsOnlyOnATerminal) {
+    const std::string args = "video -i " + kClip + " --size 64x48 -o " + path("out.mkv");
+    const test::Outcome piped = test::runCli(args);
+    ASSERT_EQ(piped.exit_code, 0) << piped.output;
+    EXPECT_EQ(piped.output.find('\r'), std::string::npos) << piped.output;
+    EXPECT_NE(piped.output.find("] 36 frames, "), std::string::npos) << piped.output;
+    // script(1) gives the run a terminal.
+    const test::Outcome tty = test::runShell("script -qec '" + std::string(ANALOGIES_EXE) + " " + args + "' /dev/null");
+    ASSERT_EQ(tty.exit_code, 0) << tty.output;
+    EXPECT_NE(tty.output.find("\rvideo ["), std::string::npos) << tty.output;
+}
+
 }  // namespace
 }  // namespace analogies
