@@ -70,7 +70,8 @@ double ownLabelShare(const cv::Mat& b_labels, const cv::Mat& a_labels, const cv:
 }
 
 StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::Mat& a_prime,
-                           const TemporalParams& params, const std::optional<LabelClasses>& labels) {
+                           const TemporalParams& params, const std::optional<LabelClasses>& labels,
+                           bool temporal_figures) {
     CV_Assert(!frames.empty());
     const TextureHistogram style_texture = textureHistogram(a_prime);
     cv::Mat a_labels;
@@ -88,7 +89,13 @@ StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a,
         q.texture_input += chiSquare(textureHistogram(frames[t]), style_texture);
         if (labels) own_labels += ownLabelShare(frames[t], a_labels, r.source_map, *labels);
     };
-    const ClipQuality clip = evaluateClip(frames, a, a_prime, params, {}, observe);
+    ClipQuality clip;
+    if (temporal_figures) {
+        clip = evaluateClip(frames, a, a_prime, params, {}, observe);
+    } else {
+        TemporalSynthesizer synthesizer(a, a_prime, params);
+        for (size_t t = 0; t < frames.size(); ++t) observe(t, synthesizer.process(frames[t]));
+    }
     const double n = static_cast<double>(frames.size());
     q.frames = static_cast<int>(frames.size());
     q.content /= n;

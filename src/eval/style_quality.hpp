@@ -59,8 +59,10 @@ struct StyleQuality {
 
 // Runs the temporal method and the --independent baseline over `frames` (BGR 8-bit, one size).
 // labels: the example pair is a label map (A) and its painting (A'), and `frames` are label maps
-// drawn with these classes: the own-label share is measured too.
+// drawn with these classes: the own-label share is measured too. Without `temporal_figures` the
+// baseline and the reference flow are not run, and flicker and warp ratios are left at 0.
 StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::Mat& a_prime,
-                           const TemporalParams& params, const std::optional<LabelClasses>& labels = {});
+                           const TemporalParams& params, const std::optional<LabelClasses>& labels = {},
+                           bool temporal_figures = true);
 
 }  // namespace analogies

@@ -17,14 +17,19 @@ namespace {
 const cv::Size kSize(320, 240);
 constexpr int kFrames = 30;
 
+// temporal_figures: also flicker and warping error against --independent (the static camera's bars).
 StyleQuality measure(const StyleFolder& style, const std::vector<cv::Mat>& frames,
-                     const std::optional<LabelClasses>& labels = {}) {
+                     const std::optional<LabelClasses>& labels = {}, bool temporal_figures = true) {
     TemporalParams params;
     applyStyleSettings(style.settings, params);
-    const StyleQuality q = evaluateStyle(frames, readImage(style.aPath()), readImage(style.aPrimePath()), params, labels);
-    std::printf("%-20s content %.3f contrast %.3f texture %.3f flicker x%.3f warp x%.3f%s  %.0f ms/frame\n",
-                style.name.c_str(), q.content, q.contrast, q.textureRatio(), q.flicker_ratio, q.warp_ratio,
-                q.own_labels ? (" own labels " + std::to_string(*q.own_labels)).c_str() : "", q.median_frame_ms);
+    const StyleQuality q = evaluateStyle(frames, readImage(style.aPath()), readImage(style.aPrimePath()), params, labels,
+                                         temporal_figures);
+    std::printf("%-20s content %.3f contrast %.3f texture %.3f", style.name.c_str(), q.content, q.contrast,
+                q.textureRatio());
+    if (temporal_figures)
+        std::printf(" flicker x%.3f warp x%.3f  %.0f ms/frame", q.flicker_ratio, q.warp_ratio, q.median_frame_ms);
+    if (q.own_labels) std::printf(" own labels %.5f", *q.own_labels);
+    std::printf("\n");
     return q;
 }
 
@@ -57,7 +62,7 @@ TEST(BundledStyles, KeepTheSceneAndTakeTheStyleHandheld) {
     REQUIRE_SHARED_DATA();
     const std::vector<cv::Mat> frames = test::loadClip("video/realshort.mp4", kFrames, kSize);
     for (const StyleFolder& style : painterlyStyles()) {
-        const StyleQuality q = measure(style, frames);
+        const StyleQuality q = measure(style, frames, {}, false);  // the temporal bars are a static camera's
         EXPECT_GE(q.content, StyleBars::kContentMin) << style.name;
         EXPECT_GE(q.contrast, StyleBars::kContrastMin) << style.name;
         EXPECT_LE(q.textureRatio(), StyleBars::kTextureMax) << style.name;
