@@ -20,7 +20,6 @@
 namespace analogies::cli {
 namespace {
 
-constexpr int kDefaultMaxSide_px = 800;
 constexpr int kMinSide_px = 48;  // smaller pairs have no room for the pyramid's coarser levels
 
 // "x,y,w,h" inside an image of `size`; throws UsageError naming what is wrong.
@@ -144,9 +143,9 @@ int makeStyle(const std::vector<std::string>& args) {
         .flag("--force", "replace the style files of a folder that exists")
         .option("--crop", "x,y,w,h", "use this part of the painting (or of both A and A')")
         .option("--max-side", "N", "scale down to this long side, 64-4096 (default " +
-                                       std::to_string(kDefaultMaxSide_px) + ")")
+                                       std::to_string(kPaintingMaxSide_px) + ")")
         .option("--smooth", "KIND", "how A is made from the painting: median (default), gaussian, bilateral, meanshift")
-        .option("--radius", "R", "the smoothing's radius in pixels, 1-50 (default 4)")
+        .option("--radius", "R", "the smoothing's radius in pixels, 1-50 (default " + std::to_string(kStrokeRadius_px) + ")")
         .flag("--stretch", "stretch the painting's tones to black and white first (pale scans)")
         .option("--labels", "K", "A = the painting's label map in K luminance classes, 2-16 (texture by numbers)")
         .option("--description", "TEXT", "the style's one line in analogies styles")
@@ -173,8 +172,8 @@ int makeStyle(const std::vector<std::string>& args) {
         throw UsageError("--smooth, --radius, --stretch and --labels make A from a --painting; with --a/--ap, A is given");
     if (parser.has("--labels") && (parser.has("--smooth") || parser.has("--radius")))
         throw UsageError("--labels makes A a label map: --smooth and --radius do not apply");
-    const int max_side = parser.integer("--max-side", kDefaultMaxSide_px, 64, 4096);
-    const int radius = parser.integer("--radius", 4, 1, 50);
+    const int max_side = parser.integer("--max-side", kPaintingMaxSide_px, 64, 4096);
+    const int radius = parser.integer("--radius", kStrokeRadius_px, 1, 50);
     const int labels = parser.integer("--labels", 0, 2, 16);
     Smoothing smoothing = Smoothing::Median;
     try {

@@ -15,6 +15,11 @@ enum class Smoothing {
     MeanShift,  // flattens into regions of one colour (pyrMeanShiftFiltering)
 };
 
+// What a style made from a painting alone takes by default (`style make --painting`, and a
+// painting dropped on the live window): A' at most this long side, A median-smoothed this much.
+constexpr int kPaintingMaxSide_px = 800;
+constexpr int kStrokeRadius_px = 4;
+
 // "gaussian", "median", "bilateral", "meanshift"; throws std::invalid_argument for any other.
 Smoothing smoothingFromName(const std::string& name);
 const std::vector<std::string>& smoothingNames();

@@ -10,8 +10,6 @@ namespace analogies::ui {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr int kMaxSide_px = 800;
-constexpr int kStrokeRadius_px = 4;
 
 // `parent`/`stem`, or the first of `stem`-2, -3, ... that does not exist yet.
 std::string freeFolder(const std::string& parent, const std::string& stem) {
@@ -25,7 +23,7 @@ std::string freeFolder(const std::string& parent, const std::string& stem) {
 
 std::string makePaintingStyle(const std::string& painting_path, const std::string& parent) {
     NewStyle style;
-    style.a_prime = fitLongSide(readImage(painting_path), kMaxSide_px);
+    style.a_prime = fitLongSide(readImage(painting_path), kPaintingMaxSide_px);
     style.a = smoothPainting(style.a_prime, Smoothing::Median, kStrokeRadius_px);
     std::error_code ec;
     if (!fs::is_directory(parent, ec) && !fs::create_directories(parent, ec))
