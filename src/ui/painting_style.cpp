@@ -10,7 +10,6 @@ namespace analogies::ui {
 namespace fs = std::filesystem;
 namespace {
 
-
 // `parent`/`stem`, or the first of `stem`-2, -3, ... that does not exist yet.
 std::string freeFolder(const std::string& parent, const std::string& stem) {
     std::error_code ec;
