@@ -35,6 +35,7 @@ analogies_test(unit_tests
   unit/style_settings_test.cpp
   unit/label_map_test.cpp
   unit/style_quality_test.cpp
+  unit/y4m_test.cpp
 )
 analogies_test(quality_tests
   quality/learned_filters_test.cpp
@@ -46,7 +47,8 @@ analogies_test(quality_tests
 target_compile_definitions(quality_tests PRIVATE ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 analogies_test(cli_tests support/cli_runner.cpp cli/image_command_test.cpp cli/video_command_test.cpp
                cli/bad_input_test.cpp
-               cli/style_command_test.cpp cli/output_safety_test.cpp cli/eval_command_test.cpp)
+               cli/style_command_test.cpp cli/output_safety_test.cpp cli/eval_command_test.cpp
+               cli/stream_command_test.cpp)
 target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                              ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_tests analogies)

@@ -57,6 +57,11 @@ int runHeadless(LivePipeline& pipeline, double max_seconds) {
     }
     pipeline.stop();  // closes any recording, playable, before an error is said
     const LiveStats s = pipeline.stats();
+    if (s.record_reader_gone) {
+        std::fprintf(stderr, "%s: stopped\n", s.error.c_str());
+        printSummary(s, elapsed());
+        return kBrokenPipeExitCode;
+    }
     if (!s.error.empty()) throw std::runtime_error(s.error);
     printStats(elapsed(), s, frame.stats);
     printSummary(s, elapsed());
@@ -70,13 +75,16 @@ int runLive(const std::vector<std::string>& args) {
                      "Stylizes a camera or a file live: a window with input and output side by side, live\n"
                      "figures and the method's thresholds to tune while it runs; --headless for no window.\n"
                      "Without -i or --camera it replays the bundled demo clip, looping.");
-    parser.option("-i", "CLIP", "a video file, replayed at its own frame rate (looping)")
+    parser.option("-i", "CLIP", "a video file, replayed at its own frame rate (looping); - reads y4m from stdin, "
+                                "taking the newest frame as from a camera")
         .option("--camera", "DEVICE", "a camera by index (0) or device path (/dev/video2), through V4L2")
         .flag("--list-cameras", "list the V4L2 cameras that open, and exit")
         .flag("--no-loop", "stop at the end of the file instead of starting again");
     addStyleOptions(parser);
-    parser.option("--size", "WxH", "working size (default 320x240)")
-        .option("--record", "OUT", "record every stylized frame from the start (.mkv lossless, .mp4 H.264)")
+    parser.option("--size", "WxH", "working size (default 320x240; for -i -, the stream's)")
+        .option("--record", "OUT", "record every stylized frame from the start (.mkv lossless, .mp4 H.264, .y4m, "
+                                   "out/%05d.png, or - for y4m to stdout)")
+        .option("-o", "OUT", "the same as --record (- writes y4m to stdout; the figures then go to stderr)")
         .flag("--headless", "no window: print the figures once a second")
         .option("--frames", "N", "stop after N synthesised frames")
         .option("--seconds", "S", "stop after S seconds")
@@ -92,6 +100,9 @@ int runLive(const std::vector<std::string>& args) {
         return 0;
     }
     if (parser.has("-i") && parser.has("--camera")) throw UsageError("give either -i CLIP or --camera DEVICE, not both");
+    if (parser.has("-o") && parser.has("--record")) throw UsageError("-o and --record are one option: give one of them");
+    const std::string record_path = parser.text("-o", parser.text("--record"));
+    if (record_path == "-") stdoutForFrames();
     const bool headless = parser.has("--headless");
     if (!headless && !ui::LiveWindow::displayAvailable())
         throw UsageError("no display found (DISPLAY is not set or cannot be opened); use --headless");
@@ -106,10 +117,12 @@ int runLive(const std::vector<std::string>& args) {
                              ", or its device path (/dev/video2), got '" + c + "' (see --list-cameras)");
     }
     spec.file = parser.text("-i", spec.camera.empty() ? kDemoClip : "");
-    spec.loop = !parser.has("--no-loop");
-    spec.paced = !parser.has("--lock-step");
+    spec.loop = !parser.has("--no-loop") && spec.file != "-";
+    spec.paced = !parser.has("--lock-step") && spec.file != "-";  // a pipe comes at its own pace
     PipelineOptions options;
-    options.size = readVideoSize(parser, "--size", {320, 240}, "");
+    // A pipe's frames keep their size (what comes in is what goes out); files and cameras are
+    // scaled to a size that runs live.
+    options.size = spec.file == "-" && !parser.has("--size") ? cv::Size() : readVideoSize(parser, "--size", {320, 240}, "");
     options.lock_step = parser.has("--lock-step");
     const long max_frames = parser.integer("--frames", 1 << 30, 1, 1 << 30);
     if (parser.has("--frames")) options.max_frames = max_frames;
@@ -119,7 +132,7 @@ int runLive(const std::vector<std::string>& args) {
     FileRoles()
         .input("-i", spec.file)
         .style(style.dir, style.a_path, style.a_prime_path)
-        .output("--record", parser.text("--record"), OutputKind::Video)
+        .output(parser.has("-o") ? "-o" : "--record", record_path, OutputKind::Video)
         .output("--screenshot", parser.text("--screenshot"), OutputKind::Image)
         .output("--screenshot", parser.has("--screenshot") ? ui::screenshotOutputPath(parser.text("--screenshot")) : "",
                 OutputKind::Image)
@@ -127,12 +140,12 @@ int runLive(const std::vector<std::string>& args) {
 
     if (style.settings.labels) {
         cv::Mat first;
-        if (!spec.file.empty()) VideoReader(spec.file).read(first);
+        if (!spec.file.empty() && spec.file != "-") VideoReader(spec.file).read(first);  // stdin is read once
         noteUnlabelledInput(spec.file.empty() ? "camera " + spec.camera : spec.file, *style.settings.labels, first);
     }
     LivePipeline pipeline(spec, style.a, style.a_prime, params, options);
     installInterruptHandler();
-    if (parser.has("--record")) pipeline.startRecording(parser.text("--record"));
+    if (!record_path.empty()) pipeline.startRecording(record_path);
     if (headless) {
         pipeline.start();
         return runHeadless(pipeline, max_seconds);

@@ -60,10 +60,13 @@ std::string modeNote(const FrameStats& s) {
 
 int runVideo(const std::vector<std::string>& args) {
     ArgParser parser("analogies video (--a A.png --ap Ap.png | --style NAME) -i INPUT -o OUTPUT [options]",
-                     "Stylizes a video (any file FFmpeg reads, or an image sequence such as frames/%04d.png)\n"
-                     "with the seed paper's temporal coherence. OUTPUT: .mp4 (H.264) or .mkv/.avi (lossless FFV1).");
+                     "Stylizes a video (any file FFmpeg reads, an image sequence such as frames/%04d.png, or y4m\n"
+                     "from a pipe) with the seed paper's temporal coherence. OUTPUT: .mp4 (H.264), .mkv/.avi\n"
+                     "(lossless FFV1), .y4m, a numbered sequence (out/%05d.png), or - (y4m to stdout; messages\n"
+                     "go to stderr). A reader of stdout that goes away ends the run, keeping what was sent (exit 141).");
     addStyleOptions(parser);
-    parser.option("-i", "INPUT", "the video to stylize").option("-o", "OUTPUT", "where to write the stylized video");
+    parser.option("-i", "INPUT", "the video to stylize; - reads y4m from stdin (ffmpeg -f yuv4mpegpipe -)")
+        .option("-o", "OUTPUT", "where to write the stylized video: a file, out/%05d.png, or - for y4m to stdout");
     addTemporalOptions(parser);
     parser.option("--size", "WxH", "scale frames to this size first (default: the input's)")
         .option("--frames", "N", "stop after N frames (default: all)")
@@ -73,6 +76,7 @@ int runVideo(const std::vector<std::string>& args) {
     if (!parser.parse(args)) return 0;
     installInterruptHandler();  // from the start: a signal during the set-up ends the run as cleanly
     const std::string input = parser.required("-i"), output = parser.required("-o");
+    if (output == "-") stdoutForFrames();
     const StylePair style = loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, style.settings);
     const int max_frames = parser.integer("--frames", INT_MAX, 1, INT_MAX);
@@ -84,7 +88,7 @@ int runVideo(const std::vector<std::string>& args) {
         .output("--stats", parser.text("--stats"), OutputKind::Text)
         .output("--contact-sheet", parser.text("--contact-sheet"), OutputKind::Image)
         .check();
-    VideoReader reader(input);
+    VideoReader reader(input, interrupted);
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
     requireTargetSize(parser, input, size);
 
@@ -98,7 +102,7 @@ int runVideo(const std::vector<std::string>& args) {
     cv::Mat frame;
     FrameStats last;
     bool size_change_noted = false, irregular_rate_noted = false;
-    std::string disk_full;
+    std::string disk_full, broken_pipe;
     while (writer.framesWritten() < max_frames && !interrupted() && reader.read(frame)) {
         for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "\n%s\n", note.c_str());
         if (frame.size() != reader.frameSize() && !size_change_noted) {
@@ -129,6 +133,9 @@ int runVideo(const std::vector<std::string>& args) {
         } catch (const DiskFullError& e) {
             disk_full = e.what();
             break;
+        } catch (const BrokenPipeError& e) {
+            broken_pipe = e.what();
+            break;
         }
         sheet.offer(result.stats.frame, fitFrame(frame, size), result.output);
         if (csv.empty()) csv = csvHeader(static_cast<int>(result.stats.levels.size()));
@@ -140,6 +147,11 @@ int runVideo(const std::vector<std::string>& args) {
     if (interrupted() && writer.framesWritten() == 0) {
         std::printf("%s: interrupted before the first frame: nothing written\n", output.c_str());
         return kInterruptedExitCode;  // the writer's partial file goes with it
+    }
+    for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
+    if (!broken_pipe.empty()) {
+        std::fprintf(stderr, "%s: stopped\n", broken_pipe.c_str());
+        return kBrokenPipeExitCode;
     }
     if (disk_full.empty() && !interrupted() && writer.framesWritten() < max_frames &&
         reader.framesRead() < reader.claimedFrames())
@@ -157,8 +169,9 @@ int runVideo(const std::vector<std::string>& args) {
     if (parser.has("--contact-sheet")) writeImage(parser.text("--contact-sheet"), sheet.image());
     if (modes_writer) modes_writer->close();
     writer.close();
-    std::printf("%s: %d frames %dx%d%s\n", output.c_str(), writer.framesWritten(), size.width, size.height,
-                interrupted() ? " (interrupted: every finished frame kept)" : "");
+    std::printf("%s: %d frames %dx%d%s\n", output == "-" ? "stdout" : output.c_str(), writer.framesWritten(), size.width,
+                size.height, interrupted() ? " (interrupted: every finished frame kept)" : "");
+    noteOlderSequenceFrames(output, writer.framesWritten());
     return interrupted() ? kInterruptedExitCode : 0;
 }
 

@@ -21,6 +21,7 @@ fs::path resolved(const std::string& path) {
 }
 
 bool sameFile(const std::string& a, const std::string& b) {
+    if (a == "-" || b == "-") return a == b;  // stdout: one stream
     struct stat sa {}, sb {};
     if (stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
     const fs::path ra = resolved(a), rb = resolved(b);
@@ -67,7 +68,7 @@ void FileRoles::check() const {
     for (size_t i = 0; i < outputs_.size(); ++i) {
         const Role& out = outputs_[i];
         for (const Role& in : inputs_)
-            if (sameFile(in.path, out.path))
+            if (in.path != "-" && sameFile(in.path, out.path))  // stdin and stdout are two streams
                 throw UsageError(out.option + " " + out.path + " is the same file as " + in.option + " " + in.path +
                                  ": an output must not overwrite an input");
         for (size_t j = 0; j < i; ++j)
@@ -76,7 +77,7 @@ void FileRoles::check() const {
                                  outputs_[j].path + ": give each output its own name");
     }
     for (const Role& out : outputs_)
-        for (const Leftover& left : leftoverPartials(out.path))
+        for (const Leftover& left : out.path == "-" ? std::vector<Leftover>() : leftoverPartials(out.path))
             std::fprintf(stderr, left.writer_alive ? "%s: %s is another run's, still writing it; whichever finishes last "
                                                      "gives the file its content\n"
                                                    : "%s: %s was left by a run that was killed; it may hold frames: look "

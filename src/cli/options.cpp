@@ -75,6 +75,18 @@ void noteUnlabelledInput(const std::string& input, int classes, const cv::Mat& f
                  input.c_str(), classes, classes);
 }
 
+void noteOlderSequenceFrames(const std::string& output, int frames_written) {
+    if (sinkKind(output) != SinkKind::ImageSequence) return;
+    std::vector<SequenceFrame> older;
+    for (const SequenceFrame& frame : sequenceFrames(output))
+        if (frame.number < 1 || frame.number > frames_written) older.push_back(frame);
+    if (older.empty()) return;
+    std::fprintf(stderr, "%s: %zu older files match the pattern beside the %d frames written (%s%s): they are left as "
+                         "they were; remove them before reading the sequence back\n",
+                 output.c_str(), older.size(), frames_written, older.front().path.c_str(),
+                 older.size() > 1 ? (" to " + older.back().path).c_str() : "");
+}
+
 void addAnalogyOptions(ArgParser& parser) {
     parser.option("--kappa", "K", "coherence bias, >= 0 (default 2; 0 for filters like blur)")
         .option("--levels", "L", "pyramid levels, 1-5, or 0 (the default): as many as keep the coarsest short side >= 24 px")

@@ -36,6 +36,10 @@ std::string styleDir(const std::string& name_or_path);
 // no frame, a camera: always).
 void noteUnlabelledInput(const std::string& input, int classes, const cv::Mat& first_frame);
 
+// An image sequence written over an older, longer one leaves the older frames after the new
+// ones: says so on stderr (they are not removed: they are the user's).
+void noteOlderSequenceFrames(const std::string& output, int frames_written);
+
 // --kappa, --levels, --color, --remap, --pca, --threads
 void addAnalogyOptions(ArgParser& parser);
 // Reads them over the style's settings (an option given wins), and applies --threads to

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -65,6 +66,19 @@ void checkImageWritable(const std::string& path) {
     if (!cv::haveImageWriter(path)) throw fileError(path, "unknown image format (use .png, .jpg, .bmp, .tif)");
     checkFolderWritable(path);
     checkPartialName(path);
+}
+
+std::string lowerExtension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+std::uintmax_t availableBytes(const std::string& path) {
+    const fs::path parent = fs::path(path).parent_path();
+    std::error_code ec;
+    const fs::space_info space = fs::space(parent.empty() ? fs::path(".") : parent, ec);
+    return ec ? std::numeric_limits<std::uintmax_t>::max() : space.available;
 }
 
 void checkFolderWritable(const std::string& path) {

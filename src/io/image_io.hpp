@@ -1,5 +1,6 @@
 // Reading and writing still images. Every error names the file and the problem in one line.
 #pragma once
+#include <cstdint>
 #include <opencv2/core.hpp>
 #include <stdexcept>
 #include <string>
@@ -23,6 +24,13 @@ cv::Mat readImage(const std::string& path);
 void checkFolderWritable(const std::string& path);
 // The same, and the extension names an image format.
 void checkImageWritable(const std::string& path);
+
+// The file name's extension in lower case, with its dot (".png"); empty where there is none.
+std::string lowerExtension(const std::string& path);
+
+// Bytes free to this user on the device that holds `path`'s folder (the largest value where
+// that cannot be told).
+std::uintmax_t availableBytes(const std::string& path);
 
 // Writes beside the destination first and renames, so a failure never leaves a partial file.
 void writeImage(const std::string& path, const cv::Mat& image);

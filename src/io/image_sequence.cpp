@@ -43,6 +43,16 @@ bool matchesSequencePattern(const std::string& pattern_name, const std::string& 
     return std::regex_match(name, patternExpression(pattern_name));
 }
 
+std::string sequenceFileName(const std::string& pattern_name, long number) {
+    std::smatch m;
+    if (!std::regex_search(pattern_name, m, std::regex("%([0-9]*)d"))) return pattern_name;
+    const std::string width = m[1].str();
+    std::string digits = std::to_string(number);
+    const size_t padded = width.empty() ? 0 : std::stoul(width);
+    if (digits.size() < padded) digits.insert(0, padded - digits.size(), width[0] == '0' ? '0' : ' ');
+    return m.prefix().str() + digits + m.suffix().str();
+}
+
 std::vector<SequenceFrame> sequenceFrames(const std::string& pattern) {
     const fs::path folder = fs::path(pattern).parent_path().empty() ? fs::path(".") : fs::path(pattern).parent_path();
     const std::regex expression = patternExpression(fs::path(pattern).filename().string());

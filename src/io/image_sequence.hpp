@@ -13,6 +13,10 @@ bool isSequencePattern(const std::string& path);
 // `name` is what the pattern's file name part makes of some number (%d and %0Nd: digits).
 bool matchesSequencePattern(const std::string& pattern_name, const std::string& name);
 
+// The file name that the pattern's file name part gives `number` (%d, or %0Nd: zero-padded to
+// N digits; %Nd: padded with spaces), as printf would, without handing the pattern to printf.
+std::string sequenceFileName(const std::string& pattern_name, long number);
+
 struct SequenceFrame {
     long number;
     std::string path;

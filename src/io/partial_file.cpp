@@ -8,6 +8,7 @@
 #include <fcntl.h>
 #include <fstream>
 #include <random>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "io/image_io.hpp"
@@ -66,22 +67,35 @@ void checkPartialName(const std::string& path) {
                       std::to_string(length - limit) + ")");
 }
 
-std::string createPartialFile(const std::string& path) {
+namespace {
+
+// Makes the first name not taken; `make` returns 0, or -1 with errno set.
+template <typename Make>
+std::string createUnique(const std::string& path, Make make) {
     checkPartialName(path);
     const fs::path target(path);
-    // open(O_EXCL) rather than mkstemps: the file gets the umask's permissions, as the output
-    // it becomes should.
     for (int attempt = 0; attempt < 100; ++attempt) {
         const std::string name =
             (folderOf(path) / (prefixOf(target) + uniquePart() + target.extension().string())).string();
-        const int fd = open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) {
-            close(fd);
-            return name;
-        }
+        if (make(name) == 0) return name;
         if (errno != EEXIST) throw IoError(path + ": could not be created: " + std::strerror(errno));
     }
     throw IoError(path + ": could not be created: no free partial file name");
+}
+
+}  // namespace
+
+std::string createPartialFile(const std::string& path) {
+    // open(O_EXCL) rather than mkstemps: the file gets the umask's permissions, as the output
+    // it becomes should.
+    return createUnique(path, [](const std::string& name) {
+        const int fd = open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        return fd >= 0 ? close(fd) : -1;
+    });
+}
+
+std::string createPartialFolder(const std::string& pattern) {
+    return createUnique(pattern, [](const std::string& name) { return mkdir(name.c_str(), 0777); });
 }
 
 std::vector<Leftover> leftoverPartials(const std::string& path) {

@@ -17,6 +17,9 @@ void checkPartialName(const std::string& path);
 // system's reason.
 std::string createPartialFile(const std::string& path);
 
+// The same for an image sequence's frames: a folder of that name, created empty. Throws IoError.
+std::string createPartialFolder(const std::string& pattern);
+
 struct Leftover {
     std::string path;
     bool writer_alive = false;  // the process that made it is still running (another run's work)

@@ -8,9 +8,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "io/partial_file.hpp"
+#include "io/y4m.hpp"
 
 namespace analogies {
 namespace fs = std::filesystem;
@@ -23,48 +27,35 @@ IoError fileError(const std::string& path, const std::string& problem) { return 
 // sets OPENCV_FFMPEG_LOGLEVEL (read when the backend first opens a file).
 void quietFfmpeg() { setenv("OPENCV_FFMPEG_LOGLEVEL", "0", 0); }
 
-std::string lowerExtension(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
-}
-
-int fourccFor(const std::string& path) {
-    const std::string ext = lowerExtension(path);
-    if (ext == ".mp4") return cv::VideoWriter::fourcc('a', 'v', 'c', '1');
-    if (ext == ".mkv" || ext == ".avi") return cv::VideoWriter::fourcc('F', 'F', 'V', '1');
-    return 0;
-}
-
 double mib(std::uintmax_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
-
-std::uintmax_t availableBytes(const fs::path& file) {
-    std::error_code ec;
-    const fs::space_info space = fs::space(file.parent_path().empty() ? fs::path(".") : file.parent_path(), ec);
-    return ec ? std::numeric_limits<std::uintmax_t>::max() : space.available;
-}
 
 // Frames of either codec that the encoder still holds (x264's lookahead, FFmpeg's I/O buffer)
 // and the container's index take far less than four raw frames and a MiB.
 std::uintmax_t reserveFor(cv::Size size) { return (1u << 20) + 4u * 3u * static_cast<std::uintmax_t>(size.area()); }
 
-int countFrames(const std::string& path) {
-    cv::VideoCapture capture;
-    try {
-        if (!capture.open(path, cv::CAP_FFMPEG)) return 0;
-        int frames = 0;
-        while (capture.grab()) ++frames;
-        return frames;
-    } catch (const cv::Exception&) {
-        return 0;
-    }
-}
-
 }  // namespace
 
-VideoReader::VideoReader(const std::string& path) : path_(path) {
+VideoReader::VideoReader(const std::string& path, std::function<bool()> stop) : path_(path) {
     quietFfmpeg();
     std::error_code ec;
+    if (path == "-" || lowerExtension(path) == ".y4m") {
+        if (path != "-") {
+            requireRegularFile(path, "a y4m file");
+            y4m_fd_ = open(path.c_str(), O_RDONLY | O_CLOEXEC);
+            if (y4m_fd_ < 0) throw fileError(path, std::string("cannot be read: ") + std::strerror(errno));
+        }
+        try {
+            y4m_ = std::make_unique<Y4mReader>(path == "-" ? STDIN_FILENO : y4m_fd_, path == "-" ? "stdin" : path,
+                                               std::move(stop));
+            fps_ = y4m_->header().fps();
+            if (!decode(first_)) throw fileError(path, "holds no frame");
+        } catch (...) {
+            if (y4m_fd_ >= 0) close(y4m_fd_);
+            throw;
+        }
+        size_ = first_.size();
+        return;
+    }
     if (!isSequencePattern(path)) {
         requireRegularFile(path, "a video file; a camera: --camera");
         if (fs::file_size(path, ec) == 0) throw fileError(path, "the file is empty");
@@ -95,6 +86,10 @@ VideoReader::VideoReader(const std::string& path) : path_(path) {
     size_ = first_.size();
 }
 
+VideoReader::~VideoReader() {
+    if (y4m_fd_ >= 0) close(y4m_fd_);
+}
+
 bool VideoReader::read(cv::Mat& frame) {
     double timestamp_ms = 0.0;
     if (!first_.empty()) {
@@ -114,7 +109,7 @@ bool VideoReader::read(cv::Mat& frame) {
 
 double VideoReader::decodedTimestampMs() {
     // Image sequences and streams without timestamps are regular by definition.
-    const double ms = !sequence_.empty() ? 0.0 : capture_.get(cv::CAP_PROP_POS_MSEC) - first_timestamp_ms_;
+    const double ms = !sequence_.empty() || y4m_ ? 0.0 : capture_.get(cv::CAP_PROP_POS_MSEC) - first_timestamp_ms_;
     return ms > 0.0 || frames_read_ == 0 ? std::max(ms, 0.0) : timestamp_ms_ + 1000.0 / fps_;
 }
 
@@ -125,6 +120,16 @@ std::vector<std::string> VideoReader::takeNotes() {
 }
 
 bool VideoReader::decode(cv::Mat& frame) {
+    if (y4m_) {
+        try {
+            return y4m_->read(frame);
+        } catch (const IoError& e) {
+            // Upstream gone mid-frame: the stream has ended, after every whole frame.
+            if (size_.area() == 0) throw;  // the first frame: no stream at all
+            notes_.push_back(std::string(e.what()) + ": the stream ends there");
+            return false;
+        }
+    }
     if (!sequence_.empty()) {
         while (next_in_sequence_ < sequence_.size()) {
             const SequenceFrame& file = sequence_[next_in_sequence_++];
@@ -164,36 +169,18 @@ bool VideoReader::decode(cv::Mat& frame) {
     return true;
 }
 
-void checkVideoWritable(const std::string& path) {
-    if (!fourccFor(path)) throw fileError(path, "unknown video container (use .mp4 for H.264, .mkv or .avi for lossless FFV1)");
-    checkFolderWritable(path);
-    checkPartialName(path);
-}
-
 VideoWriter::VideoWriter(const std::string& path, cv::Size size, double fps) : path_(path), size_(size) {
     quietFfmpeg();
     checkVideoWritable(path);
-    if (size.width % 2 || size.height % 2)
-        throw fileError(path, std::to_string(size.width) + "x" + std::to_string(size.height) +
-                                  ": video files take even sides only");
     reserve_bytes_ = reserveFor(size);
     requireRoom();
-    partial_ = createPartialFile(path);
-    if (!writer_.open(partial_, cv::CAP_FFMPEG, fourccFor(path), fps, size, true)) {
-        std::error_code ec;
-        fs::remove(partial_, ec);
-        throw fileError(path, "the encoder could not be opened");
-    }
+    sink_ = openFrameSink(path, size, fps);
 }
 
-VideoWriter::~VideoWriter() {
-    if (closed_) return;
-    writer_.release();
-    std::error_code ec;
-    fs::remove(partial_, ec);
-}
+VideoWriter::~VideoWriter() = default;
 
 void VideoWriter::requireRoom() const {
+    if (path_ == "-") return;
     const std::uintmax_t available = availableBytes(path_);
     if (available >= reserve_bytes_) return;
     char problem[160];
@@ -207,28 +194,14 @@ void VideoWriter::write(const cv::Mat& frame) {
     requireRoom();
     cv::Mat bgr = frame;
     if (frame.type() == CV_8UC1) cv::cvtColor(frame, bgr, cv::COLOR_GRAY2BGR);
-    writer_.write(bgr);
+    sink_->write(bgr);
     ++frames_;
 }
 
 void VideoWriter::close() {
     if (closed_) return;
-    writer_.release();
     closed_ = true;
-    // The encoder does not report failed writes; where the device ran out of room after all,
-    // count what the file really holds (only then: decoding it all is slow for long files).
-    const int playable = frames_ > 0 && availableBytes(partial_) < (64u << 10) ? countFrames(partial_) : frames_;
-    std::error_code ec;
-    if (frames_ > 0 && playable == 0) {
-        fs::remove(partial_, ec);
-        throw fileError(path_, "the disk filled up: the file could not be finished");
-    }
-    fs::rename(partial_, path_, ec);
-    if (ec) {
-        const std::string reason = ec.message();
-        fs::remove(partial_, ec);
-        throw fileError(path_, "could not be written: " + reason);
-    }
+    const int playable = sink_->finish(frames_);
     if (playable < frames_)
         throw fileError(path_, "the disk filled up: the file holds " + std::to_string(playable) + " of the " +
                                    std::to_string(frames_) + " frames written");

@@ -1,24 +1,33 @@
-// Reading and writing videos through OpenCV's FFmpeg backend (and image sequences such as
-// frames/%04d.png). Errors name the file and the problem in one line.
+// Reading and writing videos: files through OpenCV's FFmpeg backend, image sequences such as
+// frames/%04d.png, and y4m streams (a .y4m file, or "-": stdin and stdout, for pipes to and from
+// ffmpeg). Errors name the file and the problem in one line.
 #pragma once
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 #include <string>
-
 #include <vector>
+
+#include "io/frame_sink.hpp"
 
 #include "io/image_io.hpp"
 #include "io/image_sequence.hpp"
+#include "io/y4m.hpp"
 
 namespace analogies {
 
 class VideoReader {
 public:
-    // A video file, or a printf-style image sequence pattern (frames/%04d.png: its files in the
-    // order of their numbers, from the first there is). Throws IoError when the file is missing,
-    // empty, or yields no frame.
-    explicit VideoReader(const std::string& path);
+    // A video file, a printf-style image sequence pattern (frames/%04d.png: its files in the
+    // order of their numbers, from the first there is), or a y4m stream (a .y4m file, or "-" for
+    // stdin). Throws IoError when the file is missing, empty, or yields no frame. `stop` is asked
+    // while a pipe is silent: a stop request then ends the stream instead of waiting on it.
+    explicit VideoReader(const std::string& path, std::function<bool()> stop = {});
+    ~VideoReader();
+    VideoReader(const VideoReader&) = delete;
+    VideoReader& operator=(const VideoReader&) = delete;
 
     // The next frame as BGR 8-bit; false at the end of the stream.
     bool read(cv::Mat& frame);
@@ -44,6 +53,8 @@ private:
 
     std::string path_;
     cv::VideoCapture capture_;
+    std::unique_ptr<Y4mReader> y4m_;  // a y4m stream's frames, instead of capture_
+    int y4m_fd_ = -1;                 // a .y4m file's, closed with the reader (stdin is not)
     std::vector<SequenceFrame> sequence_;  // an image sequence's files, instead of capture_
     size_t next_in_sequence_ = 0;
     std::vector<std::string> notes_;
@@ -55,10 +66,6 @@ private:
     double timestamp_ms_ = 0.0, irregular_gap_ms_ = 0.0;
 };
 
-// Throws IoError unless `path` names a writable place and a supported container (.mp4 for
-// H.264, .mkv or .avi for lossless FFV1).
-void checkVideoWritable(const std::string& path);
-
 // The device that holds the output is nearly full. write() throws it before the frame reaches
 // the encoder, while there is still room for close() to finish a playable file that holds every
 // frame written so far.
@@ -69,16 +76,17 @@ public:
 
 class VideoWriter {
 public:
-    // Frames (of even sides: the encoders take no others) go to a hidden file beside `path`,
-    // renamed onto it by close(): a run that fails never leaves a partial file under the final
-    // name. Throws IoError, or DiskFullError where the device has less room than one frame's
-    // reserve.
+    // Frames go to a hidden file (or folder, for a sequence) beside `path`, given its name by
+    // close(): a run that fails never leaves a partial output under the final name. Containers
+    // take even sides only. "-" streams y4m to stdout. Throws IoError, or DiskFullError where
+    // the device has less room than one frame's reserve.
     VideoWriter(const std::string& path, cv::Size size, double fps);
-    ~VideoWriter();  // without close(): the partial file is removed
+    ~VideoWriter();  // without close(): what was written is removed (a stream keeps what it sent)
     VideoWriter(const VideoWriter&) = delete;
     VideoWriter& operator=(const VideoWriter&) = delete;
 
-    // BGR 8-bit, or 8-bit grey, of the size given. Throws DiskFullError, writing nothing.
+    // BGR 8-bit, or 8-bit grey, of the size given. Throws DiskFullError, writing nothing, and
+    // BrokenPipeError where a stream's reader has gone.
     void write(const cv::Mat& frame);
     // Finishes the container and gives the file its name; it plays with every frame written.
     // Throws IoError where the device filled up all the same (another writer took the room):
@@ -90,10 +98,10 @@ public:
 private:
     void requireRoom() const;
 
-    std::string path_, partial_;
+    std::string path_;
     cv::Size size_;
     std::uintmax_t reserve_bytes_ = 0;
-    cv::VideoWriter writer_;
+    std::unique_ptr<FrameSink> sink_;
     int frames_ = 0;
     bool closed_ = false;
 };

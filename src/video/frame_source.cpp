@@ -1,6 +1,7 @@
 #include "video/frame_source.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <thread>
 
@@ -24,6 +25,9 @@ public:
         const double fps = capture_.get(cv::CAP_PROP_FPS);
         return fps > 0.5 ? fps : 30.0;
     }
+    cv::Size frameSize() const override {
+        return {static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH)), static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT))};
+    }
     std::string describe() const override { return "camera " + device_; }
 
 private:
@@ -34,7 +38,7 @@ private:
 class FileSource : public FrameSource {
 public:
     explicit FileSource(const SourceSpec& spec)
-        : spec_(spec), reader_(std::make_unique<VideoReader>(spec.file)), pass_start_(Clock::now()) {}
+        : spec_(spec), reader_(open()), size_(reader_->frameSize()), pass_start_(Clock::now()) {}
 
     // Paced replay follows the file's own timestamps, so a variable-frame-rate file plays as
     // recorded; a reader that falls behind by more than 100 ms starts counting again from now.
@@ -42,7 +46,7 @@ public:
         if (!reader_->read(frame)) {
             if (!spec_.loop || reader_->framesRead() == 0) return false;
             const double pass_ms = reader_->timestampMs() + 1000.0 / reader_->fps();
-            reader_ = std::make_unique<VideoReader>(spec_.file);
+            reader_ = open();
             if (!reader_->read(frame)) return false;
             pass_start_ += since(pass_ms);
         }
@@ -54,15 +58,23 @@ public:
         return true;
     }
     double fps() const override { return reader_->fps(); }
-    std::string describe() const override { return spec_.file; }
+    cv::Size frameSize() const override { return size_; }
+    std::string describe() const override { return spec_.file == "-" ? "stdin" : spec_.file; }
+    void interrupt() override { interrupted_ = true; }
 
 private:
+    std::unique_ptr<VideoReader> open() {
+        return std::make_unique<VideoReader>(spec_.file, [this] { return interrupted_.load(); });
+    }
+
     static Clock::duration since(double ms) {
         return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double, std::milli>(ms));
     }
 
     SourceSpec spec_;
+    std::atomic<bool> interrupted_{false};
     std::unique_ptr<VideoReader> reader_;
+    const cv::Size size_;  // the first pass's, read while reader_ may be replaced
     Clock::time_point pass_start_;  // when the current pass through the file began
 };
 

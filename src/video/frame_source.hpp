@@ -15,7 +15,7 @@ namespace analogies {
 
 struct SourceSpec {
     std::string camera;  // an index ("0") or a device path ("/dev/video2"); empty for a file
-    std::string file;    // a video file or image-sequence pattern
+    std::string file;    // a video file, an image-sequence pattern, or "-": y4m from stdin
     bool loop = true;    // files: start again at the end
     bool paced = true;   // files: deliver at the file's frame rate (false: as fast as read)
 };
@@ -26,7 +26,10 @@ public:
     // The next frame (BGR 8-bit); false when the source has ended or failed.
     virtual bool read(cv::Mat& frame) = 0;
     virtual double fps() const = 0;
+    virtual cv::Size frameSize() const = 0;  // of the first frame
     virtual std::string describe() const = 0;
+    // From another thread: a read that waits on a silent pipe returns false soon after.
+    virtual void interrupt() {}
 };
 
 // Throws IoError with a one-line message (missing or busy camera, unreadable file).

@@ -40,6 +40,7 @@ void LivePipeline::start() {
 
 void LivePipeline::stop() {
     running_ = false;
+    if (source_) source_->interrupt();  // a pipe that is silent: its reader stops waiting
     mailbox_.close();
     if (capture_thread_.joinable()) capture_thread_.join();
     if (synthesis_thread_.joinable()) synthesis_thread_.join();
@@ -134,6 +135,7 @@ void LivePipeline::synthesisLoop() {
             if (!failure.empty()) {
                 std::lock_guard<std::mutex> lock(mutex_);
                 error_ = failure;
+                record_reader_gone_ = recorder->readerGone();
                 if (recorder_ == recorder) recorder_.reset();
             }
         }
@@ -176,6 +178,7 @@ LiveStats LivePipeline::stats() const {
     s.latency_p95_ms = percentile(latencies_ms_, 0.95);
     s.source_ended = source_ended_.load();
     s.error = error_;
+    s.record_reader_gone = record_reader_gone_;
     s.paused = paused_;
     if (recorder_) {
         s.recording = true;
@@ -238,8 +241,7 @@ long LivePipeline::settingsSerial() const {
 void LivePipeline::startRecording(const std::string& path) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (recorder_) return;
-    const cv::Size size = size_.area() > 0 ? size_ : (latest_.output.empty() ? cv::Size() : latest_.output.size());
-    if (size.area() == 0) throw IoError(path + ": nothing to record yet (no frame synthesised)");
+    const cv::Size size = size_.area() > 0 ? size_ : (latest_.output.empty() ? source_->frameSize() : latest_.output.size());
     recorder_ = std::make_shared<Recorder>(path, size, fps_);
 }
 

@@ -45,6 +45,7 @@ struct LiveStats {
     double latency_median_ms = 0.0, latency_p95_ms = 0.0;  // capture to publication, recent frames
     bool source_ended = false;
     std::string error;  // a synthesis or recording failure, shown to the user
+    bool record_reader_gone = false;  // the error: the recording's pipe was closed by its reader
     bool recording = false;
     std::string record_path;
     int record_written = 0, record_queued = 0;
@@ -126,6 +127,7 @@ private:
     std::deque<LiveClock::time_point> capture_times_, output_times_;
     std::deque<double> latencies_ms_;
     std::string error_;
+    bool record_reader_gone_ = false;
     std::shared_ptr<Recorder> recorder_;  // shared, so a push that blocks holds no lock here
     double fps_ = 30.0;
     std::function<void()> on_publish_;

@@ -42,7 +42,14 @@ void Recorder::run() {
         }
         try {
             writer_.write(frame);
-        } catch (const DiskFullError& e) {
+        } catch (const BrokenPipeError& e) {
+            {
+                std::lock_guard<std::mutex> lock(mutex_);
+                reader_gone_ = true;
+            }
+            fail(e.what());
+            return;
+        } catch (const IoError& e) {  // the disk filled up, a sequence's frame could not be written
             fail(e.what());
             return;
         }
@@ -90,6 +97,11 @@ int Recorder::queued() const {
 std::string Recorder::failure() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return failure_;
+}
+
+bool Recorder::readerGone() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return reader_gone_;
 }
 
 double Recorder::blockedMs() const {

@@ -4,7 +4,8 @@
 // the queue has room, so that no frame synthesised while recording is ever lost; the time spent
 // blocked is counted and shown. stop() drains the queue and closes a playable file. Where the
 // disk fills up, the recording ends by itself: the file is closed with every frame written so
-// far, failure() says why, and later pushes are ignored.
+// far, failure() says why, and later pushes are ignored. A recording to a pipe ends the same way
+// when the pipe's reader goes away.
 #pragma once
 #include <condition_variable>
 #include <deque>
@@ -38,6 +39,7 @@ public:
     int queued() const;
     double blockedMs() const;
     std::string failure() const;  // empty while recording goes well
+    bool readerGone() const;      // the failure: a stream's reader closed it (a pipe)
 
 private:
     void run();
@@ -51,6 +53,7 @@ private:
     std::deque<cv::Mat> queue_;
     bool stopping_ = false;
     std::string failure_;
+    bool reader_gone_ = false;
     int written_ = 0;
     double blocked_ms_ = 0.0;
     std::thread thread_;

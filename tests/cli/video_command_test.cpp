@@ -119,7 +119,7 @@ TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
     EXPECT_NE(even.output.find("--motion-n must be odd"), std::string::npos) << even.output;
     const test::Outcome container = test::runCli("video -i " + kClip + " -o " + path("out.gif"));
     EXPECT_EQ(container.exit_code, 2);
-    EXPECT_NE(container.output.find("unknown video container"), std::string::npos) << container.output;
+    EXPECT_NE(container.output.find("unknown video format"), std::string::npos) << container.output;
 }
 
 TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrame) {

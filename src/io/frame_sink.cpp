@@ -1,0 +1,241 @@
+#include "io/frame_sink.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <numeric>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+#include <unistd.h>
+#include <vector>
+
+#include "io/image_io.hpp"
+#include "io/image_sequence.hpp"
+#include "io/partial_file.hpp"
+#include "io/y4m.hpp"
+
+namespace analogies {
+namespace fs = std::filesystem;
+namespace {
+
+IoError fileError(const std::string& path, const std::string& problem) { return IoError(path + ": " + problem); }
+
+int fourccFor(const std::string& path) {
+    const std::string ext = lowerExtension(path);
+    if (ext == ".mp4") return cv::VideoWriter::fourcc('a', 'v', 'c', '1');
+    if (ext == ".mkv" || ext == ".avi") return cv::VideoWriter::fourcc('F', 'F', 'V', '1');
+    return 0;
+}
+
+int countFrames(const std::string& path) {
+    cv::VideoCapture capture;
+    try {
+        if (!capture.open(path, cv::CAP_FFMPEG)) return 0;
+        int frames = 0;
+        while (capture.grab()) ++frames;
+        return frames;
+    } catch (const cv::Exception&) {
+        return 0;
+    }
+}
+
+// Renames a finished partial file onto its output; removes it where that fails.
+void renameInto(const std::string& partial, const std::string& path) {
+    std::error_code ec;
+    fs::rename(partial, path, ec);
+    if (!ec) return;
+    const std::string reason = ec.message();
+    fs::remove(partial, ec);
+    throw fileError(path, "could not be written: " + reason);
+}
+
+// The frame rate as y4m's ratio: NTSC's 30000:1001 family exactly, others to a thousandth.
+Y4mHeader y4mHeaderFor(cv::Size size, double fps) {
+    Y4mHeader header;
+    header.size = size;
+    const long ntsc = std::lround(fps * 1001.0);
+    if (ntsc % 1000 == 0 && std::abs(ntsc / 1001.0 - fps) < 1e-6) {
+        header.fps_num = static_cast<int>(ntsc);
+        header.fps_den = 1001;
+    } else {
+        const long milli = std::max(1L, std::lround(fps * 1000.0));
+        const long common = std::gcd(milli, 1000L);
+        header.fps_num = static_cast<int>(milli / common);
+        header.fps_den = static_cast<int>(1000 / common);
+    }
+    return header;
+}
+
+class ContainerSink : public FrameSink {
+public:
+    ContainerSink(const std::string& path, cv::Size size, double fps) : path_(path), partial_(createPartialFile(path)) {
+        if (size.width % 2 || size.height % 2) {
+            removePartial();
+            throw fileError(path, std::to_string(size.width) + "x" + std::to_string(size.height) +
+                                      ": video files take even sides only");
+        }
+        if (!writer_.open(partial_, cv::CAP_FFMPEG, fourccFor(path), fps, size, true)) {
+            removePartial();
+            throw fileError(path, "the encoder could not be opened");
+        }
+    }
+    ~ContainerSink() override {
+        if (finished_) return;
+        writer_.release();
+        removePartial();
+    }
+    void write(const cv::Mat& bgr) override { writer_.write(bgr); }
+    int finish(int frames_written) override {
+        writer_.release();
+        finished_ = true;
+        // The encoder does not report failed writes; where the device ran out of room after all,
+        // count what the file really holds (only then: decoding it all is slow for long files).
+        const int playable =
+            frames_written > 0 && availableBytes(partial_) < (64u << 10) ? countFrames(partial_) : frames_written;
+        if (frames_written > 0 && playable == 0) {
+            removePartial();
+            throw fileError(path_, "the disk filled up: the file could not be finished");
+        }
+        renameInto(partial_, path_);
+        return playable;
+    }
+
+private:
+    void removePartial() {
+        std::error_code ec;
+        fs::remove(partial_, ec);
+    }
+
+    std::string path_, partial_;
+    cv::VideoWriter writer_;
+    bool finished_ = false;
+};
+
+class Y4mSink : public FrameSink {
+public:
+    // A file: through a partial file; stdout: straight into the stream.
+    Y4mSink(const std::string& path, cv::Size size, double fps)
+        : path_(path), partial_(path == "-" ? "" : createPartialFile(path)),
+          fd_(path == "-" ? stdoutForFrames() : open(partial_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC)),
+          writer_(fd_, path == "-" ? "stdout" : path, y4mHeaderFor(size, fps)) {
+        if (fd_ < 0) {
+            const std::string reason = std::strerror(errno);
+            fs::remove(partial_);
+            throw fileError(path, "could not be created: " + reason);
+        }
+    }
+    ~Y4mSink() override {
+        if (partial_.empty()) return;
+        if (fd_ >= 0) close(fd_);
+        std::error_code ec;
+        if (!finished_) fs::remove(partial_, ec);
+    }
+    void write(const cv::Mat& bgr) override { writer_.write(bgr); }
+    int finish(int frames_written) override {
+        finished_ = true;
+        if (partial_.empty()) return frames_written;
+        const int closed = close(fd_);
+        fd_ = -1;
+        if (closed != 0) {
+            const std::string reason = std::strerror(errno);
+            std::error_code ec;
+            fs::remove(partial_, ec);
+            throw fileError(path_, "could not be written: " + reason);
+        }
+        renameInto(partial_, path_);
+        return frames_written;
+    }
+
+private:
+    std::string path_, partial_;
+    int fd_;
+    Y4mWriter writer_;
+    bool finished_ = false;
+};
+
+// The frames are written into a partial folder beside the sequence and moved into place by
+// finish(): a run that is killed leaves a folder whose name says what it is, never a sequence
+// that looks finished but is cut short.
+class SequenceSink : public FrameSink {
+public:
+    explicit SequenceSink(const std::string& pattern) : pattern_(pattern), staging_(createPartialFolder(pattern)) {}
+    ~SequenceSink() override {
+        std::error_code ec;
+        fs::remove_all(staging_, ec);
+    }
+    void write(const cv::Mat& bgr) override {
+        const std::string name = sequenceFileName(fs::path(pattern_).filename().string(), ++number_);
+        const std::string staged = (fs::path(staging_) / name).string();
+        bool written = false;
+        try {
+            written = cv::imwrite(staged, bgr);
+        } catch (const cv::Exception&) {
+            written = false;
+        }
+        if (!written) throw fileError(staged, "could not be written (disk full?)");
+        names_.push_back(name);
+    }
+    int finish(int) override {
+        const fs::path folder = fs::path(pattern_).parent_path();
+        for (const std::string& name : names_) {
+            std::error_code ec;
+            fs::rename(fs::path(staging_) / name, folder / name, ec);
+            if (ec) throw fileError((folder / name).string(), "could not be written: " + ec.message());
+        }
+        return static_cast<int>(names_.size());
+    }
+
+private:
+    std::string pattern_, staging_;
+    long number_ = 0;
+    std::vector<std::string> names_;
+};
+
+}  // namespace
+
+SinkKind sinkKind(const std::string& path) {
+    if (path == "-") return SinkKind::Stdout;
+    if (lowerExtension(path) == ".y4m") return SinkKind::Y4mFile;
+    if (isSequencePattern(path)) return SinkKind::ImageSequence;
+    return SinkKind::Container;
+}
+
+std::unique_ptr<FrameSink> openFrameSink(const std::string& path, cv::Size size, double fps) {
+    switch (sinkKind(path)) {
+        case SinkKind::Stdout:
+        case SinkKind::Y4mFile: return std::make_unique<Y4mSink>(path, size, fps);
+        case SinkKind::ImageSequence: return std::make_unique<SequenceSink>(path);
+        case SinkKind::Container: break;
+    }
+    return std::make_unique<ContainerSink>(path, size, fps);
+}
+
+void checkVideoWritable(const std::string& path) {
+    switch (sinkKind(path)) {
+        case SinkKind::Stdout: return;
+        case SinkKind::ImageSequence: checkImageWritable(path); return;
+        case SinkKind::Y4mFile: break;
+        case SinkKind::Container:
+            if (!fourccFor(path))
+                throw fileError(path, "unknown video format (use .mp4 for H.264, .mkv or .avi for lossless FFV1, .y4m, "
+                                      "- for y4m to stdout, or a sequence such as out/%05d.png)");
+            break;
+    }
+    checkFolderWritable(path);
+    checkPartialName(path);
+}
+
+int stdoutForFrames() {
+    static const int fd = [] {
+        std::fflush(stdout);
+        const int saved = fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3);
+        if (saved < 0) throw IoError(std::string("stdout: cannot be used for frames: ") + std::strerror(errno));
+        dup2(STDERR_FILENO, STDOUT_FILENO);
+        return saved;
+    }();
+    return fd;
+}
+
+}  // namespace analogies

@@ -1,0 +1,41 @@
+// Where a VideoWriter's frames go: a container file through OpenCV's FFmpeg encoder, a y4m
+// stream (a .y4m file, or stdout for a pipe), or a numbered image sequence. Each writes under a
+// name of its own (a partial file or folder beside the output) until finish() puts the result
+// under the name asked for; one destroyed without finish() removes what it wrote.
+#pragma once
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace analogies {
+
+class FrameSink {
+public:
+    virtual ~FrameSink() = default;
+    virtual void write(const cv::Mat& bgr) = 0;
+    // Completes the output and gives it its name. `frames_written` were given to write();
+    // returns how many the output holds (fewer only where the disk filled up under the encoder).
+    // Throws IoError.
+    virtual int finish(int frames_written) = 0;
+};
+
+// `path` is the output's name: "-" for stdout, a .y4m file, an image sequence pattern
+// (out/%05d.png, numbered from 1), or a container (.mp4, .mkv, .avi), that checkVideoWritable
+// has passed. Throws IoError.
+std::unique_ptr<FrameSink> openFrameSink(const std::string& path, cv::Size size, double fps);
+
+// The kind of output `path` names, for the checks made before any work.
+enum class SinkKind { Stdout, Y4mFile, ImageSequence, Container };
+SinkKind sinkKind(const std::string& path);
+
+// Throws IoError unless `path` names a writable place and a format VideoWriter writes: "-"
+// (y4m to stdout), .y4m, an image sequence pattern of a still format (out/%05d.png), or a
+// container (.mp4 for H.264, .mkv or .avi for lossless FFV1).
+void checkVideoWritable(const std::string& path);
+
+// Frames to stdout must be the only bytes there: the first call moves stdout to a descriptor of
+// its own, which it returns (on every call), and points descriptor 1 at stderr, so that a
+// message printed anywhere cannot reach the stream. Call it before anything is printed.
+int stdoutForFrames();
+
+}  // namespace analogies

@@ -1,0 +1,189 @@
+// Pipes in ffmpeg's convention (-i - reads y4m from stdin, -o - writes it to stdout) for
+// `video` and `live --headless`, with ffmpeg on both sides; and numbered image sequences out.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "io/video_io.hpp"
+#include "support/cli_runner.hpp"
+#include "support/test_data.hpp"
+
+namespace analogies {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
+const std::string kExe = ANALOGIES_EXE;
+constexpr int kFrames = 12;
+constexpr size_t kFrameBytes = 80 * 60 * 3 / 2;  // yuv420p at 80x60
+
+std::string contents(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream all;
+    all << in.rdbuf();
+    return all.str();
+}
+
+// Runs a bash pipeline; its output is what each stage wrote to stderr (stdout is redirected
+// inside the command), and the exit code is the listed stages', space-separated.
+test::Outcome runPipeline(const std::string& pipeline) {
+    std::ofstream script("pipeline.sh");
+    script << pipeline << "\necho \"stages=${PIPESTATUS[*]}\"\n";
+    script.close();
+    test::Outcome r = test::runShell("bash pipeline.sh");
+    fs::remove("pipeline.sh");
+    return r;
+}
+
+std::string stages(const test::Outcome& r) {
+    std::smatch m;
+    return std::regex_search(r.output, m, std::regex("stages=([0-9 ]+)")) ? m[1].str() : "none";
+}
+
+class StreamCommand : public test::TempFolderTest {
+protected:
+    void SetUp() override {
+        TempFolderTest::SetUp();
+        fs::current_path(dir_);
+        // The input as ffmpeg pipes it: 12 frames of the bundled clip, 80x60, yuv420p.
+        ASSERT_EQ(test::runShell("ffmpeg -v error -i " + kClip + " -vf scale=80:60 -frames:v 12 -pix_fmt yuv420p "
+                                 "-f yuv4mpegpipe in.y4m").exit_code, 0);
+    }
+    void TearDown() override {
+        fs::current_path(fs::temp_directory_path());
+        TempFolderTest::TearDown();
+    }
+    // The reference: the same frames from a file, to a file.
+    void writeReference(const std::string& command) {
+        const test::Outcome r = test::runCli(command + " --style oil -i in.y4m -o ref.y4m");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        ASSERT_EQ(test::runShell("ffmpeg -v error -i ref.y4m -f rawvideo ref.yuv").exit_code, 0);
+        ASSERT_EQ(fs::file_size("ref.yuv"), kFrames * kFrameBytes);
+    }
+};
+
+TEST_F(StreamCommand, VideoThroughFfmpegOnBothSidesEqualsTheFileOutput) {
+    writeReference("video");
+    const test::Outcome r = runPipeline("ffmpeg -v error -i " + kClip + " -vf scale=80:60 -frames:v 12 -pix_fmt yuv420p "
+                                        "-f yuv4mpegpipe - | " + kExe + " video --style oil -i - -o - 2>video.log | "
+                                        "ffmpeg -v error -f yuv4mpegpipe -i - -f rawvideo out.yuv");
+    EXPECT_EQ(stages(r), "0 0 0") << r.output << contents("video.log");
+    EXPECT_EQ(contents("out.yuv"), contents("ref.yuv")) << "frames differ from -o ref.y4m";
+    EXPECT_NE(contents("video.log").find("stdout: 12 frames 80x60"), std::string::npos) << contents("video.log");
+    // Into an encoder, as the README's recipe does.
+    const test::Outcome mp4 = runPipeline("cat in.y4m | " + kExe + " video --style oil -i - -o - 2>/dev/null | "
+                                          "ffmpeg -v error -f yuv4mpegpipe -i - out.mp4");
+    EXPECT_EQ(stages(mp4), "0 0 0") << mp4.output;
+    EXPECT_EQ(test::countFrames("out.mp4"), kFrames);
+    EXPECT_EQ(VideoReader("out.mp4").frameSize(), cv::Size(80, 60));
+}
+
+TEST_F(StreamCommand, StdoutHoldsTheStreamAndNothingElse) {
+    writeReference("video");
+    const test::Outcome r = runPipeline(kExe + " video --style oil -i - -o - --stats stats.csv < in.y4m > out.y4m");
+    EXPECT_EQ(stages(r), "0") << r.output;
+    EXPECT_EQ(contents("out.y4m"), contents("ref.y4m"));
+    EXPECT_TRUE(fs::exists("stats.csv"));
+}
+
+TEST_F(StreamCommand, LiveHeadlessThroughFfmpegOnBothSidesKeepsEveryFrameAndItsSize) {
+    writeReference("video");  // in lock-step, live synthesises what video does
+    const test::Outcome r = runPipeline("ffmpeg -v error -i " + kClip + " -vf scale=80:60 -frames:v 12 -pix_fmt yuv420p "
+                                        "-f yuv4mpegpipe - | " + kExe + " live --headless --lock-step --style oil -i - -o - "
+                                        "2>live.log | ffmpeg -v error -f yuv4mpegpipe -i - -f rawvideo out.yuv");
+    EXPECT_EQ(stages(r), "0 0 0") << r.output << contents("live.log");
+    EXPECT_EQ(fs::file_size("out.yuv"), kFrames * kFrameBytes) << contents("live.log");
+    EXPECT_EQ(contents("out.yuv"), contents("ref.yuv"));
+    EXPECT_NE(contents("live.log").find("12 synthesised"), std::string::npos) << contents("live.log");
+}
+
+TEST_F(StreamCommand, AReaderThatStopsEndsTheRunWith141) {
+    for (const std::string command : {"video --style oil -i in.y4m -o -", "live --headless --lock-step --style oil -i - -o - < in.y4m"}) {
+        const test::Outcome r = runPipeline(kExe + " " + command + " 2>err.log | head -c 9000 > /dev/null");
+        EXPECT_EQ(stages(r), "141 0") << command << "\n" << r.output << contents("err.log");
+        EXPECT_NE(contents("err.log").find("stdout: the reader closed the stream after"), std::string::npos)
+            << contents("err.log");
+    }
+}
+
+TEST_F(StreamCommand, AnUpstreamThatEndsInsideAFrameEndsTheStreamThereKeepingWholeFrames) {
+    const size_t header = contents("in.y4m").find('\n') + 1, frame = 6 + kFrameBytes;
+    const test::Outcome r = runPipeline("head -c " + std::to_string(header + 5 * frame + 100) + " in.y4m | " + kExe +
+                                        " video --style oil -i - -o cut.mkv");
+    EXPECT_EQ(stages(r), "0 0") << r.output;
+    EXPECT_NE(r.output.find("stdin: the stream ends inside frame 5"), std::string::npos) << r.output;
+    EXPECT_EQ(test::countFrames("cut.mkv"), 5);
+}
+
+TEST_F(StreamCommand, BadStreamsAndTwoStreamsToStdoutAreRefusedInOneLine) {
+    std::ofstream("junk.txt") << "hello\n";
+    const test::Outcome junk = runPipeline(kExe + " video --style oil -i - -o out.mkv < junk.txt");
+    EXPECT_EQ(stages(junk), "1");
+    EXPECT_NE(junk.output.find("stdin: not a y4m stream"), std::string::npos) << junk.output;
+    const test::Outcome empty = runPipeline(kExe + " video --style oil -i - -o out.mkv < /dev/null");
+    EXPECT_NE(empty.output.find("stdin: the stream is empty"), std::string::npos) << empty.output;
+    const test::Outcome twice = test::runCli("video --style oil -i in.y4m -o - --save-modes -");
+    EXPECT_EQ(twice.exit_code, 2);
+    EXPECT_NE(twice.output.find("--save-modes - is the same file as -o -"), std::string::npos) << twice.output;
+    EXPECT_FALSE(fs::exists("out.mkv"));
+}
+
+TEST_F(StreamCommand, ASequenceOutHoldsEveryFrameLosslesslyAndNoPartialFolder) {
+    const test::Outcome ref = test::runCli("video --style oil -i in.y4m -o ref.mkv");
+    ASSERT_EQ(ref.exit_code, 0) << ref.output;
+    fs::create_directory("seq");
+    const test::Outcome r = test::runCli("video --style oil -i in.y4m -o seq/%05d.png");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::vector<cv::Mat> video = test::decodeVideo("ref.mkv");
+    ASSERT_EQ(static_cast<int>(video.size()), kFrames);
+    int files = 0;
+    for (const auto& entry : fs::directory_iterator("seq")) {
+        ++files;
+        EXPECT_TRUE(std::regex_match(entry.path().filename().string(), std::regex("000(0[1-9]|1[0-2])\\.png")))
+            << entry.path();
+    }
+    EXPECT_EQ(files, kFrames);
+    const std::vector<cv::Mat> sequence = test::decodeVideo("seq/%05d.png");
+    ASSERT_EQ(sequence.size(), video.size());
+    for (size_t i = 0; i < video.size(); ++i) EXPECT_EQ(cv::norm(sequence[i], video[i], cv::NORM_INF), 0.0) << i;
+
+    // Over an older, longer sequence: the new frames replace theirs, and the rest is named.
+    const test::Outcome shorter = test::runCli("video --style oil -i in.y4m --frames 4 -o seq/%05d.png");
+    EXPECT_EQ(shorter.exit_code, 0);
+    EXPECT_NE(shorter.output.find("8 older files match the pattern beside the 4 frames written"), std::string::npos)
+        << shorter.output;
+}
+
+TEST_F(StreamCommand, AKilledSequenceLeavesAClearlyNamedPartialFolderThatTheNextRunNames) {
+    REQUIRE_SHARED_DATA();  // vtest.avi: far more frames than 3 s make
+    fs::create_directory("seq");
+    const std::string args = "video -i " + test::dataPath("video/vtest.avi") + " --size 160x120 -o seq/%05d.png";
+    test::runCli(args, "timeout -s KILL 3");
+    std::vector<std::string> partial;
+    for (const auto& entry : fs::directory_iterator("seq")) partial.push_back(entry.path().filename().string());
+    ASSERT_EQ(partial.size(), 1u) << "only the partial folder, no frame under the pattern's names";
+    EXPECT_TRUE(std::regex_match(partial[0], std::regex("\\.%05d\\.partial-[0-9]+-[a-z0-9]{6}\\.png"))) << partial[0];
+    EXPECT_TRUE(fs::is_directory("seq/" + partial[0]));
+    const test::Outcome next = test::runCli(args + " --frames 3");
+    EXPECT_EQ(next.exit_code, 0) << next.output;
+    EXPECT_NE(next.output.find(partial[0] + " was left by a run that was killed"), std::string::npos) << next.output;
+    EXPECT_EQ(test::decodeVideo("seq/%05d.png").size(), 3u);
+
+    // Interrupted (SIGINT): every finished frame goes into place, and no partial folder stays.
+    fs::remove_all("seq");
+    fs::create_directory("seq");
+    const test::Outcome cut = test::runCli(args, "timeout --preserve-status -s INT 3");
+    EXPECT_EQ(cut.exit_code, 130) << cut.output;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(cut.output, m, std::regex("(\\d+) frames 160x120 \\(interrupted"))) << cut.output;
+    int files = 0;
+    for (const auto& entry : fs::directory_iterator("seq")) files += entry.path().extension() == ".png" && !entry.is_directory();
+    EXPECT_EQ(files, std::stoi(m[1]));
+    EXPECT_EQ(std::distance(fs::directory_iterator("seq"), fs::directory_iterator()), files);
+}
+
+}  // namespace
+}  // namespace analogies
