@@ -20,6 +20,7 @@ add_executable(analogies
   interrupt.cpp
   mode_map.cpp
   progress.cpp
+  progress_report.cpp
   summary.cpp
 )
 target_link_libraries(analogies PRIVATE analogies_cli_options analogies_engine analogies_io analogies_eval

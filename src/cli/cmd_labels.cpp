@@ -26,12 +26,17 @@ int runLabels(const std::vector<std::string>& args) {
         .option("--classes", "K", "label classes, 2-16 (default 4; match the style's)")
         .option("--size", "WxH", "scale frames to this size first (default: the input's)")
         .option("--frames", "N", "stop after N frames (default: all)");
+    addProgressOption(parser);
     if (!parser.parse(args)) return 0;
     const std::string input = parser.required("-i"), output = parser.required("-o");
     const int classes = parser.integer("--classes", 4, 2, 16);
     const int max_frames = parser.integer("--frames", INT_MAX, 1, INT_MAX);
     const bool still = cv::haveImageWriter(output) && !isSequencePattern(input) && cv::haveImageReader(input);
-    FileRoles().input("-i", input).output("-o", output, still ? OutputKind::Image : OutputKind::Video).check();
+    FileRoles()
+        .input("-i", input)
+        .output("-o", output, still ? OutputKind::Image : OutputKind::Video)
+        .output("--progress", progressFile(parser), OutputKind::Text)
+        .check();
     std::string extension = std::filesystem::path(output).extension().string();
     for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     for (const char* lossy : {".mp4", ".jpg", ".jpeg", ".webp"})
@@ -49,7 +54,8 @@ int runLabels(const std::vector<std::string>& args) {
     requireTargetSize(parser, input, size);
     VideoWriter writer(output, size, reader.fps());
     installInterruptHandler();
-    ProgressLine progress("labels", max_frames == INT_MAX ? -1 : max_frames);
+    ProgressReport report(parser);
+    ProgressLine progress("labels", max_frames == INT_MAX ? -1 : max_frames, &report);
     LabelClasses fitted;
     cv::Mat frame;
     while (writer.framesWritten() < max_frames && !interrupted() && reader.read(frame)) {

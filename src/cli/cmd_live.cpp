@@ -8,6 +8,7 @@
 #include "cli/file_roles.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/options.hpp"
+#include "cli/progress_report.hpp"
 #include "cli/summary.hpp"
 #include "io/image_io.hpp"
 #include "io/video_io.hpp"
@@ -39,7 +40,25 @@ void printSummary(const LiveStats& s, double seconds) {
     std::fflush(stdout);
 }
 
-int runHeadless(LivePipeline& pipeline, double max_seconds) {
+ProgressFields liveFields(const LiveStats& s, const FrameStats& frame) {
+    auto number = [](double value) {
+        char text[24];
+        std::snprintf(text, sizeof text, "%.2f", value);
+        return std::string(text);
+    };
+    return {{"frame", std::to_string(s.synthesised)},
+            {"captured", std::to_string(s.captured)},
+            {"dropped", std::to_string(s.dropped)},
+            {"input_fps", number(s.input_fps)},
+            {"fps", number(s.output_fps)},
+            {"latency_ms", number(s.latency_median_ms)},
+            {"latency_p95_ms", number(s.latency_p95_ms)},
+            {"copy", number(frame.modeShare(PixelMode::Copy))},
+            {"shortcut", number(frame.modeShare(PixelMode::Shortcut))},
+            {"full", number(frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame))}};
+}
+
+int runHeadless(LivePipeline& pipeline, double max_seconds, ProgressReport& report) {
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     double next_report = 1.0;
@@ -49,6 +68,7 @@ int runHeadless(LivePipeline& pipeline, double max_seconds) {
         pipeline.latest(frame, frame.index);
         const LiveStats s = pipeline.stats();
         if (!s.error.empty()) break;
+        report.write(liveFields(s, frame.stats));
         if (elapsed() >= next_report) {
             printStats(elapsed(), s, frame.stats);
             next_report += 1.0;
@@ -57,6 +77,7 @@ int runHeadless(LivePipeline& pipeline, double max_seconds) {
     }
     pipeline.stop();  // closes any recording, playable, before an error is said
     const LiveStats s = pipeline.stats();
+    report.write(liveFields(s, frame.stats), true);
     if (s.record_reader_gone) {
         std::fprintf(stderr, "%s: stopped\n", s.error.c_str());
         printSummary(s, elapsed());
@@ -92,6 +113,7 @@ int runLive(const std::vector<std::string>& args) {
         .option("--screenshot-after", "K", "window: save a screenshot once K frames have been shown")
         .option("--screenshot", "shot.png", "where --screenshot-after saves (and shot-output.png, the frame)");
     addTemporalOptions(parser);
+    addProgressOption(parser);
     if (!parser.parse(args)) return 0;
     if (parser.has("--list-cameras")) {
         const std::vector<std::string> cameras = listCameras();
@@ -104,6 +126,7 @@ int runLive(const std::vector<std::string>& args) {
     const std::string record_path = parser.text("-o", parser.text("--record"));
     if (record_path == "-") stdoutForFrames();
     const bool headless = parser.has("--headless");
+    if (parser.has("--progress") && !headless) throw UsageError("--progress reports headless runs (--headless); the window shows its figures");
     if (!headless && !ui::LiveWindow::displayAvailable())
         throw UsageError("no display found (DISPLAY is not set or cannot be opened); use --headless");
     SourceSpec spec;
@@ -133,6 +156,7 @@ int runLive(const std::vector<std::string>& args) {
         .input("-i", spec.file)
         .style(style.dir, style.a_path, style.a_prime_path)
         .output(parser.has("-o") ? "-o" : "--record", record_path, OutputKind::Video)
+        .output("--progress", progressFile(parser), OutputKind::Text)
         .output("--screenshot", parser.text("--screenshot"), OutputKind::Image)
         .output("--screenshot", parser.has("--screenshot") ? ui::screenshotOutputPath(parser.text("--screenshot")) : "",
                 OutputKind::Image)
@@ -143,12 +167,13 @@ int runLive(const std::vector<std::string>& args) {
         if (!spec.file.empty() && spec.file != "-") VideoReader(spec.file).read(first);  // stdin is read once
         noteUnlabelledInput(spec.file.empty() ? "camera " + spec.camera : spec.file, *style.settings.labels, first);
     }
+    ProgressReport report(parser);
     LivePipeline pipeline(spec, style.a, style.a_prime, params, options);
     installInterruptHandler();
     if (!record_path.empty()) pipeline.startRecording(record_path);
     if (headless) {
         pipeline.start();
-        return runHeadless(pipeline, max_seconds);
+        return runHeadless(pipeline, max_seconds, report);
     }
     ui::WindowOptions window_options;
     window_options.max_frames = max_frames;

@@ -48,6 +48,18 @@ std::string csvRow(const FrameStats& s) {
     return row.str() + "\n";
 }
 
+ProgressFields modeFields(const FrameStats& s) {
+    auto share = [&](double value) {
+        char text[16];
+        std::snprintf(text, sizeof text, "%.4f", value);
+        return std::string(text);
+    };
+    return {{"copy", share(s.modeShare(PixelMode::Copy))},
+            {"shortcut", share(s.modeShare(PixelMode::Shortcut))},
+            {"full", share(s.modeShare(PixelMode::Full) + s.modeShare(PixelMode::FirstFrame))},
+            {"frame_ms", share(s.total_ms)}};
+}
+
 std::string modeNote(const FrameStats& s) {
     char note[96];
     std::snprintf(note, sizeof note, "copy %2.0f%% shortcut %2.0f%% full %2.0f%%", 100 * s.modeShare(PixelMode::Copy),
@@ -73,6 +85,7 @@ int runVideo(const std::vector<std::string>& args) {
         .option("--stats", "stats.csv", "per-frame statistics: times per stage and level, mode shares")
         .option("--save-modes", "modes.mkv", "the finest level's search mode per pixel as a colour video")
         .option("--contact-sheet", "sheet.png", "four frames, input beside output, as one image");
+    addProgressOption(parser);
     if (!parser.parse(args)) return 0;
     installInterruptHandler();  // from the start: a signal during the set-up ends the run as cleanly
     const std::string input = parser.required("-i"), output = parser.required("-o");
@@ -87,7 +100,9 @@ int runVideo(const std::vector<std::string>& args) {
         .output("--save-modes", parser.text("--save-modes"), OutputKind::Video)
         .output("--stats", parser.text("--stats"), OutputKind::Text)
         .output("--contact-sheet", parser.text("--contact-sheet"), OutputKind::Image)
+        .output("--progress", progressFile(parser), OutputKind::Text)
         .check();
+    ProgressReport report(parser);
     VideoReader reader(input, interrupted);
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
     requireTargetSize(parser, input, size);
@@ -98,7 +113,7 @@ int runVideo(const std::vector<std::string>& args) {
     if (parser.has("--save-modes")) modes_writer.emplace(parser.text("--save-modes"), size, reader.fps());
     std::string csv;
     ContactSheet sheet(4, max_frames == INT_MAX ? 10 : std::max(1, max_frames / 4));
-    ProgressLine progress("video", max_frames == INT_MAX ? -1 : max_frames);
+    ProgressLine progress("video", max_frames == INT_MAX ? -1 : max_frames, &report);
     cv::Mat frame;
     FrameStats last;
     bool size_change_noted = false, irregular_rate_noted = false;
@@ -141,9 +156,9 @@ int runVideo(const std::vector<std::string>& args) {
         if (csv.empty()) csv = csvHeader(static_cast<int>(result.stats.levels.size()));
         csv += csvRow(result.stats);
         last = result.stats;
-        progress.update(writer.framesWritten(), modeNote(last));
+        progress.update(writer.framesWritten(), modeNote(last), modeFields(last));
     }
-    progress.finish(writer.framesWritten(), modeNote(last));
+    progress.finish(writer.framesWritten(), modeNote(last), modeFields(last));
     if (interrupted() && writer.framesWritten() == 0) {
         std::printf("%s: interrupted before the first frame: nothing written\n", output.c_str());
         return kInterruptedExitCode;  // the writer's partial file goes with it

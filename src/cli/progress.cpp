@@ -7,20 +7,36 @@ namespace analogies::cli {
 
 using Clock = std::chrono::steady_clock;
 
-ProgressLine::ProgressLine(std::string label, int total)
-    : label_(std::move(label)), total_(total), terminal_(isatty(fileno(stderr)) == 1), start_(Clock::now()),
+ProgressLine::ProgressLine(std::string label, int total, ProgressReport* report)
+    : label_(std::move(label)), total_(total), report_(report), terminal_(isatty(fileno(stderr)) == 1), start_(Clock::now()),
       last_draw_(start_) {}
 
-void ProgressLine::update(int done, const std::string& note) {
+void ProgressLine::update(int done, const std::string& note, const ProgressFields& fields) {
+    report(done, fields, false);
     const auto now = Clock::now();
     if (now - last_draw_ < (terminal_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(5000))) return;
     last_draw_ = now;
     draw(done, note);
 }
 
-void ProgressLine::finish(int done, const std::string& note) {
+void ProgressLine::finish(int done, const std::string& note, const ProgressFields& fields) {
+    report(done, fields, true);
     draw(done, note);
     if (terminal_) std::fputc('\n', stderr);
+}
+
+void ProgressLine::report(int done, const ProgressFields& fields, bool end) {
+    if (!report_) return;
+    const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    char fps[32], elapsed[32];
+    std::snprintf(fps, sizeof fps, "%.2f", seconds > 0 ? done / seconds : 0.0);
+    std::snprintf(elapsed, sizeof elapsed, "%.3f", seconds);
+    ProgressFields all{{"frame", std::to_string(done)}};
+    if (total_ > 0) all.emplace_back("total_frames", std::to_string(total_));
+    all.emplace_back("fps", fps);
+    all.emplace_back("elapsed_s", elapsed);
+    all.insert(all.end(), fields.begin(), fields.end());
+    report_->write(all, end);
 }
 
 void ProgressLine::draw(int done, const std::string& note) {

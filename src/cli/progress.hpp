@@ -1,24 +1,30 @@
 // Progress on stderr for long runs: frames done, rate, and a caller's note. On a terminal, one
 // line redrawn in place a few times a second; elsewhere (a log, a pipe) a plain line every few
-// seconds, so that a log holds no carriage returns.
+// seconds, so that a log holds no carriage returns. With a ProgressReport, the same figures go
+// to scripts as key=value blocks.
 #pragma once
 #include <chrono>
 #include <string>
+
+#include "cli/progress_report.hpp"
 
 namespace analogies::cli {
 
 class ProgressLine {
 public:
     // total: expected frames, or <= 0 when unknown (a header's count may lie: shown with '~').
-    ProgressLine(std::string label, int total);
-    void update(int done, const std::string& note);  // redraws at most 5 times a second
-    void finish(int done, const std::string& note);
+    ProgressLine(std::string label, int total, ProgressReport* report = nullptr);
+    // Redraws at most 5 times a second; `fields` go to the report beside frame, fps and time.
+    void update(int done, const std::string& note, const ProgressFields& fields = {});
+    void finish(int done, const std::string& note, const ProgressFields& fields = {});
 
 private:
     void draw(int done, const std::string& note);
+    void report(int done, const ProgressFields& fields, bool end);
 
     std::string label_;
     int total_;
+    ProgressReport* report_;
     bool terminal_;
     std::chrono::steady_clock::time_point start_, last_draw_;
 };

@@ -131,6 +131,31 @@ TEST_F(StreamCommand, BadStreamsAndTwoStreamsToStdoutAreRefusedInOneLine) {
     EXPECT_FALSE(fs::exists("out.mkv"));
 }
 
+TEST_F(StreamCommand, ProgressForScriptsComesInKeyValueBlocksBesideTheStream) {
+    writeReference("video");
+    const test::Outcome r = runPipeline(kExe + " video --style oil -i in.y4m -o - --progress pipe:2 2>err.log > out.y4m");
+    EXPECT_EQ(stages(r), "0");
+    EXPECT_EQ(contents("out.y4m"), contents("ref.y4m"));
+    const std::string log = contents("err.log");
+    EXPECT_TRUE(std::regex_search(log, std::regex("frame=12\nfps=[0-9.]+\nelapsed_s=[0-9.]+\ncopy=0\\.[0-9]{4}\n"
+                                                  "shortcut=[0-9.]+\nfull=[0-9.]+\nframe_ms=[0-9.]+\nprogress=end\n")))
+        << log;
+    const test::Outcome live = test::runCli("live --headless --lock-step --style oil -i - -o live.y4m --progress p.txt < in.y4m");
+    EXPECT_EQ(live.exit_code, 0) << live.output;
+    EXPECT_TRUE(std::regex_search(contents("p.txt"), std::regex("frame=12\ncaptured=12\ndropped=0\n(.*\n)*progress=end\n$")))
+        << contents("p.txt");
+
+    const test::Outcome onto_frames = test::runCli("video --style oil -i in.y4m -o - --progress pipe:1");
+    EXPECT_EQ(onto_frames.exit_code, 2);
+    EXPECT_NE(onto_frames.output.find("--progress pipe:1: stdout carries the frames"), std::string::npos) << onto_frames.output;
+    const test::Outcome closed = test::runCli("video --style oil -i in.y4m -o out.mkv --progress pipe:9");
+    EXPECT_EQ(closed.exit_code, 2);
+    EXPECT_NE(closed.output.find("descriptor 9 is not open"), std::string::npos) << closed.output;
+    const test::Outcome onto_input = test::runCli("video --style oil -i in.y4m -o out.mkv --progress in.y4m");
+    EXPECT_EQ(onto_input.exit_code, 2) << onto_input.output;
+    EXPECT_FALSE(fs::exists("out.mkv"));
+}
+
 TEST_F(StreamCommand, ASequenceOutHoldsEveryFrameLosslesslyAndNoPartialFolder) {
     const test::Outcome ref = test::runCli("video --style oil -i in.y4m -o ref.mkv");
     ASSERT_EQ(ref.exit_code, 0) << ref.output;
