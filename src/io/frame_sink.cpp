@@ -229,6 +229,8 @@ void checkVideoWritable(const std::string& path) {
 
 int stdoutForFrames() {
     static const int fd = [] {
+        if (isatty(STDOUT_FILENO))
+            throw IoError("-o -: stdout is a terminal; send the stream into a program (| ffmpeg -f yuv4mpegpipe -i - ...)");
         std::fflush(stdout);
         const int saved = fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3);
         if (saved < 0) throw IoError(std::string("stdout: cannot be used for frames: ") + std::strerror(errno));

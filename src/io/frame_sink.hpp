@@ -35,7 +35,8 @@ void checkVideoWritable(const std::string& path);
 
 // Frames to stdout must be the only bytes there: the first call moves stdout to a descriptor of
 // its own, which it returns (on every call), and points descriptor 1 at stderr, so that a
-// message printed anywhere cannot reach the stream. Call it before anything is printed.
+// message printed anywhere cannot reach the stream. Call it before anything is printed. Throws
+// IoError where stdout is a terminal (frames are no text).
 int stdoutForFrames();
 
 }  // namespace analogies

@@ -39,6 +39,8 @@ VideoReader::VideoReader(const std::string& path, std::function<bool()> stop) : 
     quietFfmpeg();
     std::error_code ec;
     if (path == "-" || lowerExtension(path) == ".y4m") {
+        if (path == "-" && isatty(STDIN_FILENO))
+            throw IoError("-i -: stdin is a terminal; send a y4m stream into it (ffmpeg -i IN -f yuv4mpegpipe - | ...)");
         if (path != "-") {
             requireRegularFile(path, "a y4m file");
             y4m_fd_ = open(path.c_str(), O_RDONLY | O_CLOEXEC);
