@@ -13,6 +13,8 @@ add_executable(analogies
   cmd_bench.cpp
   cmd_bench_quality.cpp
   cmd_bench_video.cpp
+  cmd_bench_compare.cpp
+  bench_baseline.cpp
   cmd_style.cpp
   cmd_labels.cpp
   contact_sheet.cpp

@@ -69,14 +69,15 @@ int benchImage(const std::vector<std::string>& args) {
 
 int runBench(const std::vector<std::string>& args) {
     if (args.empty() || args[0] == "--help") {
-        std::printf("usage: analogies bench image|video|quality [options]   (analogies bench image --help)\n");
+        std::printf("usage: analogies bench image|video|quality|compare [options]   (analogies bench image --help)\n");
         return args.empty() ? 2 : 0;
     }
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     if (args[0] == "image") return benchImage(rest);
     if (args[0] == "video") return benchVideo(rest);
     if (args[0] == "quality") return benchQuality(rest);
-    throw UsageError("unknown benchmark '" + args[0] + "' (known: image, video, quality)");
+    if (args[0] == "compare") return benchCompare(rest);
+    throw UsageError("unknown benchmark '" + args[0] + "' (known: image, video, quality, compare)");
 }
 
 }  // namespace analogies::cli

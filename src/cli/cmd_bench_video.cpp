@@ -1,73 +1,143 @@
-// analogies bench video: steady-state speed of the temporal synthesizer on a clip.
+// analogies bench video: steady-state speed of the temporal synthesizer on a clip, as a ratio
+// against --independent on the same frames in the same process, and against a saved baseline.
 #include <cstdio>
+#include <ctime>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/bench_baseline.hpp"
 #include "cli/commands.hpp"
+#include "cli/file_roles.hpp"
 #include "cli/options.hpp"
 #include "cli/summary.hpp"
 #include "engine/temporal_synthesizer.hpp"
 
 namespace analogies::cli {
+namespace {
+
+constexpr int kWarmupFrames = 3;
+
+struct ClipTiming {
+    std::vector<double> total, motion, synthesis;
+    std::vector<std::vector<double>> level_ms;
+    std::array<double, kPixelModes> modes{};
+    FrameStats first;
+    int steady = 0;
+    double modeShare(PixelMode m) const { return steady ? modes[static_cast<int>(m)] / steady : 0.0; }
+};
+
+// `count` frames of the clip, looped forwards then backwards so that no frame jumps; the
+// first kWarmupFrames are left out of the figures.
+ClipTiming timeClip(const std::vector<cv::Mat>& frames, const StylePair& style, const TemporalParams& params, int count,
+                    const char* label) {
+    TemporalSynthesizer synthesizer(style.a, style.a_prime, params);
+    ClipTiming timing;
+    for (int t = 0; t < count; ++t) {
+        const int period = 2 * static_cast<int>(frames.size()) - 2;
+        const int k = period > 0 ? t % period : 0;
+        const FrameStats stats = synthesizer.process(frames[k < static_cast<int>(frames.size()) ? k : period - k]).stats;
+        std::fprintf(stderr, "\r%s frame %d/%d", label, t + 1, count);
+        if (t == 0) timing.first = stats;
+        if (t < kWarmupFrames) continue;
+        timing.total.push_back(stats.total_ms);
+        timing.motion.push_back(stats.motion_ms);
+        timing.synthesis.push_back(stats.synthesis_ms);
+        timing.level_ms.resize(stats.levels.size());
+        for (size_t l = 0; l < stats.levels.size(); ++l) timing.level_ms[l].push_back(stats.levels[l].synthesis_ms);
+        for (int m = 0; m < kPixelModes; ++m) timing.modes[m] += stats.modeShare(static_cast<PixelMode>(m));
+        ++timing.steady;
+    }
+    std::fprintf(stderr, "\n");
+    return timing;
+}
+
+std::string today() {
+    char text[32];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(text, sizeof text, "%Y-%m-%d %H:%M", std::localtime(&now));
+    return text;
+}
+
+}  // namespace
 
 int benchVideo(const std::vector<std::string>& args) {
     ArgParser parser("analogies bench video [options]",
                      "Times the temporal synthesizer frame by frame on a clip (looped where it is shorter\n"
                      "than --frames) and prints per-stage medians, min and max over the steady state (every\n"
-                     "frame after the first three), the mode shares and peak memory.");
+                     "frame after the first three), the mode shares and peak memory; then the same frames with\n"
+                     "--independent in this process, and the ratio of the two medians, and with --baseline the\n"
+                     "ratio against a run saved by --save-baseline.");
     addStyleOptions(parser);
     parser.option("-i", "CLIP", "the clip (default: ../shared/data/video/vtest.avi)")
         .option("--size", "WxH", "frame size (default 320x240)")
-        .option("--frames", "N", "frames to time, 4-100000 (default 100)");
+        .option("--frames", "N", "frames to time, 4-100000 (default 100)")
+        .option("--independent-frames", "N", "frames of the --independent run, 0 (none) or 4-100000 (default 10)")
+        .option("--save-baseline", "FILE", "save this run's figures, for --baseline later (key=value lines)")
+        .option("--baseline", "FILE", "print the ratio against a saved run");
     addTemporalOptions(parser);
     if (!parser.parse(args)) return 0;
     const std::string clip = parser.text("-i", std::string(ANALOGIES_DATA_DIR) + "/video/vtest.avi");
     const cv::Size size = readSize(parser, "--size", {320, 240});
     const int count = parser.integer("--frames", 100, 4, 100000);
+    const int independent_count = parser.integer("--independent-frames", 10, 0, 100000);
+    if (independent_count > 0 && independent_count < 4) throw UsageError("--independent-frames takes 0 or 4-100000");
     const StylePair style = loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, style.settings);
+    FileRoles().input("-i", clip).output("--save-baseline", parser.text("--save-baseline"), OutputKind::Text).check();
+    const std::optional<BenchBaseline> baseline =
+        parser.has("--baseline") ? std::optional<BenchBaseline>(readBenchBaseline(parser.text("--baseline"))) : std::nullopt;
 
     const std::vector<cv::Mat> frames = readClip(clip, count, size);
-    TemporalSynthesizer synthesizer(style.a, style.a_prime, params);
-    std::vector<double> total, motion, synthesis;
-    std::vector<std::vector<double>> level_ms;
-    std::array<double, kPixelModes> modes{};
-    const int warmup = 3;
-    FrameStats last, first;
-    for (int t = 0; t < count; ++t) {
-        // Looping plays the clip forwards then backwards, so that no frame jumps.
-        const int period = 2 * static_cast<int>(frames.size()) - 2;
-        const int k = period > 0 ? t % period : 0;
-        const cv::Mat& frame = frames[k < static_cast<int>(frames.size()) ? k : period - k];
-        last = synthesizer.process(frame).stats;
-        std::fprintf(stderr, "\rframe %d/%d", t + 1, count);
-        if (t == 0) first = last;
-        if (t < warmup) continue;
-        total.push_back(last.total_ms);
-        motion.push_back(last.motion_ms);
-        synthesis.push_back(last.synthesis_ms);
-        level_ms.resize(last.levels.size());
-        for (size_t l = 0; l < last.levels.size(); ++l) level_ms[l].push_back(last.levels[l].synthesis_ms);
-        for (int m = 0; m < kPixelModes; ++m) modes[m] += last.modeShare(static_cast<PixelMode>(m));
-    }
-    std::fprintf(stderr, "\n");
-    const int steady = count - warmup;
+    const ClipTiming timing = timeClip(frames, style, params, count, params.temporal ? "temporal" : "independent");
     std::printf("bench video: %s at %dx%d, %d frames (%d steady), %d threads, %s\n", clip.c_str(), size.width,
-                size.height, count, steady, cv::getNumThreads(), params.temporal ? "temporal" : "independent");
+                size.height, count, timing.steady, cv::getNumThreads(), params.temporal ? "temporal" : "independent");
     std::printf("%s\n", summaryHeader("ms").c_str());
-    std::printf("%s\n", summaryRow("motion (all levels)", summarize(motion)).c_str());
-    for (size_t l = 0; l < level_ms.size(); ++l)
-        std::printf("%s\n", summaryRow("synthesis level " + std::to_string(l + 1), summarize(level_ms[l])).c_str());
-    std::printf("%s\n", summaryRow("synthesis (all levels)", summarize(synthesis)).c_str());
-    const Summary frame = summarize(total);
+    std::printf("%s\n", summaryRow("motion (all levels)", summarize(timing.motion)).c_str());
+    for (size_t l = 0; l < timing.level_ms.size(); ++l)
+        std::printf("%s\n", summaryRow("synthesis level " + std::to_string(l + 1), summarize(timing.level_ms[l])).c_str());
+    std::printf("%s\n", summaryRow("synthesis (all levels)", summarize(timing.synthesis)).c_str());
+    const Summary frame = summarize(timing.total);
     std::printf("%s\n", summaryRow("whole frame", frame).c_str());
-    std::printf("first frame %.1f ms, of which the style model %.1f ms (one sample)\n", first.total_ms,
-                first.build_ms);
+    std::printf("first frame %.1f ms, of which the style model %.1f ms (one sample)\n", timing.first.total_ms,
+                timing.first.build_ms);
     std::printf("steady state %.1f fps (median), modes copy %.1f%% shortcut %.1f%% full %.1f%%, peak RSS %.0f MiB\n",
-                1000.0 / frame.median, 100 * modes[static_cast<int>(PixelMode::Copy)] / steady,
-                100 * modes[static_cast<int>(PixelMode::Shortcut)] / steady,
-                100 * (modes[static_cast<int>(PixelMode::Full)] + modes[static_cast<int>(PixelMode::FirstFrame)]) / steady,
-                peakRssMiB());
+                1000.0 / frame.median, 100 * timing.modeShare(PixelMode::Copy),
+                100 * timing.modeShare(PixelMode::Shortcut),
+                100 * (timing.modeShare(PixelMode::Full) + timing.modeShare(PixelMode::FirstFrame)), peakRssMiB());
+
+    BenchBaseline run;
+    run.fields = {{"saved", today()},
+                  {"clip", clip},
+                  {"size", std::to_string(size.width) + "x" + std::to_string(size.height)},
+                  {"style", style.dir.empty() ? style.a_prime_path : style.dir},
+                  {"frames", std::to_string(count)},
+                  {"median_ms", formatNumber(frame.median)},
+                  {"min_ms", formatNumber(frame.min)},
+                  {"max_ms", formatNumber(frame.max)},
+                  {"first_frame_ms", formatNumber(timing.first.total_ms)},
+                  {"copy", formatNumber(timing.modeShare(PixelMode::Copy))}};
+    if (params.temporal && independent_count > 0) {
+        TemporalParams independent = params;
+        independent.temporal = false;
+        const Summary alone = summarize(timeClip(frames, style, independent, independent_count, "independent").total);
+        std::printf("against --independent (the same frames, this process, %d steady): %.1f ms vs %.1f ms median: "
+                    "%.3fx the time (%.1fx as fast; min %.1f, max %.1f ms)\n",
+                    independent_count - kWarmupFrames, frame.median, alone.median, frame.median / alone.median,
+                    alone.median / frame.median, alone.min, alone.max);
+        run.fields.emplace_back("independent_median_ms", formatNumber(alone.median));
+    }
+    if (baseline) {
+        std::printf("against %s (saved %s): %.1f ms vs %.1f ms median: %.3fx the time (its min %.1f, max %.1f ms)\n",
+                    parser.text("--baseline").c_str(), baseline->text("saved").c_str(), frame.median,
+                    baseline->number("median_ms"), frame.median / baseline->number("median_ms"),
+                    baseline->number("min_ms"), baseline->number("max_ms"));
+        for (const char* key : {"clip", "size", "style", "frames"})
+            if (baseline->text(key) != run.text(key))
+                std::printf("  note: the baseline's %s was %s, this run's is %s\n", key, baseline->text(key).c_str(),
+                            run.text(key).c_str());
+    }
+    if (parser.has("--save-baseline")) writeBenchBaseline(parser.text("--save-baseline"), run);
     return 0;
 }
 

@@ -19,6 +19,7 @@ int runStyles(const std::vector<std::string>& args);
 int runStyle(const std::vector<std::string>& args);
 int runLabels(const std::vector<std::string>& args);
 // bench subcommands
+int benchCompare(const std::vector<std::string>& args);
 int benchQuality(const std::vector<std::string>& args);
 int benchVideo(const std::vector<std::string>& args);
 

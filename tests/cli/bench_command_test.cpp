@@ -1,0 +1,61 @@
+// `analogies bench video`'s ratios (against --independent and a saved baseline) and `bench
+// compare`, on a tiny clip: what they print, not how fast this machine is.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+
+#include "support/cli_runner.hpp"
+
+namespace analogies {
+namespace {
+
+const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
+const std::string kBench = "bench video -i " + kClip + " --size 64x48 --frames 5";
+
+class BenchCommand : public test::TempFolderTest {};
+
+TEST_F(BenchCommand, VideoGivesItsRatioAgainstIndependentAndAgainstASavedBaseline) {
+    const test::Outcome saved = test::runCli(kBench + " --independent-frames 4 --save-baseline " + path("base.txt"));
+    ASSERT_EQ(saved.exit_code, 0) << saved.output;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(saved.output, m, std::regex("against --independent \\(the same frames, this process, 1 "
+                                                              "steady\\): ([0-9.]+) ms vs ([0-9.]+) ms median: ([0-9.]+)x")))
+        << saved.output;
+    EXPECT_NEAR(std::stod(m[3]), std::stod(m[1]) / std::stod(m[2]), 0.01);
+    std::ifstream file(path("base.txt"));
+    std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    EXPECT_TRUE(std::regex_search(text, std::regex("median_ms=[0-9.]+\n"))) << text;
+    EXPECT_TRUE(std::regex_search(text, std::regex("independent_median_ms=[0-9.]+\n"))) << text;
+
+    const test::Outcome again = test::runCli("bench video -i " + kClip + " --size 80x60 --frames 5 --independent-frames 0 "
+                                             "--baseline " + path("base.txt"));
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    EXPECT_NE(again.output.find("against " + path("base.txt") + " (saved "), std::string::npos) << again.output;
+    EXPECT_NE(again.output.find("note: the baseline's size was 64x48, this run's is 80x60"), std::string::npos)
+        << again.output;
+    EXPECT_EQ(again.output.find("against --independent"), std::string::npos);
+
+    std::ofstream(path("bad.txt")) << "median_ms=12\nthis is not a figure\n";
+    const test::Outcome bad = test::runCli(kBench + " --baseline " + path("bad.txt"));
+    EXPECT_EQ(bad.exit_code, 1);
+    EXPECT_NE(bad.output.find(path("bad.txt") + ":2: not a key=value line"), std::string::npos) << bad.output;
+}
+
+TEST_F(BenchCommand, CompareRunsBothBuildsInTurnAndGivesTheRatio) {
+    const test::Outcome r = test::runCli("bench compare --old " + std::string(ANALOGIES_EXE) + " --new " +
+                                         std::string(ANALOGIES_EXE) + " --rounds 2 --bench \"-i " + kClip +
+                                         " --size 64x48 --frames 4\"");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("bench compare: 2 rounds each, in turn"), std::string::npos) << r.output;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.output, m, std::regex("new / old: ([0-9.]+)x the time"))) << r.output;
+    EXPECT_GT(std::stod(m[1]), 0.2);  // one build against itself: noise only
+    EXPECT_LT(std::stod(m[1]), 5.0);
+    const test::Outcome missing = test::runCli("bench compare --old /nonexistent/analogies --new " + std::string(ANALOGIES_EXE));
+    EXPECT_EQ(missing.exit_code, 2);
+    EXPECT_NE(missing.output.find("/nonexistent/analogies: not an executable"), std::string::npos) << missing.output;
+}
+
+}  // namespace
+}  // namespace analogies
