@@ -18,6 +18,8 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio video p
 find_package(flann 1.9 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
+# FFmpeg's own libraries, for the audio that OpenCV's video writer leaves out.
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswresample)
 
 add_library(project_warnings INTERFACE)
 target_compile_options(project_warnings INTERFACE -Wall -Wextra -Wpedantic)
