@@ -69,7 +69,8 @@ int runVideo(const std::vector<std::string>& args) {
         .option("--frames", "N", "stop after N frames (default: all)")
         .option("--stats", "stats.csv", "per-frame statistics: times per stage and level, mode shares")
         .option("--save-modes", "modes.mkv", "the finest level's search mode per pixel as a colour video")
-        .option("--contact-sheet", "sheet.png", "four frames, input beside output, as one image");
+        .option("--contact-sheet", "sheet.png", "four frames, input beside output, as one image")
+        .flag("--no-audio", "leave the input's audio out (by default every audio stream is kept, cut to the frames)");
     if (!parser.parse(args)) return 0;
     installInterruptHandler();  // from the start: a signal during the set-up ends the run as cleanly
     const std::string input = parser.required("-i"), output = parser.required("-o");
@@ -156,7 +157,10 @@ int runVideo(const std::vector<std::string>& args) {
     if (parser.has("--stats")) writeTextFile(parser.text("--stats"), csv);
     if (parser.has("--contact-sheet")) writeImage(parser.text("--contact-sheet"), sheet.image());
     if (modes_writer) modes_writer->close();
+    // Not on a full disk (above): the copy with audio would need the room of the video again.
+    if (!parser.has("--no-audio") && !isSequencePattern(input)) writer.keepAudioOf(input);
     writer.close();
+    for (const std::string& note : writer.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
     std::printf("%s: %d frames %dx%d%s\n", output.c_str(), writer.framesWritten(), size.width, size.height,
                 interrupted() ? " (interrupted: every finished frame kept)" : "");
     return interrupted() ? kInterruptedExitCode : 0;

@@ -10,6 +10,7 @@
 #include <limits>
 #include <unistd.h>
 
+#include "io/audio_mux.hpp"
 #include "io/partial_file.hpp"
 
 namespace analogies {
@@ -170,7 +171,7 @@ void checkVideoWritable(const std::string& path) {
     checkPartialName(path);
 }
 
-VideoWriter::VideoWriter(const std::string& path, cv::Size size, double fps) : path_(path), size_(size) {
+VideoWriter::VideoWriter(const std::string& path, cv::Size size, double fps) : path_(path), size_(size), fps_(fps) {
     quietFfmpeg();
     checkVideoWritable(path);
     if (size.width % 2 || size.height % 2)
@@ -223,6 +224,7 @@ void VideoWriter::close() {
         fs::remove(partial_, ec);
         throw fileError(path_, "the disk filled up: the file could not be finished");
     }
+    const std::string audio_problem = !audio_source_.empty() && playable > 0 ? addAudio(playable) : std::string();
     fs::rename(partial_, path_, ec);
     if (ec) {
         const std::string reason = ec.message();
@@ -232,6 +234,35 @@ void VideoWriter::close() {
     if (playable < frames_)
         throw fileError(path_, "the disk filled up: the file holds " + std::to_string(playable) + " of the " +
                                    std::to_string(frames_) + " frames written");
+    if (!audio_problem.empty()) throw IoError(audio_problem + ": the file holds the video without it");
+}
+
+// The problem, where the audio could not be added; the file as it was is kept then.
+std::string VideoWriter::addAudio(int frames) {
+    std::error_code ec;
+    const std::uintmax_t needed = fs::file_size(partial_, ec) + reserve_bytes_, available = availableBytes(partial_);
+    if (available < needed) {
+        char problem[160];
+        std::snprintf(problem, sizeof problem, "no room to add the audio (%.1f MiB left, %.1f MiB needed)",
+                      mib(available), mib(needed));
+        return fileError(path_, problem).what();
+    }
+    try {
+        MuxedAudio muxed = muxAudio(partial_, audio_source_, frames / fps_, path_);
+        notes_ = std::move(muxed.notes);
+        if (muxed.path.empty()) return {};
+        fs::remove(partial_, ec);
+        partial_ = muxed.path;
+    } catch (const IoError& e) {
+        return e.what();
+    }
+    return {};
+}
+
+std::vector<std::string> VideoWriter::takeNotes() {
+    std::vector<std::string> notes;
+    notes.swap(notes_);
+    return notes;
 }
 
 }  // namespace analogies

@@ -80,18 +80,28 @@ public:
 
     // BGR 8-bit, or 8-bit grey, of the size given. Throws DiskFullError, writing nothing.
     void write(const cv::Mat& frame);
+    // close() adds the audio streams of `source` (a video file), cut to the frames written
+    // (audio_mux.hpp): the video is written again with them, into a second partial file.
+    void keepAudioOf(const std::string& source) { audio_source_ = source; }
     // Finishes the container and gives the file its name; it plays with every frame written.
     // Throws IoError where the device filled up all the same (another writer took the room):
-    // the file is kept if it holds any frame, and the error says how many.
+    // the file is kept if it holds any frame, and the error says how many. Where the audio
+    // cannot be added (no room for the second copy), the file keeps the video and the error
+    // says so.
     void close();
+    // The audio close() left out, a line each (a stream that cannot be read), for the caller to say.
+    std::vector<std::string> takeNotes();
     int framesWritten() const { return frames_; }
     const std::string& path() const { return path_; }
 
 private:
     void requireRoom() const;
+    std::string addAudio(int frames);
 
-    std::string path_, partial_;
+    std::string path_, partial_, audio_source_;
+    std::vector<std::string> notes_;
     cv::Size size_;
+    double fps_;
     std::uintmax_t reserve_bytes_ = 0;
     cv::VideoWriter writer_;
     int frames_ = 0;
