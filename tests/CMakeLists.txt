@@ -44,8 +44,8 @@ analogies_test(quality_tests
   quality/styles_test.cpp
 )
 target_compile_definitions(quality_tests PRIVATE ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-analogies_test(cli_tests support/cli_runner.cpp cli/image_command_test.cpp cli/video_command_test.cpp
-               cli/bad_input_test.cpp
+analogies_test(cli_tests support/cli_runner.cpp support/media_probe.cpp cli/image_command_test.cpp
+               cli/video_command_test.cpp cli/video_audio_test.cpp cli/bad_input_test.cpp
                cli/style_command_test.cpp cli/output_safety_test.cpp cli/eval_command_test.cpp)
 target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                              ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,146 @@
+// `analogies video` keeps the input's audio: every stream, in sync, cut to the frames written;
+// copied where the output's container holds the codec, encoded again where it does not.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support/cli_runner.hpp"
+#include "support/media_probe.hpp"
+#include "support/test_data.hpp"
+
+namespace analogies {
+namespace {
+namespace fs = std::filesystem;
+
+class VideoAudio : public test::TempFolderTest {
+protected:
+    // A shared clip through `analogies video` at 64x48.
+    test::Outcome stylize(const std::string& clip, const std::string& output, const std::string& options = "") {
+        return test::runCli("video --style oil -i " + test::dataPath("video/" + clip) + " -o " + path(output) +
+                            " --size 64x48 " + options);
+    }
+
+    // A clip made by ffmpeg from its lavfi sources (`inputs`), written with `codecs`.
+    void make(const std::string& name, const std::string& inputs, const std::string& codecs) {
+        ASSERT_EQ(test::runShell("ffmpeg -v error -y " + inputs + " " + codecs + " " + path(name)).exit_code, 0)
+            << "ffmpeg could not make " << name;
+    }
+};
+
+TEST_F(VideoAudio, AacIsCopiedIntoMp4AndMkvAndCutToTheFrames) {
+    REQUIRE_SHARED_DATA();  // realshort.mp4: 36 frames, 1.17 s of AAC
+    for (const std::string out : {"out.mp4", "out.mkv"}) {
+        const test::Outcome r = stylize("realshort.mp4", out, "--frames 20");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        const double frame_s = 1499 / 45000.0;
+        EXPECT_NEAR(test::expectAudioInSync(path(out), {"aac"}), 20 * frame_s, frame_s);
+    }
+    EXPECT_TRUE(partialFiles().empty());
+}
+
+// box.mp4's audio is MPEG-1 Layer II; .mp4's tag for MPEG-1 audio does not say the layer, and
+// ffprobe reads it as mp2 or mp3 from the packets it looks at.
+TEST_F(VideoAudio, MpegAudioOfALongClipIsCutToTheFramesKept) {
+    REQUIRE_SHARED_DATA();  // box.mp4: 15.2 s, its audio from 0.067 s on
+    for (const std::string out : {"out.mp4", "out.mkv"}) {
+        const test::Outcome r = stylize("box.mp4", out, "--frames 15");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        const double frame_s = 1001 / 30000.0;
+        EXPECT_NEAR(test::expectAudioInSync(path(out), {"mp2|mp3"}, 0.067), 15 * frame_s, frame_s);
+    }
+}
+
+TEST_F(VideoAudio, PcmIsEncodedAsAacForMp4AndKeptForMkvCutAtTheSample) {
+    REQUIRE_SHARED_DATA();  // kphotoalbum_movie.avi: pcm_u8 at 11024 Hz in packets of a second
+    for (const auto& [out, codec] : {std::pair<std::string, std::string>{"out.mp4", "aac"}, {"out.mkv", "pcm_u8"}}) {
+        const test::Outcome r = stylize("kphotoalbum_movie.avi", out, "--frames 20");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_NEAR(test::expectAudioInSync(path(out), {codec}), 20 / 15.0, 1 / 15.0);
+    }
+}
+
+// At 187 fps a frame (5 ms) is shorter than an MP3 packet (24 ms): a copied stream ends at the
+// packet boundary nearest the last frame's end.
+TEST_F(VideoAudio, Mp3InAnAviIsCopiedAndCutAtTheNearestPacket) {
+    REQUIRE_SHARED_DATA();  // balle1-vp9.avi
+    const test::Outcome r = stylize("balle1-vp9.avi", "out.mkv", "--frames 20");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    test::expectAudioInSync(path("out.mkv"), {"mp3"}, 0.0, 0.012);
+}
+
+TEST_F(VideoAudio, NoAudioLeavesItOut) {
+    REQUIRE_SHARED_DATA();
+    const test::Outcome r = stylize("realshort.mp4", "out.mp4", "--frames 10 --no-audio");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::vector<test::ProbedStream> streams = test::probeStreams(path("out.mp4"));
+    EXPECT_EQ(test::streamsOf(streams, "video").size(), 1u);
+    EXPECT_TRUE(test::streamsOf(streams, "audio").empty());
+}
+
+TEST_F(VideoAudio, EveryStreamOfAudioLongerThanTheVideoIsCutToIt) {
+    make("long.mkv",
+         "-f lavfi -i testsrc=size=64x48:rate=10:duration=1 -f lavfi -i sine=duration=3 "
+         "-f lavfi -i sine=frequency=880:duration=2:sample_rate=8000",
+         "-map 0 -map 1 -map 2 -c:v ffv1 -c:a:0 aac -c:a:1 pcm_s16le");
+    const std::string input = path("long.mkv");
+    const test::Outcome mp4 = test::runCli("video --style oil -i " + input + " -o " + path("out.mp4"));
+    ASSERT_EQ(mp4.exit_code, 0) << mp4.output;
+    EXPECT_NEAR(test::expectAudioInSync(path("out.mp4"), {"aac", "aac"}), 1.0, 0.1);
+    const test::Outcome avi = test::runCli("video --style oil -i " + input + " -o " + path("out.avi"));
+    ASSERT_EQ(avi.exit_code, 0) << avi.output;
+    EXPECT_NEAR(test::expectAudioInSync(path("out.avi"), {"aac", "pcm_s16le"}), 1.0, 0.1);
+}
+
+TEST_F(VideoAudio, AY4mHasNoAudioAndNothingIsSaid) {
+    make("in.y4m", "-f lavfi -i testsrc=size=64x48:rate=10:duration=0.5", "-pix_fmt yuv420p");
+    const test::Outcome r = test::runCli("video --style oil -i " + path("in.y4m") + " -o " + path("out.mkv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output.find("audio"), std::string::npos) << r.output;
+    EXPECT_TRUE(test::streamsOf(test::probeStreams(path("out.mkv")), "audio").empty());
+}
+
+// An AVI whose audio stream names a codec FFmpeg does not know (WAVE format 0x3131).
+TEST_F(VideoAudio, AudioThatCannotBeDecodedIsNamedAndTheVideoWrittenWithoutIt) {
+    make("pcm.avi", "-f lavfi -i testsrc=size=64x48:rate=10:duration=0.5 -f lavfi -i sine=duration=0.5",
+         "-c:v mjpeg -c:a pcm_u8");
+    std::string bytes;
+    {
+        std::ifstream in(path("pcm.avi"), std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const size_t format = bytes.find("strf", bytes.find("auds")) + 8;
+    ASSERT_LT(format, bytes.size());
+    bytes[format] = bytes[format + 1] = '1';
+    std::ofstream(path("unknown.avi"), std::ios::binary) << bytes;
+
+    const test::Outcome r = test::runCli("video --style oil -i " + path("unknown.avi") + " -o " + path("out.mp4"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find(path("unknown.avi") + ": audio stream 1 (an unknown codec) cannot be converted for mp4 "
+                            "(FFmpeg has no decoder for it): the video is written without it\n"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(test::countFrames(path("out.mp4")), 5);
+    EXPECT_TRUE(test::streamsOf(test::probeStreams(path("out.mp4")), "audio").empty());
+}
+
+// A file size limit that the video fits under and the copy with audio does not: the write fails
+// halfway through the copy.
+TEST_F(VideoAudio, AFailureToAddTheAudioKeepsTheVideoAndSaysSo) {
+    REQUIRE_SHARED_DATA();
+    ASSERT_EQ(stylize("realshort.mp4", "silent.mkv", "--no-audio").exit_code, 0);
+    const auto limit_blocks = (fs::file_size(path("silent.mkv")) + 511) / 512;  // dash's ulimit -f counts 512 bytes
+    const test::Outcome r = test::runShell("trap '' XFSZ; ulimit -f " + std::to_string(limit_blocks) + "; " +
+                                           std::string(ANALOGIES_EXE) + " video --style oil -i " +
+                                           test::dataPath("video/realshort.mp4") + " --size 64x48 -o " + path("out.mkv"));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(path("out.mkv") + ": the audio could not be added (writing: File too large): the file "
+                            "holds the video without it\n"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(fs::file_size(path("out.mkv")), fs::file_size(path("silent.mkv")));
+    EXPECT_TRUE(partialFiles().empty());
+}
+
+}  // namespace
+}  // namespace analogies
