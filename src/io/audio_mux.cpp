@@ -21,10 +21,13 @@ constexpr AVCodecID kReencodedCodec = AV_CODEC_ID_AAC;  // FFmpeg's own encoder;
 // FFmpeg's raw PCM codecs come first among its audio codecs, before the ADPCM ones.
 bool isRawPcm(AVCodecID codec) { return codec >= AV_CODEC_ID_FIRST_AUDIO && codec < AV_CODEC_ID_ADPCM_IMA_QT; }
 
+enum class Copying { Allowed, Refused };
+
 // What a source stream of `codec` is written as: AV_CODEC_ID_NONE copies its packets.
-AVCodecID targetCodec(AVCodecID codec, const AVOutputFormat& container) {
+AVCodecID targetCodec(AVCodecID codec, const AVOutputFormat& container, Copying copying) {
     if (avformat_query_codec(&container, codec, FF_COMPLIANCE_NORMAL) != 1) return kReencodedCodec;
-    return isRawPcm(codec) && avcodec_find_encoder(codec) ? codec : AV_CODEC_ID_NONE;
+    if (isRawPcm(codec) && avcodec_find_encoder(codec)) return codec;
+    return copying == Copying::Allowed ? AV_CODEC_ID_NONE : kReencodedCodec;
 }
 
 av::Input openInput(const std::string& path) {
@@ -69,12 +72,14 @@ class Mux {
 public:
     // Throws std::runtime_error (the reason) where the output cannot be set up.
     Mux(AVFormatContext& source, const std::string& source_path, const std::string& video, const std::string& partial,
-        double duration_s, std::vector<std::string>& notes);
+        double duration_s, Copying copying, std::vector<std::string>& notes);
     bool hasAudio() const { return !streams_.empty(); }
+    // Opens the file and writes its header; false where the muxer refuses a codec as experimental.
+    bool begin();
     void write();
 
 private:
-    void addAudio(int index);
+    void addAudio(int index, Copying copying);
     bool nextFrame(AVPacket& packet);
     bool nextAudio(AVPacket& packet);
     AudioTranscoder::PacketSink sinkFor(AudioStream& stream);
@@ -96,7 +101,7 @@ private:
 };
 
 Mux::Mux(AVFormatContext& source, const std::string& source_path, const std::string& video,
-         const std::string& partial, double duration_s, std::vector<std::string>& notes)
+         const std::string& partial, double duration_s, Copying copying, std::vector<std::string>& notes)
     : source_(source), source_path_(source_path), partial_(partial), notes_(notes), video_(openInput(video)),
       slot_(source.nb_streams, -1), video_start_s_(videoStartS(source)), duration_s_(duration_s) {
     AVFormatContext* out = nullptr;
@@ -110,12 +115,12 @@ Mux::Mux(AVFormatContext& source, const std::string& source_path, const std::str
     stream->codecpar->codec_tag = 0;  // the container picks its own tag
     stream->time_base = frames.time_base;
     for (unsigned i = 0; i < source.nb_streams; ++i)
-        if (isAudio(*source.streams[i])) addAudio(static_cast<int>(i));
+        if (isAudio(*source.streams[i])) addAudio(static_cast<int>(i), copying);
 }
 
-void Mux::addAudio(int index) {
+void Mux::addAudio(int index, Copying copying) {
     const AVStream& source = *source_.streams[index];
-    const AVCodecID codec = targetCodec(source.codecpar->codec_id, *out_->oformat);
+    const AVCodecID codec = targetCodec(source.codecpar->codec_id, *out_->oformat, copying);
     AudioStream audio{&source, nullptr, nullptr};
     if (codec != AV_CODEC_ID_NONE) {
         try {
@@ -144,9 +149,15 @@ void Mux::addAudio(int index) {
     streams_.push_back(std::move(audio));
 }
 
-void Mux::write() {
+bool Mux::begin() {
     check(avio_open(&out_->pb, partial_.c_str(), AVIO_FLAG_WRITE), "creating the file");
-    check(avformat_write_header(out_.get(), nullptr), "writing");
+    const int ret = avformat_write_header(out_.get(), nullptr);
+    if (ret == AVERROR_EXPERIMENTAL) return false;
+    check(ret, "writing");
+    return true;
+}
+
+void Mux::write() {
     const av::Packet frame(av_packet_alloc()), sound(av_packet_alloc());
     if (!frame || !sound) throw std::bad_alloc();
     const AVStream& frames = *video_->streams[0];
@@ -243,6 +254,20 @@ double Mux::audioTimeS(const AVPacket& packet) const {
     return timestampOf(packet) * av_q2d(source_.streams[packet.stream_index]->time_base) - video_start_s_;
 }
 
+// A Mux with its header written; none where no audio is left to add. avformat_query_codec answers
+// from the container's table of codecs, and the muxer may still refuse one as experimental (FLAC
+// in .mp4, in FFmpeg 5.1): every stream is encoded then.
+std::unique_ptr<Mux> startMux(AVFormatContext& source, const std::string& source_path, const std::string& video,
+                              const std::string& partial, double duration_s, std::vector<std::string>& notes) {
+    for (const Copying copying : {Copying::Allowed, Copying::Refused}) {
+        notes.clear();
+        auto mux = std::make_unique<Mux>(source, source_path, video, partial, duration_s, copying, notes);
+        if (!mux->hasAudio()) return nullptr;
+        if (mux->begin()) return mux;
+    }
+    throw std::runtime_error("writing: the muxer refuses the audio as experimental");
+}
+
 }  // namespace
 
 MuxedAudio muxAudio(const std::string& video, const std::string& source, double duration_s, const std::string& output) {
@@ -258,9 +283,8 @@ MuxedAudio muxAudio(const std::string& video, const std::string& source, double 
     if (!anyAudio(*input)) return result;
     const std::string partial = createPartialFile(output);
     try {
-        Mux mux(*input, source, video, partial, duration_s, result.notes);
-        if (mux.hasAudio()) {
-            mux.write();
+        if (const std::unique_ptr<Mux> mux = startMux(*input, source, video, partial, duration_s, result.notes)) {
+            mux->write();
             result.path = partial;
         }
     } catch (const std::runtime_error& e) {

@@ -17,9 +17,10 @@ struct MuxedAudio {
 // stream, the frames' clock, and stops at `duration_s` (of the frames kept). A stream whose codec
 // `output`'s container holds is copied, cut at the packet boundary nearest the end; raw PCM is
 // encoded again as itself, and a codec the container cannot hold as AAC (FFmpeg's own encoder),
-// both cut at the sample. A source without audio writes nothing and says nothing; audio that
-// cannot be read or decoded is left out with a note. Throws IoError naming `output` where the new
-// file cannot be written (nothing of it is left then).
+// both cut at the sample; where the muxer refuses a codec as experimental (FLAC in .mp4), every
+// stream is AAC. A source without audio writes nothing and says nothing; audio that cannot be
+// read or decoded is left out with a note. Throws IoError naming `output` where the new file
+// cannot be written (nothing of it is left then).
 MuxedAudio muxAudio(const std::string& video, const std::string& source, double duration_s, const std::string& output);
 
 }  // namespace analogies
