@@ -78,18 +78,20 @@ TEST_F(VideoAudio, NoAudioLeavesItOut) {
     EXPECT_TRUE(test::streamsOf(streams, "audio").empty());
 }
 
+// The FLAC stream: avformat_query_codec says .mp4 holds it, but FFmpeg 5.1's muxer refuses it as
+// experimental, and every stream is encoded as AAC then.
 TEST_F(VideoAudio, EveryStreamOfAudioLongerThanTheVideoIsCutToIt) {
     make("long.mkv",
          "-f lavfi -i testsrc=size=64x48:rate=10:duration=1 -f lavfi -i sine=duration=3 "
-         "-f lavfi -i sine=frequency=880:duration=2:sample_rate=8000",
-         "-map 0 -map 1 -map 2 -c:v ffv1 -c:a:0 aac -c:a:1 pcm_s16le");
+         "-f lavfi -i sine=frequency=880:duration=2:sample_rate=8000 -f lavfi -i sine=frequency=220:duration=2",
+         "-map 0 -map 1 -map 2 -map 3 -c:v ffv1 -c:a:0 aac -c:a:1 pcm_s16le -c:a:2 flac");
     const std::string input = path("long.mkv");
     const test::Outcome mp4 = test::runCli("video --style oil -i " + input + " -o " + path("out.mp4"));
     ASSERT_EQ(mp4.exit_code, 0) << mp4.output;
-    EXPECT_NEAR(test::expectAudioInSync(path("out.mp4"), {"aac", "aac"}), 1.0, 0.1);
+    EXPECT_NEAR(test::expectAudioInSync(path("out.mp4"), {"aac", "aac", "aac"}), 1.0, 0.1);
     const test::Outcome avi = test::runCli("video --style oil -i " + input + " -o " + path("out.avi"));
     ASSERT_EQ(avi.exit_code, 0) << avi.output;
-    EXPECT_NEAR(test::expectAudioInSync(path("out.avi"), {"aac", "pcm_s16le"}), 1.0, 0.1);
+    EXPECT_NEAR(test::expectAudioInSync(path("out.avi"), {"aac", "pcm_s16le", "flac"}), 1.0, 0.1);
 }
 
 TEST_F(VideoAudio, AY4mHasNoAudioAndNothingIsSaid) {
@@ -124,15 +126,16 @@ TEST_F(VideoAudio, AudioThatCannotBeDecodedIsNamedAndTheVideoWrittenWithoutIt) {
     EXPECT_TRUE(test::streamsOf(test::probeStreams(path("out.mp4")), "audio").empty());
 }
 
-// A file size limit that the video fits under and the copy with audio does not: the write fails
-// halfway through the copy.
+// A file size limit that the video fits under and the copy with audio (5 kB more) does not: the
+// write fails halfway through the copy.
 TEST_F(VideoAudio, AFailureToAddTheAudioKeepsTheVideoAndSaysSo) {
     REQUIRE_SHARED_DATA();
-    ASSERT_EQ(stylize("realshort.mp4", "silent.mkv", "--no-audio").exit_code, 0);
+    ASSERT_EQ(stylize("box.mp4", "silent.mkv", "--frames 10 --no-audio").exit_code, 0);
     const auto limit_blocks = (fs::file_size(path("silent.mkv")) + 511) / 512;  // dash's ulimit -f counts 512 bytes
     const test::Outcome r = test::runShell("trap '' XFSZ; ulimit -f " + std::to_string(limit_blocks) + "; " +
                                            std::string(ANALOGIES_EXE) + " video --style oil -i " +
-                                           test::dataPath("video/realshort.mp4") + " --size 64x48 -o " + path("out.mkv"));
+                                           test::dataPath("video/box.mp4") + " --size 64x48 --frames 10 -o " +
+                                           path("out.mkv"));
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find(path("out.mkv") + ": the audio could not be added (writing: File too large): the file "
                             "holds the video without it\n"),

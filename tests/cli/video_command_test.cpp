@@ -123,23 +123,23 @@ TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
     EXPECT_NE(container.output.find("unknown video container"), std::string::npos) << container.output;
 }
 
-// The audio too, up to the last finished frame (box.mp4's MPEG-1 Layer II, from 0.067 s on: .mp4
-// does not say the layer, and ffprobe reads it as mp2 or mp3 from the packets it looks at).
 TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrameAndItsAudio) {
-    REQUIRE_SHARED_DATA();  // box.mp4: 456 frames, far more than 4 s make at 320x240
-    const test::Outcome r = test::runCli("video --style oil -i " + test::dataPath("video/box.mp4") +
-                                             " --size 320x240 -o " + path("cut.mp4"),
+    REQUIRE_SHARED_DATA();  // vtest.avi: 795 frames, far more than 4 s make at 160x120; here with a sound
+    ASSERT_EQ(test::runShell("ffmpeg -v error -y -i " + test::dataPath("video/vtest.avi") +
+                             " -f lavfi -i sine=duration=80 -map 0:v -map 1:a -c:v copy -c:a aac -shortest " +
+                             path("sound.avi")).exit_code, 0);
+    const test::Outcome r = test::runCli("video --style oil -i " + path("sound.avi") + " --size 160x120 -o " +
+                                             path("cut.mp4"),
                                          "timeout --preserve-status -s INT 4");
     EXPECT_EQ(r.exit_code, 130) << r.output;
-    const std::regex written("(\\d+) frames 320x240 \\(interrupted");
+    const std::regex written("(\\d+) frames 160x120 \\(interrupted");
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.output, m, written)) << r.output;
     const int frames = std::stoi(m[1]);
     EXPECT_GT(frames, 0);
-    EXPECT_LT(frames, 456);
+    EXPECT_LT(frames, 795);
     EXPECT_EQ(test::countFrames(path("cut.mp4")), frames);
-    const double frame_s = 1001 / 30000.0;
-    EXPECT_NEAR(test::expectAudioInSync(path("cut.mp4"), {"mp2|mp3"}, 0.067), frames * frame_s, frame_s);
+    EXPECT_NEAR(test::expectAudioInSync(path("cut.mp4"), {"aac"}), frames / 10.0, 0.1);
     EXPECT_TRUE(partialFiles().empty());
 }
 

@@ -19,8 +19,8 @@ std::vector<ProbedStream> probeStreams(const std::string& path);
 // The streams of one type.
 std::vector<ProbedStream> streamsOf(const std::vector<ProbedStream>& streams, const std::string& type);
 
-// Expects the file's one video stream and its audio streams, one for each of `codecs` (a pattern:
-// "mp2|mp3"), starting within a frame of `audio_start_s` after the video and ending within
+// Expects the file's one video stream and its audio streams, one for each of `codecs` (or of the
+// names it joins: "mp2|mp3"), starting within a frame of `audio_start_s` after the video and ending within
 // `tolerance_s` of it (one frame where none is given). Returns where the first audio stream ends.
 double expectAudioInSync(const std::string& file, const std::vector<std::string>& codecs, double audio_start_s = 0.0,
                          std::optional<double> tolerance_s = std::nullopt);
