@@ -11,6 +11,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "io/audio_mux.hpp"
 #include "io/image_io.hpp"
 #include "io/image_sequence.hpp"
 #include "io/partial_file.hpp"
@@ -68,9 +69,12 @@ Y4mHeader y4mHeaderFor(cv::Size size, double fps) {
     return header;
 }
 
+double mib(std::uintmax_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
+
 class ContainerSink : public FrameSink {
 public:
-    ContainerSink(const std::string& path, cv::Size size, double fps) : path_(path), partial_(createPartialFile(path)) {
+    ContainerSink(const std::string& path, cv::Size size, double fps)
+        : path_(path), partial_(createPartialFile(path)), fps_(fps) {
         if (size.width % 2 || size.height % 2) {
             removePartial();
             throw fileError(path, std::to_string(size.width) + "x" + std::to_string(size.height) +
@@ -98,8 +102,17 @@ public:
             removePartial();
             throw fileError(path_, "the disk filled up: the file could not be finished");
         }
+        const std::string audio_problem = !audio_source_.empty() && playable > 0 ? addAudio(playable) : std::string();
         renameInto(partial_, path_);
+        if (!audio_problem.empty() && playable == frames_written)
+            throw IoError(audio_problem + ": the file holds the video without it");
         return playable;
+    }
+    void keepAudioOf(const std::string& source) override { audio_source_ = source; }
+    std::vector<std::string> takeNotes() override {
+        std::vector<std::string> notes;
+        notes.swap(notes_);
+        return notes;
     }
 
 private:
@@ -108,7 +121,33 @@ private:
         fs::remove(partial_, ec);
     }
 
-    std::string path_, partial_;
+    // The video written again with the audio, into a second partial file that takes the first's
+    // place. The problem, where the audio could not be added; the video is kept as it was then.
+    std::string addAudio(int frames) {
+        std::error_code ec;
+        constexpr std::uintmax_t kMarginBytes = 1u << 20;
+        const std::uintmax_t needed = fs::file_size(partial_, ec) + kMarginBytes, available = availableBytes(partial_);
+        if (available < needed) {
+            char problem[160];
+            std::snprintf(problem, sizeof problem, "no room to add the audio (%.1f MiB left, %.1f MiB needed)",
+                          mib(available), mib(needed));
+            return fileError(path_, problem).what();
+        }
+        try {
+            MuxedAudio muxed = muxAudio(partial_, audio_source_, frames / fps_, path_);
+            notes_ = std::move(muxed.notes);
+            if (muxed.path.empty()) return {};
+            removePartial();
+            partial_ = muxed.path;
+        } catch (const IoError& e) {
+            return e.what();
+        }
+        return {};
+    }
+
+    std::string path_, partial_, audio_source_;
+    double fps_;
+    std::vector<std::string> notes_;
     cv::VideoWriter writer_;
     bool finished_ = false;
 };

@@ -6,6 +6,7 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 namespace analogies {
 
@@ -17,6 +18,10 @@ public:
     // returns how many the output holds (fewer only where the disk filled up under the encoder).
     // Throws IoError.
     virtual int finish(int frames_written) = 0;
+    // finish() adds the audio streams of `source` (containers only: the others have no audio).
+    virtual void keepAudioOf(const std::string& /*source*/) {}
+    // What finish() left out of the audio, a line each.
+    virtual std::vector<std::string> takeNotes() { return {}; }
 };
 
 // `path` is the output's name: "-" for stdout, a .y4m file, an image sequence pattern

@@ -9,6 +9,7 @@
 
 #include "io/video_io.hpp"
 #include "support/cli_runner.hpp"
+#include "support/media_probe.hpp"
 #include "support/test_data.hpp"
 
 namespace analogies {
@@ -122,10 +123,13 @@ TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
     EXPECT_NE(container.output.find("unknown video format"), std::string::npos) << container.output;
 }
 
-TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrame) {
-    REQUIRE_SHARED_DATA();  // vtest.avi: 795 frames, far more than 4 s make at 160x120
-    const test::Outcome r = test::runCli("video --style oil -i " + test::dataPath("video/vtest.avi") +
-                                             " --size 160x120 -o " + path("cut.mp4"),
+TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrameAndItsAudio) {
+    REQUIRE_SHARED_DATA();  // vtest.avi: 795 frames, far more than 4 s make at 160x120; here with a sound
+    ASSERT_EQ(test::runShell("ffmpeg -v error -y -i " + test::dataPath("video/vtest.avi") +
+                             " -f lavfi -i sine=duration=80 -map 0:v -map 1:a -c:v copy -c:a aac -shortest " +
+                             path("sound.avi")).exit_code, 0);
+    const test::Outcome r = test::runCli("video --style oil -i " + path("sound.avi") + " --size 160x120 -o " +
+                                             path("cut.mp4"),
                                          "timeout --preserve-status -s INT 4");
     EXPECT_EQ(r.exit_code, 130) << r.output;
     const std::regex written("(\\d+) frames 160x120 \\(interrupted");
@@ -135,6 +139,7 @@ TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrame) {
     EXPECT_GT(frames, 0);
     EXPECT_LT(frames, 795);
     EXPECT_EQ(test::countFrames(path("cut.mp4")), frames);
+    EXPECT_NEAR(test::expectAudioInSync(path("cut.mp4"), {"aac"}), frames / 10.0, 0.1);
     EXPECT_TRUE(partialFiles().empty());
 }
 
