@@ -19,6 +19,10 @@ find_package(flann 1.9 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 
+# __FILE__ (in OpenCV's CV_Assert messages) as src/..., not this checkout's path: the executable
+# carries no source path, and finds its data at run time (src/cli/install_paths.hpp).
+add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
+
 add_library(project_warnings INTERFACE)
 target_compile_options(project_warnings INTERFACE -Wall -Wextra -Wpedantic)
 

@@ -1,8 +1,7 @@
 # Argument parsing and the options the subcommands share (a library of its own for the fuzz targets).
-add_library(analogies_cli_options STATIC args.cpp options.cpp file_roles.cpp)
+add_library(analogies_cli_options STATIC args.cpp options.cpp file_roles.cpp install_paths.cpp)
 target_include_directories(analogies_cli_options PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(analogies_cli_options PUBLIC analogies_engine analogies_io PRIVATE project_warnings)
-target_compile_definitions(analogies_cli_options PRIVATE ANALOGIES_STYLES_DIR="${CMAKE_SOURCE_DIR}/styles")
 
 add_executable(analogies
   main.cpp
@@ -25,5 +24,3 @@ add_executable(analogies
 target_link_libraries(analogies PRIVATE analogies_cli_options analogies_engine analogies_io analogies_eval
                       analogies_video analogies_ui project_warnings)
 set_target_properties(analogies PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_compile_definitions(analogies PRIVATE ANALOGIES_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data"
-                                             ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

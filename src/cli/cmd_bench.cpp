@@ -3,6 +3,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/install_paths.hpp"
 #include "cli/options.hpp"
 #include "cli/summary.hpp"
 #include "engine/image_analogy.hpp"
@@ -29,7 +30,7 @@ int benchImage(const std::vector<std::string>& args) {
     const int runs = parser.integer("--runs", 20, 1, 1000);
     const StylePair style = loadStyle(parser);
     const AnalogyParams params = readAnalogyParams(parser, style.settings);
-    const std::string b_path = parser.text("--b", kDemoStill);
+    const std::string b_path = parser.has("--b") ? parser.text("--b") : demoStill();
     const cv::Mat b = fitFrame(readImage(b_path), {width, height});
     const cv::Mat a = fitFrame(style.a, {ex_width, ex_height}), ap = fitFrame(style.a_prime, {ex_width, ex_height});
 

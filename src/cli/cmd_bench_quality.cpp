@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/install_paths.hpp"
 #include "cli/options.hpp"
 #include "eval/clip_quality.hpp"
 #include "eval/known_filters.hpp"
@@ -42,7 +43,7 @@ int benchQuality(const std::vector<std::string>& args) {
     addStyleOptions(parser);
     addTemporalOptions(parser);
     if (!parser.parse(args)) return 0;
-    const std::string data = parser.text("--data", ANALOGIES_DATA_DIR);
+    const std::string data = parser.has("--data") ? parser.text("--data") : sharedDataDir("--data DIR");
     const std::string clip_choice = parser.choice("--clip", {"all", "vtest", "realshort"});
     const std::string pair_choice = parser.choice("--pair", {"all", "style", "blur"});
     const StylePair style = loadStyle(parser);

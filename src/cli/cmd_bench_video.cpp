@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/install_paths.hpp"
 #include "cli/options.hpp"
 #include "cli/summary.hpp"
 #include "engine/temporal_synthesizer.hpp"
@@ -21,7 +22,7 @@ int benchVideo(const std::vector<std::string>& args) {
         .option("--frames", "N", "frames to time, 4-100000 (default 100)");
     addTemporalOptions(parser);
     if (!parser.parse(args)) return 0;
-    const std::string clip = parser.text("-i", std::string(ANALOGIES_DATA_DIR) + "/video/vtest.avi");
+    const std::string clip = parser.has("-i") ? parser.text("-i") : sharedDataDir("-i CLIP") + "/video/vtest.avi";
     const cv::Size size = readSize(parser, "--size", {320, 240});
     const int count = parser.integer("--frames", 100, 4, 100000);
     const StylePair style = loadStyle(parser);

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/file_roles.hpp"
+#include "cli/install_paths.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/options.hpp"
 #include "cli/summary.hpp"
@@ -105,7 +106,7 @@ int runLive(const std::vector<std::string>& args) {
             throw UsageError("--camera takes a camera's index, 0-" + std::to_string(kMaxCameraIndex) +
                              ", or its device path (/dev/video2), got '" + c + "' (see --list-cameras)");
     }
-    spec.file = parser.text("-i", spec.camera.empty() ? kDemoClip : "");
+    spec.file = parser.has("-i") || !spec.camera.empty() ? parser.text("-i") : demoClip();
     spec.loop = !parser.has("--no-loop");
     spec.paced = !parser.has("--lock-step");
     PipelineOptions options;
@@ -143,6 +144,7 @@ int runLive(const std::vector<std::string>& args) {
     window_options.a_path = style.a_path;
     window_options.a_prime_path = style.a_prime_path;
     window_options.styles_root = stylesRoot();
+    window_options.shaders_dir = shadersDir();
     window_options.style_dir = style.dir;
     window_options.working_width = options.size.width;
     if (parser.has("--screenshot-after")) {

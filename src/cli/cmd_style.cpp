@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/file_roles.hpp"
+#include "cli/install_paths.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "cli/style_sheet.hpp"
@@ -94,7 +95,7 @@ cv::Mat styleSheet(const std::vector<StyleFolder>& styles, const std::vector<cv:
 
 int listStyles(const std::vector<std::string>& args) {
     ArgParser parser("analogies styles [--sheet OUT.png [-i CLIP] [--frames N] [--size WxH]]",
-                     "Lists the bundled styles (from " + stylesRoot() + "), with a line on each. With --sheet,\n"
+                     "Lists the bundled styles (in the data folder's styles/, or $ANALOGIES_STYLES), with a line on each. With --sheet,\n"
                      "runs each over a clip and writes the first and last frame through every style as one image\n"
                      "(a texture-by-numbers style gets the clip's label maps).");
     parser.option("--sheet", "OUT.png", "write the style sheet here")
@@ -107,7 +108,7 @@ int listStyles(const std::vector<std::string>& args) {
         if (!sheet && parser.has(option)) throw UsageError(std::string(option) + " goes with --sheet");
     const int frame_count = parser.integer("--frames", 30, 1, 1000);
     const cv::Size size = readSize(parser, "--size", {320, 240});
-    const std::string clip = parser.text("-i", kDemoClip);
+    const std::string clip = parser.has("-i") || !sheet ? parser.text("-i") : demoClip();
     std::error_code ec;
     if (!std::filesystem::is_directory(stylesRoot(), ec))
         throw IoError(stylesRoot() + ": the styles folder does not exist (or is not a folder; see ANALOGIES_STYLES)");

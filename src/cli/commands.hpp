@@ -6,10 +6,6 @@
 
 namespace analogies::cli {
 
-// The bundled demo clip, and its first frame as the demo still.
-constexpr const char* kDemoClip = ANALOGIES_SOURCE_DIR "/recordings/demo.mp4";
-constexpr const char* kDemoStill = ANALOGIES_SOURCE_DIR "/recordings/demo.png";
-
 int runImage(const std::vector<std::string>& args);
 int runVideo(const std::vector<std::string>& args);
 int runEval(const std::vector<std::string>& args);

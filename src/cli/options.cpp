@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <opencv2/imgproc.hpp>
 
+#include "cli/install_paths.hpp"
 #include "engine/label_map.hpp"
 #include "engine/pyramid.hpp"
 #include "io/image_io.hpp"
@@ -16,11 +17,6 @@
 
 namespace analogies::cli {
 namespace fs = std::filesystem;
-
-std::string stylesRoot() {
-    const char* env = std::getenv("ANALOGIES_STYLES");
-    return env && *env ? env : ANALOGIES_STYLES_DIR;
-}
 
 void addStyleOptions(ArgParser& parser) {
     parser.option("--a", "A.png", "the unfiltered example A")

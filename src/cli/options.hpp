@@ -20,9 +20,6 @@ struct StylePair {
     StyleSettings settings;  // its style.ini; empty for --a/--ap
 };
 
-// The bundled styles' folder: $ANALOGIES_STYLES, or the source tree's styles/.
-std::string stylesRoot();
-
 // --a, --ap, --style
 void addStyleOptions(ArgParser& parser);
 // The pair named by --a/--ap, or --style (the default style when neither is given).

@@ -81,7 +81,7 @@ struct LiveWindow::Impl {
         ImGui::StyleColorsDark();
         ImGui_ImplGlfw_InitForOpenGL(window, true);
         ImGui_ImplOpenGL3_Init("#version 330 core");
-        renderer = std::make_unique<FrameRenderer>(ANALOGIES_SHADERS_DIR);
+        renderer = std::make_unique<FrameRenderer>(o.shaders_dir);
         thumbnails = std::make_unique<Thumbnails>();
         openGallery(o.styles_root, o.style_dir);
         pipeline.onPublish([] { glfwPostEmptyEvent(); });  // thread-safe: wakes the wait below

@@ -1,0 +1,57 @@
+#include "cli/install_paths.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "io/image_io.hpp"
+
+namespace analogies::cli {
+namespace fs = std::filesystem;
+namespace {
+
+// The running executable, its links resolved.
+fs::path executable() {
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) throw IoError("/proc/self/exe: cannot be read (" + ec.message() + "), so the data folder cannot be found");
+    return exe;
+}
+
+// The folder above the executable's: PREFIX of PREFIX/bin/analogies, or CHECKOUT of CHECKOUT/build/analogies.
+fs::path aboveExecutable() { return executable().parent_path().parent_path(); }
+
+bool holdsData(const fs::path& dir) {
+    std::error_code ec;
+    return fs::is_directory(dir / "styles", ec) && fs::is_directory(dir / "shaders", ec);
+}
+
+}  // namespace
+
+std::string dataRoot() {
+    const fs::path above = aboveExecutable(), installed = above / "share/analogies";
+    for (const fs::path& dir : {installed, above})
+        if (holdsData(dir)) return dir.string();
+    throw IoError("no data folder (styles/ and shaders/) for " + executable().string() + ": looked in " +
+                  installed.string() + " and " + above.string());
+}
+
+std::string stylesRoot() {
+    const char* env = std::getenv("ANALOGIES_STYLES");
+    return env && *env ? env : dataRoot() + "/styles";
+}
+
+std::string shadersDir() { return dataRoot() + "/shaders"; }
+
+std::string demoClip() { return dataRoot() + "/recordings/demo.mp4"; }
+
+std::string demoStill() { return dataRoot() + "/recordings/demo.png"; }
+
+std::string sharedDataDir(const std::string& option) {
+    const fs::path dir = aboveExecutable().parent_path() / "shared/data";
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+        throw IoError(dir.string() + ": no shared data folder beside the checkout; give " + option);
+    return dir.string();
+}
+
+}  // namespace analogies::cli

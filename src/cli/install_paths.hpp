@@ -1,0 +1,27 @@
+// Where the executable's bundled files are, found at run time from the executable's own place
+// (/proc/self/exe), never from a path compiled in: an installed tree (PREFIX/bin/analogies beside
+// PREFIX/share/analogies) or a build folder of a checkout (CHECKOUT/build/analogies).
+#pragma once
+#include <string>
+
+namespace analogies::cli {
+
+// The folder that holds styles/, shaders/ and recordings/: ../share/analogies from the
+// executable's folder, else that folder's parent (a checkout). Throws IoError naming both where
+// neither holds styles/ and shaders/.
+std::string dataRoot();
+
+// The bundled styles' folder: $ANALOGIES_STYLES, or dataRoot()'s styles/.
+std::string stylesRoot();
+// The live window's GLSL.
+std::string shadersDir();
+// The bundled demo clip, and its first frame as the demo still.
+std::string demoClip();
+std::string demoStill();
+
+// The developers' footage and photos for the bench commands: ../shared/data beside the checkout
+// the executable was built in. Throws IoError naming it, and `option` to give instead, where it
+// is missing.
+std::string sharedDataDir(const std::string& option);
+
+}  // namespace analogies::cli
