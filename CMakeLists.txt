@@ -32,6 +32,7 @@ add_subdirectory(src/eval)
 add_subdirectory(src/video)
 add_subdirectory(src/ui)
 add_subdirectory(src/cli)
+add_subdirectory(packaging)
 
 # Fuzz targets (libFuzzer): configure with clang++ and -fsanitize=fuzzer-no-link; see scripts/fuzz.sh.
 option(ANALOGIES_FUZZ "build the libFuzzer targets in tests/fuzz" OFF)
