@@ -57,3 +57,11 @@ target_link_libraries(pipeline_tests PRIVATE analogies_video)
 target_compile_definitions(pipeline_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                                   ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pipeline_tests analogies)
+
+# The installed tree (moved after cmake --install) and the Debian package (cpack), each run from a
+# temporary folder outside the checkout: ctest -L install.
+add_test(NAME Install.MovedPrefix
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+add_test(NAME Install.DebianPackage
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
+set_tests_properties(Install.MovedPrefix Install.DebianPackage PROPERTIES LABELS install TIMEOUT 120)
