@@ -95,9 +95,9 @@ cv::Mat styleSheet(const std::vector<StyleFolder>& styles, const std::vector<cv:
 
 int listStyles(const std::vector<std::string>& args) {
     ArgParser parser("analogies styles [--sheet OUT.png [-i CLIP] [--frames N] [--size WxH]]",
-                     "Lists the bundled styles (in the data folder's styles/, or $ANALOGIES_STYLES), with a line on each. With --sheet,\n"
-                     "runs each over a clip and writes the first and last frame through every style as one image\n"
-                     "(a texture-by-numbers style gets the clip's label maps).");
+                     "Lists the bundled styles (share/analogies/styles, or $ANALOGIES_STYLES), a line each. With\n"
+                     "--sheet, runs each over a clip and writes the first and last frame through every style as\n"
+                     "one image (a texture-by-numbers style gets the clip's label maps).");
     parser.option("--sheet", "OUT.png", "write the style sheet here")
         .option("-i", "CLIP", "the clip for --sheet (default: the bundled demo clip)")
         .option("--frames", "N", "frames each style runs over, 1-1000 (default 30)")
