@@ -21,6 +21,10 @@ pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 # FFmpeg's own libraries, for the audio that OpenCV's video writer leaves out.
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswresample)
 
+# __FILE__ (in OpenCV's CV_Assert messages) as src/..., not this checkout's path: the executable
+# carries no source path, and finds its data at run time (src/cli/install_paths.hpp).
+add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
+
 add_library(project_warnings INTERFACE)
 target_compile_options(project_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
@@ -30,6 +34,7 @@ add_subdirectory(src/eval)
 add_subdirectory(src/video)
 add_subdirectory(src/ui)
 add_subdirectory(src/cli)
+add_subdirectory(packaging)
 
 # Fuzz targets (libFuzzer): configure with clang++ and -fsanitize=fuzzer-no-link; see scripts/fuzz.sh.
 option(ANALOGIES_FUZZ "build the libFuzzer targets in tests/fuzz" OFF)

@@ -9,6 +9,7 @@
 #include "cli/bench_baseline.hpp"
 #include "cli/commands.hpp"
 #include "cli/file_roles.hpp"
+#include "cli/install_paths.hpp"
 #include "cli/options.hpp"
 #include "cli/summary.hpp"
 #include "engine/temporal_synthesizer.hpp"
@@ -77,7 +78,7 @@ int benchVideo(const std::vector<std::string>& args) {
         .option("--baseline", "FILE", "print the ratio against a saved run");
     addTemporalOptions(parser);
     if (!parser.parse(args)) return 0;
-    const std::string clip = parser.text("-i", std::string(ANALOGIES_DATA_DIR) + "/video/vtest.avi");
+    const std::string clip = parser.has("-i") ? parser.text("-i") : sharedDataDir("-i CLIP") + "/video/vtest.avi";
     const cv::Size size = readSize(parser, "--size", {320, 240});
     const int count = parser.integer("--frames", 100, 4, 100000);
     const int independent_count = parser.integer("--independent-frames", 10, 0, 100000);
