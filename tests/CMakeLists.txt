@@ -35,7 +35,9 @@ analogies_test(unit_tests
   unit/style_settings_test.cpp
   unit/label_map_test.cpp
   unit/style_quality_test.cpp
+  unit/virtual_camera_format_test.cpp
 )
+target_link_libraries(unit_tests PRIVATE analogies_video)
 analogies_test(quality_tests
   quality/learned_filters_test.cpp
   quality/texture_by_numbers_test.cpp
