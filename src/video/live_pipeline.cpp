@@ -41,6 +41,13 @@ void LivePipeline::start() {
 void LivePipeline::stop() {
     running_ = false;
     mailbox_.close();
+    std::shared_ptr<VirtualCamera> camera;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        camera = virtual_camera_;
+    }
+    // Before the join: a lock-step push that waits on a target that takes nothing returns.
+    if (camera) camera->stop();
     if (capture_thread_.joinable()) capture_thread_.join();
     if (synthesis_thread_.joinable()) synthesis_thread_.join();
     stopRecording();
@@ -124,9 +131,11 @@ void LivePipeline::synthesisLoop() {
             continue;
         }
         std::shared_ptr<Recorder> recorder;
+        std::shared_ptr<VirtualCamera> camera;
         {
             std::lock_guard<std::mutex> lock(mutex_);
             recorder = recorder_;
+            camera = virtual_camera_;
         }
         if (recorder) {
             recorder->push(out.output);
@@ -147,6 +156,7 @@ void LivePipeline::synthesisLoop() {
             latencies_ms_.push_back(std::chrono::duration<double, std::milli>(now - captured.time).count());
             if (latencies_ms_.size() > kLatencyWindow) latencies_ms_.pop_front();
         }
+        if (camera) camera->push(out.output);  // every output the window or the headless loop may show
         if (on_publish_) on_publish_();
         if (options_.max_frames > 0 && out.index + 1 >= options_.max_frames) {
             source_ended_ = true;  // as many frames as were asked for: no more are taken
@@ -177,6 +187,12 @@ LiveStats LivePipeline::stats() const {
     s.source_ended = source_ended_.load();
     s.error = error_;
     s.paused = paused_;
+    if (virtual_camera_) {
+        s.virtual_camera_path = virtual_camera_->path();
+        s.virtual_camera_written = virtual_camera_->written();
+        s.virtual_camera_dropped = virtual_camera_->dropped();
+        if (s.error.empty()) s.error = virtual_camera_->failure();
+    }
     if (recorder_) {
         s.recording = true;
         s.record_path = recorder_->path();
@@ -235,12 +251,24 @@ long LivePipeline::settingsSerial() const {
     return settings_serial_;
 }
 
+cv::Size LivePipeline::outputSize() const {
+    return size_.area() > 0 ? size_ : (latest_.output.empty() ? cv::Size() : latest_.output.size());
+}
+
 void LivePipeline::startRecording(const std::string& path) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (recorder_) return;
-    const cv::Size size = size_.area() > 0 ? size_ : (latest_.output.empty() ? cv::Size() : latest_.output.size());
+    const cv::Size size = outputSize();
     if (size.area() == 0) throw IoError(path + ": nothing to record yet (no frame synthesised)");
     recorder_ = std::make_shared<Recorder>(path, size, fps_);
+}
+
+void LivePipeline::startVirtualCamera(const std::string& path) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (virtual_camera_) return;
+    const cv::Size size = outputSize();
+    if (size.area() == 0) throw IoError(path + ": no working size for the virtual camera yet (no frame synthesised)");
+    virtual_camera_ = std::make_shared<VirtualCamera>(path, size, options_.lock_step);
 }
 
 void LivePipeline::stopRecording() {

@@ -1,6 +1,7 @@
 // The live pipeline: a capture thread puts the newest frame into a one-slot mailbox, a synthesis
 // thread runs the temporal synthesizer on it and publishes the newest output, and an optional
-// recorder thread encodes every synthesised frame while recording is on. The caller's thread (the
+// recorder thread encodes every synthesised frame while recording is on, and an optional virtual
+// camera thread sends every output to a V4L2 output device. The caller's thread (the
 // window, or the headless loop) reads the newest output and sends controls, which reach the
 // synthesis thread between frames. Frames carry a serial, bumped by every change of style or
 // parameters, so a reader can tell which output reflects a change.
@@ -20,6 +21,7 @@
 #include "video/frame_source.hpp"
 #include "video/mailbox.hpp"
 #include "video/recorder.hpp"
+#include "video/virtual_camera.hpp"
 
 namespace analogies {
 
@@ -44,11 +46,13 @@ struct LiveStats {
     double input_fps = 0.0, output_fps = 0.0;  // over the last second or so
     double latency_median_ms = 0.0, latency_p95_ms = 0.0;  // capture to publication, recent frames
     bool source_ended = false;
-    std::string error;  // a synthesis or recording failure, shown to the user
+    std::string error;  // a synthesis, recording or virtual camera failure, shown to the user
     bool recording = false;
     std::string record_path;
     int record_written = 0, record_queued = 0;
     double record_blocked_ms = 0.0;
+    std::string virtual_camera_path;  // empty: no virtual camera
+    long virtual_camera_written = 0, virtual_camera_dropped = 0;
     bool paused = false;
 };
 
@@ -90,6 +94,10 @@ public:
     void startRecording(const std::string& path);
     void stopRecording();
 
+    // Sends every output from now on to a V4L2 output device, a file or a FIFO, at the working
+    // size (throws IoError: not an output device, a format the driver changed). Once.
+    void startVirtualCamera(const std::string& path);
+
 private:
     struct Captured {
         cv::Mat frame;
@@ -105,6 +113,7 @@ private:
     void captureLoop();
     void synthesisLoop();
     void noteRate(std::deque<LiveClock::time_point>& times, LiveClock::time_point now);
+    cv::Size outputSize() const;  // with mutex_ held; empty before the first frame of a source's size
 
     SourceSpec spec_;
     std::unique_ptr<FrameSource> source_;
@@ -127,6 +136,7 @@ private:
     std::deque<double> latencies_ms_;
     std::string error_;
     std::shared_ptr<Recorder> recorder_;  // shared, so a push that blocks holds no lock here
+    std::shared_ptr<VirtualCamera> virtual_camera_;  // kept once stopped, for its figures
     double fps_ = 30.0;
     std::function<void()> on_publish_;
 };
