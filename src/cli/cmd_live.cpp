@@ -26,6 +26,9 @@ void printStats(double seconds, const LiveStats& s, const FrameStats& frame) {
                 100 * frame.modeShare(PixelMode::Copy), 100 * frame.modeShare(PixelMode::Shortcut),
                 100 * (frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame)));
     if (s.recording) std::printf("  rec %s %d frames (queue %d)", s.record_path.c_str(), s.record_written, s.record_queued);
+    if (!s.virtual_camera_path.empty())
+        std::printf("  vcam %s %ld frames (%ld dropped)", s.virtual_camera_path.c_str(), s.virtual_camera_written,
+                    s.virtual_camera_dropped);
     std::printf("  synthesised %ld  rss %.0f MiB\n", s.synthesised, currentRssMiB());
     std::fflush(stdout);
 }
@@ -36,6 +39,9 @@ void printSummary(const LiveStats& s, double seconds) {
                 s.captured, s.synthesised, s.synthesised / seconds, seconds, s.dropped,
                 s.captured ? 100.0 * s.dropped / s.captured : 0.0, s.latency_median_ms, s.latency_p95_ms, peakRssMiB(),
                 interrupted() ? " (interrupted)" : "");
+    if (!s.virtual_camera_path.empty())
+        std::printf("virtual camera %s: %ld frames, %ld dropped\n", s.virtual_camera_path.c_str(),
+                    s.virtual_camera_written, s.virtual_camera_dropped);
     std::fflush(stdout);
 }
 
@@ -77,6 +83,8 @@ int runLive(const std::vector<std::string>& args) {
     addStyleOptions(parser);
     parser.option("--size", "WxH", "working size (default 320x240)")
         .option("--record", "OUT", "record every stylized frame from the start (.mkv lossless, .mp4 H.264)")
+        .option("--virtual-camera", "DEVICE",
+                "send the stylized frames to a v4l2loopback device (/dev/video10), a FIFO or a file, as YUYV")
         .flag("--headless", "no window: print the figures once a second")
         .option("--frames", "N", "stop after N synthesised frames")
         .option("--seconds", "S", "stop after S seconds")
@@ -97,6 +105,7 @@ int runLive(const std::vector<std::string>& args) {
         throw UsageError("no display found (DISPLAY is not set or cannot be opened); use --headless");
     SourceSpec spec;
     spec.camera = parser.text("--camera");
+    std::string camera_path;  // the device it reads, for the check that no output is it
     if (parser.has("--camera")) {
         const std::string& c = spec.camera;
         const bool index = !c.empty() && c.size() <= 2 && c.find_first_not_of("0123456789") == std::string::npos &&
@@ -104,7 +113,11 @@ int runLive(const std::vector<std::string>& args) {
         if (!index && c.find('/') == std::string::npos)
             throw UsageError("--camera takes a camera's index, 0-" + std::to_string(kMaxCameraIndex) +
                              ", or its device path (/dev/video2), got '" + c + "' (see --list-cameras)");
+        camera_path = index ? "/dev/video" + std::to_string(std::stoi(c)) : c;
     }
+    const std::string virtual_camera = parser.text("--virtual-camera");
+    if (parser.has("--virtual-camera") && virtual_camera.empty())
+        throw UsageError("--virtual-camera takes a device path (/dev/video10: see README), got ''");
     spec.file = parser.text("-i", spec.camera.empty() ? kDemoClip : "");
     spec.loop = !parser.has("--no-loop");
     spec.paced = !parser.has("--lock-step");
@@ -118,8 +131,10 @@ int runLive(const std::vector<std::string>& args) {
     const TemporalParams params = readTemporalParams(parser, style.settings);
     FileRoles()
         .input("-i", spec.file)
+        .input("--camera", camera_path)
         .style(style.dir, style.a_path, style.a_prime_path)
         .output("--record", parser.text("--record"), OutputKind::Video)
+        .output("--virtual-camera", virtual_camera, OutputKind::Device)
         .output("--screenshot", parser.text("--screenshot"), OutputKind::Image)
         .output("--screenshot", parser.has("--screenshot") ? ui::screenshotOutputPath(parser.text("--screenshot")) : "",
                 OutputKind::Image)
@@ -133,6 +148,7 @@ int runLive(const std::vector<std::string>& args) {
     LivePipeline pipeline(spec, style.a, style.a_prime, params, options);
     installInterruptHandler();
     if (parser.has("--record")) pipeline.startRecording(parser.text("--record"));
+    if (!virtual_camera.empty()) pipeline.startVirtualCamera(virtual_camera);
     if (headless) {
         pipeline.start();
         return runHeadless(pipeline, max_seconds);

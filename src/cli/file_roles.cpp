@@ -29,6 +29,13 @@ bool sameFile(const std::string& a, const std::string& b) {
     return ra == rb;
 }
 
+void checkDeviceThere(const std::string& path) {
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (!fs::exists(status)) throw IoError(path + ": no such device or file (is v4l2loopback loaded? see README)");
+    if (fs::is_directory(status)) throw IoError(path + ": is a folder, not a device");
+}
+
 }  // namespace
 
 FileRoles& FileRoles::input(const std::string& option, const std::string& path) {
@@ -59,6 +66,7 @@ void FileRoles::check() const {
                     break;
                 case OutputKind::Folder: checkFolderWritable(out.path); break;
                 case OutputKind::Inside: break;
+                case OutputKind::Device: checkDeviceThere(out.path); break;
             }
         } catch (const IoError& e) {
             throw UsageError(e.what());

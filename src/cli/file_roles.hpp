@@ -17,6 +17,7 @@ enum class OutputKind {
     Text,    // any name
     Folder,  // a folder to create (its parent must exist)
     Inside,  // a file in a folder still to be made: compared, not checked for writing
+    Device,  // a device, FIFO or file written in place (--virtual-camera): it must be there, no folder
 };
 
 class FileRoles {

@@ -14,7 +14,7 @@ namespace {
 void plot(const char* label, const std::deque<float>& history, const char* overlay) {
     const std::vector<float> values(history.begin(), history.end());
     ImGui::PlotLines(label, values.empty() ? nullptr : values.data(), static_cast<int>(values.size()), 0, overlay,
-                     0.0f, FLT_MAX, ImVec2(0, 40));
+                     0.0f, FLT_MAX, ImVec2(0, 32));  // two of them and every line fit the panel
 }
 
 constexpr float kThumbWidth = 56.0f, kThumbHeight = 42.0f, kThumbPadding = 2.0f, kThumbSpacing = 4.0f;
@@ -46,6 +46,9 @@ void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStat
     ImGui::Text("modes: copy %.0f%%  shortcut %.0f%%  full %.0f%%", 100 * frame.modeShare(PixelMode::Copy),
                 100 * frame.modeShare(PixelMode::Shortcut),
                 100 * (frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame)));
+    if (!live.virtual_camera_path.empty())
+        ImGui::Text("virtual camera %s: %ld frames, %ld dropped", live.virtual_camera_path.c_str(),
+                    live.virtual_camera_written, live.virtual_camera_dropped);
     plot("output fps", state.output_fps, nullptr);
     plot("latency ms", state.latency_ms, nullptr);
     if (live.source_ended) {
