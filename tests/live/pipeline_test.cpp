@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <thread>
 
 #include <opencv2/imgproc.hpp>
@@ -28,16 +27,6 @@ const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.
 const bool kEngineOnStdThreads = (test::useStdThreadBackend(2), true);
 #endif
 const cv::Size kSize(64, 48);
-
-struct Style {
-    cv::Mat a, a_prime;
-};
-
-// The default bundled style.
-Style bundledStyle() {
-    return {cv::imread(std::string(ANALOGIES_SOURCE_DIR) + "/styles/oil/A.png"),
-            cv::imread(std::string(ANALOGIES_SOURCE_DIR) + "/styles/oil/Ap.png")};
-}
 
 void waitFinished(const LivePipeline& pipeline) {
     for (int i = 0; i < 6000 && !pipeline.finished(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -88,7 +77,7 @@ TEST(MailboxTest, LockStepWaitsInsteadOfDropping) {
 
 // Lock-step replay through the live pipeline records exactly the frames the batch path makes.
 TEST_F(Pipeline, LockStepReplayRecordsWhatTheTemporalSynthesizerMakes) {
-    const Style style = bundledStyle();
+    const test::StyleImages style = test::bundledStyle();
     const TemporalParams params;
     LivePipeline pipeline(replay(false), style.a, style.a_prime, params, lockStep());
     pipeline.startRecording(path("live.mkv"));
@@ -114,7 +103,7 @@ TEST_F(Pipeline, LockStepReplayRecordsWhatTheTemporalSynthesizerMakes) {
 }
 
 TEST_F(Pipeline, RecordingHoldsEveryFrameSynthesisedWhileItWasOn) {
-    const Style style = bundledStyle();
+    const test::StyleImages style = test::bundledStyle();
     PipelineOptions options;
     options.size = kSize;
     SourceSpec spec;
@@ -138,7 +127,7 @@ TEST_F(Pipeline, RecordingHoldsEveryFrameSynthesisedWhileItWasOn) {
 }
 
 TEST_F(Pipeline, ParameterChangesReachTheNextFrames) {
-    const Style style = bundledStyle();
+    const test::StyleImages style = test::bundledStyle();
     LivePipeline pipeline(replay(true), style.a, style.a_prime, TemporalParams(), lockStep());
     pipeline.start();
     LiveFrame frame;
@@ -163,7 +152,7 @@ TEST_F(Pipeline, ParameterChangesReachTheNextFrames) {
 }
 
 TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
-    const Style style = bundledStyle();
+    const test::StyleImages style = test::bundledStyle();
     SourceSpec spec;
     spec.file = kClip;
     LivePipeline idle(spec, style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
@@ -184,7 +173,7 @@ TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
 }
 
 TEST_F(Pipeline, ASourceThatEndsCanBeReopenedAndTheRecordingGoesOn) {
-    const Style style = bundledStyle();
+    const test::StyleImages style = test::bundledStyle();
     // A file without looping stands in for a camera that stops returning frames.
     LivePipeline pipeline(replay(false), style.a, style.a_prime, TemporalParams(), lockStep());
     pipeline.startRecording(path("both.mkv"));

@@ -10,7 +10,6 @@
 #include <fcntl.h>
 #include <fstream>
 #include <iterator>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 #include <sys/stat.h>
@@ -101,65 +100,68 @@ TEST_F(VirtualCameraCommand, AReaderThatClosesThePipeEndsTheRunWithThatSaid) {
     EXPECT_GT(test::decodeVideo(path("rec.mkv")).size(), 1u);
 }
 
-struct Style {
-    cv::Mat a, a_prime;
+// A FIFO that the test holds open for reading and never reads, and a pipeline sending to it.
+class PipelineVirtualCamera : public test::TempFolderTest {
+protected:
+    void SetUp() override {
+        test::TempFolderTest::SetUp();
+        fifo_ = path("fifo");
+        ASSERT_EQ(::mkfifo(fifo_.c_str(), 0600), 0);
+        reader_ = ::open(fifo_.c_str(), O_RDONLY | O_NONBLOCK);
+        ASSERT_GE(reader_, 0);
+    }
+    void TearDown() override {
+        closeReader();
+        test::TempFolderTest::TearDown();
+    }
+    void closeReader() {
+        if (reader_ >= 0) ::close(reader_);
+        reader_ = -1;
+    }
+    // The bundled clip looping, read as fast as it is taken.
+    std::unique_ptr<LivePipeline> pipelineToFifo(bool lock_step) {
+        SourceSpec spec;
+        spec.file = kClip;
+        spec.paced = false;
+        const test::StyleImages style = test::bundledStyle();
+        auto pipeline = std::make_unique<LivePipeline>(spec, style.a, style.a_prime, TemporalParams(),
+                                                       PipelineOptions{kSize, lock_step});
+        pipeline->startVirtualCamera(fifo_);
+        return pipeline;
+    }
+
+    std::string fifo_;
+    int reader_ = -1;
 };
-
-Style bundledStyle() {
-    return {cv::imread(std::string(ANALOGIES_SOURCE_DIR) + "/styles/oil/A.png"),
-            cv::imread(std::string(ANALOGIES_SOURCE_DIR) + "/styles/oil/Ap.png")};
-}
-
-SourceSpec looping() {
-    SourceSpec spec;
-    spec.file = kClip;
-    spec.paced = false;
-    return spec;
-}
-
-class PipelineVirtualCamera : public test::TempFolderTest {};
 
 // A reader that holds the FIFO open and reads nothing: its 64 KiB fill, then the camera drops
 // frames while synthesis goes on, and stop() gives the last frame up instead of hanging.
 TEST_F(PipelineVirtualCamera, AReaderThatTakesNothingDropsFramesWithoutStallingSynthesis) {
-    const std::string fifo = path("fifo");
-    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-    const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
-    ASSERT_GE(reader, 0);
-    const Style style = bundledStyle();
-    LivePipeline pipeline(looping(), style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
-    pipeline.startVirtualCamera(fifo);
-    pipeline.start();
-    waitUntil([&] { return pipeline.stats().synthesised >= 20; });
+    const std::unique_ptr<LivePipeline> pipeline = pipelineToFifo(false);
+    pipeline->start();
+    waitUntil([&] { return pipeline->stats().synthesised >= 20; });
     const auto stop_start = std::chrono::steady_clock::now();
-    pipeline.stop();
+    pipeline->stop();
     const double stop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - stop_start).count();
-    ::close(reader);
-    const LiveStats s = pipeline.stats();
+    const LiveStats s = pipeline->stats();
     EXPECT_GE(s.synthesised, 20);
     EXPECT_LE(s.virtual_camera_written, static_cast<long>(65536 / kFrameBytes));
     EXPECT_GT(s.virtual_camera_dropped, 0);
-    EXPECT_EQ(s.virtual_camera_path, fifo);
+    EXPECT_EQ(s.virtual_camera_path, fifo_);
     EXPECT_TRUE(s.error.empty()) << s.error;
     EXPECT_LT(stop_s, 5.0);
 }
 
 TEST_F(PipelineVirtualCamera, ATargetThatFailsIsSaidAndSynthesisGoesOn) {
-    const std::string fifo = path("fifo");
-    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-    const int reader = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
-    ASSERT_GE(reader, 0);
-    const Style style = bundledStyle();
-    LivePipeline pipeline(looping(), style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, true});
-    pipeline.startVirtualCamera(fifo);
-    ::close(reader);  // before the first frame: its write fails with EPIPE
-    pipeline.start();
-    waitUntil([&] { return !pipeline.stats().error.empty(); });
-    const long at_failure = pipeline.stats().synthesised;
-    waitUntil([&] { return pipeline.stats().synthesised >= at_failure + 3; });
-    pipeline.stop();
-    const LiveStats s = pipeline.stats();
-    EXPECT_EQ(s.error, fifo + ": the reader closed the pipe; the virtual camera was stopped after 0 frames");
+    const std::unique_ptr<LivePipeline> pipeline = pipelineToFifo(true);
+    closeReader();  // before the first frame: its write fails with EPIPE
+    pipeline->start();
+    waitUntil([&] { return !pipeline->stats().error.empty(); });
+    const long at_failure = pipeline->stats().synthesised;
+    waitUntil([&] { return pipeline->stats().synthesised >= at_failure + 3; });
+    pipeline->stop();
+    const LiveStats s = pipeline->stats();
+    EXPECT_EQ(s.error, fifo_ + ": the reader closed the pipe; the virtual camera was stopped after 0 frames");
     EXPECT_GE(s.synthesised, at_failure + 3) << "lock-step synthesis waits for no camera that has failed";
     EXPECT_EQ(s.virtual_camera_written, 0);
 }

@@ -13,6 +13,11 @@ std::string dataPath(const std::string& relative) { return std::string(ANALOGIES
 
 bool haveData() { return std::filesystem::is_directory(ANALOGIES_DATA_DIR); }
 
+StyleImages bundledStyle() {
+    return {cv::imread(std::string(ANALOGIES_STYLES_DIR) + "/oil/A.png"),
+            cv::imread(std::string(ANALOGIES_STYLES_DIR) + "/oil/Ap.png")};
+}
+
 cv::Mat loadPhoto(const std::string& relative, cv::Size size) {
     const cv::Mat image = cv::imread(dataPath(relative), cv::IMREAD_COLOR);
     if (image.empty()) throw std::runtime_error(dataPath(relative) + ": cannot be read");

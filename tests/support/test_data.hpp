@@ -14,6 +14,12 @@ bool haveData();
 // A shared image as BGR 8-bit, centre-cropped to the aspect of `size` and scaled to it.
 cv::Mat loadPhoto(const std::string& relative, cv::Size size);
 
+// The default bundled style's pair (styles/oil).
+struct StyleImages {
+    cv::Mat a, a_prime;
+};
+StyleImages bundledStyle();
+
 // Uniform random 8-bit texture in [60, 200), reproducible from its seed.
 cv::Mat randomTexture(cv::Size size, int seed);
 
