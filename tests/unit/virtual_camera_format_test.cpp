@@ -1,9 +1,14 @@
-// The virtual camera's format negotiation and its BGR to YUYV conversion, without a device.
+// The virtual camera's format negotiation and its BGR to YUYV conversion, without a device, and
+// its writer on a regular file.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <opencv2/imgproc.hpp>
+#include <unistd.h>
 
 #include "io/image_io.hpp"
+#include "video/v4l2_output.hpp"
 #include "video/v4l2_output_format.hpp"
 #include "video/yuyv.hpp"
 
@@ -105,6 +110,21 @@ TEST(VirtualCameraFormat, RowPaddingIsZero) {
     ASSERT_EQ(yuyv.size(), cv::Size(20, 4));
     EXPECT_EQ(cv::countNonZero(yuyv.colRange(16, 20)), 0);
     EXPECT_EQ(cv::countNonZero(yuyv.colRange(0, 16)), 16 * 4);
+}
+
+// The working size changed in the window: the frame is scaled to the size negotiated at the start.
+TEST(V4l2OutputTest, AFrameOfAnotherSizeIsScaledToTheNegotiatedOne) {
+    const std::string file =
+        (std::filesystem::temp_directory_path() / ("analogies-v4l2-output-" + std::to_string(::getpid()))).string();
+    std::ofstream(file, std::ios::binary) << std::string(5 * 64 * 48 * 2, 'x');  // longer: truncated on open
+    {
+        V4l2Output output(file, {64, 48});
+        const cv::Mat large = smoothImage({128, 96});
+        ASSERT_TRUE(output.write(large, [] { return false; }));
+        ASSERT_TRUE(output.write(smoothImage({64, 48}), [] { return false; }));
+    }
+    EXPECT_EQ(std::filesystem::file_size(file), 2u * 64 * 48 * 2);
+    std::filesystem::remove(file);
 }
 
 }  // namespace
