@@ -46,11 +46,11 @@ void LivePipeline::stop() {
         std::lock_guard<std::mutex> lock(mutex_);
         camera = virtual_camera_;
     }
-    // Before the join: a lock-step push that waits on a target that takes nothing returns.
-    if (camera) camera->stop();
+    if (camera) camera->stopWaiting();  // a lock-step push into a target that takes nothing returns
     if (capture_thread_.joinable()) capture_thread_.join();
     if (synthesis_thread_.joinable()) synthesis_thread_.join();
     stopRecording();
+    if (camera) camera->stop();  // after the last frame synthesised
 }
 
 void LivePipeline::reopenSource() {

@@ -18,7 +18,7 @@ public:
     // False once closed.
     bool put(T value) {
         std::unique_lock<std::mutex> lock(mutex_);
-        if (lock_step_) read_.wait(lock, [&] { return !slot_ || closed_; });
+        read_.wait(lock, [&] { return !lock_step_ || !slot_ || closed_; });
         if (closed_) return false;
         if (slot_) ++dropped_;
         slot_ = std::move(value);
@@ -44,6 +44,14 @@ public:
         read_.notify_all();
     }
 
+    // From now on put() replaces the value instead of waiting, as without lock-step; a put()
+    // that waits returns.
+    void stopWaiting() {
+        std::lock_guard<std::mutex> lock(mutex_);
+        lock_step_ = false;
+        read_.notify_all();
+    }
+
     // Opens a closed mailbox again, empty (for a reopened source).
     void reopen() {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -57,7 +65,7 @@ public:
     }
 
 private:
-    const bool lock_step_;
+    bool lock_step_;
     mutable std::mutex mutex_;
     std::condition_variable written_, read_;
     std::optional<T> slot_;

@@ -25,6 +25,9 @@ public:
     VirtualCamera& operator=(const VirtualCamera&) = delete;
 
     void push(const cv::Mat& frame);
+    // Before the last push of a lock-step run that is stopping: push() waits no more (it
+    // replaces a frame not yet written), so that a target that takes nothing holds no one.
+    void stopWaiting() { mailbox_.stopWaiting(); }
     // Writes the frame still waiting (giving it up where the target takes nothing for a second)
     // and joins the thread. Safe to call twice.
     void stop();

@@ -75,6 +75,19 @@ TEST(MailboxTest, LockStepWaitsInsteadOfDropping) {
     EXPECT_EQ(box.dropped(), 0);
 }
 
+TEST(MailboxTest, StopWaitingReleasesAPutThatWaits) {
+    Mailbox<int> box(true);
+    box.put(1);
+    std::thread producer([&] { box.put(2); });  // waits: 1 is unread
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    box.stopWaiting();
+    producer.join();
+    int v = 0;
+    EXPECT_TRUE(box.take(v));
+    EXPECT_EQ(v, 2);
+    EXPECT_EQ(box.dropped(), 1);
+}
+
 // Lock-step replay through the live pipeline records exactly the frames the batch path makes.
 TEST_F(Pipeline, LockStepReplayRecordsWhatTheTemporalSynthesizerMakes) {
     const test::StyleImages style = test::bundledStyle();

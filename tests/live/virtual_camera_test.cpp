@@ -134,19 +134,21 @@ protected:
     int reader_ = -1;
 };
 
-// A reader that holds the FIFO open and reads nothing: its 64 KiB fill, then the camera drops
-// frames while synthesis goes on, and stop() gives the last frame up instead of hanging.
+// A reader that holds the FIFO open and reads nothing, the pipe shrunk to one page: the first
+// frame does not fit, the camera drops the frames after it while synthesis goes on, and stop()
+// gives the first up instead of hanging.
 TEST_F(PipelineVirtualCamera, AReaderThatTakesNothingDropsFramesWithoutStallingSynthesis) {
+    ASSERT_GE(::fcntl(reader_, F_SETPIPE_SZ, 4096), 0);
     const std::unique_ptr<LivePipeline> pipeline = pipelineToFifo(false);
     pipeline->start();
-    waitUntil([&] { return pipeline->stats().synthesised >= 20; });
+    waitUntil([&] { return pipeline->stats().synthesised >= 6; });
     const auto stop_start = std::chrono::steady_clock::now();
     pipeline->stop();
     const double stop_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - stop_start).count();
     const LiveStats s = pipeline->stats();
-    EXPECT_GE(s.synthesised, 20);
-    EXPECT_LE(s.virtual_camera_written, static_cast<long>(65536 / kFrameBytes));
-    EXPECT_GT(s.virtual_camera_dropped, 0);
+    EXPECT_GE(s.synthesised, 6);
+    EXPECT_EQ(s.virtual_camera_written, 0);
+    EXPECT_GE(s.virtual_camera_dropped, 3);
     EXPECT_EQ(s.virtual_camera_path, fifo_);
     EXPECT_TRUE(s.error.empty()) << s.error;
     EXPECT_LT(stop_s, 5.0);
