@@ -36,7 +36,9 @@ analogies_test(unit_tests
   unit/label_map_test.cpp
   unit/style_quality_test.cpp
   unit/y4m_test.cpp
+  unit/virtual_camera_format_test.cpp
 )
+target_link_libraries(unit_tests PRIVATE analogies_video)
 analogies_test(quality_tests
   quality/learned_filters_test.cpp
   quality/texture_by_numbers_test.cpp
@@ -54,7 +56,7 @@ target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analog
 add_dependencies(cli_tests analogies)
 
 analogies_test(pipeline_tests support/cli_runner.cpp live/pipeline_test.cpp live/engine_threads_test.cpp
-               live/live_command_test.cpp live/gui_test.cpp)
+               live/live_command_test.cpp live/gui_test.cpp live/virtual_camera_test.cpp)
 target_link_libraries(pipeline_tests PRIVATE analogies_video)
 target_compile_definitions(pipeline_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                                   ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -144,18 +144,20 @@ cv::Mat y4mToBgr(const Y4mHeader& h, const unsigned char* planes) {
 
 void bgrToY4m(const Y4mHeader& h, const cv::Mat& bgr, std::string& planes) {
     CV_Assert(bgr.type() == CV_8UC3 && bgr.size() == h.size && h.chroma != Y4mChroma::Mono);
-    cv::Mat ycrcb;
-    cv::transform(bgr, ycrcb, bgrToYcrcb(h.full_range));
+    // In floating point until the planes are 8-bit: subsampled chroma is rounded once, not twice.
+    cv::Mat bgr_f, ycrcb;
+    bgr.convertTo(bgr_f, CV_32F);
+    cv::transform(bgr_f, ycrcb, bgrToYcrcb(h.full_range));
     cv::Mat channels[3];
     cv::split(ycrcb, channels);
     const cv::Size chroma = chromaSize(h);
     if (chroma != h.size)
         for (int c : {1, 2}) cv::resize(channels[c], channels[c], chroma, 0, 0, cv::INTER_AREA);
     planes.resize(h.frameBytes());
-    char* out = planes.data();
+    unsigned char* out = reinterpret_cast<unsigned char*>(planes.data());
     for (int c : {0, 2, 1}) {  // Y, Cb, Cr
-        const cv::Mat plane = channels[c].isContinuous() ? channels[c] : channels[c].clone();
-        std::memcpy(out, plane.data, plane.total());
+        cv::Mat plane(channels[c].size(), CV_8UC1, out);
+        channels[c].convertTo(plane, CV_8U);
         out += plane.total();
     }
 }
