@@ -35,7 +35,7 @@ int runLabels(const std::vector<std::string>& args) {
     FileRoles()
         .input("-i", input)
         .output("-o", output, still ? OutputKind::Image : OutputKind::Video)
-        .output("--progress", progressFile(parser), OutputKind::Text)
+        .output("--progress", progressFile(parser), OutputKind::Stream)
         .check();
     std::string extension = std::filesystem::path(output).extension().string();
     for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -49,11 +49,11 @@ int runLabels(const std::vector<std::string>& args) {
         std::printf("%s: label map %dx%d, %d classes\n", output.c_str(), frame.cols, frame.rows, classes);
         return 0;
     }
-    VideoReader reader(input);
+    installInterruptHandler();
+    VideoReader reader(input, interrupted);
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
     requireTargetSize(parser, input, size);
-    VideoWriter writer(output, size, reader.fps());
-    installInterruptHandler();
+    VideoWriter writer(output, size, reader.fps(), interrupted);
     ProgressReport report(parser);
     ProgressLine progress("labels", max_frames == INT_MAX ? -1 : max_frames, &report);
     LabelClasses fitted;
@@ -66,6 +66,7 @@ int runLabels(const std::vector<std::string>& args) {
         progress.update(writer.framesWritten(), "");
     }
     progress.finish(writer.framesWritten(), "");
+    for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
     writer.close();
     std::printf("%s: %d label frames %dx%d, %d classes%s\n", output.c_str(), writer.framesWritten(), size.width,
                 size.height, classes, interrupted() ? " (interrupted: every finished frame kept)" : "");

@@ -171,7 +171,7 @@ int runLive(const std::vector<std::string>& args) {
         .input("--camera", camera_path)
         .style(style.dir, style.a_path, style.a_prime_path)
         .output(parser.has("-o") ? "-o" : "--record", record_path, OutputKind::Video)
-        .output("--progress", progressFile(parser), OutputKind::Text)
+        .output("--progress", progressFile(parser), OutputKind::Stream)
         .output("--virtual-camera", virtual_camera, OutputKind::Device)
         .output("--screenshot", parser.text("--screenshot"), OutputKind::Image)
         .output("--screenshot", parser.has("--screenshot") ? ui::screenshotOutputPath(parser.text("--screenshot")) : "",

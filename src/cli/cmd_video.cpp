@@ -101,7 +101,7 @@ int runVideo(const std::vector<std::string>& args) {
         .output("--save-modes", parser.text("--save-modes"), OutputKind::Video)
         .output("--stats", parser.text("--stats"), OutputKind::Text)
         .output("--contact-sheet", parser.text("--contact-sheet"), OutputKind::Image)
-        .output("--progress", progressFile(parser), OutputKind::Text)
+        .output("--progress", progressFile(parser), OutputKind::Stream)
         .check();
     ProgressReport report(parser);
     VideoReader reader(input, interrupted);
@@ -109,7 +109,7 @@ int runVideo(const std::vector<std::string>& args) {
     requireTargetSize(parser, input, size);
 
     TemporalSynthesizer synthesizer(style.a, style.a_prime, params);
-    VideoWriter writer(output, size, reader.fps());
+    VideoWriter writer(output, size, reader.fps(), interrupted);
     std::optional<VideoWriter> modes_writer;
     if (parser.has("--save-modes")) modes_writer.emplace(parser.text("--save-modes"), size, reader.fps());
     std::string csv;
@@ -152,6 +152,9 @@ int runVideo(const std::vector<std::string>& args) {
         } catch (const BrokenPipeError& e) {
             broken_pipe = e.what();
             break;
+        } catch (const StreamStopped& e) {
+            std::fprintf(stderr, "\n%s\n", e.what());
+            break;  // interrupted(): the run ends as any interrupted run does
         }
         sheet.offer(result.stats.frame, fitFrame(frame, size), result.output);
         if (csv.empty()) csv = csvHeader(static_cast<int>(result.stats.levels.size()));

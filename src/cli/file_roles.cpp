@@ -20,14 +20,40 @@ fs::path resolved(const std::string& path) {
     return ec ? fs::absolute(path) : p;
 }
 
+// Whether the pattern `a` stands for the file, or for one of the files of the pattern, `b`.
+bool patternCovers(const fs::path& a, const std::string& b_path, const fs::path& b) {
+    if (a.parent_path() != b.parent_path()) return false;
+    if (!isSequencePattern(b_path)) return matchesSequencePattern(a.filename().string(), b.filename().string());
+    for (const SequenceFrame& frame : sequenceFrames(b_path))
+        if (matchesSequencePattern(a.filename().string(), fs::path(frame.path).filename().string())) return true;
+    return false;
+}
+
 bool sameFile(const std::string& a, const std::string& b) {
     if (a == "-" || b == "-") return a == b;  // stdout: one stream
     struct stat sa {}, sb {};
     if (stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
     const fs::path ra = resolved(a), rb = resolved(b);
-    if (isSequencePattern(a) && ra.parent_path() == rb.parent_path())
-        return matchesSequencePattern(ra.filename().string(), rb.filename().string());
-    return ra == rb;
+    if (ra == rb) return true;
+    if (isSequencePattern(a)) return patternCovers(ra, b, rb);
+    if (isSequencePattern(b)) return patternCovers(rb, a, ra);
+    return false;
+}
+
+// Outputs are written beside their name and renamed onto it: that would put a file in the place
+// of a link (leaving its target as it was) or of a device or pipe (/dev/null, as root).
+void requireReplaceable(const std::string& option, const std::string& path) {
+    struct stat st {};
+    if (path == "-" || lstat(path.c_str(), &st) != 0) return;
+    if (S_ISLNK(st.st_mode)) {
+        std::error_code ec;
+        const fs::path target = fs::canonical(path, ec);
+        throw UsageError(option + " " + path + " is a symbolic link: the output would replace it, not its target; " +
+                         (ec ? std::string("name the file itself") : "name its target, " + target.string()));
+    }
+    if (!S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode))
+        throw UsageError(option + " " + path + " is a device, a pipe or a socket, not a file" +
+                         (option == "-o" ? ": for a stream on stdout, give -o -" : ""));
 }
 
 void checkDeviceThere(const std::string& path) {
@@ -68,6 +94,10 @@ void FileRoles::check() const {
                 case OutputKind::Folder: checkFolderWritable(out.path); break;
                 case OutputKind::Inside: break;
                 case OutputKind::Device: checkDeviceThere(out.path); break;
+                case OutputKind::Stream:
+                    if (!fs::exists(out.path)) checkFolderWritable(out.path);
+                    else if (fs::is_directory(out.path)) throw IoError(out.path + ": is a folder, not a file name");
+                    break;
             }
         } catch (const IoError& e) {
             throw UsageError(e.what());
@@ -84,6 +114,9 @@ void FileRoles::check() const {
                 throw UsageError(out.option + " " + out.path + " is the same file as " + outputs_[j].option + " " +
                                  outputs_[j].path + ": give each output its own name");
     }
+    for (const Role& out : outputs_)
+        if (out.kind != OutputKind::Device && out.kind != OutputKind::Stream && out.kind != OutputKind::Inside)
+            requireReplaceable(out.option, out.path);
     for (const Role& out : outputs_)
         for (const Leftover& left : out.path == "-" ? std::vector<Leftover>() : leftoverPartials(out.path))
             std::fprintf(stderr, left.writer_alive ? "%s: %s is another run's, still writing it; whichever finishes last "

@@ -1,6 +1,7 @@
 // What a command reads and what it writes, each under the option that names it, checked before
 // any work (bad usage: exit 2): every output can be written (its folder exists and is writable,
-// its name fits beside its partial file, it is no folder, its format has a writer); no output is
+// its name fits beside its partial file, it is no folder, its format has a writer, and it is no
+// symbolic link, device or pipe, which the rename onto its name would replace); no output is
 // one of the inputs nor another output (the same file by device and inode, after links; for a
 // file not there yet, the same path once its folders' links are resolved; an image sequence
 // pattern stands for every file it matches); and a partial file that another run left beside
@@ -18,6 +19,7 @@ enum class OutputKind {
     Folder,  // a folder to create (its parent must exist)
     Inside,  // a file in a folder still to be made: compared, not checked for writing
     Device,  // a device, FIFO or file written in place (--virtual-camera): it must be there, no folder
+    Stream,  // a file, FIFO or device written in place as it goes (--progress FILE), no folder
 };
 
 class FileRoles {

@@ -2,9 +2,12 @@
 
 #include <cerrno>
 #include <cstring>
+#include <cstdio>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include "io/frame_sink.hpp"
 #include "io/image_io.hpp"
 
 namespace analogies::cli {
@@ -21,23 +24,43 @@ std::string progressFile(const ArgParser& parser) {
     return target.rfind("pipe:", 0) == 0 ? "" : target;
 }
 
+namespace {
+
+bool framesOnStdout(const ArgParser& parser) {
+    return (parser.declares("-o") && parser.text("-o") == "-") ||
+           (parser.declares("--record") && parser.text("--record") == "-");
+}
+
+}  // namespace
+
 ProgressReport::ProgressReport(const ArgParser& parser) : last_(std::chrono::steady_clock::now() - kReportPeriod) {
     if (!parser.has("--progress")) return;
     const std::string target = parser.text("--progress");
+    target_ = target;
     if (target.rfind("pipe:", 0) == 0) {
         const std::string number = target.substr(5);
         if (number.empty() || number.size() > 4 || number.find_first_not_of("0123456789") != std::string::npos)
             throw UsageError("--progress " + target + ": pipe: takes a file descriptor's number (pipe:2 is stderr)");
         fd_ = std::stoi(number);
-        if (fd_ == 1 && parser.text("-o") == "-")
+        if (fd_ == 1 && framesOnStdout(parser))
             throw UsageError("--progress pipe:1: stdout carries the frames (-o -); use pipe:2 or a file");
         if (fcntl(fd_, F_GETFD) < 0)
             throw UsageError("--progress " + target + ": descriptor " + number + " is not open");
-        return;
+    } else {
+        // Without a reader a FIFO would hold the run in open(): refused instead (ENXIO).
+        fd_ = open(target.c_str(), O_WRONLY | O_CREAT | O_NONBLOCK | O_CLOEXEC, 0666);
+        if (fd_ < 0 && errno == ENXIO) throw UsageError("--progress " + target + ": a FIFO with no reader");
+        if (fd_ < 0) throw IoError(target + ": could not be created: " + std::strerror(errno));
+        owns_fd_ = true;
+        fcntl(fd_, F_SETFL, fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
+        struct stat st {};
+        if (fstat(fd_, &st) == 0 && S_ISREG(st.st_mode) && ftruncate(fd_, 0) != 0)
+            throw IoError(target + ": could not be written: " + std::strerror(errno));
     }
-    fd_ = open(target.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-    if (fd_ < 0) throw IoError(target + ": could not be created: " + std::strerror(errno));
-    owns_fd_ = true;
+    struct stat mine {}, frames {};
+    if (framesOnStdout(parser) && fstat(fd_, &mine) == 0 && fstat(stdoutForFrames(), &frames) == 0 &&
+        mine.st_dev == frames.st_dev && mine.st_ino == frames.st_ino)
+        throw UsageError("--progress " + target + " is the stream the frames go to (-o -); use pipe:2 or a file");
 }
 
 ProgressReport::~ProgressReport() {
@@ -54,6 +77,7 @@ void ProgressReport::write(const ProgressFields& fields, bool end) {
     // One write per block, so that a reader never sees half of one; a reader that has gone
     // costs the run nothing.
     if (::write(fd_, block.data(), block.size()) < 0) {
+        std::fprintf(stderr, "\n--progress %s: %s: no more progress is reported\n", target_.c_str(), std::strerror(errno));
         if (owns_fd_) close(fd_);
         fd_ = -1;
         owns_fd_ = false;

@@ -33,6 +33,7 @@ public:
     void write(const ProgressFields& fields, bool end = false);
 
 private:
+    std::string target_;
     int fd_ = -1;
     bool owns_fd_ = false;
     std::chrono::steady_clock::time_point last_;

@@ -155,10 +155,10 @@ private:
 class Y4mSink : public FrameSink {
 public:
     // A file: through a partial file; stdout: straight into the stream.
-    Y4mSink(const std::string& path, cv::Size size, double fps)
+    Y4mSink(const std::string& path, cv::Size size, double fps, std::function<bool()> stop)
         : path_(path), partial_(path == "-" ? "" : createPartialFile(path)),
           fd_(path == "-" ? stdoutForFrames() : open(partial_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC)),
-          writer_(fd_, path == "-" ? "stdout" : path, y4mHeaderFor(size, fps)) {
+          writer_(fd_, path == "-" ? "stdout" : path, y4mHeaderFor(size, fps), std::move(stop)) {
         if (fd_ < 0) {
             const std::string reason = std::strerror(errno);
             fs::remove(partial_);
@@ -202,7 +202,7 @@ public:
     explicit SequenceSink(const std::string& pattern) : pattern_(pattern), staging_(createPartialFolder(pattern)) {}
     ~SequenceSink() override {
         std::error_code ec;
-        fs::remove_all(staging_, ec);
+        if (!keep_staging_) fs::remove_all(staging_, ec);
     }
     void write(const cv::Mat& bgr) override {
         const std::string name = sequenceFileName(fs::path(pattern_).filename().string(), ++number_);
@@ -218,10 +218,14 @@ public:
     }
     int finish(int) override {
         const fs::path folder = fs::path(pattern_).parent_path();
-        for (const std::string& name : names_) {
+        for (size_t i = 0; i < names_.size(); ++i) {
             std::error_code ec;
-            fs::rename(fs::path(staging_) / name, folder / name, ec);
-            if (ec) throw fileError((folder / name).string(), "could not be written: " + ec.message());
+            fs::rename(fs::path(staging_) / names_[i], folder / names_[i], ec);
+            if (!ec) continue;
+            keep_staging_ = true;  // the frames not moved stay where they are, under a name that says so
+            throw fileError((folder / names_[i]).string(), "could not be written: " + ec.message() + "; frames " +
+                                                               std::to_string(i + 1) + " to " + std::to_string(names_.size()) +
+                                                               " are kept in " + staging_);
         }
         return static_cast<int>(names_.size());
     }
@@ -230,6 +234,7 @@ private:
     std::string pattern_, staging_;
     long number_ = 0;
     std::vector<std::string> names_;
+    bool keep_staging_ = false;
 };
 
 }  // namespace
@@ -241,10 +246,11 @@ SinkKind sinkKind(const std::string& path) {
     return SinkKind::Container;
 }
 
-std::unique_ptr<FrameSink> openFrameSink(const std::string& path, cv::Size size, double fps) {
+std::unique_ptr<FrameSink> openFrameSink(const std::string& path, cv::Size size, double fps,
+                                         std::function<bool()> stop) {
     switch (sinkKind(path)) {
         case SinkKind::Stdout:
-        case SinkKind::Y4mFile: return std::make_unique<Y4mSink>(path, size, fps);
+        case SinkKind::Y4mFile: return std::make_unique<Y4mSink>(path, size, fps, std::move(stop));
         case SinkKind::ImageSequence: return std::make_unique<SequenceSink>(path);
         case SinkKind::Container: break;
     }
@@ -254,7 +260,12 @@ std::unique_ptr<FrameSink> openFrameSink(const std::string& path, cv::Size size,
 void checkVideoWritable(const std::string& path) {
     switch (sinkKind(path)) {
         case SinkKind::Stdout: return;
-        case SinkKind::ImageSequence: checkImageWritable(path); return;
+        case SinkKind::ImageSequence: {
+            const std::string problem = outputPatternProblem(fs::path(path).filename().string());
+            if (!problem.empty()) throw fileError(path, problem);
+            checkImageWritable(path);
+            return;
+        }
         case SinkKind::Y4mFile: break;
         case SinkKind::Container:
             if (!fourccFor(path))
@@ -273,7 +284,11 @@ int stdoutForFrames() {
         std::fflush(stdout);
         const int saved = fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3);
         if (saved < 0) throw IoError(std::string("stdout: cannot be used for frames: ") + std::strerror(errno));
-        dup2(STDERR_FILENO, STDOUT_FILENO);
+        // With stderr closed, stdout goes nowhere rather than into the stream.
+        if (dup2(STDERR_FILENO, STDOUT_FILENO) < 0) {
+            const int null = open("/dev/null", O_WRONLY | O_CLOEXEC);
+            if (null >= 0) dup2(null, STDOUT_FILENO), close(null);
+        }
         return saved;
     }();
     return fd;

@@ -3,6 +3,7 @@
 // name of its own (a partial file or folder beside the output) until finish() puts the result
 // under the name asked for; one destroyed without finish() removes what it wrote.
 #pragma once
+#include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
@@ -27,7 +28,9 @@ public:
 // `path` is the output's name: "-" for stdout, a .y4m file, an image sequence pattern
 // (out/%05d.png, numbered from 1), or a container (.mp4, .mkv, .avi), that checkVideoWritable
 // has passed. Throws IoError.
-std::unique_ptr<FrameSink> openFrameSink(const std::string& path, cv::Size size, double fps);
+// `stop` is asked while a stream's reader takes nothing (y4m.hpp's Y4mWriter).
+std::unique_ptr<FrameSink> openFrameSink(const std::string& path, cv::Size size, double fps,
+                                         std::function<bool()> stop = {});
 
 // The kind of output `path` names, for the checks made before any work.
 enum class SinkKind { Stdout, Y4mFile, ImageSequence, Container };

@@ -53,6 +53,21 @@ std::string sequenceFileName(const std::string& pattern_name, long number) {
     return m.prefix().str() + digits + m.suffix().str();
 }
 
+std::string outputPatternProblem(const std::string& pattern_name) {
+    const std::regex conversion("%([0-9]*)d");
+    const auto count = std::distance(std::sregex_iterator(pattern_name.begin(), pattern_name.end(), conversion),
+                                     std::sregex_iterator());
+    if (count != 1) return "a sequence pattern takes one %d or %0Nd (this has " + std::to_string(count) + ")";
+    std::smatch m;
+    std::regex_search(pattern_name, m, conversion);
+    const std::string width = m[1].str();
+    if (!width.empty() && width[0] != '0')
+        return "%" + width + "d pads numbers with spaces, which no reader takes back: use %0" + width + "d";
+    if (width.size() > 3 || (!width.empty() && std::stoi(width) > 18))
+        return "%" + width + "d: numbers of at most 18 digits";
+    return {};
+}
+
 std::vector<SequenceFrame> sequenceFrames(const std::string& pattern) {
     const fs::path folder = fs::path(pattern).parent_path().empty() ? fs::path(".") : fs::path(pattern).parent_path();
     const std::regex expression = patternExpression(fs::path(pattern).filename().string());

@@ -17,6 +17,10 @@ bool matchesSequencePattern(const std::string& pattern_name, const std::string& 
 // N digits; %Nd: padded with spaces), as printf would, without handing the pattern to printf.
 std::string sequenceFileName(const std::string& pattern_name, long number);
 
+// Why a pattern's file name part cannot name the frames written (empty where it can): one %d
+// or %0Nd, N at most 18, and no space padding (%5d), which no reader takes back.
+std::string outputPatternProblem(const std::string& pattern_name);
+
 struct SequenceFrame {
     long number;
     std::string path;

@@ -50,7 +50,7 @@ VideoReader::VideoReader(const std::string& path, std::function<bool()> stop) : 
             y4m_ = std::make_unique<Y4mReader>(path == "-" ? STDIN_FILENO : y4m_fd_, path == "-" ? "stdin" : path,
                                                std::move(stop));
             fps_ = y4m_->header().fps();
-            if (!decode(first_)) throw fileError(path, "holds no frame");
+            if (!decode(first_)) throw fileError(path == "-" ? "stdin" : path, "holds no frame");
         } catch (...) {
             if (y4m_fd_ >= 0) close(y4m_fd_);
             throw;
@@ -171,12 +171,13 @@ bool VideoReader::decode(cv::Mat& frame) {
     return true;
 }
 
-VideoWriter::VideoWriter(const std::string& path, cv::Size size, double fps) : path_(path), size_(size) {
+VideoWriter::VideoWriter(const std::string& path, cv::Size size, double fps, std::function<bool()> stop)
+    : path_(path), size_(size) {
     quietFfmpeg();
     checkVideoWritable(path);
     reserve_bytes_ = reserveFor(size);
     requireRoom();
-    sink_ = openFrameSink(path, size, fps);
+    sink_ = openFrameSink(path, size, fps, std::move(stop));
 }
 
 VideoWriter::~VideoWriter() = default;

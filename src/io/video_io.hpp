@@ -80,13 +80,15 @@ public:
     // close(): a run that fails never leaves a partial output under the final name. Containers
     // take even sides only. "-" streams y4m to stdout. Throws IoError, or DiskFullError where
     // the device has less room than one frame's reserve.
-    VideoWriter(const std::string& path, cv::Size size, double fps);
+    // `stop` is asked while a stream's reader takes nothing: a stop request then ends the
+    // write (StreamStopped) instead of waiting on a stalled downstream.
+    VideoWriter(const std::string& path, cv::Size size, double fps, std::function<bool()> stop = {});
     ~VideoWriter();  // without close(): what was written is removed (a stream keeps what it sent)
     VideoWriter(const VideoWriter&) = delete;
     VideoWriter& operator=(const VideoWriter&) = delete;
 
-    // BGR 8-bit, or 8-bit grey, of the size given. Throws DiskFullError, writing nothing, and
-    // BrokenPipeError where a stream's reader has gone.
+    // BGR 8-bit, or 8-bit grey, of the size given. Throws DiskFullError, writing nothing,
+    // BrokenPipeError where a stream's reader has gone, and StreamStopped.
     void write(const cv::Mat& frame);
     // close() adds the audio streams of `source` (a video file), cut to the frames written
     // (audio_mux.hpp): the video is written again with them, into a second partial file. Only

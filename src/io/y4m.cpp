@@ -16,6 +16,7 @@ constexpr const char* kMagic = "YUV4MPEG2";
 constexpr size_t kMaxHeaderBytes = 4096;
 constexpr size_t kMaxFrameLineBytes = 1024;
 constexpr int kSilencePollMs = 200;  // how often a silent stream asks whether to stop
+constexpr int kMaxSide_px = 8192;    // a frame buffer of a header's size is made before any frame
 
 IoError streamError(const std::string& name, const std::string& problem) { return IoError(name + ": " + problem); }
 
@@ -84,12 +85,17 @@ Y4mHeader parseY4mHeader(const std::string& line, const std::string& name) {
             } catch (const std::exception&) {
                 side = 0;
             }
-            if (side <= 0 || side > 16384) throw streamError(name, "y4m header: bad frame " + std::string(tag == 'W' ? "width" : "height") + " '" + value + "'");
+            if (side <= 0 || side > kMaxSide_px)
+                throw streamError(name, "y4m header: bad frame " + std::string(tag == 'W' ? "width" : "height") + " '" +
+                                            value + "' (1-" + std::to_string(kMaxSide_px) + ")");
             (tag == 'W' ? header.size.width : header.size.height) = side;
         } else if (tag == 'F') {
             int num = 0, den = 0;
             if (!parseRatio(value, num, den)) throw streamError(name, "y4m header: bad frame rate '" + value + "'");
-            if (num > 0 && den > 0) header.fps_num = num, header.fps_den = den;  // 0:0 is "unknown"
+            if (num == 0 && den == 0) continue;  // "unknown": the default rate
+            if (num <= 0 || den <= 0) throw streamError(name, "y4m header: bad frame rate '" + value + "'");
+            header.fps_num = num;
+            header.fps_den = den;
         } else if (tag == 'I') {
             if (value != "p" && value != "?")
                 throw streamError(name, "an interlaced y4m stream (I" + value + "): deinterlace it first (ffmpeg -vf yadif)");
@@ -224,7 +230,7 @@ bool Y4mReader::readExactly(char* data, size_t bytes, const char* what) {
 
 bool Y4mReader::read(cv::Mat& frame) {
     std::string line;
-    const std::string what = "frame " + std::to_string(frames_);
+    const std::string what = "frame " + std::to_string(frames_ + 1) + " (after " + std::to_string(frames_) + " whole frames)";
     if (!readLine(line, kMaxFrameLineBytes, what.c_str())) return false;
     if (line.rfind("FRAME", 0) != 0 || (line.size() > 5 && line[5] != ' '))
         throw streamError(name_, what + ": expected a FRAME line, found '" + line.substr(0, 16) + "'");
@@ -234,13 +240,22 @@ bool Y4mReader::read(cv::Mat& frame) {
     return true;
 }
 
-Y4mWriter::Y4mWriter(int fd, std::string name, Y4mHeader header)
-    : fd_(fd), name_(std::move(name)), header_(std::move(header)) {}
+Y4mWriter::Y4mWriter(int fd, std::string name, Y4mHeader header, std::function<bool()> stop)
+    : fd_(fd), name_(std::move(name)), header_(std::move(header)), stop_(std::move(stop)) {}
 
 void Y4mWriter::writeAll(const char* data, size_t bytes) {
     while (bytes > 0) {
+        pollfd p{fd_, POLLOUT, 0};
+        const int ready = poll(&p, 1, kSilencePollMs);
+        if (ready <= 0) {
+            if (ready < 0 && errno != EINTR) throw streamError(name_, std::string("could not be written: ") + std::strerror(errno));
+            if (stop_ && stop_())
+                throw StreamStopped(name_ + ": stopped while its reader took nothing; frame " + std::to_string(frames_ + 1) +
+                                    " is cut short");
+            continue;
+        }
         const ssize_t put = ::write(fd_, data, bytes);
-        if (put < 0 && errno == EINTR) continue;
+        if (put < 0 && (errno == EINTR || errno == EAGAIN)) continue;
         if (put < 0 && errno == EPIPE)
             throw BrokenPipeError(name_ + ": the reader closed the stream after " + std::to_string(frames_) + " frames");
         if (put < 0) throw streamError(name_, std::string("could not be written: ") + std::strerror(errno));

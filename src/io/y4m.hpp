@@ -63,11 +63,19 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// A write given up on a stop request while the stream's reader took nothing (a stalled pipe).
+class StreamStopped : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 class Y4mWriter {
 public:
-    // The header is written with the first frame. `fd` is not closed.
-    Y4mWriter(int fd, std::string name, Y4mHeader header);
-    // Throws BrokenPipeError where the reader has gone, IoError for another failure.
+    // The header is written with the first frame. `fd` is not closed. `stop` is asked while the
+    // stream's reader takes nothing, so that a stop request never waits on a stalled downstream.
+    Y4mWriter(int fd, std::string name, Y4mHeader header, std::function<bool()> stop = {});
+    // Throws BrokenPipeError where the reader has gone, StreamStopped on a stop request while it
+    // takes nothing, IoError for another failure.
     void write(const cv::Mat& bgr);
     long framesWritten() const { return frames_; }
 
@@ -77,6 +85,7 @@ private:
     int fd_;
     std::string name_;
     Y4mHeader header_;
+    std::function<bool()> stop_;
     std::string planes_;
     long frames_ = 0;
 };

@@ -6,7 +6,7 @@
 namespace analogies {
 
 Recorder::Recorder(const std::string& path, cv::Size size, double fps, int capacity)
-    : writer_(path, size, fps), size_(size), capacity_(capacity), thread_([this] { run(); }) {}
+    : writer_(path, size, fps, [this] { return abandon_.load(); }), size_(size), capacity_(capacity), thread_([this] { run(); }) {}
 
 Recorder::~Recorder() {
     try {
@@ -49,6 +49,9 @@ void Recorder::run() {
             }
             fail(e.what());
             return;
+        } catch (const StreamStopped& e) {  // stop() while a pipe's reader took nothing
+            fail(e.what());
+            return;
         } catch (const IoError& e) {  // the disk filled up, a sequence's frame could not be written
             fail(e.what());
             return;
@@ -74,6 +77,7 @@ void Recorder::fail(const std::string& why) {
 }
 
 void Recorder::stop() {
+    abandon_ = true;  // what is queued is still written, unless a pipe's reader has stalled
     {
         std::lock_guard<std::mutex> lock(mutex_);
         stopping_ = true;

@@ -7,6 +7,7 @@
 // far, failure() says why, and later pushes are ignored. A recording to a pipe ends the same way
 // when the pipe's reader goes away.
 #pragma once
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
@@ -45,6 +46,7 @@ private:
     void run();
     void fail(const std::string& why);  // on the thread: closes the file, ends the recording
 
+    std::atomic<bool> abandon_{false};  // set by stop(): a write a stalled pipe does not take is given up
     VideoWriter writer_;
     const cv::Size size_;
     const int capacity_;

@@ -22,7 +22,9 @@ TEST_F(BenchCommand, VideoGivesItsRatioAgainstIndependentAndAgainstASavedBaselin
     ASSERT_TRUE(std::regex_search(saved.output, m, std::regex("against --independent \\(the same frames, this process, 1 "
                                                               "steady\\): ([0-9.]+) ms vs ([0-9.]+) ms median: ([0-9.]+)x")))
         << saved.output;
-    EXPECT_NEAR(std::stod(m[3]), std::stod(m[1]) / std::stod(m[2]), 0.01);
+    // The medians are printed to 0.1 ms: the ratio of the printed figures is within their rounding.
+    const double temporal = std::stod(m[1]), alone = std::stod(m[2]);
+    EXPECT_NEAR(std::stod(m[3]), temporal / alone, 0.05 / alone + 0.05 * temporal / (alone * alone) + 0.001);
     std::ifstream file(path("base.txt"));
     std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
     EXPECT_TRUE(std::regex_search(text, std::regex("median_ms=[0-9.]+\n"))) << text;

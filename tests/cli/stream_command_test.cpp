@@ -114,7 +114,7 @@ TEST_F(StreamCommand, AnUpstreamThatEndsInsideAFrameEndsTheStreamThereKeepingWho
     const test::Outcome r = runPipeline("head -c " + std::to_string(header + 5 * frame + 100) + " in.y4m | " + kExe +
                                         " video --style oil -i - -o cut.mkv");
     EXPECT_EQ(stages(r), "0 0") << r.output;
-    EXPECT_NE(r.output.find("stdin: the stream ends inside frame 5"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("stdin: the stream ends inside frame 6 (after 5 whole frames)"), std::string::npos) << r.output;
     EXPECT_EQ(test::countFrames("cut.mkv"), 5);
 }
 
@@ -129,6 +129,56 @@ TEST_F(StreamCommand, BadStreamsAndTwoStreamsToStdoutAreRefusedInOneLine) {
     EXPECT_EQ(twice.exit_code, 2);
     EXPECT_NE(twice.output.find("--save-modes - is the same file as -o -"), std::string::npos) << twice.output;
     EXPECT_FALSE(fs::exists("out.mkv"));
+}
+
+TEST_F(StreamCommand, AStopRequestEndsARunWhoseReaderHasStalled) {
+    // The reader takes nothing (sleep holds the FIFO open): SIGINT must not wait for it.
+    const test::Outcome r = runPipeline("mkfifo stalled; (sleep 30 < stalled &) ; (" + kExe +
+                                        " video --style oil -i in.y4m -o - > stalled 2>err.log & echo $! > pid); sleep 2; "
+                                        "kill -INT $(cat pid); for i in $(seq 50); do kill -0 $(cat pid) 2>/dev/null || "
+                                        "break; sleep 0.1; done; kill -0 $(cat pid) 2>/dev/null && echo STILL-RUNNING; "
+                                        "pkill -f 'sleep 30' ; true");
+    EXPECT_EQ(r.output.find("STILL-RUNNING"), std::string::npos) << r.output << contents("err.log");
+    EXPECT_NE(contents("err.log").find("stdout: stopped while its reader took nothing"), std::string::npos)
+        << contents("err.log");
+}
+
+TEST_F(StreamCommand, LinksDevicesAndOverlappingSequencesAreRefusedAsOutputs) {
+    fs::create_symlink("target.csv", "link.csv");
+    const test::Outcome link = test::runCli("video --style oil -i in.y4m -o out.y4m --stats link.csv");
+    EXPECT_EQ(link.exit_code, 2);
+    EXPECT_NE(link.output.find("--stats link.csv is a symbolic link"), std::string::npos) << link.output;
+    ASSERT_EQ(test::runShell("mkfifo fifo.csv").exit_code, 0);
+    const test::Outcome fifo = test::runCli("video --style oil -i in.y4m -o out.y4m --stats fifo.csv");
+    EXPECT_EQ(fifo.exit_code, 2);
+    EXPECT_NE(fifo.output.find("--stats fifo.csv is a device, a pipe or a socket"), std::string::npos) << fifo.output;
+    EXPECT_TRUE(fs::is_fifo("fifo.csv"));
+    fs::create_directory("s");
+    ASSERT_EQ(test::runCli("video --style oil -i in.y4m --frames 3 -o s/%04d.png").exit_code, 0);
+    const test::Outcome over = test::runCli("video --style oil -i s/%04d.png -o s/%d.png");
+    EXPECT_EQ(over.exit_code, 2);
+    EXPECT_NE(over.output.find("is the same file as -i s/%04d.png"), std::string::npos) << over.output;
+    const test::Outcome twice = test::runCli("video --style oil -i in.y4m -o x%04d.png --save-modes x%04d.png");
+    EXPECT_EQ(twice.exit_code, 2) << twice.output;
+    for (const std::string pattern : {"a%d_%d.png", "%3d.png", "%0200d.png"}) {
+        const test::Outcome bad = test::runCli("video --style oil -i in.y4m -o " + pattern);
+        EXPECT_EQ(bad.exit_code, 2) << pattern << ": " << bad.output;
+    }
+    EXPECT_FALSE(fs::exists("out.y4m"));
+}
+
+TEST_F(StreamCommand, ASequenceThatCannotBeMovedIntoPlaceKeepsItsFramesAndSaysWhere) {
+    fs::create_directories("d/0003.png");  // a folder where frame 3 goes
+    const test::Outcome r = test::runCli("video --style oil -i in.y4m --frames 5 -o d/%04d.png");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find("d/0003.png: could not be written: Is a directory; frames 3 to 5 are kept in d/.%04d.partial-"),
+              std::string::npos) << r.output;
+    int kept = 0;
+    for (const auto& entry : fs::directory_iterator("d"))
+        if (entry.path().filename().string().rfind(".%04d.partial-", 0) == 0)
+            kept = static_cast<int>(std::distance(fs::directory_iterator(entry.path()), fs::directory_iterator()));
+    EXPECT_EQ(kept, 3);
+    EXPECT_TRUE(fs::exists("d/0001.png") && fs::exists("d/0002.png"));
 }
 
 TEST_F(StreamCommand, ProgressForScriptsComesInKeyValueBlocksBesideTheStream) {
@@ -153,6 +203,13 @@ TEST_F(StreamCommand, ProgressForScriptsComesInKeyValueBlocksBesideTheStream) {
     EXPECT_NE(closed.output.find("descriptor 9 is not open"), std::string::npos) << closed.output;
     const test::Outcome onto_input = test::runCli("video --style oil -i in.y4m -o out.mkv --progress in.y4m");
     EXPECT_EQ(onto_input.exit_code, 2) << onto_input.output;
+    const test::Outcome onto_stream = runPipeline(kExe + " video --style oil -i in.y4m -o - --progress pipe:3 3>&1 | wc -c");
+    EXPECT_NE(onto_stream.output.find("--progress pipe:3 is the stream the frames go to"), std::string::npos)
+        << onto_stream.output;
+    ASSERT_EQ(test::runShell("mkfifo nobody").exit_code, 0);
+    const test::Outcome no_reader = test::runCli("video --style oil -i in.y4m -o out.mkv --progress nobody", "timeout 20");
+    EXPECT_EQ(no_reader.exit_code, 2) << no_reader.output;
+    EXPECT_NE(no_reader.output.find("--progress nobody: a FIFO with no reader"), std::string::npos) << no_reader.output;
     EXPECT_FALSE(fs::exists("out.mkv"));
 }
 

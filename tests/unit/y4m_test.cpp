@@ -132,7 +132,7 @@ TEST(Y4mStream, AStreamThatEndsInsideAFrameSaysSo) {
         in.read(frame);
         FAIL() << "a cut frame was read";
     } catch (const IoError& e) {
-        EXPECT_NE(std::string(e.what()).find("stdin: the stream ends inside frame 0 (50 of 96 bytes)"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("stdin: the stream ends inside frame 1 (after 0 whole frames) (50 of 96 bytes)"), std::string::npos)
             << e.what();
     }
 }
