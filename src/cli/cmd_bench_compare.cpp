@@ -1,6 +1,8 @@
 // analogies bench compare: two builds' `bench video`, run in turn on one machine, so that a
 // speed change is judged against the noise of the same minutes.
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fcntl.h>
 #include <filesystem>
 #include <spawn.h>
@@ -42,12 +44,15 @@ BenchBaseline benchOnce(const std::string& executable, const std::vector<std::st
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
     posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+    std::error_code ec;
+    fs::remove(figures, ec);  // a run that writes none must not read the last one's
     pid_t pid = 0;
     const int spawned = posix_spawn(&pid, executable.c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
-    if (spawned != 0) throw IoError(executable + ": cannot be run");
+    if (spawned != 0) throw IoError(executable + ": cannot be run: " + std::strerror(spawned));
     int status = 0;
-    waitpid(pid, &status, 0);
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
         throw IoError(executable + ": bench video failed (run it alone to see why: " + executable + " bench video ...)");
     return readBenchBaseline(figures);
@@ -78,6 +83,13 @@ int benchCompare(const std::vector<std::string>& args) {
     const std::vector<std::string> bench_args = splitWords(parser.text("--bench"));
     const std::string figures = (fs::temp_directory_path() / ("analogies-compare-" + std::to_string(getpid()) + ".txt")).string();
 
+    struct RemoveFigures {
+        std::string path;
+        ~RemoveFigures() {
+            std::error_code ec;
+            fs::remove(path, ec);
+        }
+    } remove_figures{figures};
     std::vector<double> medians[2], firsts[2], ratios;
     for (int r = 0; r < rounds; ++r) {
         double round_median[2] = {0.0, 0.0};
@@ -91,8 +103,6 @@ int benchCompare(const std::vector<std::string>& args) {
         }
         ratios.push_back(round_median[1] / round_median[0]);
     }
-    std::error_code ec;
-    fs::remove(figures, ec);
     std::fprintf(stderr, "\n");
     std::printf("bench compare: %d rounds each, in turn, of bench video %s\n", rounds, parser.text("--bench").c_str());
     std::printf("%s %10s\n", summaryHeader("ms").c_str(), "first ms");

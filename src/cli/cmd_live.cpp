@@ -186,8 +186,9 @@ int runLive(const std::vector<std::string>& args) {
     ProgressReport report(parser);
     LivePipeline pipeline(spec, style.a, style.a_prime, params, options);
     installInterruptHandler();
-    if (!record_path.empty()) pipeline.startRecording(record_path);
+    // The camera first: a device that refuses leaves no recording behind.
     if (!virtual_camera.empty()) pipeline.startVirtualCamera(virtual_camera);
+    if (!record_path.empty()) pipeline.startRecording(record_path);
     if (headless) {
         pipeline.start();
         return runHeadless(pipeline, max_seconds, report);

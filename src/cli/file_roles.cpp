@@ -94,10 +94,12 @@ void FileRoles::check() const {
                 case OutputKind::Folder: checkFolderWritable(out.path); break;
                 case OutputKind::Inside: break;
                 case OutputKind::Device: checkDeviceThere(out.path); break;
-                case OutputKind::Stream:
-                    if (!fs::exists(out.path)) checkFolderWritable(out.path);
-                    else if (fs::is_directory(out.path)) throw IoError(out.path + ": is a folder, not a file name");
+                case OutputKind::Stream: {
+                    std::error_code ec;
+                    if (!fs::exists(out.path, ec)) checkFolderWritable(out.path);
+                    else if (fs::is_directory(out.path, ec)) throw IoError(out.path + ": is a folder, not a file name");
                     break;
+                }
             }
         } catch (const IoError& e) {
             throw UsageError(e.what());

@@ -54,13 +54,18 @@ ProgressReport::ProgressReport(const ArgParser& parser) : last_(std::chrono::ste
         owns_fd_ = true;
         fcntl(fd_, F_SETFL, fcntl(fd_, F_GETFL) & ~O_NONBLOCK);
         struct stat st {};
-        if (fstat(fd_, &st) == 0 && S_ISREG(st.st_mode) && ftruncate(fd_, 0) != 0)
-            throw IoError(target + ": could not be written: " + std::strerror(errno));
+        if (fstat(fd_, &st) == 0 && S_ISREG(st.st_mode) && ftruncate(fd_, 0) != 0) {
+            const std::string reason = std::strerror(errno);
+            close(fd_);
+            throw IoError(target + ": could not be written: " + reason);
+        }
     }
     struct stat mine {}, frames {};
     if (framesOnStdout(parser) && fstat(fd_, &mine) == 0 && fstat(stdoutForFrames(), &frames) == 0 &&
-        mine.st_dev == frames.st_dev && mine.st_ino == frames.st_ino)
+        mine.st_dev == frames.st_dev && mine.st_ino == frames.st_ino) {
+        if (owns_fd_) close(fd_);
         throw UsageError("--progress " + target + " is the stream the frames go to (-o -); use pipe:2 or a file");
+    }
 }
 
 ProgressReport::~ProgressReport() {

@@ -198,7 +198,8 @@ bool Mux::nextAudio(AVPacket& packet) {
             if (ret != AVERROR_EOF) notes_.push_back(source_path_ + problem);
             break;
         }
-        const int slot = slot_[packet.stream_index];
+        // Streams that appear mid-file (MPEG-TS) have no slot: not among the audio kept.
+        const int slot = packet.stream_index < static_cast<int>(slot_.size()) ? slot_[packet.stream_index] : -1;
         if (slot >= 0 && !streams_[slot].finished() && timestampOf(packet) != AV_NOPTS_VALUE) return true;
         av_packet_unref(&packet);
     }

@@ -21,7 +21,6 @@ namespace analogies {
 namespace fs = std::filesystem;
 namespace {
 
-IoError fileError(const std::string& path, const std::string& problem) { return IoError(path + ": " + problem); }
 
 int fourccFor(const std::string& path) {
     const std::string ext = lowerExtension(path);
@@ -69,7 +68,6 @@ Y4mHeader y4mHeaderFor(cv::Size size, double fps) {
     return header;
 }
 
-double mib(std::uintmax_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
 
 class ContainerSink : public FrameSink {
 public:
@@ -126,7 +124,9 @@ private:
     std::string addAudio(int frames) {
         std::error_code ec;
         constexpr std::uintmax_t kMarginBytes = 1u << 20;
-        const std::uintmax_t needed = fs::file_size(partial_, ec) + kMarginBytes, available = availableBytes(partial_);
+        const std::uintmax_t video_bytes = fs::file_size(partial_, ec);
+        if (ec) return fileError(path_, "the audio could not be added: " + ec.message()).what();
+        const std::uintmax_t needed = video_bytes + kMarginBytes, available = availableBytes(partial_);
         if (available < needed) {
             char problem[160];
             std::snprintf(problem, sizeof problem, "no room to add the audio (%.1f MiB left, %.1f MiB needed)",
@@ -161,7 +161,8 @@ public:
           writer_(fd_, path == "-" ? "stdout" : path, y4mHeaderFor(size, fps), std::move(stop)) {
         if (fd_ < 0) {
             const std::string reason = std::strerror(errno);
-            fs::remove(partial_);
+            std::error_code ec;
+            fs::remove(partial_, ec);
             throw fileError(path, "could not be created: " + reason);
         }
     }

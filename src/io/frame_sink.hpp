@@ -1,7 +1,8 @@
 // Where a VideoWriter's frames go: a container file through OpenCV's FFmpeg encoder, a y4m
-// stream (a .y4m file, or stdout for a pipe), or a numbered image sequence. Each writes under a
-// name of its own (a partial file or folder beside the output) until finish() puts the result
-// under the name asked for; one destroyed without finish() removes what it wrote.
+// stream (a .y4m file, or stdout for a pipe), or a numbered image sequence. Each file output is
+// written under a name of its own (a partial file or folder beside the output) until finish()
+// puts the result under the name asked for; one destroyed without finish() removes what it
+// wrote. Stdout has no partial name: what was sent stays sent.
 #pragma once
 #include <functional>
 #include <memory>

@@ -16,7 +16,6 @@ namespace analogies {
 namespace fs = std::filesystem;
 namespace {
 
-IoError fileError(const std::string& path, const std::string& problem) { return IoError(path + ": " + problem); }
 
 cv::Mat toBgr8(const cv::Mat& image) {
     cv::Mat eight = image;
@@ -67,6 +66,10 @@ void checkImageWritable(const std::string& path) {
     checkFolderWritable(path);
     checkPartialName(path);
 }
+
+IoError fileError(const std::string& path, const std::string& problem) { return IoError(path + ": " + problem); }
+
+double mib(std::uintmax_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
 
 std::string lowerExtension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();

@@ -25,6 +25,12 @@ void checkFolderWritable(const std::string& path);
 // The same, and the extension names an image format.
 void checkImageWritable(const std::string& path);
 
+// "PATH: problem", the one-line form of every error about a file.
+IoError fileError(const std::string& path, const std::string& problem);
+
+// Bytes as MiB, for messages.
+double mib(std::uintmax_t bytes);
+
 // The file name's extension in lower case, with its dot (".png"); empty where there is none.
 std::string lowerExtension(const std::string& path);
 

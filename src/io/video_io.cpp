@@ -20,14 +20,16 @@ namespace analogies {
 namespace fs = std::filesystem;
 namespace {
 
-IoError fileError(const std::string& path, const std::string& problem) { return IoError(path + ": " + problem); }
 
 // FFmpeg's own log lines ("moov atom not found") would follow our one-line errors and say
 // nothing that the error does not: OpenCV's FFmpeg backend logs only panics unless the user
 // sets OPENCV_FFMPEG_LOGLEVEL (read when the backend first opens a file).
-void quietFfmpeg() { setenv("OPENCV_FFMPEG_LOGLEVEL", "0", 0); }
+// Once, before the first file: setenv racing getenv on another thread is a data race.
+void quietFfmpeg() {
+    static const bool set = setenv("OPENCV_FFMPEG_LOGLEVEL", "0", 0) == 0;
+    (void)set;
+}
 
-double mib(std::uintmax_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
 
 // Frames of either codec that the encoder still holds (x264's lookahead, FFmpeg's I/O buffer)
 // and the container's index take far less than four raw frames and a MiB.

@@ -79,7 +79,7 @@ public:
     // Frames go to a hidden file (or folder, for a sequence) beside `path`, given its name by
     // close(): a run that fails never leaves a partial output under the final name. Containers
     // take even sides only. "-" streams y4m to stdout. Throws IoError, or DiskFullError where
-    // the device has less room than one frame's reserve.
+    // the device has less room than a reserve (1 MiB and four raw frames).
     // `stop` is asked while a stream's reader takes nothing: a stop request then ends the
     // write (StreamStopped) instead of waiting on a stalled downstream.
     VideoWriter(const std::string& path, cv::Size size, double fps, std::function<bool()> stop = {});

@@ -1,6 +1,8 @@
 #include "io/y4m.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <climits>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <poll.h>
@@ -17,8 +19,6 @@ constexpr size_t kMaxHeaderBytes = 4096;
 constexpr size_t kMaxFrameLineBytes = 1024;
 constexpr int kSilencePollMs = 200;  // how often a silent stream asks whether to stop
 constexpr int kMaxSide_px = 8192;    // a frame buffer of a header's size is made before any frame
-
-IoError streamError(const std::string& name, const std::string& problem) { return IoError(name + ": " + problem); }
 
 // BT.601 for 8-bit R'G'B' in BGR order, to and from Y'CrCb in studio range (Y 16-235, C
 // 16-240) or full range (0-255).
@@ -72,7 +72,7 @@ size_t Y4mHeader::frameBytes() const {
 Y4mHeader parseY4mHeader(const std::string& line, const std::string& name) {
     std::istringstream tokens(line);
     std::string token;
-    if (!(tokens >> token) || token != kMagic) throw streamError(name, "not a y4m stream (it does not start with YUV4MPEG2)");
+    if (!(tokens >> token) || token != kMagic) throw fileError(name, "not a y4m stream (it does not start with YUV4MPEG2)");
     Y4mHeader header;
     header.size = {0, 0};
     while (tokens >> token) {
@@ -86,19 +86,19 @@ Y4mHeader parseY4mHeader(const std::string& line, const std::string& name) {
                 side = 0;
             }
             if (side <= 0 || side > kMaxSide_px)
-                throw streamError(name, "y4m header: bad frame " + std::string(tag == 'W' ? "width" : "height") + " '" +
+                throw fileError(name, "y4m header: bad frame " + std::string(tag == 'W' ? "width" : "height") + " '" +
                                             value + "' (1-" + std::to_string(kMaxSide_px) + ")");
             (tag == 'W' ? header.size.width : header.size.height) = side;
         } else if (tag == 'F') {
             int num = 0, den = 0;
-            if (!parseRatio(value, num, den)) throw streamError(name, "y4m header: bad frame rate '" + value + "'");
+            if (!parseRatio(value, num, den)) throw fileError(name, "y4m header: bad frame rate '" + value + "'");
             if (num == 0 && den == 0) continue;  // "unknown": the default rate
-            if (num <= 0 || den <= 0) throw streamError(name, "y4m header: bad frame rate '" + value + "'");
+            if (num <= 0 || den <= 0) throw fileError(name, "y4m header: bad frame rate '" + value + "'");
             header.fps_num = num;
             header.fps_den = den;
         } else if (tag == 'I') {
             if (value != "p" && value != "?")
-                throw streamError(name, "an interlaced y4m stream (I" + value + "): deinterlace it first (ffmpeg -vf yadif)");
+                throw fileError(name, "an interlaced y4m stream (I" + value + "): deinterlace it first (ffmpeg -vf yadif)");
         } else if (token == "XCOLORRANGE=FULL") {
             header.full_range = true;
         } else if (tag == 'C') {
@@ -108,11 +108,11 @@ Y4mHeader parseY4mHeader(const std::string& line, const std::string& name) {
             else if (value == "444") header.chroma = Y4mChroma::C444;
             else if (value == "mono") header.chroma = Y4mChroma::Mono;
             else
-                throw streamError(name, "y4m colour space C" + value + " is not read (8-bit 420, 422, 444 or mono are: "
+                throw fileError(name, "y4m colour space C" + value + " is not read (8-bit 420, 422, 444 or mono are: "
                                         "ffmpeg -pix_fmt yuv420p)");
         }
     }
-    if (header.size.area() == 0) throw streamError(name, "y4m header gives no frame size (W and H)");
+    if (header.size.area() == 0) throw fileError(name, "y4m header gives no frame size (W and H)");
     return header;
 }
 
@@ -171,7 +171,7 @@ void bgrToY4m(const Y4mHeader& h, const cv::Mat& bgr, std::string& planes) {
 Y4mReader::Y4mReader(int fd, std::string name, std::function<bool()> stop)
     : fd_(fd), name_(std::move(name)), stop_(std::move(stop)) {
     std::string line;
-    if (!readLine(line, kMaxHeaderBytes, "the y4m header")) throw streamError(name_, "the stream is empty (no y4m header)");
+    if (!readLine(line, kMaxHeaderBytes, "the y4m header")) throw fileError(name_, "the stream is empty (no y4m header)");
     header_ = parseY4mHeader(line, name_);
     planes_.resize(header_.frameBytes());
 }
@@ -182,11 +182,11 @@ bool Y4mReader::fill() {
         if (stop_ && stop_()) return false;
         pollfd p{fd_, POLLIN, 0};
         const int ready = poll(&p, 1, kSilencePollMs);
-        if (ready < 0 && errno != EINTR) throw streamError(name_, std::string("cannot be read: ") + std::strerror(errno));
+        if (ready < 0 && errno != EINTR) throw fileError(name_, std::string("cannot be read: ") + std::strerror(errno));
         if (ready <= 0) continue;
         const ssize_t got = ::read(fd_, chunk, sizeof chunk);
         if (got < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-        if (got < 0) throw streamError(name_, std::string("cannot be read: ") + std::strerror(errno));
+        if (got < 0) throw fileError(name_, std::string("cannot be read: ") + std::strerror(errno));
         if (got == 0) return false;
         buffer_.erase(0, buffer_pos_);
         buffer_pos_ = 0;
@@ -203,10 +203,10 @@ bool Y4mReader::readLine(std::string& line, size_t max_bytes, const char* what) 
             buffer_pos_ = end + 1;
             return true;
         }
-        if (buffer_.size() - buffer_pos_ > max_bytes) throw streamError(name_, std::string(what) + " is not a y4m line");
+        if (buffer_.size() - buffer_pos_ > max_bytes) throw fileError(name_, std::string(what) + " is not a y4m line");
         const bool had_bytes = buffer_.size() > buffer_pos_;
         if (!fill()) {
-            if (had_bytes && !(stop_ && stop_())) throw streamError(name_, std::string("the stream ends inside ") + what);
+            if (had_bytes && !(stop_ && stop_())) throw fileError(name_, std::string("the stream ends inside ") + what);
             return false;
         }
     }
@@ -217,7 +217,7 @@ bool Y4mReader::readExactly(char* data, size_t bytes, const char* what) {
     while (done < bytes) {
         if (buffer_pos_ == buffer_.size() && !fill()) {
             if (stop_ && stop_()) return false;
-            throw streamError(name_, std::string("the stream ends inside ") + what + " (" + std::to_string(done) + " of " +
+            throw fileError(name_, std::string("the stream ends inside ") + what + " (" + std::to_string(done) + " of " +
                                          std::to_string(bytes) + " bytes)");
         }
         const size_t take = std::min(bytes - done, buffer_.size() - buffer_pos_);
@@ -233,7 +233,7 @@ bool Y4mReader::read(cv::Mat& frame) {
     const std::string what = "frame " + std::to_string(frames_ + 1) + " (after " + std::to_string(frames_) + " whole frames)";
     if (!readLine(line, kMaxFrameLineBytes, what.c_str())) return false;
     if (line.rfind("FRAME", 0) != 0 || (line.size() > 5 && line[5] != ' '))
-        throw streamError(name_, what + ": expected a FRAME line, found '" + line.substr(0, 16) + "'");
+        throw fileError(name_, what + ": expected a FRAME line, found '" + line.substr(0, 16) + "'");
     if (!readExactly(planes_.data(), planes_.size(), what.c_str())) return false;
     frame = y4mToBgr(header_, reinterpret_cast<const unsigned char*>(planes_.data()));
     ++frames_;
@@ -248,26 +248,28 @@ void Y4mWriter::writeAll(const char* data, size_t bytes) {
         pollfd p{fd_, POLLOUT, 0};
         const int ready = poll(&p, 1, kSilencePollMs);
         if (ready <= 0) {
-            if (ready < 0 && errno != EINTR) throw streamError(name_, std::string("could not be written: ") + std::strerror(errno));
+            if (ready < 0 && errno != EINTR) throw fileError(name_, std::string("could not be written: ") + std::strerror(errno));
             if (stop_ && stop_())
                 throw StreamStopped(name_ + ": stopped while its reader took nothing; frame " + std::to_string(frames_ + 1) +
                                     " is cut short");
             continue;
         }
-        const ssize_t put = ::write(fd_, data, bytes);
+        // POLLOUT on a pipe promises room for PIPE_BUF bytes: a write of no more cannot block.
+        const ssize_t put = ::write(fd_, data, std::min<size_t>(bytes, PIPE_BUF));
         if (put < 0 && (errno == EINTR || errno == EAGAIN)) continue;
         if (put < 0 && errno == EPIPE)
             throw BrokenPipeError(name_ + ": the reader closed the stream after " + std::to_string(frames_) + " frames");
-        if (put < 0) throw streamError(name_, std::string("could not be written: ") + std::strerror(errno));
+        if (put < 0) throw fileError(name_, std::string("could not be written: ") + std::strerror(errno));
         data += put;
         bytes -= static_cast<size_t>(put);
     }
 }
 
 void Y4mWriter::write(const cv::Mat& bgr) {
-    if (frames_ == 0) {
+    if (!header_written_) {
         const std::string header = formatY4mHeader(header_);
         writeAll(header.data(), header.size());
+        header_written_ = true;
     }
     bgrToY4m(header_, bgr, planes_);
     static const char kFrameLine[] = "FRAME\n";

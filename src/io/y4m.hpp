@@ -87,6 +87,7 @@ private:
     Y4mHeader header_;
     std::function<bool()> stop_;
     std::string planes_;
+    bool header_written_ = false;
     long frames_ = 0;
 };
 

@@ -30,7 +30,13 @@ LivePipeline::LivePipeline(const SourceSpec& source, cv::Mat a, cv::Mat a_prime,
       synthesizer_(std::make_unique<TemporalSynthesizer>(std::move(a), std::move(a_prime), params)), params_(params),
       size_(options.size), fps_(source_->fps()) {}
 
-LivePipeline::~LivePipeline() { stop(); }
+LivePipeline::~LivePipeline() {
+    try {
+        stop();
+    } catch (const std::exception&) {
+        // A recording that could not be finished: stop() called explicitly reports it.
+    }
+}
 
 void LivePipeline::start() {
     running_ = true;
@@ -262,6 +268,7 @@ void LivePipeline::startRecording(const std::string& path) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (recorder_) return;
     const cv::Size size = outputSize();
+    if (size.area() == 0) throw IoError(path + ": nothing to record yet (no frame synthesised)");
     recorder_ = std::make_shared<Recorder>(path, size, fps_);
 }
 

@@ -52,7 +52,7 @@ void Recorder::run() {
         } catch (const StreamStopped& e) {  // stop() while a pipe's reader took nothing
             fail(e.what());
             return;
-        } catch (const IoError& e) {  // the disk filled up, a sequence's frame could not be written
+        } catch (const std::exception& e) {  // the disk filled up, a sequence's frame could not be written
             fail(e.what());
             return;
         }

@@ -44,7 +44,7 @@ void VirtualCamera::run() {
     while (mailbox_.take(frame)) {
         try {
             if (!output_.write(frame, keep_waiting)) return;
-        } catch (const IoError& e) {
+        } catch (const std::exception& e) {  // a device gone, or a frame the writer cannot take
             std::lock_guard<std::mutex> lock(mutex_);
             failure_ = std::string(e.what()) + "; the virtual camera was stopped after " + std::to_string(written_) +
                        " frames";

@@ -133,11 +133,11 @@ TEST_F(StreamCommand, BadStreamsAndTwoStreamsToStdoutAreRefusedInOneLine) {
 
 TEST_F(StreamCommand, AStopRequestEndsARunWhoseReaderHasStalled) {
     // The reader takes nothing (sleep holds the FIFO open): SIGINT must not wait for it.
-    const test::Outcome r = runPipeline("mkfifo stalled; (sleep 30 < stalled &) ; (" + kExe +
+    const test::Outcome r = runPipeline("mkfifo stalled; sleep 30 < stalled & reader=$!; (" + kExe +
                                         " video --style oil -i in.y4m -o - > stalled 2>err.log & echo $! > pid); sleep 2; "
                                         "kill -INT $(cat pid); for i in $(seq 50); do kill -0 $(cat pid) 2>/dev/null || "
                                         "break; sleep 0.1; done; kill -0 $(cat pid) 2>/dev/null && echo STILL-RUNNING; "
-                                        "pkill -f 'sleep 30' ; true");
+                                        "kill $reader; true");
     EXPECT_EQ(r.output.find("STILL-RUNNING"), std::string::npos) << r.output << contents("err.log");
     EXPECT_NE(contents("err.log").find("stdout: stopped while its reader took nothing"), std::string::npos)
         << contents("err.log");
