@@ -6,7 +6,8 @@
 #      hour under ASan;
 #   3. Tsan (ThreadSanitizer): the pipeline's in-process thread tests and the engine's workers
 #      (on two std::threads: tests/support/thread_backend.hpp).
-# Each build keeps its own folder, so a second run rebuilds only what changed.
+# Each build keeps its own folder, so a second run rebuilds only what changed. ctest runs two
+# tests at a time: most of them wait on a child process, a pipe or a window, not on the CPU.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -16,15 +17,15 @@ stage() { printf '\n== %s\n' "$*"; }
 stage "Release: the whole suite"
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2
-ctest --test-dir build --output-on-failure
+ctest --test-dir build -j2 --output-on-failure
 
 stage "AddressSanitizer + UndefinedBehaviorSanitizer: all but the quality tests"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Asan
 cmake --build build-asan -j2
-ctest --test-dir build-asan --output-on-failure -LE quality
+ctest --test-dir build-asan -j2 --output-on-failure -LE quality
 
 stage "ThreadSanitizer: the live pipeline's threads"
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Tsan
 cmake --build build-tsan -j2 --target pipeline_tests
 TSAN_OPTIONS="suppressions=$PWD/tests/tsan.supp halt_on_error=1" \
-  ctest --test-dir build-tsan --output-on-failure -L pipeline -R '^(Mailbox|Pipeline|FrameSource|EngineThreads)'
+  ctest --test-dir build-tsan -j2 --output-on-failure -L pipeline -R '^(Mailbox|Pipeline|FrameSource|EngineThreads)'

@@ -132,13 +132,18 @@ TEST_F(StreamCommand, BadStreamsAndTwoStreamsToStdoutAreRefusedInOneLine) {
 }
 
 TEST_F(StreamCommand, AStopRequestEndsARunWhoseReaderHasStalled) {
-    // The reader takes nothing (sleep holds the FIFO open): SIGINT must not wait for it.
-    const test::Outcome r = runPipeline("mkfifo stalled; sleep 30 < stalled & reader=$!; (" + kExe +
-                                        " video --style oil -i in.y4m -o - > stalled 2>err.log & echo $! > pid); sleep 2; "
-                                        "kill -INT $(cat pid); for i in $(seq 50); do kill -0 $(cat pid) 2>/dev/null || "
-                                        "break; sleep 0.1; done; kill -0 $(cat pid) 2>/dev/null && echo STILL-RUNNING; "
-                                        "kill $reader; true");
-    EXPECT_EQ(r.output.find("STILL-RUNNING"), std::string::npos) << r.output << contents("err.log");
+    // The reader takes nothing (sleep holds the FIFO open). Once the writer waits in poll() on
+    // the full pipe (the input is a file: no other wait polls), SIGINT must end the run at once.
+    const test::Outcome r = runPipeline(
+        "mkfifo stalled; sleep 60 < stalled >/dev/null 2>&1 & reader=$!; " + kExe +
+        " video --style oil -i in.y4m -o - > stalled 2>err.log & pid=$!; (sleep 40; kill -9 $pid) >/dev/null 2>&1 & "
+        "watchdog=$!; for i in $(seq 300); do cat /proc/$pid/task/*/wchan 2>/dev/null | grep -q poll && break; "
+        "sleep 0.1; done; start=$(date +%s%N); kill -INT $pid; wait $pid; rc=$?; end=$(date +%s%N); "
+        "echo \"rc=$rc ms=$(( (end - start) / 1000000 ))\"; pkill -P $watchdog; kill $reader $watchdog; true");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.output, m, std::regex("rc=([0-9]+) ms=([0-9]+)"))) << r.output;
+    EXPECT_EQ(m[1].str(), "130") << contents("err.log");
+    EXPECT_LT(std::stoi(m[2]), 3000) << "ms from SIGINT to the end";
     EXPECT_NE(contents("err.log").find("stdout: stopped while its reader took nothing"), std::string::npos)
         << contents("err.log");
 }
