@@ -37,6 +37,7 @@ analogies_test(unit_tests
   unit/style_quality_test.cpp
   unit/y4m_test.cpp
   unit/virtual_camera_format_test.cpp
+  unit/camera_modes_test.cpp
 )
 target_link_libraries(unit_tests PRIVATE analogies_video)
 analogies_test(quality_tests

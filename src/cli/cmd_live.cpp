@@ -65,6 +65,18 @@ ProgressFields liveFields(const LiveStats& s, const FrameStats& frame) {
             {"full", number(frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame))}};
 }
 
+// --camera-size, --camera-fps, --camera-format; only with --camera.
+CameraRequest readCameraRequest(const ArgParser& parser) {
+    CameraRequest mode;
+    for (const char* option : {"--camera-size", "--camera-fps", "--camera-format"})
+        if (parser.has(option) && !parser.has("--camera"))
+            throw UsageError(std::string(option) + " sets how a camera captures: give --camera DEVICE too");
+    if (parser.has("--camera-size")) parseSize("--camera-size", parser.text("--camera-size"), mode.size.width, mode.size.height);
+    if (parser.has("--camera-fps")) mode.fps = parser.number("--camera-fps", 0.0, 1.0, 240.0);
+    if (parser.has("--camera-format")) mode.format = parser.choice("--camera-format", {"MJPG", "YUYV"});
+    return mode;
+}
+
 int runHeadless(LivePipeline& pipeline, double max_seconds, ProgressReport& report) {
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
@@ -106,7 +118,10 @@ int runLive(const std::vector<std::string>& args) {
     parser.option("-i", "CLIP", "a video file, replayed at its own frame rate (looping); - reads y4m from stdin, "
                                 "taking the newest frame as from a camera")
         .option("--camera", "DEVICE", "a camera by index (0) or device path (/dev/video2), through V4L2")
-        .flag("--list-cameras", "list the V4L2 cameras that open, and exit")
+        .option("--camera-size", "WxH", "capture the camera at this size (default: its own; see --list-cameras)")
+        .option("--camera-fps", "N", "capture the camera at this rate, 1-240")
+        .option("--camera-format", "MJPG|YUYV", "the camera's pixel format (MJPG takes 640x480 at 30 fps on USB 2)")
+        .flag("--list-cameras", "list the V4L2 cameras that open with the modes each lists, and exit")
         .flag("--no-loop", "stop at the end of the file instead of starting again");
     addStyleOptions(parser);
     parser.option("--size", "WxH", "working size (default 320x240; for -i -, the stream's)")
@@ -150,6 +165,7 @@ int runLive(const std::vector<std::string>& args) {
                              ", or its device path (/dev/video2), got '" + c + "' (see --list-cameras)");
         camera_path = index ? "/dev/video" + std::to_string(std::stoi(c)) : c;
     }
+    spec.camera_mode = readCameraRequest(parser);
     const std::string virtual_camera = parser.text("--virtual-camera");
     if (parser.has("--virtual-camera") && virtual_camera.empty())
         throw UsageError("--virtual-camera takes a device path (/dev/video10: see README), got ''");

@@ -14,11 +14,12 @@ using Clock = std::chrono::steady_clock;
 
 class CameraSource : public FrameSource {
 public:
-    explicit CameraSource(const std::string& device) : device_(device) {
+    CameraSource(const std::string& device, const CameraRequest& mode) : device_(device) {
         const bool index = !device.empty() && std::all_of(device.begin(), device.end(), ::isdigit);
         const bool opened = index ? capture_.open(std::stoi(device), cv::CAP_V4L2) : capture_.open(device, cv::CAP_V4L2);
         if (!opened || !capture_.isOpened())
             throw IoError("camera " + device + ": not found, busy, or not a V4L2 capture device (see --list-cameras)");
+        if (mode.any()) choose(mode);
     }
     bool read(cv::Mat& frame) override { return capture_.read(frame) && !frame.empty(); }
     double fps() const override {
@@ -31,6 +32,23 @@ public:
     std::string describe() const override { return "camera " + device_; }
 
 private:
+    // V4L2 takes the format first, then the size, then the rate; a camera that cannot give what
+    // was asked picks something else, which is said rather than used.
+    void choose(const CameraRequest& mode) {
+        const std::string& f = mode.format;
+        if (!f.empty()) capture_.set(cv::CAP_PROP_FOURCC, cv::VideoWriter::fourcc(f[0], f[1], f[2], f[3]));
+        if (mode.size.area() > 0) {
+            capture_.set(cv::CAP_PROP_FRAME_WIDTH, mode.size.width);
+            capture_.set(cv::CAP_PROP_FRAME_HEIGHT, mode.size.height);
+        }
+        if (mode.fps > 0.0) capture_.set(cv::CAP_PROP_FPS, mode.fps);
+        const int fourcc = static_cast<int>(capture_.get(cv::CAP_PROP_FOURCC));
+        std::string format;
+        for (int i = 0; i < 4; ++i) format += static_cast<char>((fourcc >> (8 * i)) & 0xff);
+        const std::string mismatch = cameraModeMismatch(device_, mode, frameSize(), capture_.get(cv::CAP_PROP_FPS), format);
+        if (!mismatch.empty()) throw IoError(mismatch);
+    }
+
     std::string device_;
     mutable cv::VideoCapture capture_;
 };
@@ -81,7 +99,7 @@ private:
 }  // namespace
 
 std::unique_ptr<FrameSource> openSource(const SourceSpec& spec) {
-    if (!spec.camera.empty()) return std::make_unique<CameraSource>(spec.camera);
+    if (!spec.camera.empty()) return std::make_unique<CameraSource>(spec.camera, spec.camera_mode);
     return std::make_unique<FileSource>(spec);
 }
 
@@ -97,6 +115,8 @@ std::vector<std::string> listCameras() {
         if (!capture.isOpened()) continue;
         found.push_back(device + ": " + std::to_string(static_cast<int>(capture.get(cv::CAP_PROP_FRAME_WIDTH))) + "x" +
                         std::to_string(static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT))));
+        capture.release();
+        for (const std::string& mode : describeCameraModes(listCameraModes(device))) found.push_back("  " + mode);
     }
     return found;
 }

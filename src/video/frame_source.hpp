@@ -10,11 +10,13 @@
 #include <vector>
 
 #include "io/video_io.hpp"
+#include "video/camera_modes.hpp"
 
 namespace analogies {
 
 struct SourceSpec {
     std::string camera;  // an index ("0") or a device path ("/dev/video2"); empty for a file
+    CameraRequest camera_mode;  // cameras: the size, rate and format to capture at (empty: its own)
     std::string file;    // a video file, an image-sequence pattern, or "-": y4m from stdin
     bool loop = true;    // files: start again at the end
     bool paced = true;   // files: deliver at the file's frame rate (false: as fast as read)
@@ -35,7 +37,8 @@ public:
 // Throws IoError with a one-line message (missing or busy camera, unreadable file).
 std::unique_ptr<FrameSource> openSource(const SourceSpec& spec);
 
-// The V4L2 devices that open, as "path: WIDTHxHEIGHT".
+// The V4L2 devices that open, as "path: WIDTHxHEIGHT" (what it gives by default), each followed by
+// the modes it lists ("  YUYV 640x480 at 30, 15 fps").
 std::vector<std::string> listCameras();
 
 }  // namespace analogies

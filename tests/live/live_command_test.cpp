@@ -104,5 +104,22 @@ TEST_F(LiveCommand, ASourceThatVanishesEndsTheRunWithAPlayableRecording) {
     EXPECT_TRUE(partialFiles().empty());
 }
 
+// The camera's capture mode is checked before any camera is opened (none here: bad usage only).
+TEST_F(LiveCommand, CameraModeOptionsAreCheckedAndNeedACamera) {
+    const struct {
+        std::string args, message;
+    } cases[] = {
+        {"--camera-size 640x480", "--camera-size sets how a camera captures: give --camera DEVICE too"},
+        {"--camera 0 --camera-format H264", "--camera-format must be one of MJPG|YUYV, got 'H264'"},
+        {"--camera 0 --camera-fps 500", "--camera-fps must be a number in [1, 240], got '500'"},
+        {"--camera 0 --camera-size 640", "--camera-size"},
+    };
+    for (const auto& c : cases) {
+        const test::Outcome r = test::runCli("live --headless " + c.args);
+        EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << ": " << r.output;
+    }
+}
+
 }  // namespace
 }  // namespace analogies
