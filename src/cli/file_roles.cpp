@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli/args.hpp"
 #include "io/image_io.hpp"
@@ -61,6 +62,10 @@ void checkDeviceThere(const std::string& path) {
     const fs::file_status status = fs::status(path, ec);
     if (!fs::exists(status)) throw IoError(path + ": no such device or file (is v4l2loopback loaded? see README)");
     if (fs::is_directory(status)) throw IoError(path + ": is a folder, not a device");
+    struct stat target {}, out {};
+    if (stat(path.c_str(), &target) == 0 && fstat(STDOUT_FILENO, &out) == 0 && target.st_dev == out.st_dev &&
+        target.st_ino == out.st_ino)
+        throw IoError(path + ": is this run's stdout, which its messages share; for frames on stdout, -o - (y4m)");
 }
 
 }  // namespace

@@ -38,7 +38,9 @@ std::string styleDir(const std::string& name_or_path) {
     std::sort(names.begin(), names.end());
     std::string known;
     for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
-    throw UsageError("unknown style '" + name_or_path + "' (bundled: " + (known.empty() ? "none found" : known) +
+    const char* source = std::getenv("ANALOGIES_STYLES") && *std::getenv("ANALOGIES_STYLES") ? ", from ANALOGIES_STYLES" : "";
+    throw UsageError("unknown style '" + name_or_path + "' (bundled in " + stylesRoot() + source + ": " +
+                     (known.empty() ? (ec ? "cannot be read: " + ec.message() : std::string("none")) : known) +
                      "; or give a style folder's path)");
 }
 

@@ -113,7 +113,7 @@ TEST_F(ImageCommand, UnwritableOutputIsRefusedBeforeWork) {
 TEST_F(ImageCommand, UnknownBundledStyleListsTheKnownOnes) {
     const Outcome r = runCli("image --style nosuch --b " + path("b.png") + " -o " + path("out.png"));
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.output.find("unknown style 'nosuch' (bundled: "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("unknown style 'nosuch' (bundled in "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("oil"), std::string::npos) << r.output;
 }
 

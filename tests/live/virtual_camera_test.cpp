@@ -74,6 +74,7 @@ TEST_F(VirtualCameraCommand, BadTargetsAreOneLineErrors) {
         {path("none"), path("none") + ": no such device or file (is v4l2loopback loaded? see README)", 2},
         {dir_.string(), dir_.string() + ": is a folder, not a device", 2},
         {path("out.mkv"), "is the same file as", 2},
+        {"/dev/stdout", "/dev/stdout: is this run's stdout, which its messages share", 2},
         {"/dev/null", "/dev/null: not a V4L2 output device (is v4l2loopback loaded? see README)", 1},
         {path("fifo"), path("fifo") + ": a FIFO with no reader (start the reader first)", 1},
     };
