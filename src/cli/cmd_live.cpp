@@ -129,7 +129,7 @@ int runLive(const std::vector<std::string>& args) {
                                    "out/%05d.png, or - for y4m to stdout)")
         .option("-o", "OUT", "the same as --record (- writes y4m to stdout; the figures then go to stderr)")
         .option("--virtual-camera", "DEVICE",
-                "send the stylized frames to a v4l2loopback device (/dev/video10), a FIFO or a file, as YUYV")
+                "send the stylized frames to a v4l2loopback device (/dev/video10), or a FIFO or file that exists, as YUYV")
         .flag("--headless", "no window: print the figures once a second")
         .option("--frames", "N", "stop after N synthesised frames")
         .option("--seconds", "S", "stop after S seconds")
