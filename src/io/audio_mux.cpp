@@ -46,6 +46,8 @@ bool anyAudio(const AVFormatContext& file) {
     return false;
 }
 
+constexpr double kAviOffsetNoted_s = 0.02;  // below a frame at 50 fps: not heard as out of sync
+
 // The start of the file's first video stream (the one OpenCV decodes), in seconds.
 double videoStartS(const AVFormatContext& file) {
     for (unsigned i = 0; i < file.nb_streams; ++i) {
@@ -120,6 +122,14 @@ Mux::Mux(AVFormatContext& source, const std::string& source_path, const std::str
 
 void Mux::addAudio(int index, Copying copying) {
     const AVStream& source = *source_.streams[index];
+    // AVI has no start offset: audio that starts after the picture is heard from its start.
+    const double late_s = source.start_time == AV_NOPTS_VALUE ? 0.0 : source.start_time * av_q2d(source.time_base) - video_start_s_;
+    if (std::string(out_->oformat->name) == "avi" && late_s > kAviOffsetNoted_s) {
+        char note[160];
+        std::snprintf(note, sizeof note, ": audio stream %d starts %.2f s after the picture and AVI holds no start offset: "
+                                         "it plays %.2f s early (.mkv or .mp4 keep it in sync)", index, late_s, late_s);
+        notes_.push_back(source_path_ + note);
+    }
     const AVCodecID codec = targetCodec(source.codecpar->codec_id, *out_->oformat, copying);
     AudioStream audio{&source, nullptr, nullptr};
     if (codec != AV_CODEC_ID_NONE) {

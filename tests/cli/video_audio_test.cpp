@@ -2,6 +2,8 @@
 // copied where the output's container holds the codec, encoded again where it does not.
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include <filesystem>
 #include <fstream>
 
@@ -92,6 +94,21 @@ TEST_F(VideoAudio, EveryStreamOfAudioLongerThanTheVideoIsCutToIt) {
     const test::Outcome avi = test::runCli("video --style oil -i " + input + " -o " + path("out.avi"));
     ASSERT_EQ(avi.exit_code, 0) << avi.output;
     EXPECT_NEAR(test::expectAudioInSync(path("out.avi"), {"aac", "pcm_s16le", "flac"}), 1.0, 0.1);
+}
+
+// AVI holds no start offset: audio that starts a second after the picture is kept and said to
+// play early there; .mkv keeps the offset and says nothing.
+TEST_F(VideoAudio, LateAudioInAnAviIsSaidToPlayEarly) {
+    make("late.mp4", "-f lavfi -i testsrc=size=64x48:rate=25:duration=2 -itsoffset 1 -f lavfi -i sine=duration=1",
+         "-map 0:v -map 1:a -c:v libx264 -c:a aac");
+    const test::Outcome avi = test::runCli("video --style oil -i " + path("late.mp4") + " -o " + path("late.avi"));
+    ASSERT_EQ(avi.exit_code, 0) << avi.output;
+    EXPECT_TRUE(std::regex_search(avi.output, std::regex("late\\.mp4: audio stream 1 starts 0\\.9[0-9] s after the picture "
+                                                         "and AVI holds no start offset")))
+        << avi.output;
+    const test::Outcome mkv = test::runCli("video --style oil -i " + path("late.mp4") + " -o " + path("late.mkv"));
+    ASSERT_EQ(mkv.exit_code, 0) << mkv.output;
+    EXPECT_EQ(mkv.output.find("start offset"), std::string::npos) << mkv.output;
 }
 
 TEST_F(VideoAudio, AY4mHasNoAudioAndNothingIsSaid) {
