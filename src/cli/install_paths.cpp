@@ -20,9 +20,11 @@ fs::path executable() {
 // The folder above the executable's: PREFIX of PREFIX/bin/analogies, or CHECKOUT of CHECKOUT/build/analogies.
 fs::path aboveExecutable() { return executable().parent_path().parent_path(); }
 
+// styles/ marks it: every command but the window's needs only that, and the window names a
+// missing shader itself.
 bool holdsData(const fs::path& dir) {
     std::error_code ec;
-    return fs::is_directory(dir / "styles", ec) && fs::is_directory(dir / "shaders", ec);
+    return fs::is_directory(dir / "styles", ec);
 }
 
 }  // namespace
@@ -31,7 +33,7 @@ std::string dataRoot() {
     const fs::path above = aboveExecutable(), installed = above / "share/analogies";
     for (const fs::path& dir : {installed, above})
         if (holdsData(dir)) return dir.string();
-    throw IoError("no data folder (styles/ and shaders/) for " + executable().string() + ": looked in " +
+    throw IoError("no data folder (with styles/) for " + executable().string() + ": looked in " +
                   installed.string() + " and " + above.string());
 }
 

@@ -8,7 +8,7 @@ namespace analogies::cli {
 
 // The folder that holds styles/, shaders/ and recordings/: ../share/analogies from the
 // executable's folder, else that folder's parent (a checkout). Throws IoError naming both where
-// neither holds styles/ and shaders/.
+// neither holds styles/.
 std::string dataRoot();
 
 // The bundled styles' folder: $ANALOGIES_STYLES, or dataRoot()'s styles/.
