@@ -37,8 +37,7 @@ int runLabels(const std::vector<std::string>& args) {
         .output("-o", output, still ? OutputKind::Image : OutputKind::Video)
         .output("--progress", progressFile(parser), OutputKind::Stream)
         .check();
-    std::string extension = std::filesystem::path(output).extension().string();
-    for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string extension = lowerExtension(output);
     for (const char* lossy : {".mp4", ".jpg", ".jpeg", ".webp"})
         if (extension == lossy)
             throw UsageError(output + ": a lossy format blurs a label map's greys into new ones; use .mkv, .avi or .png");
