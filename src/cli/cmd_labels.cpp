@@ -1,7 +1,6 @@
 // analogies labels: a video (or an image) as a label map, for texture by numbers.
 #include <climits>
 #include <cstdio>
-#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli/commands.hpp"
