@@ -6,7 +6,10 @@ add_library(analogies_engine STATIC
   features.cpp
   pca.cpp
   ann_index.cpp
+  content_hash.cpp
+  model_stream.cpp
   style_model.cpp
+  style_model_store.cpp
   best_match.cpp
   image_analogy.cpp
   motion.cpp

@@ -146,6 +146,7 @@ struct AnnIndex::Impl {
     std::vector<int> position;     // row -> position
     cv::Mat blocks;                // each leaf's points: a row of dims Lanes per eight points
 
+    Impl() = default;
     Impl(const cv::Mat& source, float eps, int leaves)
         : size(source.rows), dims(source.cols), eps_factor(1.0f + eps),
           max_leaves(leaves > 0 ? leaves : std::numeric_limits<int>::max()) {
@@ -163,8 +164,7 @@ struct AnnIndex::Impl {
         low = std::move(capture.low);
         high = std::move(capture.high);
         permutation = *capture.permutation;
-        position.resize(size);
-        for (int k = 0; k < size; ++k) position[permutation[k]] = k;
+        fillPositions();
         int rows = 0;
         for (TreeNode& n : nodes)
             if (n.child1 < 0) {
@@ -179,6 +179,36 @@ struct AnnIndex::Impl {
                 float* block = blocks.ptr<float>(n.block + k / kLanes);
                 for (int i = 0; i < dims; ++i) block[i * kLanes + k % kLanes] = point[i];
             }
+    }
+
+    // position from permutation; false where permutation is not one.
+    bool fillPositions() {
+        position.assign(size, -1);
+        for (int k = 0; k < size; ++k) {
+            const int row = permutation[k];
+            if (row < 0 || row >= size || position[row] >= 0) return false;
+            position[row] = k;
+        }
+        return true;
+    }
+
+    // Whether a tree read back is one the walks can follow: children after their parent, ranges
+    // inside the permutation, leaves' blocks inside the block matrix.
+    bool wellFormed() const {
+        const int count = static_cast<int>(nodes.size());
+        if (count == 0 || nodes[0].begin != 0 || nodes[0].end != size) return false;
+        for (int id = 0; id < count; ++id) {
+            const TreeNode& n = nodes[id];
+            if (n.begin < 0 || n.begin > n.end || n.end > size) return false;
+            if (n.child1 < 0) {
+                const int rows = (n.end - n.begin + kLanes - 1) / kLanes;
+                if (n.child2 >= 0 || n.block < 0 || n.block > blocks.rows - rows) return false;
+            } else if (n.child1 <= id || n.child2 <= id || n.child1 >= count || n.child2 >= count ||
+                       n.divfeat < 0 || n.divfeat >= dims) {
+                return false;
+            }
+        }
+        return true;
     }
 
     // The distance from `query` to the root's cell, per axis into `axis`, as FLANN's
@@ -280,6 +310,41 @@ int AnnIndex::nearestInSubtree(const float* query, int point, int min_size, floa
     NearestResult result(bound, impl_->max_leaves);
     if (distance * impl_->eps_factor <= bound) impl_->searchNode(node, query, distance, axis, result);
     return result.index();
+}
+
+void AnnIndex::write(ModelSink& sink) const {
+    const Impl& i = *impl_;
+    writeValue<int32_t>(sink, i.size);
+    writeValue<int32_t>(sink, i.dims);
+    writeValue(sink, i.eps_factor);
+    writeValue<int32_t>(sink, i.max_leaves);
+    writeVector(sink, i.low);
+    writeVector(sink, i.high);
+    writeVector(sink, i.nodes);
+    writeVector(sink, i.permutation);
+    writeMat(sink, i.blocks);
+}
+
+AnnIndex AnnIndex::read(ModelSource& source) {
+    auto i = std::make_unique<Impl>();
+    i->size = readValue<int32_t>(source);
+    i->dims = readValue<int32_t>(source);
+    i->eps_factor = readValue<float>(source);
+    i->max_leaves = readValue<int32_t>(source);
+    i->low = readVector<float>(source);
+    i->high = readVector<float>(source);
+    i->nodes = readVector<TreeNode>(source);
+    i->permutation = readVector<int>(source);
+    i->blocks = readMat(source);
+    const bool header_ok = i->size > 0 && i->dims > 0 && i->dims <= kMaxDims && i->eps_factor >= 1.0f &&
+                           i->max_leaves > 0 && static_cast<int>(i->low.size()) == i->dims &&
+                           static_cast<int>(i->high.size()) == i->dims &&
+                           static_cast<int>(i->permutation.size()) == i->size && i->blocks.type() == CV_32F &&
+                           i->blocks.cols == i->dims * kLanes;
+    if (!header_ok || !i->fillPositions() || !i->wellFormed()) throw ModelFormatError("not a well-formed ANN index");
+    AnnIndex index;
+    index.impl_ = std::move(i);
+    return index;
 }
 
 std::vector<int> AnnIndex::subtreeMembers(int point, int min_size) const {

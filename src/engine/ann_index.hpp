@@ -8,6 +8,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "engine/model_stream.hpp"
+
 namespace analogies {
 
 class AnnIndex {
@@ -37,7 +39,13 @@ public:
     // The rows of the points in that subtree (for tests and statistics).
     std::vector<int> subtreeMembers(int point, int min_size) const;
 
+    // The index as bytes and back, the same tree point for point. read throws ModelFormatError
+    // where the bytes cannot be an index.
+    void write(ModelSink& sink) const;
+    static AnnIndex read(ModelSource& source);
+
 private:
+    AnnIndex() = default;
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

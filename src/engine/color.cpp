@@ -34,10 +34,14 @@ LumaStats measureLuma(const cv::Mat& y) {
     return {mean[0], stddev[0]};
 }
 
-cv::Mat remapLuma(const cv::Mat& y, const LumaStats& from, const LumaStats& to) {
-    const double gain = from.stddev > 1e-6 ? to.stddev / from.stddev : 1.0;
+LumaMap LumaMap::between(const LumaStats& from, const LumaStats& to) {
+    const double gain = from.stddev > 1e-6 && to.stddev > 1e-6 ? to.stddev / from.stddev : 1.0;
+    return {gain, to.mean - gain * from.mean};
+}
+
+cv::Mat LumaMap::apply(const cv::Mat& y) const {
     cv::Mat out;
-    y.convertTo(out, CV_32F, gain, to.mean - gain * from.mean);
+    y.convertTo(out, CV_32F, gain, offset);
     return out;
 }
 

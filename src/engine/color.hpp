@@ -16,7 +16,17 @@ struct LumaStats {
 
 LumaStats measureLuma(const cv::Mat& y);
 
-// Y <- (sigma_to / sigma_from) (Y - mu_from) + mu_to
-cv::Mat remapLuma(const cv::Mat& y, const LumaStats& from, const LumaStats& to);
+// Y <- gain Y + offset, with gain = sigma_to / sigma_from and offset = mu_to - gain mu_from (gain 1
+// where either sigma is near 0: a flat image is shifted, not collapsed or blown up), and back.
+struct LumaMap {
+    double gain = 1.0, offset = 0.0;
+    static LumaMap between(const LumaStats& from, const LumaStats& to);
+    LumaMap inverse() const { return {1.0 / gain, -offset / gain}; }
+    cv::Mat apply(const cv::Mat& y) const;  // CV_32F out
+};
+
+inline cv::Mat remapLuma(const cv::Mat& y, const LumaStats& from, const LumaStats& to) {
+    return LumaMap::between(from, to).apply(y);
+}
 
 }  // namespace analogies

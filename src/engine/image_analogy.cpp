@@ -52,13 +52,13 @@ cv::Mat targetLuminance(const cv::Mat& b_bgr) {
 // A still is synthesised as a clip's first frame, which prepares the example pair for it and
 // synthesises the coarse levels while the finest level's index is still being built.
 AnalogyResult synthesizeImage(const cv::Mat& a, const cv::Mat& a_prime, const cv::Mat& b,
-                              const AnalogyParams& params) {
+                              const AnalogyParams& params, StyleModelStore* store) {
     TemporalParams still;
     still.analogy = params;
-    TemporalSynthesizer synthesizer(a, a_prime, still);
+    TemporalSynthesizer synthesizer(a, a_prime, still, store);
     FrameResult frame = synthesizer.process(b);
-    return {frame.output, frame.source_map,
-            {frame.stats.build_ms, frame.stats.synthesis_ms, frame.stats.total_ms, frame.stats.levels}};
+    const FrameStats& s = frame.stats;
+    return {frame.output, frame.source_map, {s.build_ms, s.model_loaded, s.synthesis_ms, s.total_ms, s.levels}};
 }
 
 }  // namespace analogies

@@ -17,12 +17,32 @@ PcaProjection::PcaProjection(const cv::Mat& samples, int dims) {
     const cv::PCA pca(samples, cv::noArray(), cv::PCA::DATA_AS_ROW, std::min(dims, samples.cols));
     pca.mean.convertTo(mean_, CV_32F);
     pca.eigenvectors.convertTo(basis_, CV_32F);
+    layOutColumns();
+}
+
+void PcaProjection::layOutColumns() {
     // create + setTo, not Mat::zeros: a MatExpr goes through a singleton that OpenCV makes on
     // first use, and pyramid levels are fitted side by side (ThreadSanitizer cannot see the
     // uninstrumented library's guard, and reports the race).
     columns_.create(basis_.cols, (basis_.rows + kLanes - 1) / kLanes * kLanes, CV_32F);
     columns_.setTo(0);
     cv::Mat(basis_.t()).copyTo(columns_.colRange(0, basis_.rows));
+}
+
+void PcaProjection::write(ModelSink& sink) const {
+    writeMat(sink, mean_);
+    writeMat(sink, basis_);
+}
+
+PcaProjection PcaProjection::read(ModelSource& source) {
+    PcaProjection pca;
+    pca.mean_ = readMat(source);
+    pca.basis_ = readMat(source);
+    if (pca.mean_.type() != CV_32F || pca.basis_.type() != CV_32F || pca.mean_.rows != 1 || pca.basis_.rows < 1 ||
+        pca.mean_.cols != pca.basis_.cols)
+        throw ModelFormatError("not a well-formed PCA projection");
+    pca.layOutColumns();
+    return pca;
 }
 
 // Eight components at a time, each summed over the input dimensions in order as a plain dot

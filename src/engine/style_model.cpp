@@ -1,14 +1,11 @@
 #include "engine/style_model.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 
 #include "engine/huge_pages.hpp"
-#include "engine/pyramid.hpp"
-#include "engine/timing.hpp"
 
 namespace analogies {
 namespace {
@@ -65,10 +62,8 @@ cv::Size workingSizeFor(cv::Size example_size, cv::Size target_size, float examp
             std::max(1, static_cast<int>(std::lround(example_size.height * f)))};
 }
 
-StyleModel::StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target_size,
-                       const LumaStats& target_luma, const AnalogyParams& params,
-                       const std::function<void(const StyleModel&)>& with_coarse_levels) {
-    const auto start = Clock::now();
+StyleModel::StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target_size, const AnalogyParams& params)
+    : params_(params) {
     CV_Assert(a.type() == CV_8UC3 && a_prime.type() == CV_8UC3);
     if (a.size() != a_prime.size())
         throw InputError(InputError::Subject::Example, "A is " + sizeText(a.size()) + " but A' is " + sizeText(a_prime.size()) +
@@ -84,41 +79,82 @@ StyleModel::StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target
     requireFits(InputError::Subject::Example, working, levels);
     a_prime_bgr_ = ap_work;
 
-    cv::Mat a_y = luminance(a_work), ap_y = luminance(ap_work);
-    if (params.remap_luminance) {
-        const LumaStats a_stats = measureLuma(a_y);
-        a_y = remapLuma(a_y, a_stats, target_luma);
-        ap_y = remapLuma(ap_y, a_stats, target_luma);
-    }
-    const Pyramid a_pyr = gaussianPyramid(a_y, levels), ap_pyr = gaussianPyramid(ap_y, levels);
+    const cv::Mat a_y = luminance(a_work);
+    example_luma_ = measureLuma(a_y);
+    addLevels(gaussianPyramid(a_y, levels), gaussianPyramid(luminance(ap_work), levels));
+}
 
+void StyleModel::addLevels(const Pyramid& a_pyramid, const Pyramid& ap_pyramid) {
+    const int levels = static_cast<int>(a_pyramid.size());
     levels_.reserve(levels);
     for (int i = 0; i < levels; ++i) {
-        LevelPlanes planes{a_pyr[i], ap_pyr[i], {}, {}};
+        LevelPlanes planes{a_pyramid[i], ap_pyramid[i], {}, {}};
         if (i > 0) {
-            planes.coarse_unfiltered = a_pyr[i - 1];
-            planes.coarse_filtered = ap_pyr[i - 1];
+            planes.coarse_unfiltered = a_pyramid[i - 1];
+            planes.coarse_filtered = ap_pyramid[i - 1];
         }
         levels_.push_back({planes, FeatureLayout(i > 0), {}, {}});
     }
-    // The levels are independent, so they are built side by side, the finest (three quarters of
-    // the work) first; the loops inside each build then run on its one thread. Once every
-    // coarser level is ready, `with_coarse_levels` runs beside the finest level's build.
-    std::atomic<int> coarse_left{levels - 1};
-    cv::parallel_for_(cv::Range(0, levels), [&](const cv::Range& range) {
-        for (int k = range.start; k < range.end; ++k) {
-            const int i = levels - 1 - k;
-            SourceLevel& level = levels_[i];
-            const int pixels = level.width() * level.height();
-            level.pca = PcaProjection(level.layout.gatherAll(level.planes, PcaProjection::fitStep(pixels)),
-                                      params.pca_dims);
-            level.index = std::make_unique<AnnIndex>(projectedSourceVectors(level), params.ann_eps,
-                                                      params.ann_leaves);
-            if (i < levels - 1 && coarse_left.fetch_sub(1, std::memory_order_acq_rel) == 1 && with_coarse_levels)
-                with_coarse_levels(*this);
-        }
-    }, levels);
-    build_ms_ = msSince(start);
+}
+
+void StyleModel::indexLevel(int index) {
+    SourceLevel& level = levels_[index];
+    const int pixels = level.width() * level.height();
+    level.pca = PcaProjection(level.layout.gatherAll(level.planes, PcaProjection::fitStep(pixels)), params_.pca_dims);
+    level.index = std::make_unique<AnnIndex>(projectedSourceVectors(level), params_.ann_eps, params_.ann_leaves);
+}
+
+void StyleModel::indexAllLevels() {
+    cv::parallel_for_(cv::Range(0, levels()), [&](const cv::Range& range) {
+        for (int k = range.start; k < range.end; ++k) indexLevel(levels() - 1 - k);
+    }, levels());
+}
+
+// The planes of every level (the coarser pair of a level is the level before it), then each
+// level's PCA and index.
+void StyleModel::write(ModelSink& sink) const {
+    writeValue<int32_t>(sink, levels());
+    for (const SourceLevel& level : levels_) {
+        CV_Assert(level.index);
+        writeMat(sink, level.planes.unfiltered);
+        writeMat(sink, level.planes.filtered);
+    }
+    for (const SourceLevel& level : levels_) {
+        level.pca.write(sink);
+        level.index->write(sink);
+    }
+    writeMat(sink, a_prime_bgr_);
+    writeValue(sink, example_luma_);
+    writeValue(sink, params_);
+}
+
+StyleModel StyleModel::read(ModelSource& source) {
+    StyleModel model;
+    const auto levels = readValue<int32_t>(source);
+    if (levels < 1 || levels > kMaxLevels) throw ModelFormatError("a model of " + std::to_string(levels) + " levels");
+    Pyramid a_pyramid, ap_pyramid;
+    for (int i = 0; i < levels; ++i) {
+        a_pyramid.push_back(readMat(source));
+        ap_pyramid.push_back(readMat(source));
+        const cv::Mat& a = a_pyramid.back();
+        if (a.type() != CV_32F || a.empty() || ap_pyramid.back().size() != a.size() || ap_pyramid.back().type() != CV_32F ||
+            (i > 0 && levelSize(a.size(), 2, 1) != a_pyramid[i - 1].size()))
+            throw ModelFormatError("not a pyramid of luminance planes");
+    }
+    model.addLevels(a_pyramid, ap_pyramid);
+    for (SourceLevel& level : model.levels_) {
+        level.pca = PcaProjection::read(source);
+        level.index = std::make_unique<AnnIndex>(AnnIndex::read(source));
+        if (level.pca.inputDims() != level.layout.dims() || level.index->dims() != level.pca.outputDims() ||
+            level.index->size() != level.width() * level.height())
+            throw ModelFormatError("a level whose PCA or index does not fit its planes");
+    }
+    model.a_prime_bgr_ = readMat(source);
+    model.example_luma_ = readValue<LumaStats>(source);
+    model.params_ = readValue<AnalogyParams>(source);
+    if (model.a_prime_bgr_.type() != CV_8UC3 || model.a_prime_bgr_.size() != model.finest().planes.unfiltered.size())
+        throw ModelFormatError("A' in colour does not fit the finest level");
+    return model;
 }
 
 }  // namespace analogies

@@ -1,8 +1,5 @@
-// The example pair A : A' made ready for matching one target: scaled to its working size,
-// luminance-remapped to the target's statistics, and per level the PCA of its source vectors and
-// the ANN index over them. Built once per target (per shot for video) and read-only afterwards.
+// The example pair A : A' prepared for matching (StyleModel), and the errors of inputs that cannot be.
 #pragma once
-#include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <stdexcept>
@@ -13,7 +10,9 @@
 #include "engine/color.hpp"
 #include "engine/features.hpp"
 #include "engine/params.hpp"
+#include "engine/model_stream.hpp"
 #include "engine/pca.hpp"
+#include "engine/pyramid.hpp"
 
 namespace analogies {
 
@@ -44,28 +43,45 @@ struct SourceLevel {
     }
 };
 
+// The example pair A : A' made ready for matching targets of one size: scaled to its working
+// size, and per level its luminance planes, the PCA of its source vectors and the ANN index over
+// them. It does not depend on a target's content: the luminance remap of Hertzmann et al. 2001
+// (3.4) maps the target onto A's statistics (exampleLuma), not A onto the target's, which matches
+// the same pixels (the remap is affine, and distances scale alike), so one model serves every
+// shot and can be kept on disk.
+//
+// It is prepared in two steps: the constructor scales the pair and builds its pyramids; then
+// indexLevel, once per level, fits the PCA and builds the index. Levels are independent, so a
+// caller may index them side by side and search a level as soon as it is indexed.
 class StyleModel {
 public:
     // a, a_prime: BGR 8-bit, same size. The target's size fixes the working size and the number
-    // of levels; its luminance statistics drive the remap. Throws InputError.
-    // with_coarse_levels, if given, runs once every level but the finest is ready (never, with
-    // one level), while the finest level's index may still be being built on another thread: it
-    // may read those levels, and a first frame's coarse levels are synthesised there meanwhile.
-    StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target_size,
-               const LumaStats& target_luma, const AnalogyParams& params,
-               const std::function<void(const StyleModel&)>& with_coarse_levels = {});
+    // of levels. Throws InputError.
+    StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target_size, const AnalogyParams& params);
+    void indexLevel(int index);
+    void indexAllLevels();  // side by side, the finest (three quarters of the work) first
 
     int levels() const { return static_cast<int>(levels_.size()); }
     const SourceLevel& level(int index) const { return levels_[index]; }  // 0 = coarsest
     const SourceLevel& finest() const { return levels_.back(); }
     // A' at its working size in its original colours (for `style` colour mode).
     const cv::Mat& filteredColour() const { return a_prime_bgr_; }
-    double buildMs() const { return build_ms_; }
+    // A's luminance statistics at its working size, which a target's luminance is remapped to.
+    const LumaStats& exampleLuma() const { return example_luma_; }
+
+    // Every level indexed, as bytes and back; read throws ModelFormatError where they cannot be
+    // a model.
+    void write(ModelSink& sink) const;
+    static StyleModel read(ModelSource& source);
 
 private:
+    StyleModel() = default;
+    void addLevels(const Pyramid& a_pyramid, const Pyramid& ap_pyramid);
+
     std::vector<SourceLevel> levels_;
     cv::Mat a_prime_bgr_;
-    double build_ms_ = 0.0;
+    LumaStats example_luma_;
+    AnalogyParams params_;
 };
 
 // Levels for a target of this size under these parameters (params.levels or the default).

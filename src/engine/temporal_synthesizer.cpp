@@ -9,10 +9,12 @@
 namespace analogies {
 namespace {
 
+// Colour and kappa are not here: they change how pixels are chosen and composed, not what the
+// previous frame's planes mean.
 bool samePreparation(const AnalogyParams& a, const AnalogyParams& b) {
     return a.levels == b.levels && a.pca_dims == b.pca_dims && a.ann_eps == b.ann_eps &&
-           a.ann_leaves == b.ann_leaves &&
-           a.remap_luminance == b.remap_luminance && a.example_scale == b.example_scale && a.color == b.color;
+           a.ann_leaves == b.ann_leaves && a.remap_luminance == b.remap_luminance &&
+           a.example_scale == b.example_scale;
 }
 
 }  // namespace
@@ -38,20 +40,34 @@ double FrameStats::modeShare(PixelMode mode) const {
     return all ? static_cast<double>(pixels[static_cast<int>(mode)]) / all : 0.0;
 }
 
-TemporalSynthesizer::TemporalSynthesizer(cv::Mat a, cv::Mat a_prime, const TemporalParams& params)
-    : a_(std::move(a)), a_prime_(std::move(a_prime)), params_(params) {}
+TemporalSynthesizer::TemporalSynthesizer(cv::Mat a, cv::Mat a_prime, const TemporalParams& params,
+                                         StyleModelStore* store)
+    : a_(std::move(a)), a_prime_(std::move(a_prime)), params_(params), store_(store) {}
 
 TemporalSynthesizer::~TemporalSynthesizer() = default;
 
 void TemporalSynthesizer::reset() {
     previous_.clear();
-    model_.reset();
+    to_model_.reset();
 }
 
 void TemporalSynthesizer::setParams(const TemporalParams& params) {
     if (!samePreparation(params.analogy, params_.analogy)) reset();
     if (params.temporal != params_.temporal) previous_.clear();
     params_ = params;
+}
+
+std::unique_ptr<StyleModel> TemporalSynthesizer::findModel(cv::Size frame_size, FrameStats& stats) {
+    if (!pair_hash_) pair_hash_ = pairHash(a_, a_prime_);
+    const StyleModelKey key = styleModelKey(*pair_hash_, a_.size(), frame_size, params_.analogy);
+    if (model_ && key == model_key_) return nullptr;
+    const auto start = Clock::now();
+    model_.reset();
+    model_key_ = key;
+    if (store_) model_ = store_->find(key);
+    stats.model_loaded = model_ != nullptr;
+    stats.build_ms = msSince(start);
+    return model_ ? nullptr : std::make_unique<StyleModel>(a_, a_prime_, frame_size, params_.analogy);
 }
 
 FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
@@ -61,23 +77,32 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
     FrameStats& stats = result.stats;
     stats.frame = frame_++;
 
+    if (frame.size() != shot_size_) reset();
+    shot_size_ = frame.size();
+    std::unique_ptr<StyleModel> building = findModel(frame.size(), stats);
+    const StyleModel& model = building ? *building : *model_;
+    const int levels = model.levels();
     const cv::Mat b_y = targetLuminance(frame);
-    if (model_ && frame.size() != shot_size_) reset();
+    if (!to_model_)
+        to_model_ = params_.analogy.remap_luminance ? LumaMap::between(measureLuma(b_y), model.exampleLuma()) : LumaMap{};
     const bool first = !params_.temporal || previous_.empty();
-    const int levels = model_ ? model_->levels() : levelsFor(frame.size(), params_.analogy);
     stats.first = first;
     stats.levels.resize(levels);
 
+    // B's pyramid in its own grey levels for motion, and mapped onto A's for matching; coh's
+    // tau, in B's grey levels, is mapped alike.
     const Pyramid b_pyr = gaussianPyramid(b_y, levels);
+    CoherenceThresholds thresholds = params_.coherence;
+    thresholds.tau = static_cast<float>(thresholds.tau * to_model_->gain);
     std::vector<Level> current(levels);
     cv::Mat modes;
-    auto synthesize = [&](const StyleModel& model, int i) {
+    auto synthesize = [&](const StyleModel& source, int i) {
         Level& level = current[i];
-        level.unfiltered = b_pyr[i];
-        level.unfiltered.convertTo(level.unfiltered_u8, CV_8U);
-        LevelPlanes target{b_pyr[i], b_pyr[i].clone(), {}, {}};
+        b_pyr[i].convertTo(level.unfiltered_u8, CV_8U);
+        level.unfiltered = to_model_->apply(b_pyr[i]);
+        LevelPlanes target{level.unfiltered, level.unfiltered.clone(), {}, {}};
         if (i > 0) {
-            target.coarse_unfiltered = b_pyr[i - 1];
+            target.coarse_unfiltered = current[i - 1].unfiltered;
             target.coarse_filtered = current[i - 1].filtered;
         }
         std::optional<MotionField> motion;
@@ -88,34 +113,44 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
                                     params_.motion_smoothness);
             stats.levels[i].motion_ms = msSince(motion_start);
             previous.emplace(PreviousLevel{previous_[i].unfiltered, previous_[i].filtered, previous_[i].source_map,
-                                           *motion, params_.coherence});
+                                           *motion, thresholds});
         }
-        synthesizeLevel(model.level(i), target, level.source_map, modes,
+        synthesizeLevel(source.level(i), target, level.source_map, modes,
                         coherenceFactor(params_.analogy.kappa, i + 1, levels), previous ? &*previous : nullptr,
                         stats.levels[i]);
         level.filtered = target.filtered;
     };
     int synthesised = 0;
-    if (!model_) {
-        // A new shot: its coarse levels are synthesised while the finest level's index is built.
-        model_ = std::make_unique<StyleModel>(a_, a_prime_, frame.size(), measureLuma(b_y), params_.analogy,
-                                              [&](const StyleModel& coarse) {
-                                                  for (; synthesised < levels - 1; ++synthesised)
-                                                      synthesize(coarse, synthesised);
-                                              });
-        shot_size_ = frame.size();
-        stats.build_ms = model_->buildMs();
+    if (building) {
+        // A new model: the finest level's index (three quarters of the work) is built beside the
+        // coarse levels', and the coarse levels of this frame are synthesised meanwhile.
+        const auto build_start = Clock::now();
+        cv::parallel_for_(cv::Range(0, 2), [&](const cv::Range& range) {
+            for (int task = range.start; task < range.end; ++task) {
+                if (task == 0) {
+                    building->indexLevel(levels - 1);
+                    continue;
+                }
+                for (int i = 0; i < levels - 1; ++i) building->indexLevel(i);
+                for (; synthesised < levels - 1; ++synthesised) synthesize(*building, synthesised);
+            }
+        }, 2);
+        stats.build_ms += msSince(build_start);
     }
-    for (; synthesised < levels; ++synthesised) synthesize(*model_, synthesised);
+    for (; synthesised < levels; ++synthesised) synthesize(model, synthesised);
     for (const LevelStats& l : stats.levels) {
         stats.motion_ms += l.motion_ms;
         stats.synthesis_ms += l.synthesis_ms;
     }
-    result.output = composeOutput(*model_, current.back().source_map, frame, current.back().filtered,
-                                  params_.analogy.color);
+    result.output = composeOutput(model, current.back().source_map, frame,
+                                  to_model_->inverse().apply(current.back().filtered), params_.analogy.color);
     result.modes = modes;
-    result.source_map = sourceMapToXY(current.back().source_map, model_->finest().width());
+    result.source_map = sourceMapToXY(current.back().source_map, model.finest().width());
     previous_ = std::move(current);
+    if (building) {
+        if (store_) store_->keep(model_key_, *building);
+        model_ = std::move(building);
+    }
     stats.total_ms = msSince(start);
     return result;
 }

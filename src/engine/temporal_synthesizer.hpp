@@ -5,12 +5,14 @@
 #pragma once
 #include <array>
 #include <memory>
+#include <optional>
 #include <opencv2/core.hpp>
 #include <vector>
 
 #include "engine/level_synthesis.hpp"
 #include "engine/params.hpp"
 #include "engine/style_model.hpp"
+#include "engine/style_model_store.hpp"
 
 namespace analogies {
 
@@ -24,7 +26,8 @@ struct TemporalParams {
 struct FrameStats {
     int frame = 0;             // frames since construction, from 0
     bool first = false;        // synthesised as a first frame (start, reset or new size)
-    double build_ms = 0.0;     // preparing the example pair, on a first frame
+    double build_ms = 0.0;     // preparing the example pair (or loading it), on a shot's first frame
+    bool model_loaded = false; // the style model came from the store, not built
     double motion_ms = 0.0;
     double synthesis_ms = 0.0;
     double total_ms = 0.0;
@@ -44,8 +47,10 @@ struct FrameResult {
 
 class TemporalSynthesizer {
 public:
-    // a, a_prime: the example pair, BGR 8-bit, one size (checked on the first frame).
-    TemporalSynthesizer(cv::Mat a, cv::Mat a_prime, const TemporalParams& params);
+    // a, a_prime: the example pair, BGR 8-bit, one size (checked on the first frame). store:
+    // where style models are looked for before one is built and kept once built, or null; it
+    // must outlive the synthesizer.
+    TemporalSynthesizer(cv::Mat a, cv::Mat a_prime, const TemporalParams& params, StyleModelStore* store = nullptr);
     ~TemporalSynthesizer();
 
     // frame: BGR 8-bit; a frame of a new size starts a new shot. Throws InputError.
@@ -55,8 +60,8 @@ public:
     void reset();
 
     const TemporalParams& params() const { return params_; }
-    // Takes effect from the next frame. Thresholds and kappa keep the temporal state; anything
-    // that changes the example pair's preparation (levels, PCA, remap, colour) resets it.
+    // Takes effect from the next frame. Thresholds, kappa and colour keep the temporal state;
+    // anything that changes the example pair's preparation (levels, PCA, remap) resets it.
     void setParams(const TemporalParams& params);
 
 private:
@@ -67,10 +72,18 @@ private:
         cv::Mat source_map;     // s_l
     };
 
+    // model_ for frames of this size: kept if it is that model, else found in the store. Where
+    // neither has it, returns a new model with no level indexed yet, for process to index.
+    std::unique_ptr<StyleModel> findModel(cv::Size frame_size, FrameStats& stats);
+
     cv::Mat a_, a_prime_;
     TemporalParams params_;
-    std::unique_ptr<StyleModel> model_;  // prepared for frames of shot_size_
+    StyleModelStore* store_;
+    std::optional<uint64_t> pair_hash_;
+    std::unique_ptr<StyleModel> model_;
+    StyleModelKey model_key_;
     cv::Size shot_size_;
+    std::optional<LumaMap> to_model_;  // this shot's luminance onto A's statistics (its first frame's fit)
     std::vector<Level> previous_;  // empty: the next frame is a first frame
     int frame_ = 0;
 };

@@ -20,7 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         if (image.total() > 1 << 20) return 0;  // large decodes are slow, not interesting
         analogies::AnalogyParams params;
         params.levels = 2;
-        const analogies::StyleModel model(image, image, {32, 32}, analogies::LumaStats{128.0, 40.0}, params);
+        analogies::StyleModel model(image, image, {32, 32}, params);
+        model.indexAllLevels();
         if (model.levels() != 2) __builtin_trap();
     } catch (const analogies::IoError&) {
     } catch (const analogies::InputError&) {

@@ -38,9 +38,10 @@ struct PointSet {
 
 PointSet pointSet(const std::string& name, const cv::Mat& a, const cv::Mat& b) {
     AnalogyParams params;
-    const StyleModel model(a, gaussianBlur(a), b.size(), LumaStats{120.0, 50.0}, params);
+    StyleModel model(a, gaussianBlur(a), b.size(), params), other(b, gaussianBlur(b), b.size(), params);
+    model.indexAllLevels();
+    other.indexAllLevels();
     const SourceLevel& level = model.finest();
-    const StyleModel other(b, gaussianBlur(b), b.size(), LumaStats{120.0, 50.0}, params);
     return {name, level.pca.projectRows(level.layout.gatherAll(level.planes)),
             level.pca.projectRows(other.finest().layout.gatherAll(other.finest().planes))};
 }

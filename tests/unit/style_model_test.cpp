@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "engine/style_model.hpp"
 #include "eval/known_filters.hpp"
@@ -15,41 +17,110 @@ cv::Mat colourTexture(cv::Size size, int seed) {
     return bgr;
 }
 
-// Whether every level coarser than the finest has an index over all its source vectors.
-bool coarseLevelsReady(const StyleModel& model) {
-    for (int i = 0; i + 1 < model.levels(); ++i) {
-        const SourceLevel& level = model.level(i);
-        const int pixels = level.width() * level.height();
-        if (!level.index || level.index->size() != pixels) return false;
+bool indexed(const SourceLevel& level) { return level.index && level.index->size() == level.width() * level.height(); }
+
+// Bytes in memory, for the round trip.
+class MemorySink : public ModelSink {
+public:
+    void write(const void* data, size_t bytes) override {
+        const auto* p = static_cast<const uint8_t*>(data);
+        bytes_.insert(bytes_.end(), p, p + bytes);
     }
-    return true;
-}
+    std::vector<uint8_t> bytes_;
+};
 
-TEST(StyleModel, CoarseWorkRunsOnceWithEveryCoarserLevelReady) {
+class MemorySource : public ModelSource {
+public:
+    explicit MemorySource(const std::vector<uint8_t>& bytes) : bytes_(bytes) {}
+    void read(void* data, size_t bytes) override {
+        if (bytes > remaining()) throw ModelFormatError("truncated");
+        std::memcpy(data, bytes_.data() + at_, bytes);
+        at_ += bytes;
+    }
+    size_t remaining() const override { return bytes_.size() - at_; }
+
+private:
+    const std::vector<uint8_t>& bytes_;
+    size_t at_ = 0;
+};
+
+TEST(StyleModel, LevelsAreIndexedOneByOneWhenAsked) {
     const cv::Mat a = colourTexture({320, 240}, 7);
-    int calls = 0, levels_seen = 0;
-    bool ready = false;
-    const StyleModel model(a, gaussianBlur(a), a.size(), LumaStats{120.0, 50.0}, AnalogyParams{},
-                           [&](const StyleModel& coarse) {
-                               ++calls;
-                               levels_seen = coarse.levels();
-                               ready = coarseLevelsReady(coarse);
-                           });
-    EXPECT_EQ(calls, 1);
-    EXPECT_EQ(levels_seen, 4);
-    EXPECT_TRUE(ready);
-    EXPECT_EQ(model.finest().index->size(), a.cols * a.rows);
+    StyleModel model(a, gaussianBlur(a), a.size(), AnalogyParams{});
+    ASSERT_EQ(model.levels(), 4);
+    for (int i = 0; i < model.levels(); ++i) EXPECT_FALSE(indexed(model.level(i))) << "level " << i;
+    model.indexLevel(1);
+    EXPECT_TRUE(indexed(model.level(1)));
+    EXPECT_FALSE(indexed(model.level(0)));
+    EXPECT_FALSE(indexed(model.finest()));
+    model.indexAllLevels();
+    for (int i = 0; i < model.levels(); ++i) EXPECT_TRUE(indexed(model.level(i))) << "level " << i;
 }
 
-TEST(StyleModel, OneLevelHasNoCoarseWork) {
+TEST(StyleModel, ExampleLumaIsTheExamplesOwn) {
     const cv::Mat a = colourTexture({160, 120}, 8);
+    const StyleModel model(a, gaussianBlur(a), a.size(), AnalogyParams{});
+    cv::Mat grey;
+    cv::cvtColor(a, grey, cv::COLOR_BGR2GRAY);
+    cv::Scalar mean, stddev;
+    cv::meanStdDev(grey, mean, stddev);
+    EXPECT_NEAR(model.exampleLuma().mean, mean[0], 1.0);
+    EXPECT_NEAR(model.exampleLuma().stddev, stddev[0], 1.0);
+}
+
+TEST(StyleModel, ReadBackIsTheSameModel) {
+    const cv::Mat a = colourTexture({200, 150}, 9);
+    StyleModel model(a, gaussianBlur(a), {160, 120}, AnalogyParams{});
+    model.indexAllLevels();
+    MemorySink sink;
+    model.write(sink);
+    MemorySource source(sink.bytes_);
+    const StyleModel back = StyleModel::read(source);
+    EXPECT_EQ(source.remaining(), 0u);
+    ASSERT_EQ(back.levels(), model.levels());
+    EXPECT_EQ(cv::norm(back.filteredColour(), model.filteredColour(), cv::NORM_INF), 0.0);
+    EXPECT_EQ(back.exampleLuma().mean, model.exampleLuma().mean);
+    for (int i = 0; i < model.levels(); ++i) {
+        const SourceLevel &was = model.level(i), &is = back.level(i);
+        EXPECT_EQ(cv::norm(was.planes.filtered, is.planes.filtered, cv::NORM_INF), 0.0);
+        // Queries from another image find the same rows in both.
+        std::vector<float> feature(was.layout.dims()), projected(was.pca.outputDims()), again(projected.size());
+        int differences = 0;
+        for (int y = 0; y < was.height(); y += 3)
+            for (int x = 0; x < was.width(); x += 3) {
+                LevelPlanes target{was.planes.unfiltered, was.planes.filtered, was.planes.coarse_unfiltered,
+                                   was.planes.coarse_filtered};
+                was.layout.gather(target, (x * 7) % was.width(), y, feature.data());
+                was.pca.project(feature.data(), projected.data());
+                is.pca.project(feature.data(), again.data());
+                differences += projected != again || was.index->nearest(projected.data()) != is.index->nearest(again.data());
+            }
+        EXPECT_EQ(differences, 0) << "level " << i;
+    }
+}
+
+TEST(StyleModel, DamagedBytesAreRefusedNotTrusted) {
+    const cv::Mat a = colourTexture({96, 72}, 11);
     AnalogyParams params;
-    params.levels = 1;
-    int calls = 0;
-    const StyleModel model(a, gaussianBlur(a), a.size(), LumaStats{120.0, 50.0}, params,
-                           [&](const StyleModel&) { ++calls; });
-    EXPECT_EQ(model.levels(), 1);
-    EXPECT_EQ(calls, 0);
+    params.levels = 2;
+    StyleModel model(a, gaussianBlur(a), a.size(), params);
+    model.indexAllLevels();
+    MemorySink sink;
+    model.write(sink);
+    const std::vector<uint8_t> good = sink.bytes_;
+    // Cut short anywhere: never a model.
+    for (size_t cut : {size_t{0}, size_t{3}, good.size() / 3, good.size() / 2, good.size() - 1}) {
+        std::vector<uint8_t> bytes(good.begin(), good.begin() + cut);
+        MemorySource source(bytes);
+        EXPECT_THROW(StyleModel::read(source), ModelFormatError) << "cut at " << cut;
+    }
+    // A level count, a matrix size and a tree index out of range.
+    for (size_t at : {size_t{0}, size_t{4}, size_t{8}}) {
+        std::vector<uint8_t> bytes = good;
+        bytes[at + 3] = 0x7f;
+        MemorySource source(bytes);
+        EXPECT_THROW(StyleModel::read(source), ModelFormatError) << "byte " << at + 3;
+    }
 }
 
 TEST(StyleModel, ATargetTooSmallForItsLevelsIsNamed) {

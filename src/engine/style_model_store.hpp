@@ -1,0 +1,49 @@
+// Where a synthesizer looks for a prepared style model before it builds one: a cache kept by the
+// caller (on disk, in memory), asked by the key of what the model would be built from.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <opencv2/core.hpp>
+
+#include "engine/params.hpp"
+#include "engine/style_model.hpp"
+
+namespace analogies {
+
+// Bumped with every change to what StyleModel::write writes or to how a model is built: a model
+// kept under another format is built again.
+constexpr uint32_t kStyleModelFormat = 1;
+
+// Everything a StyleModel is built from: the example pair's pixels and the settings that shape
+// its preparation (the working size stands for the pair's size, the target's and example_scale).
+struct StyleModelKey {
+    uint64_t pair_hash = 0;
+    int32_t working_width = 0, working_height = 0;
+    int32_t levels = 0, pca_dims = 0, ann_leaves = 0;
+    float ann_eps = 0.0f;
+
+    bool operator==(const StyleModelKey& o) const {
+        return pair_hash == o.pair_hash && working_width == o.working_width && working_height == o.working_height &&
+               levels == o.levels && pca_dims == o.pca_dims && ann_leaves == o.ann_leaves && ann_eps == o.ann_eps;
+    }
+    bool operator!=(const StyleModelKey& o) const { return !(*this == o); }
+    // One number for the whole key (a file name), the format included.
+    uint64_t digest() const;
+};
+
+uint64_t pairHash(const cv::Mat& a, const cv::Mat& a_prime);
+// The key of StyleModel(a, a_prime, target_size, params), with pair_hash = pairHash(a, a_prime).
+// Throws InputError as that constructor would for the target's size.
+StyleModelKey styleModelKey(uint64_t pair_hash, cv::Size example_size, cv::Size target_size,
+                            const AnalogyParams& params);
+
+class StyleModelStore {
+public:
+    virtual ~StyleModelStore() = default;
+    // The model kept under this key, or null: none, or none that can be trusted.
+    virtual std::unique_ptr<StyleModel> find(const StyleModelKey& key) = 0;
+    // A model just built (every level indexed), to be found next time. Never throws.
+    virtual void keep(const StyleModelKey& key, const StyleModel& model) = 0;
+};
+
+}  // namespace analogies
