@@ -17,7 +17,9 @@ function(analogies_test name)
   target_link_libraries(${name} PRIVATE test_support analogies_engine analogies_eval analogies_io
                         flann::flann_cpp PkgConfig::LZ4 GTest::gtest_main project_warnings)
   string(REPLACE "_tests" "" label ${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${label})
+  # Prepared styles are kept in the build folder, not in the user's cache.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${label}
+                       ENVIRONMENT "ANALOGIES_CACHE=${CMAKE_BINARY_DIR}/test-style-cache")
 endfunction()
 
 analogies_test(unit_tests
@@ -29,6 +31,7 @@ analogies_test(unit_tests
   unit/huge_pages_test.cpp
   unit/ann_index_test.cpp
   unit/style_model_test.cpp
+  unit/style_cache_test.cpp
   unit/determinism_test.cpp
   unit/motion_test.cpp
   unit/temporal_test.cpp
@@ -69,4 +72,5 @@ add_test(NAME Install.MovedPrefix
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 add_test(NAME Install.DebianPackage
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
-set_tests_properties(Install.MovedPrefix Install.DebianPackage PROPERTIES LABELS install TIMEOUT 120)
+set_tests_properties(Install.MovedPrefix Install.DebianPackage PROPERTIES LABELS install TIMEOUT 120
+                     ENVIRONMENT "ANALOGIES_CACHE=${CMAKE_BINARY_DIR}/test-style-cache")

@@ -22,6 +22,7 @@ int benchImage(const std::vector<std::string>& args) {
         .option("--example-size", "WxH", "example pair size (default: the target size)")
         .option("--runs", "N", "number of runs, 1-1000 (default 20)");
     addAnalogyOptions(parser);
+    addStyleCacheOption(parser);
     if (!parser.parse(args)) return 0;
     int width = 320, height = 240;
     if (parser.has("--size")) parseSize("--size", parser.text("--size"), width, height);
@@ -36,9 +37,12 @@ int benchImage(const std::vector<std::string>& args) {
 
     std::vector<double> build, synthesis, total;
     std::vector<std::vector<double>> per_level;
+    const std::unique_ptr<StyleCache> style_cache = openStyleCache(parser);
     AnalogyResult last;
+    int loaded = 0;
     for (int run = 0; run < runs; ++run) {
-        last = synthesizeImage(a, ap, b, params);
+        last = synthesizeImage(a, ap, b, params, style_cache.get());
+        loaded += last.stats.model_loaded;
         build.push_back(last.stats.build_ms);
         synthesis.push_back(last.stats.synthesis_ms);
         total.push_back(last.stats.total_ms);
@@ -51,6 +55,7 @@ int benchImage(const std::vector<std::string>& args) {
                 width, height, ex_width, ex_height, per_level.size(), runs, cv::getNumThreads(), params.kappa);
     std::printf("%s\n", summaryHeader("ms").c_str());
     std::printf("%s\n", summaryRow("example pair (features, PCA, index)", summarize(build)).c_str());
+    std::printf("(the example pair came from the style cache in %d of %d runs)\n", loaded, runs);
     for (size_t l = 0; l < per_level.size(); ++l) {
         const cv::Size s = last.stats.levels[l].size;
         const std::string name = "level " + std::to_string(l + 1) + " (" + std::to_string(s.width) + "x" +
@@ -58,9 +63,9 @@ int benchImage(const std::vector<std::string>& args) {
         std::printf("%s\n", summaryRow(name, summarize(per_level[l])).c_str());
     }
     std::printf("%s\n", summaryRow("synthesis (all levels)", summarize(synthesis)).c_str());
-    if (per_level.size() > 1)
-        std::printf("(levels 1 to %zu are synthesised while level %zu's index is built)\n", per_level.size() - 1,
-                    per_level.size());
+    if (per_level.size() > 1 && loaded < runs)
+        std::printf("(where the example pair is prepared, levels 1 to %zu are synthesised while level %zu's index is "
+                    "built)\n", per_level.size() - 1, per_level.size());
     std::printf("%s\n", summaryRow("whole frame", summarize(total)).c_str());
     std::printf("coherence share %.1f %%, peak RSS %.0f MiB\n", 100.0 * last.stats.coherentShare(), peakRssMiB());
     return 0;

@@ -31,8 +31,8 @@ struct ClipTiming {
 // `count` frames of the clip, looped forwards then backwards so that no frame jumps; the
 // first kWarmupFrames are left out of the figures.
 ClipTiming timeClip(const std::vector<cv::Mat>& frames, const StylePair& style, const TemporalParams& params, int count,
-                    const char* label) {
-    TemporalSynthesizer synthesizer(style.a, style.a_prime, params);
+                    const char* label, StyleModelStore* store) {
+    TemporalSynthesizer synthesizer(style.a, style.a_prime, params, store);
     ClipTiming timing;
     for (int t = 0; t < count; ++t) {
         const int period = 2 * static_cast<int>(frames.size()) - 2;
@@ -60,6 +60,25 @@ std::string today() {
     return text;
 }
 
+// A shot's first frame, by a new synthesizer each time, with its style model from `store`
+// (the timed run has kept it there) or, with none, prepared.
+void printFirstFrames(const cv::Mat& frame, const StylePair& style, const TemporalParams& params,
+                      StyleModelStore* store) {
+    constexpr int kSamples = 5;
+    std::vector<double> total, model;
+    bool loaded = true;
+    for (int k = 0; k < kSamples; ++k) {
+        const FrameStats stats = TemporalSynthesizer(style.a, style.a_prime, params, store).process(frame).stats;
+        total.push_back(stats.total_ms);
+        model.push_back(stats.build_ms);
+        loaded = loaded && stats.model_loaded;
+    }
+    const Summary t = summarize(total), m = summarize(model);
+    std::printf("first frame of a shot, style model %s: %.1f ms median (min %.1f, max %.1f), of which the model "
+                "%.1f ms (%d samples)\n", loaded ? "from the style cache" : "prepared", t.median, t.min, t.max,
+                m.median, kSamples);
+}
+
 }  // namespace
 
 int benchVideo(const std::vector<std::string>& args) {
@@ -77,6 +96,7 @@ int benchVideo(const std::vector<std::string>& args) {
         .option("--save-baseline", "FILE", "save this run's figures, for --baseline later (key=value lines)")
         .option("--baseline", "FILE", "print the ratio against a saved run");
     addTemporalOptions(parser);
+    addStyleCacheOption(parser);
     if (!parser.parse(args)) return 0;
     const std::string clip = parser.has("-i") ? parser.text("-i") : sharedDataDir("-i CLIP") + "/video/vtest.avi";
     const cv::Size size = readSize(parser, "--size", {320, 240});
@@ -90,7 +110,9 @@ int benchVideo(const std::vector<std::string>& args) {
         parser.has("--baseline") ? std::optional<BenchBaseline>(readBenchBaseline(parser.text("--baseline"))) : std::nullopt;
 
     const std::vector<cv::Mat> frames = readClip(clip, count, size);
-    const ClipTiming timing = timeClip(frames, style, params, count, params.temporal ? "temporal" : "independent");
+    const std::unique_ptr<StyleCache> style_cache = openStyleCache(parser);
+    const ClipTiming timing =
+        timeClip(frames, style, params, count, params.temporal ? "temporal" : "independent", style_cache.get());
     std::printf("bench video: %s at %dx%d, %d frames (%d steady), %d threads, %s\n", clip.c_str(), size.width,
                 size.height, count, timing.steady, cv::getNumThreads(), params.temporal ? "temporal" : "independent");
     std::printf("%s\n", summaryHeader("ms").c_str());
@@ -100,8 +122,10 @@ int benchVideo(const std::vector<std::string>& args) {
     std::printf("%s\n", summaryRow("synthesis (all levels)", summarize(timing.synthesis)).c_str());
     const Summary frame = summarize(timing.total);
     std::printf("%s\n", summaryRow("whole frame", frame).c_str());
-    std::printf("first frame %.1f ms, of which the style model %.1f ms (one sample)\n", timing.first.total_ms,
-                timing.first.build_ms);
+    std::printf("first frame %.1f ms, of which the style model %.1f ms (%s; one sample)\n", timing.first.total_ms,
+                timing.first.build_ms, timing.first.model_loaded ? "from the style cache" : "prepared");
+    printFirstFrames(frames.front(), style, params, nullptr);
+    if (style_cache) printFirstFrames(frames.front(), style, params, style_cache.get());
     std::printf("steady state %.1f fps (median), modes copy %.1f%% shortcut %.1f%% full %.1f%%, peak RSS %.0f MiB\n",
                 1000.0 / frame.median, 100 * timing.modeShare(PixelMode::Copy),
                 100 * timing.modeShare(PixelMode::Shortcut),
@@ -121,7 +145,8 @@ int benchVideo(const std::vector<std::string>& args) {
     if (params.temporal && independent_count > 0) {
         TemporalParams independent = params;
         independent.temporal = false;
-        const Summary alone = summarize(timeClip(frames, style, independent, independent_count, "independent").total);
+        const Summary alone =
+            summarize(timeClip(frames, style, independent, independent_count, "independent", style_cache.get()).total);
         std::printf("against --independent (the same frames, this process, %d steady): %.1f ms vs %.1f ms median: "
                     "%.3fx the time (%.1fx as fast; min %.1f, max %.1f ms)\n",
                     independent_count - kWarmupFrames, frame.median, alone.median, frame.median / alone.median,

@@ -30,6 +30,7 @@ int runImage(const std::vector<std::string>& args) {
     addStyleOptions(parser);
     parser.option("--b", "B.png", "the image to stylize").option("-o", "out.png", "where to write B'");
     addAnalogyOptions(parser);
+    addStyleCacheOption(parser);
     parser.option("--save-source-map", "map.png", "also write s: 16-bit PNG, red = x, green = y in A'");
     if (!parser.parse(args)) return 0;
     const std::string b_path = parser.required("--b"), out_path = parser.required("-o");
@@ -44,18 +45,19 @@ int runImage(const std::vector<std::string>& args) {
     const cv::Mat b = readImage(b_path);
     requireTargetSize(parser, b_path, b.size());
 
+    const std::unique_ptr<StyleCache> cache = openStyleCache(parser);
     AnalogyResult result;
     try {
-        result = synthesizeImage(style.a, style.a_prime, b, params);
+        result = synthesizeImage(style.a, style.a_prime, b, params, cache.get());
     } catch (const InputError& e) {
         const bool target = e.subject == InputError::Subject::Target;
         throw std::runtime_error((target ? b_path : style.a_path) + ": " + e.what());
     }
     writeImage(out_path, result.output);
     if (parser.has("--save-source-map")) writeImage(parser.text("--save-source-map"), sourceMapImage(result.source_map));
-    std::printf("%s: %dx%d, %zu levels, %.0f ms (example pair %.0f ms), %.0f%% of pixels from coherence\n",
-                out_path.c_str(), b.cols, b.rows, result.stats.levels.size(),
-                result.stats.total_ms, result.stats.build_ms,
+    std::printf("%s: %dx%d, %zu levels, %.0f ms (example pair %.0f ms, %s), %.0f%% of pixels from coherence\n",
+                out_path.c_str(), b.cols, b.rows, result.stats.levels.size(), result.stats.total_ms,
+                result.stats.build_ms, result.stats.model_loaded ? "from the style cache" : "prepared",
                 100.0 * result.stats.coherentShare());
     return 0;
 }

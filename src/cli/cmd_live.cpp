@@ -124,6 +124,7 @@ int runLive(const std::vector<std::string>& args) {
         .flag("--list-cameras", "list the V4L2 cameras that open with the modes each lists, and exit")
         .flag("--no-loop", "stop at the end of the file instead of starting again");
     addStyleOptions(parser);
+    addStyleCacheOption(parser);
     parser.option("--size", "WxH", "working size (default 320x240; for -i -, the stream's)")
         .option("--record", "OUT", "record every stylized frame from the start (.mkv lossless, .mp4 H.264, .y4m, "
                                    "out/%05d.png, or - for y4m to stdout)")
@@ -200,6 +201,8 @@ int runLive(const std::vector<std::string>& args) {
         noteUnlabelledInput(spec.file.empty() ? "camera " + spec.camera : spec.file, *style.settings.labels, first);
     }
     ProgressReport report(parser);
+    const std::unique_ptr<StyleCache> style_cache = openStyleCache(parser);
+    options.style_store = style_cache.get();
     LivePipeline pipeline(spec, style.a, style.a_prime, params, options);
     installInterruptHandler();
     // The camera first: a device that refuses leaves no recording behind.

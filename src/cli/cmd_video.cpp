@@ -80,6 +80,7 @@ int runVideo(const std::vector<std::string>& args) {
     parser.option("-i", "INPUT", "the video to stylize; - reads y4m from stdin (ffmpeg -f yuv4mpegpipe -)")
         .option("-o", "OUTPUT", "where to write the stylized video: a file, out/%05d.png, or - for y4m to stdout");
     addTemporalOptions(parser);
+    addStyleCacheOption(parser);
     parser.option("--size", "WxH", "scale frames to this size first (default: the input's)")
         .option("--frames", "N", "stop after N frames (default: all)")
         .option("--stats", "stats.csv", "per-frame statistics: times per stage and level, mode shares")
@@ -108,7 +109,8 @@ int runVideo(const std::vector<std::string>& args) {
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
     requireTargetSize(parser, input, size);
 
-    TemporalSynthesizer synthesizer(style.a, style.a_prime, params);
+    const std::unique_ptr<StyleCache> style_cache = openStyleCache(parser);
+    TemporalSynthesizer synthesizer(style.a, style.a_prime, params, style_cache.get());
     VideoWriter writer(output, size, reader.fps(), interrupted);
     std::optional<VideoWriter> modes_writer;
     if (parser.has("--save-modes")) modes_writer.emplace(parser.text("--save-modes"), size, reader.fps());

@@ -25,6 +25,18 @@ void addStyleOptions(ArgParser& parser) {
                                                    "instead of --a/--ap (default: ") + kDefaultStyle + ")");
 }
 
+void addStyleCacheOption(ArgParser& parser) {
+    parser.option("--style-cache", "DIR|off",
+                  "where prepared styles are kept, so that a style starts at once the next time, or off "
+                  "(default: $ANALOGIES_CACHE, else $XDG_CACHE_HOME/analogies, else ~/.cache/analogies)");
+}
+
+std::unique_ptr<StyleCache> openStyleCache(const ArgParser& parser) {
+    const std::string folder = parser.has("--style-cache") ? parser.text("--style-cache") : StyleCache::defaultFolder();
+    if (folder.empty() || folder == "off") return nullptr;
+    return std::make_unique<StyleCache>(folder, [](const std::string& note) { std::fprintf(stderr, "%s\n", note.c_str()); });
+}
+
 std::string styleDir(const std::string& name_or_path) {
     const bool path = name_or_path.find('/') != std::string::npos || name_or_path == "." || name_or_path == "..";
     if (path) return openStyleFolder(name_or_path).dir;

@@ -1,12 +1,14 @@
 // Options the subcommands share: the example pair and the synthesis parameters.
 #pragma once
 #include <opencv2/core.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "cli/args.hpp"
 #include "engine/params.hpp"
 #include "engine/temporal_synthesizer.hpp"
+#include "io/style_cache.hpp"
 #include "io/style_settings.hpp"
 
 namespace analogies::cli {
@@ -27,6 +29,12 @@ StylePair loadStyle(const ArgParser& parser);
 // --style's folder: a bundled name, or a path to a style folder. Throws UsageError for an unknown
 // name (listing the bundled ones), IoError for a folder that is not a style.
 std::string styleDir(const std::string& name_or_path);
+
+// --style-cache DIR|off
+void addStyleCacheOption(ArgParser& parser);
+// The folder of prepared style models it names (default StyleCache::defaultFolder()), or null
+// for off or where there is no folder. Its notes go to stderr.
+std::unique_ptr<StyleCache> openStyleCache(const ArgParser& parser);
 
 // A texture-by-numbers style (style.ini: labels = K) paints label maps; footage given to it
 // makes noise. Says so once on stderr where `first_frame` is no label map of K classes (or, with

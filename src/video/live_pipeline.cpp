@@ -27,7 +27,8 @@ double rate(const std::deque<LiveClock::time_point>& times) {
 LivePipeline::LivePipeline(const SourceSpec& source, cv::Mat a, cv::Mat a_prime, const TemporalParams& params,
                            const PipelineOptions& options)
     : spec_(source), source_(openSource(source)), options_(options), mailbox_(options.lock_step),
-      synthesizer_(std::make_unique<TemporalSynthesizer>(std::move(a), std::move(a_prime), params)), params_(params),
+      synthesizer_(std::make_unique<TemporalSynthesizer>(std::move(a), std::move(a_prime), params,
+                                                        options.style_store)), params_(params),
       size_(options.size), fps_(source_->fps()) {}
 
 LivePipeline::~LivePipeline() {
@@ -117,7 +118,7 @@ void LivePipeline::synthesisLoop() {
         }
         if (controls.style) synthesizer_ = std::make_unique<TemporalSynthesizer>(
                                 controls.style->first, controls.style->second,
-                                controls.params ? *controls.params : synthesizer_->params());
+                                controls.params ? *controls.params : synthesizer_->params(), options_.style_store);
         else if (controls.params) synthesizer_->setParams(*controls.params);
         if (controls.reset) synthesizer_->reset();
         if (controls.size) options_.size = *controls.size;

@@ -17,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include "engine/style_model_store.hpp"
 #include "engine/temporal_synthesizer.hpp"
 #include "video/frame_source.hpp"
 #include "video/mailbox.hpp"
@@ -31,6 +32,9 @@ struct PipelineOptions {
     cv::Size size;           // working frame size; empty: the source's
     bool lock_step = false;  // capture waits for synthesis: every frame processed, none dropped
     long max_frames = 0;     // stop after this many synthesised frames (0: no limit)
+    // Prepared style models are looked for here and kept here (null: none); used by the
+    // synthesis thread only, and must outlive the pipeline.
+    StyleModelStore* style_store = nullptr;
 };
 
 struct LiveFrame {
