@@ -11,6 +11,7 @@ add_library(analogies_engine STATIC
   style_model.cpp
   style_model_store.cpp
   best_match.cpp
+  output.cpp
   image_analogy.cpp
   motion.cpp
   level_synthesis.cpp

@@ -28,6 +28,12 @@ cv::Mat yiqToBgr(const cv::Mat& yiq) {
     return bgr8;
 }
 
+cv::Mat luminance(const cv::Mat& bgr8) {
+    cv::Mat y;
+    cv::extractChannel(bgrToYiq(bgr8), y, 0);
+    return y;
+}
+
 LumaStats measureLuma(const cv::Mat& y) {
     cv::Scalar mean, stddev;
     cv::meanStdDev(y, mean, stddev);

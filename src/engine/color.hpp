@@ -8,6 +8,8 @@ namespace analogies {
 cv::Mat bgrToYiq(const cv::Mat& bgr8);
 // YIQ float -> BGR 8-bit, saturated.
 cv::Mat yiqToBgr(const cv::Mat& yiq);
+// Y alone (CV_32F, 0-255) of a BGR 8-bit image.
+cv::Mat luminance(const cv::Mat& bgr8);
 
 struct LumaStats {
     double mean = 0.0;

@@ -31,13 +31,4 @@ struct AnalogyResult {
 AnalogyResult synthesizeImage(const cv::Mat& a, const cv::Mat& a_prime, const cv::Mat& b,
                               const AnalogyParams& params, StyleModelStore* store = nullptr);
 
-// The luminance of B, the statistics the example pair is remapped to.
-cv::Mat targetLuminance(const cv::Mat& b_bgr);
-
-// B' at the finest level from its source map: A''s colours (style) or Y from A' with B's I, Q.
-cv::Mat composeOutput(const StyleModel& model, const cv::Mat& source_map, const cv::Mat& b_bgr,
-                      const cv::Mat& b_filtered_y, ColorMode mode);
-// s as (x, y) pairs (CV_32SC2) instead of row-major indices into a level `source_width` wide.
-cv::Mat sourceMapToXY(const cv::Mat& source_map, int source_width);
-
 }  // namespace analogies

@@ -21,12 +21,6 @@ void requireFits(InputError::Subject subject, cv::Size size, int levels) {
                                 std::to_string(kMinCoarsestSide_px) + " px are needed on its short side");
 }
 
-cv::Mat luminance(const cv::Mat& bgr8) {
-    cv::Mat y;
-    cv::extractChannel(bgrToYiq(bgr8), y, 0);
-    return y;
-}
-
 // F_l(q) of every q, projected by the level's PCA, a row each in scan-line order. The vectors
 // themselves are gathered one at a time and not kept.
 cv::Mat projectedSourceVectors(const SourceLevel& level) {

@@ -2,7 +2,7 @@
 
 #include <optional>
 
-#include "engine/image_analogy.hpp"
+#include "engine/output.hpp"
 #include "engine/pyramid.hpp"
 #include "engine/timing.hpp"
 
@@ -82,7 +82,7 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
     std::unique_ptr<StyleModel> building = findModel(frame.size(), stats);
     const StyleModel& model = building ? *building : *model_;
     const int levels = model.levels();
-    const cv::Mat b_y = targetLuminance(frame);
+    const cv::Mat b_y = luminance(frame);
     if (!to_model_)
         to_model_ = params_.analogy.remap_luminance ? LumaMap::between(measureLuma(b_y), model.exampleLuma()) : LumaMap{};
     const bool first = !params_.temporal || previous_.empty();
