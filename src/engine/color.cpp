@@ -47,8 +47,10 @@ LumaMap LumaMap::between(const LumaStats& from, const LumaStats& to) {
 
 cv::Mat LumaMap::apply(const cv::Mat& y) const {
     cv::Mat out;
-    y.convertTo(out, CV_32F, gain, offset);
+    apply(y, out);
     return out;
 }
+
+void LumaMap::apply(const cv::Mat& y, cv::Mat& out) const { y.convertTo(out, CV_32F, gain, offset); }
 
 }  // namespace analogies

@@ -25,6 +25,7 @@ struct LumaMap {
     static LumaMap between(const LumaStats& from, const LumaStats& to);
     LumaMap inverse() const { return {1.0 / gain, -offset / gain}; }
     cv::Mat apply(const cv::Mat& y) const;  // CV_32F out
+    void apply(const cv::Mat& y, cv::Mat& out) const;  // into out's buffer where it fits
 };
 
 inline cv::Mat remapLuma(const cv::Mat& y, const LumaStats& from, const LumaStats& to) {

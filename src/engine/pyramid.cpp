@@ -27,10 +27,15 @@ bool fitsLevels(cv::Size finest, int levels) {
 }
 
 Pyramid gaussianPyramid(const cv::Mat& finest, int levels) {
-    Pyramid pyramid(levels);
+    Pyramid pyramid;
+    gaussianPyramid(finest, levels, pyramid);
+    return pyramid;
+}
+
+void gaussianPyramid(const cv::Mat& finest, int levels, Pyramid& pyramid) {
+    pyramid.resize(levels);
     pyramid[levels - 1] = finest;
     for (int i = levels - 1; i > 0; --i) cv::pyrDown(pyramid[i], pyramid[i - 1], cv::Size(), cv::BORDER_REPLICATE);
-    return pyramid;
 }
 
 }  // namespace analogies

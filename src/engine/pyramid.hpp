@@ -19,5 +19,7 @@ int defaultLevels(cv::Size finest);
 bool fitsLevels(cv::Size finest, int levels);
 
 Pyramid gaussianPyramid(const cv::Mat& finest, int levels);
+// The same into `pyramid`, whose levels' buffers are reused where they have the size already.
+void gaussianPyramid(const cv::Mat& finest, int levels, Pyramid& pyramid);
 
 }  // namespace analogies

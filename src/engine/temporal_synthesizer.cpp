@@ -47,13 +47,13 @@ TemporalSynthesizer::TemporalSynthesizer(cv::Mat a, cv::Mat a_prime, const Tempo
 TemporalSynthesizer::~TemporalSynthesizer() = default;
 
 void TemporalSynthesizer::reset() {
-    previous_.clear();
+    has_previous_ = false;
     to_model_.reset();
 }
 
 void TemporalSynthesizer::setParams(const TemporalParams& params) {
     if (!samePreparation(params.analogy, params_.analogy)) reset();
-    if (params.temporal != params_.temporal) previous_.clear();
+    if (params.temporal != params_.temporal) has_previous_ = false;
     params_ = params;
 }
 
@@ -85,25 +85,26 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
     const cv::Mat b_y = luminance(frame);
     if (!to_model_)
         to_model_ = params_.analogy.remap_luminance ? LumaMap::between(measureLuma(b_y), model.exampleLuma()) : LumaMap{};
-    const bool first = !params_.temporal || previous_.empty();
+    const bool first = !params_.temporal || !has_previous_;
     stats.first = first;
     stats.levels.resize(levels);
 
     // B's pyramid in its own grey levels for motion, and mapped onto A's for matching; coh's
     // tau, in B's grey levels, is mapped alike.
-    const Pyramid b_pyr = gaussianPyramid(b_y, levels);
+    gaussianPyramid(b_y, levels, b_pyramid_);
     CoherenceThresholds thresholds = params_.coherence;
     thresholds.tau = static_cast<float>(thresholds.tau * to_model_->gain);
-    std::vector<Level> current(levels);
+    current_.resize(levels);
     cv::Mat modes;
     auto synthesize = [&](const StyleModel& source, int i) {
-        Level& level = current[i];
-        b_pyr[i].convertTo(level.unfiltered_u8, CV_8U);
-        level.unfiltered = to_model_->apply(b_pyr[i]);
-        LevelPlanes target{level.unfiltered, level.unfiltered.clone(), {}, {}};
+        Level& level = current_[i];
+        b_pyramid_[i].convertTo(level.unfiltered_u8, CV_8U);
+        to_model_->apply(b_pyramid_[i], level.unfiltered);
+        level.unfiltered.copyTo(level.filtered);
+        LevelPlanes target{level.unfiltered, level.filtered, {}, {}};
         if (i > 0) {
-            target.coarse_unfiltered = current[i - 1].unfiltered;
-            target.coarse_filtered = current[i - 1].filtered;
+            target.coarse_unfiltered = current_[i - 1].unfiltered;
+            target.coarse_filtered = current_[i - 1].filtered;
         }
         std::optional<MotionField> motion;
         std::optional<PreviousLevel> previous;
@@ -118,7 +119,6 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
         synthesizeLevel(source.level(i), target, level.source_map, modes,
                         coherenceFactor(params_.analogy.kappa, i + 1, levels), previous ? &*previous : nullptr,
                         stats.levels[i]);
-        level.filtered = target.filtered;
     };
     int synthesised = 0;
     if (building) {
@@ -142,11 +142,12 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
         stats.motion_ms += l.motion_ms;
         stats.synthesis_ms += l.synthesis_ms;
     }
-    result.output = composeOutput(model, current.back().source_map, frame,
-                                  to_model_->inverse().apply(current.back().filtered), params_.analogy.color);
+    result.output = composeOutput(model, current_.back().source_map, frame,
+                                  to_model_->inverse().apply(current_.back().filtered), params_.analogy.color);
     result.modes = modes;
-    result.source_map = sourceMapToXY(current.back().source_map, model.finest().width());
-    previous_ = std::move(current);
+    result.source_map = sourceMapToXY(current_.back().source_map, model.finest().width());
+    std::swap(current_, previous_);
+    has_previous_ = true;
     if (building) {
         if (store_) store_->keep(model_key_, *building);
         model_ = std::move(building);

@@ -84,7 +84,11 @@ private:
     StyleModelKey model_key_;
     cv::Size shot_size_;
     std::optional<LumaMap> to_model_;  // this shot's luminance onto A's statistics (its first frame's fit)
-    std::vector<Level> previous_;  // empty: the next frame is a first frame
+    // Buffers kept from frame to frame, as a shot keeps its size: B's pyramid, and the levels of
+    // this frame and the previous one, swapped after each frame.
+    Pyramid b_pyramid_;
+    std::vector<Level> current_, previous_;
+    bool has_previous_ = false;  // false: the next frame is a first frame
     int frame_ = 0;
 };
 
