@@ -135,6 +135,8 @@ void addTemporalOptions(ArgParser& parser) {
         .option("--eps1", "E", "coh below this searches everything, in [0, 1.01] (default 0.3)")
         .option("--eps2", "E", "coh from this up copies the previous match, in [eps1, 1.01] (default 0.8)")
         .option("--tau", "T", "luminance change still counted as unchanged, 0-255 (default 6)")
+        .option("--coh-slack", "PX", "change of a neighbour's position relative to a pixel still counted as kept, "
+                                     "0-2 px (default 1; 0: the paper's exact rule)")
         .option("--motion-n", "N", "motion and coh neighbourhood, odd 1-9 (default 5: a 31x31 search window)");
     addAnalogyOptions(parser);
 }
@@ -153,6 +155,7 @@ TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& 
         throw UsageError(message.str());
     }
     c.tau = static_cast<float>(parser.number("--tau", c.tau, 0.0, 255.0));
+    c.slack_px = parser.integer("--coh-slack", c.slack_px, 0, 2);
     c.n = parser.integer("--motion-n", c.n, 1, 9);
     if (c.n % 2 == 0) throw UsageError("--motion-n must be odd, in [1, 9], got " + std::to_string(c.n));
     return params;

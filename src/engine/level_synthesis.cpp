@@ -40,6 +40,7 @@ float CoherenceDegree::operator()(int x, int y) const {
     const cv::Vec2s d = prev_.motion.displacement.ptr<cv::Vec2s>(y)[x];
     const int r = prev_.thresholds.n / 2;
     const float tau = prev_.thresholds.tau;
+    const int slack = prev_.thresholds.slack_px;
     const float* prev_filtered = prev_.filtered.ptr<float>();
     const int x0 = std::max(0, x - r), x1 = std::min(w_ - 1, x + r);
     const int y0 = std::max(0, y - r), y1 = std::min(h_ - 1, y + r);
@@ -51,7 +52,9 @@ float CoherenceDegree::operator()(int x, int y) const {
         const float* filtered = target_.filtered.ptr<float>(ry);
         const int synthesised_end = ry < y ? x1 + 1 : ry == y ? x : x0;  // r before p in scan order
         for (int rx = x0; rx <= x1; ++rx) {
-            if (!stable[rx] || displacement[rx] != d) continue;
+            if (!stable[rx] || std::abs(displacement[rx][0] - d[0]) > slack ||
+                std::abs(displacement[rx][1] - d[1]) > slack)
+                continue;
             if (rx < synthesised_end && std::abs(filtered[rx] - prev_filtered[prev[rx]]) > tau) continue;
             ++unchanged;
         }

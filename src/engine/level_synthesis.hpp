@@ -35,6 +35,10 @@ struct CoherenceThresholds {
     float eps2 = 0.8f;
     float tau = 6.0f;  // largest luminance change (0-255) that still counts as unchanged
     int n = 5;         // neighbourhood of coh, and of the motion estimate
+    // Largest change, per axis, of r's position relative to p that still counts as kept (0: the
+    // paper's exact rule; see docs/DEPARTURES.md): a camera that turns or zooms moves
+    // neighbouring pixels by whole displacements one apart.
+    int slack_px = 1;
     // Offer s_t-1(prev(p)) as one more coherence candidate to searched pixels (ALGORITHM.md 3).
     bool temporal_candidate = true;
 };
@@ -49,7 +53,7 @@ struct PreviousLevel {
 };
 
 // coh(p) of ALGORITHM.md 2c: the share of p's n x n neighbourhood (inside the frame) whose
-// pixels r kept their position relative to p, their input luminance, and, where r is already
+// pixels r kept their position relative to p (within slack_px), their input luminance, and, where r is already
 // synthesised in this frame (before p in scan order), their filtered luminance in
 // target.filtered. Pixels with no correspondence score 0.
 class CoherenceDegree {

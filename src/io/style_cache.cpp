@@ -184,7 +184,8 @@ std::string StyleCache::pathFor(const StyleModelKey& key) const {
 std::unique_ptr<StyleModel> StyleCache::find(const StyleModelKey& key) {
     if (folder_.empty()) return nullptr;
     const std::string path = pathFor(key);
-    Descriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC));
+    // O_NONBLOCK: a FIFO put in the file's place must not hang the run (it is refused below).
+    Descriptor fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
     if (fd.get() < 0) return nullptr;  // not kept yet (or unreadable: built and kept anew)
     auto rebuilt = [&](const std::string& why) -> std::unique_ptr<StyleModel> {
         note_("style cache: " + path + " " + why + "; preparing the style again");

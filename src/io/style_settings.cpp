@@ -63,6 +63,7 @@ void setKey(StyleSettings& s, const std::string& key, const std::string& value) 
     else if (key == "eps1") s.eps1 = static_cast<float>(number(key, value, 0.0, 1.01));
     else if (key == "eps2") s.eps2 = static_cast<float>(number(key, value, 0.0, 1.01));
     else if (key == "tau") s.tau = static_cast<float>(number(key, value, 0.0, 255.0));
+    else if (key == "coh_slack") s.coh_slack = integer(key, value, 0, 2);
     else if (key == "motion_n") {
         s.motion_n = integer(key, value, 1, 9);
         if (*s.motion_n % 2 == 0) throw std::invalid_argument("motion_n must be odd, got " + value);
@@ -70,7 +71,7 @@ void setKey(StyleSettings& s, const std::string& key, const std::string& value) 
     else
         throw std::invalid_argument("unknown key '" + key +
                                     "' (known: description, kappa, color, remap, levels, example_scale, eps1, eps2, "
-                                    "tau, motion_n, labels)");
+                                    "tau, coh_slack, motion_n, labels)");
 }
 
 std::string text(double v) {
@@ -133,6 +134,7 @@ std::string formatStyleSettings(const StyleSettings& s) {
     if (s.eps1) out += "eps1 = " + text(*s.eps1) + "\n";
     if (s.eps2) out += "eps2 = " + text(*s.eps2) + "\n";
     if (s.tau) out += "tau = " + text(*s.tau) + "\n";
+    if (s.coh_slack) out += "coh_slack = " + std::to_string(*s.coh_slack) + "\n";
     if (s.motion_n) out += "motion_n = " + std::to_string(*s.motion_n) + "\n";
     if (s.labels) out += "labels = " + std::to_string(*s.labels) + "\n";
     return out;
@@ -149,6 +151,7 @@ void applyStyleSettings(const StyleSettings& s, TemporalParams& params) {
     c.eps1 = s.eps1.value_or(c.eps1);
     c.eps2 = s.eps2.value_or(c.eps2);
     c.tau = s.tau.value_or(c.tau);
+    c.slack_px = s.coh_slack.value_or(c.slack_px);
     c.n = s.motion_n.value_or(c.n);
 }
 
@@ -163,6 +166,7 @@ StyleSettings settingsFrom(const TemporalParams& params, const std::string& desc
     s.eps1 = params.coherence.eps1;
     s.eps2 = params.coherence.eps2;
     s.tau = params.coherence.tau;
+    s.coh_slack = params.coherence.slack_px;
     s.motion_n = params.coherence.n;
     return s;
 }

@@ -17,6 +17,7 @@ struct StyleSettings {
     std::optional<int> levels;         // 0: automatic
     std::optional<float> example_scale;  // working size: A's long side at most this times B's
     std::optional<float> eps1, eps2, tau;
+    std::optional<int> coh_slack;
     std::optional<int> motion_n;
     // Texture by numbers: A is a label map of this many classes (label_map.hpp), and so must
     // every B be (analogies labels makes them).

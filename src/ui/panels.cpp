@@ -71,6 +71,7 @@ void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions
     if (c.eps1 > c.eps2) c.eps2 = c.eps1;
     actions.params_changed |= ImGui::SliderFloat("kappa", &state.params.analogy.kappa, 0.0f, 15.0f, "%.1f");
     actions.params_changed |= ImGui::SliderFloat("tau", &c.tau, 0.0f, 40.0f, "%.0f");
+    actions.params_changed |= ImGui::SliderInt("coh slack px", &c.slack_px, 0, 2);
     int half = c.n / 2;
     if (ImGui::SliderInt("motion n", &half, 0, 4, "")) {
         c.n = 2 * half + 1;

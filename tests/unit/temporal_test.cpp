@@ -19,6 +19,33 @@ cv::Mat texture(cv::Size size, int seed) {
     return m;
 }
 
+// A camera that turns: the left half moved by (1, 0), the right half by (2, 0). coh counts a
+// neighbour whose displacement is one off as kept with a slack of 1 px, and not with 0 (the
+// paper's exact rule).
+TEST(Coherence, SlackCountsNeighboursMovedOnePixelDifferentlyAsKept) {
+    const cv::Size size(16, 16);
+    const cv::Mat flat(size, CV_32F, cv::Scalar(100));
+    MotionField motion;
+    motion.prev.create(size, CV_32S);
+    motion.displacement.create(size, CV_16SC2);
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x) {
+            const short dx = x < 8 ? 1 : 2;
+            motion.displacement.at<cv::Vec2s>(y, x) = {dx, 0};
+            motion.prev.at<int>(y, x) = x + dx < size.width ? y * size.width + x + dx : -1;
+        }
+    const cv::Mat prev_map(size, CV_32S, cv::Scalar(0));
+    const LevelPlanes target{flat, flat, {}, {}};
+    for (int slack : {0, 1}) {
+        CoherenceThresholds t;
+        t.slack_px = slack;
+        const PreviousLevel prev{flat, flat, prev_map, motion, t};
+        const CoherenceDegree coh(prev, target);
+        EXPECT_FLOAT_EQ(coh(8, 8), slack == 0 ? 3.0f / 5.0f : 1.0f) << "slack " << slack;
+        EXPECT_FLOAT_EQ(coh(3, 8), 1.0f) << "slack " << slack;  // inside one half
+    }
+}
+
 // Frame t is frame t-1 moved by (3, 2); the strip it uncovers is new content (black).
 TEST(Coherence, OneInsideAPureTranslationAndZeroWhereContentIsNew) {
     const cv::Mat previous = texture({64, 48}, 3);
