@@ -63,11 +63,10 @@ std::string today() {
 // A shot's first frame, by a new synthesizer each time, with its style model from `store`
 // (the timed run has kept it there) or, with none, prepared.
 void printFirstFrames(const cv::Mat& frame, const StylePair& style, const TemporalParams& params,
-                      StyleModelStore* store) {
-    constexpr int kSamples = 5;
+                      StyleModelStore* store, int samples) {
     std::vector<double> total, model;
     bool loaded = true;
-    for (int k = 0; k < kSamples; ++k) {
+    for (int k = 0; k < samples; ++k) {
         const FrameStats stats = TemporalSynthesizer(style.a, style.a_prime, params, store).process(frame).stats;
         total.push_back(stats.total_ms);
         model.push_back(stats.build_ms);
@@ -76,7 +75,7 @@ void printFirstFrames(const cv::Mat& frame, const StylePair& style, const Tempor
     const Summary t = summarize(total), m = summarize(model);
     std::printf("first frame of a shot, style model %s: %.1f ms median (min %.1f, max %.1f), of which the model "
                 "%.1f ms (%d samples)\n", loaded ? "from the style cache" : "prepared", t.median, t.min, t.max,
-                m.median, kSamples);
+                m.median, samples);
 }
 
 }  // namespace
@@ -93,6 +92,8 @@ int benchVideo(const std::vector<std::string>& args) {
         .option("--size", "WxH", "frame size (default 320x240)")
         .option("--frames", "N", "frames to time, 4-100000 (default 100)")
         .option("--independent-frames", "N", "frames of the --independent run, 0 (none) or 4-100000 (default 10)")
+        .option("--first-frames", "N", "new synthesizers timed on the first frame, with the style model prepared and "
+                                       "from the style cache, N each, 0-100 (default 3)")
         .option("--save-baseline", "FILE", "save this run's figures, for --baseline later (key=value lines)")
         .option("--baseline", "FILE", "print the ratio against a saved run");
     addTemporalOptions(parser);
@@ -102,6 +103,7 @@ int benchVideo(const std::vector<std::string>& args) {
     const cv::Size size = readSize(parser, "--size", {320, 240});
     const int count = parser.integer("--frames", 100, 4, 100000);
     const int independent_count = parser.integer("--independent-frames", 10, 0, 100000);
+    const int first_frames = parser.integer("--first-frames", 3, 0, 100);
     if (independent_count > 0 && independent_count < 4) throw UsageError("--independent-frames takes 0 or 4-100000");
     const StylePair style = loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, style.settings);
@@ -124,8 +126,10 @@ int benchVideo(const std::vector<std::string>& args) {
     std::printf("%s\n", summaryRow("whole frame", frame).c_str());
     std::printf("first frame %.1f ms, of which the style model %.1f ms (%s; one sample)\n", timing.first.total_ms,
                 timing.first.build_ms, timing.first.model_loaded ? "from the style cache" : "prepared");
-    printFirstFrames(frames.front(), style, params, nullptr);
-    if (style_cache) printFirstFrames(frames.front(), style, params, style_cache.get());
+    if (first_frames > 0) {
+        printFirstFrames(frames.front(), style, params, nullptr, first_frames);
+        if (style_cache) printFirstFrames(frames.front(), style, params, style_cache.get(), first_frames);
+    }
     std::printf("steady state %.1f fps (median), modes copy %.1f%% shortcut %.1f%% full %.1f%%, peak RSS %.0f MiB\n",
                 1000.0 / frame.median, 100 * timing.modeShare(PixelMode::Copy),
                 100 * timing.modeShare(PixelMode::Shortcut),
