@@ -105,23 +105,29 @@ void searchWindow(const cv::Mat& cur_padded, const cv::Mat& prev_padded, cv::Siz
 cv::Mat oneToOne(const cv::Mat& displacement) {
     CV_Assert(displacement.type() == CV_16SC2);
     const int w = displacement.cols, h = displacement.rows;
-    // For each u, the claimant with the smallest |d|^2, then the first in scan order.
-    auto key = [](int p, const cv::Vec2s& d) { return (static_cast<int64_t>(d[0] * d[0] + d[1] * d[1]) << 32) | p; };
-    std::vector<int64_t> owner(static_cast<size_t>(w) * h, std::numeric_limits<int64_t>::max());
-    auto target = [w](int x, int y, const cv::Vec2s& d) { return (y + d[1]) * w + (x + d[0]); };
-    for (int y = 0; y < h; ++y)
+    // For each u, the smallest |d|^2 of the pixels that chose it; then, in scan order, the first
+    // claimant with that |d|^2 takes u (and marks it taken: no |d|^2 reaches kTaken).
+    constexpr uint16_t kTaken = std::numeric_limits<uint16_t>::max();
+    std::vector<uint16_t> nearest(static_cast<size_t>(w) * h, kTaken);
+    auto squared = [](const cv::Vec2s& d) { return static_cast<uint16_t>(d[0] * d[0] + d[1] * d[1]); };
+    for (int y = 0; y < h; ++y) {
+        const cv::Vec2s* d = displacement.ptr<cv::Vec2s>(y);
         for (int x = 0; x < w; ++x) {
-            const cv::Vec2s d = displacement.at<cv::Vec2s>(y, x);
-            int64_t& o = owner[target(x, y, d)];
-            o = std::min(o, key(y * w + x, d));
+            uint16_t& n = nearest[(y + d[x][1]) * w + x + d[x][0]];
+            n = std::min(n, squared(d[x]));
         }
+    }
     cv::Mat prev(h, w, CV_32S);
-    for (int y = 0; y < h; ++y)
+    for (int y = 0; y < h; ++y) {
+        const cv::Vec2s* d = displacement.ptr<cv::Vec2s>(y);
+        int* out = prev.ptr<int>(y);
         for (int x = 0; x < w; ++x) {
-            const cv::Vec2s d = displacement.at<cv::Vec2s>(y, x);
-            const int u = target(x, y, d);
-            prev.at<int>(y, x) = owner[u] == key(y * w + x, d) ? u : -1;
+            const int u = (y + d[x][1]) * w + x + d[x][0];
+            const bool claims = nearest[u] == squared(d[x]);
+            out[x] = claims ? u : -1;
+            if (claims) nearest[u] = kTaken;
         }
+    }
     return prev;
 }
 
@@ -152,11 +158,14 @@ MotionField estimateMotion(const cv::Mat& current, const cv::Mat& previous, int 
 
     MotionField field;
     field.displacement.create(current.size(), CV_16SC2);
-    for (int y = 0; y < current.rows; ++y)
+    for (int y = 0; y < current.rows; ++y) {
+        const int16_t* index = best_index.ptr<int16_t>(y);
+        cv::Vec2s* out = field.displacement.ptr<cv::Vec2s>(y);
         for (int x = 0; x < current.cols; ++x) {
-            const Displacement& d = order[best_index.at<int16_t>(y, x)];
-            field.displacement.at<cv::Vec2s>(y, x) = {static_cast<short>(d.dx), static_cast<short>(d.dy)};
+            const Displacement& d = order[index[x]];
+            out[x] = {static_cast<short>(d.dx), static_cast<short>(d.dy)};
         }
+    }
     field.prev = oneToOne(field.displacement);
     return field;
 }
