@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "engine/pyramid.hpp"
 #include "engine/simd.hpp"
 
 namespace analogies {
@@ -27,8 +28,8 @@ std::vector<Displacement> windowOrder(int radius) {
     return order;
 }
 
-// For one displacement d, the N x N sum of absolute differences at every p of rows [y_begin,
-// y_end) whose u = p + d lies inside the frame, kept where it beats the best so far. Per row two
+// For one displacement d, the N x N sum of absolute differences at every p of an area whose
+// u = p + d lies inside the frame, kept where it beats the best so far. Per row two
 // fused passes in 16-bit lanes the compiler vectorises: the column sums over a ring of N
 // difference rows take in the newest row and drop the oldest, then an N-tap horizontal sum is
 // compared with the best (N <= 9 keeps 81 * 255 plus the penalty in range). Frames are padded
@@ -41,11 +42,11 @@ public:
           ring_(N, std::vector<uint16_t>(size.width + N - 1)) {}
 
     ANALOGIES_AVX2_CLONE
-    void run(const Displacement& d, int16_t index, int y_begin, int y_end, uint16_t penalty, cv::Mat& best_cost,
+    void run(const Displacement& d, int16_t index, const cv::Rect& area, uint16_t penalty, cv::Mat& best_cost,
              cv::Mat& best_index) {
         constexpr int r = N / 2;
-        const int x0 = std::max(0, -d.dx), x1 = std::min(size_.width, size_.width - d.dx);
-        const int y0 = std::max(y_begin, -d.dy), y1 = std::min(y_end, size_.height - d.dy);
+        const int x0 = std::max(area.x, -d.dx), x1 = std::min(area.x + area.width, size_.width - d.dx);
+        const int y0 = std::max(area.y, -d.dy), y1 = std::min(area.y + area.height, size_.height - d.dy);
         if (x0 >= x1 || y0 >= y1) return;
         const int count = x1 - x0, span = count + N - 1;
         std::fill(columns_.begin(), columns_.begin() + span, 0);
@@ -90,14 +91,87 @@ private:
     std::vector<std::vector<uint16_t>> ring_;
 };
 
-// Every displacement of the window over rows [y_begin, y_end), in tie-break order.
+// A part of the frame and the displacements it tries: indices into the window's tie-break order,
+// ascending, so that the first of equal costs is the one the tie rule prefers.
+struct SearchArea {
+    cv::Rect area;
+    std::vector<int16_t> candidates;
+};
+
 template <int N>
-void searchWindow(const cv::Mat& cur_padded, const cv::Mat& prev_padded, cv::Size size, int pad,
-                  const std::vector<Displacement>& order, const std::vector<uint16_t>& penalties, int y_begin,
-                  int y_end, cv::Mat& best_cost, cv::Mat& best_index) {
+void searchAreas(const cv::Mat& cur_padded, const cv::Mat& prev_padded, cv::Size size, int pad,
+                 const std::vector<Displacement>& order, const std::vector<uint16_t>& penalties,
+                 const std::vector<SearchArea>& areas, int first, int last, cv::Mat& best_cost, cv::Mat& best_index) {
     SadPass<N> pass(cur_padded, prev_padded, size, pad);
+    for (int a = first; a < last; ++a)
+        for (int16_t k : areas[a].candidates)
+            pass.run(order[k], k, areas[a].area, penalties[k], best_cost, best_index);
+}
+
+// The full search: row stripes that try every displacement. A fixed count of stripes keeps the
+// split, and so the output, independent of the thread count.
+std::vector<SearchArea> windowStripes(cv::Size size, int window_size) {
+    constexpr int stripes = 8;
+    std::vector<int16_t> every(window_size);
+    for (int k = 0; k < window_size; ++k) every[k] = static_cast<int16_t>(k);
+    std::vector<SearchArea> areas;
+    for (int s = 0; s < stripes; ++s) {
+        const int y0 = size.height * s / stripes, y1 = size.height * (s + 1) / stripes;
+        areas.push_back({cv::Rect(0, y0, size.width, y1 - y0), every});
+    }
+    return areas;
+}
+
+// Tiles of the coarse-to-fine search: each tries the union of its pixels' candidates, in whole
+// passes over the tile (which keeps the passes vectorised). Smaller tiles try fewer displacements
+// for more overhead per pass: 16 and 64 were no faster, and 64 raised the endpoint error.
+constexpr int kTile_px = 32;
+// Around zero every tile also tries this far, so that still detail beside a moving coarse
+// neighbourhood keeps its zero motion.
+constexpr int kZeroReach_px = 1;
+
+// The displacements a tile tries: those the coarser level chose over the tile's footprint and one
+// coarse pixel around it, doubled, each +-1 in x and y; and those within kZeroReach_px of zero.
+// index_of maps (dy + radius) * (2 radius + 1) + dx + radius to the tie-break order.
+std::vector<int16_t> tileCandidates(const cv::Mat& coarser, const cv::Rect& tile, int radius,
+                                    const std::vector<int16_t>& index_of) {
+    const int side = 2 * radius + 1;
+    std::vector<char> tried(index_of.size(), 0);
+    auto markAround = [&](int cx, int cy, int reach) {
+        for (int dy = std::max(-radius, cy - reach); dy <= std::min(radius, cy + reach); ++dy)
+            for (int dx = std::max(-radius, cx - reach); dx <= std::min(radius, cx + reach); ++dx)
+                tried[index_of[(dy + radius) * side + dx + radius]] = 1;
+    };
+    markAround(0, 0, kZeroReach_px);
+    const int x0 = std::max(0, tile.x / 2 - 1), x1 = std::min(coarser.cols - 1, (tile.x + tile.width - 1) / 2 + 1);
+    const int y0 = std::max(0, tile.y / 2 - 1), y1 = std::min(coarser.rows - 1, (tile.y + tile.height - 1) / 2 + 1);
+    for (int y = y0; y <= y1; ++y) {
+        const cv::Vec2s* d = coarser.ptr<cv::Vec2s>(y);
+        for (int x = x0; x <= x1; ++x)
+            if (x == x0 || d[x] != d[x - 1]) markAround(2 * d[x][0], 2 * d[x][1], 1);  // runs are common
+    }
+    std::vector<int16_t> candidates;
+    for (size_t k = 0; k < tried.size(); ++k)
+        if (tried[k]) candidates.push_back(static_cast<int16_t>(k));
+    return candidates;
+}
+
+// The coarse-to-fine search: tiles that try what the coarser level's field suggests.
+std::vector<SearchArea> coarseToFineTiles(cv::Size size, const cv::Mat& coarser, int radius,
+                                          const std::vector<Displacement>& order) {
+    CV_Assert(coarser.type() == CV_16SC2 && coarser.cols == (size.width + 1) / 2 &&
+              coarser.rows == (size.height + 1) / 2);
+    const int side = 2 * radius + 1;
+    std::vector<int16_t> index_of(order.size());
     for (size_t k = 0; k < order.size(); ++k)
-        pass.run(order[k], static_cast<int16_t>(k), y_begin, y_end, penalties[k], best_cost, best_index);
+        index_of[(order[k].dy + radius) * side + order[k].dx + radius] = static_cast<int16_t>(k);
+    std::vector<SearchArea> areas;
+    for (int y = 0; y < size.height; y += kTile_px)
+        for (int x = 0; x < size.width; x += kTile_px) {
+            const cv::Rect tile(x, y, std::min(kTile_px, size.width - x), std::min(kTile_px, size.height - y));
+            areas.push_back({tile, tileCandidates(coarser, tile, radius, index_of)});
+        }
+    return areas;
 }
 
 }  // namespace
@@ -131,7 +205,8 @@ cv::Mat oneToOne(const cv::Mat& displacement) {
     return prev;
 }
 
-MotionField estimateMotion(const cv::Mat& current, const cv::Mat& previous, int n, float smoothness) {
+MotionField estimateMotion(const cv::Mat& current, const cv::Mat& previous, int n, float smoothness,
+                           const cv::Mat& coarser) {
     CV_Assert(current.type() == CV_8U && previous.type() == CV_8U && current.size() == previous.size());
     CV_Assert(n % 2 == 1 && n >= 1 && n <= 9);
     const int radius = 3 * n, pad = radius + n / 2;
@@ -146,14 +221,14 @@ MotionField estimateMotion(const cv::Mat& current, const cv::Mat& previous, int 
         penalties.push_back(static_cast<uint16_t>(std::lround(smoothness * n * n * (std::abs(d.dx) + std::abs(d.dy)))));
     cv::Mat best_cost(current.size(), CV_16U, cv::Scalar(std::numeric_limits<uint16_t>::max()));
     cv::Mat best_index(current.size(), CV_16S, cv::Scalar(0));
-    const auto search = n == 1 ? searchWindow<1> : n == 3 ? searchWindow<3> : n == 5 ? searchWindow<5>
-                      : n == 7 ? searchWindow<7> : searchWindow<9>;
-    // Row stripes are independent, and a fixed count keeps the split independent of threads.
-    const int stripes = 8;
-    cv::parallel_for_(cv::Range(0, stripes), [&](const cv::Range& range) {
-        for (int s = range.start; s < range.end; ++s)
-            search(cur_padded, prev_padded, current.size(), pad, order, penalties, current.rows * s / stripes,
-                   current.rows * (s + 1) / stripes, best_cost, best_index);
+    const auto search = n == 1 ? searchAreas<1> : n == 3 ? searchAreas<3> : n == 5 ? searchAreas<5>
+                      : n == 7 ? searchAreas<7> : searchAreas<9>;
+    // Each area writes only its own pixels: the areas are independent.
+    const std::vector<SearchArea> areas = coarser.empty() ? windowStripes(current.size(), static_cast<int>(order.size()))
+                                                          : coarseToFineTiles(current.size(), coarser, radius, order);
+    cv::parallel_for_(cv::Range(0, static_cast<int>(areas.size())), [&](const cv::Range& range) {
+        search(cur_padded, prev_padded, current.size(), pad, order, penalties, areas, range.start, range.end,
+               best_cost, best_index);
     });
 
     MotionField field;
@@ -167,6 +242,24 @@ MotionField estimateMotion(const cv::Mat& current, const cv::Mat& previous, int 
         }
     }
     field.prev = oneToOne(field.displacement);
+    return field;
+}
+
+MotionField estimatePyramidMotion(const cv::Mat& current, const cv::Mat& previous, int levels, int n, float smoothness,
+                                  MotionSearch search) {
+    CV_Assert((current.type() == CV_8U || current.type() == CV_32F) && previous.type() == current.type());
+    cv::Mat current_f, previous_f;
+    current.convertTo(current_f, CV_32F);
+    previous.convertTo(previous_f, CV_32F);
+    const Pyramid current_pyr = gaussianPyramid(current_f, levels), previous_pyr = gaussianPyramid(previous_f, levels);
+    // The full search needs no coarser level: only the finest is estimated.
+    MotionField field;
+    for (int i = search == MotionSearch::Full ? levels - 1 : 0; i < levels; ++i) {
+        cv::Mat cur_u8, prev_u8;
+        current_pyr[i].convertTo(cur_u8, CV_8U);
+        previous_pyr[i].convertTo(prev_u8, CV_8U);
+        field = estimateMotion(cur_u8, prev_u8, n, smoothness, field.displacement);
+    }
     return field;
 }
 

@@ -70,6 +70,7 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
 
     const Pyramid b_pyr = gaussianPyramid(b_y, levels);
     std::vector<Level> current(levels);
+    std::vector<cv::Mat> level_motion(levels);  // each level's displacement, where motion was estimated
     cv::Mat modes;
     auto synthesize = [&](const StyleModel& model, int i) {
         Level& level = current[i];
@@ -84,8 +85,10 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
         std::optional<PreviousLevel> previous;
         if (!first) {
             const auto motion_start = Clock::now();
+            const bool from_coarser = params_.motion_search == MotionSearch::CoarseToFine && i > 0;
             motion = estimateMotion(level.unfiltered_u8, previous_[i].unfiltered_u8, params_.coherence.n,
-                                    params_.motion_smoothness);
+                                    params_.motion_smoothness, from_coarser ? level_motion[i - 1] : cv::Mat());
+            level_motion[i] = motion->displacement;
             stats.levels[i].motion_ms = msSince(motion_start);
             previous.emplace(PreviousLevel{previous_[i].unfiltered, previous_[i].filtered, previous_[i].source_map,
                                            *motion, params_.coherence});

@@ -18,6 +18,7 @@ struct TemporalParams {
     AnalogyParams analogy;
     CoherenceThresholds coherence;   // eps1 0.3, eps2 0.8, tau 6, n 5
     float motion_smoothness = 0.16f; // see estimateMotion; 0 is the paper's plain MAD
+    MotionSearch motion_search = MotionSearch::Full;  // CoarseToFine: the window at the coarsest level only
     bool temporal = true;            // false: every frame alone (the --independent baseline)
 };
 

@@ -7,6 +7,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "engine/motion.hpp"
+#include "engine/style_model.hpp"
+#include "engine/temporal_synthesizer.hpp"
 #include "eval/metrics.hpp"
 #include "io/flow_io.hpp"
 #include "support/test_data.hpp"
@@ -33,20 +35,25 @@ TEST_P(MotionAccuracy, EndpointErrorIsAtMostSixTenthsOfZeroFlow) {
     const cv::Mat f1 = cv::imread(test::dataPath(c.frame1), cv::IMREAD_GRAYSCALE);
     const cv::Mat truth = readFlo(test::dataPath(c.flow));
     ASSERT_EQ(f0.size(), truth.size());
-    // prev(p) of frame 0 in frame 1 is the forward flow of frame 0.
-    const MotionField motion = estimateMotion(f0, f1, 5, 0.16f);
-    cv::Mat estimate;
-    motion.displacement.convertTo(estimate, CV_32FC2);
     cv::Mat mask(truth.size(), CV_8U, cv::Scalar(255));
     if (c.mask_sky)  // Yosemite's sky has the constant ground truth (1, 0)
         for (int y = 0; y < truth.rows; ++y)
             for (int x = 0; x < truth.cols; ++x)
                 if (truth.at<cv::Vec2f>(y, x) == cv::Vec2f(1.0f, 0.0f)) mask.at<uchar>(y, x) = 0;
-    const EndpointError ours = endpointError(estimate, truth, mask);
     const EndpointError zero = endpointError(cv::Mat::zeros(truth.size(), CV_32FC2), truth, mask);
-    std::printf("%-12s EPE %.3f px, zero flow %.3f px, ratio %.2f (%ld pixels)\n", c.name, ours.mean, zero.mean,
-                ours.mean / zero.mean, ours.pixels);
-    EXPECT_LE(ours.mean, 0.6 * zero.mean);
+    // Each search over the pyramid the synthesizer makes of frames this size.
+    for (MotionSearch search : {MotionSearch::Full, MotionSearch::CoarseToFine}) {
+        // prev(p) of frame 0 in frame 1 is the forward flow of frame 0.
+        const MotionField motion = estimatePyramidMotion(f0, f1, levelsFor(f0.size(), AnalogyParams()), 5,
+                                                         TemporalParams().motion_smoothness, search);
+        cv::Mat estimate;
+        motion.displacement.convertTo(estimate, CV_32FC2);
+        const EndpointError ours = endpointError(estimate, truth, mask);
+        const char* name = search == MotionSearch::Full ? "full" : "coarse-to-fine";
+        std::printf("%-12s %-14s EPE %.3f px, zero flow %.3f px, ratio %.2f (%ld pixels)\n", c.name, name, ours.mean,
+                    zero.mean, ours.mean / zero.mean, ours.pixels);
+        EXPECT_LE(ours.mean, 0.6 * zero.mean) << name;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -94,11 +94,12 @@ FrameResult secondFrame(const TwoFrames& f, float eps1, float eps2) {
     return synthesizer.process(f.second);
 }
 
+// prev(p) of the second frame's finest level, found as the synthesizer finds it.
 cv::Mat correspondences(const TwoFrames& f) {
-    cv::Mat y0, y1;
-    lumaOf(f.first).convertTo(y0, CV_8U);
-    lumaOf(f.second).convertTo(y1, CV_8U);
-    return estimateMotion(y1, y0, 5, TemporalParams().motion_smoothness).prev;
+    const TemporalParams params;
+    return estimatePyramidMotion(lumaOf(f.second), lumaOf(f.first), levelsFor(f.second.size(), params.analogy), 5,
+                                 params.motion_smoothness, params.motion_search)
+        .prev;
 }
 
 TEST(TemporalModes, ZeroThresholdsCopyEveryPixelWithACorrespondence) {
