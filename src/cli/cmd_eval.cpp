@@ -11,8 +11,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
-#include "engine/motion.hpp"
 #include "engine/label_map.hpp"
+#include "engine/motion.hpp"
+#include "engine/pyramid.hpp"
+#include "engine/style_model.hpp"
 #include "eval/metrics.hpp"
 #include "eval/style_quality.hpp"
 #include "eval/video_metrics.hpp"
@@ -155,23 +157,33 @@ int psnr(const std::vector<std::string>& args) {
 
 int epe(const std::vector<std::string>& args) {
     ArgParser parser("analogies eval epe --frame0 A.png --frame1 B.png --flow truth.flo [options]",
-                     "Endpoint error of the motion estimator (frame0 -> frame1) against Middlebury ground truth.");
+                     "Endpoint error of the motion estimator (frame0 -> frame1) against Middlebury ground truth: the\n"
+                     "finest level's motion as the synthesizer finds it, over a pyramid of both frames.");
     parser.option("--frame0", "A.png", "first frame").option("--frame1", "B.png", "second frame")
         .option("--flow", "truth.flo", "ground truth flow frame0 -> frame1")
         .option("--motion-n", "N", "neighbourhood, odd 1-9 (default 5)")
-        .flag("--mask-constant", "leave out pixels whose truth is exactly (1, 0) (Yosemite's sky)")
+        .option("--levels", "L", "pyramid levels, 1-5, or 0 (the default): as many as the synthesizer makes of frames "
+                                 "this size");
+    addMotionSearchOption(parser);
+    parser.flag("--mask-constant", "leave out pixels whose truth is exactly (1, 0) (Yosemite's sky)")
         .flag("--json", "print one JSON object instead of a table");
     if (!parser.parse(args)) return 0;
     const int n = parser.integer("--motion-n", 5, 1, 9);
     if (n % 2 == 0) throw UsageError("--motion-n must be odd, in [1, 9], got " + std::to_string(n));
+    const TemporalParams defaults;
+    const MotionSearch search = readMotionSearch(parser, defaults.motion_search);
     cv::Mat f0, f1;
     cv::cvtColor(readImage(parser.required("--frame0")), f0, cv::COLOR_BGR2GRAY);
     cv::cvtColor(readImage(parser.required("--frame1")), f1, cv::COLOR_BGR2GRAY);
     const cv::Mat truth = readFlo(parser.required("--flow"));
     if (f0.size() != f1.size() || f0.size() != truth.size())
         throw IoError(parser.text("--flow") + ": the frames and the flow differ in size");
+    AnalogyParams pyramid = defaults.analogy;
+    pyramid.levels = parser.integer("--levels", 0, 0, kMaxLevels);
+    // The levels and the search that the synthesizer's motion of frames this size goes through.
     cv::Mat estimate;
-    estimateMotion(f0, f1, n, TemporalParams().motion_smoothness).displacement.convertTo(estimate, CV_32FC2);
+    estimatePyramidMotion(f0, f1, levelsFor(f0.size(), pyramid), n, defaults.motion_smoothness, search)
+        .displacement.convertTo(estimate, CV_32FC2);
     cv::Mat mask(truth.size(), CV_8U, cv::Scalar(255));
     if (parser.has("--mask-constant"))
         for (int y = 0; y < truth.rows; ++y)

@@ -124,7 +124,22 @@ void addTemporalOptions(ArgParser& parser) {
         .option("--eps2", "E", "coh from this up copies the previous match, in [eps1, 1.01] (default 0.8)")
         .option("--tau", "T", "luminance change still counted as unchanged, 0-255 (default 6)")
         .option("--motion-n", "N", "motion and coh neighbourhood, odd 1-9 (default 5: a 31x31 search window)");
+    addMotionSearchOption(parser);
     addAnalogyOptions(parser);
+}
+
+void addMotionSearchOption(ArgParser& parser) {
+    parser.option("--motion", "full|coarse-to-fine",
+                  "motion search: the whole window at every level (the paper's), or the coarsest level's window and "
+                  "finer levels near the coarser motion (default " +
+                      std::string(TemporalParams().motion_search == MotionSearch::Full ? "full" : "coarse-to-fine") +
+                      ")");
+}
+
+MotionSearch readMotionSearch(const ArgParser& parser, MotionSearch fallback) {
+    if (!parser.has("--motion")) return fallback;
+    return parser.choice("--motion", {"full", "coarse-to-fine"}) == "full" ? MotionSearch::Full
+                                                                          : MotionSearch::CoarseToFine;
 }
 
 TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& style) {
@@ -143,6 +158,7 @@ TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& 
     c.tau = static_cast<float>(parser.number("--tau", c.tau, 0.0, 255.0));
     c.n = parser.integer("--motion-n", c.n, 1, 9);
     if (c.n % 2 == 0) throw UsageError("--motion-n must be odd, in [1, 9], got " + std::to_string(c.n));
+    params.motion_search = readMotionSearch(parser, params.motion_search);
     return params;
 }
 

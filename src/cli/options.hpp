@@ -43,9 +43,13 @@ void addAnalogyOptions(ArgParser& parser);
 // OpenCV's pool (output does not depend on it).
 AnalogyParams readAnalogyParams(const ArgParser& parser, const StyleSettings& style = {});
 
-// --independent, --eps1, --eps2, --tau, --motion-n, and the analogy options
+// --independent, --eps1, --eps2, --tau, --motion-n, --motion, and the analogy options
 void addTemporalOptions(ArgParser& parser);
 TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& style = {});
+
+// --motion full|coarse-to-fine: the motion search (`fallback` where it is not given).
+void addMotionSearchOption(ArgParser& parser);
+MotionSearch readMotionSearch(const ArgParser& parser, MotionSearch fallback);
 
 // The largest target this tool synthesises (memory and time grow with it; example pairs are
 // scaled to their working size instead). Beyond it: UsageError naming --size where that set the

@@ -62,7 +62,7 @@ void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStat
 
 void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions) {
     ImGui::SetNextWindowPos(ImVec2(440, 500), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(520, 210), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(520, 232), ImGuiCond_FirstUseEver);
     ImGui::Begin("Method");
     CoherenceThresholds& c = state.params.coherence;
     ImGui::TextDisabled("live from the next frame:");
@@ -78,6 +78,12 @@ void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions
     }
     ImGui::SameLine();
     ImGui::Text("%d (window %d)", c.n, 6 * c.n + 1);
+    int search = state.params.motion_search == MotionSearch::Full ? 0 : 1;
+    const char* searches[] = {"full window", "coarse to fine"};
+    if (ImGui::Combo("motion search", &search, searches, 2)) {
+        state.params.motion_search = search == 0 ? MotionSearch::Full : MotionSearch::CoarseToFine;
+        actions.params_changed = true;
+    }
     ImGui::TextDisabled("start a new shot:");
     actions.params_changed |= ImGui::SliderInt("levels", &state.params.analogy.levels, 0, 5, state.params.analogy.levels ? "%d" : "auto");
     const char* sizes[] = {"160x120", "320x240", "640x480"};

@@ -19,6 +19,7 @@ TemporalParams styleParams(const StyleSettings& settings, const TemporalParams& 
     params.analogy.ann_eps = launch.analogy.ann_eps;
     params.analogy.ann_leaves = launch.analogy.ann_leaves;
     params.motion_smoothness = launch.motion_smoothness;
+    params.motion_search = launch.motion_search;
     params.temporal = launch.temporal;
     applyStyleSettings(settings, params);
     return params;

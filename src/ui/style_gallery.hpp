@@ -13,7 +13,8 @@ namespace analogies::ui {
 cv::Mat readThumbnail(const StyleFolder& style);
 
 // What switching to a style runs with: its settings over the defaults, keeping the engine options
-// that style.ini has no keys for (ANN search, motion smoothness, --independent) from `launch`.
+// that style.ini has no keys for (ANN search, motion smoothness and search, --independent) from
+// `launch`.
 TemporalParams styleParams(const StyleSettings& settings, const TemporalParams& launch);
 
 }  // namespace analogies::ui

@@ -118,6 +118,9 @@ TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
     const test::Outcome even = test::runCli(base + " --motion-n 4");
     EXPECT_EQ(even.exit_code, 2);
     EXPECT_NE(even.output.find("--motion-n must be odd"), std::string::npos) << even.output;
+    const test::Outcome search = test::runCli(base + " --motion sideways");
+    EXPECT_EQ(search.exit_code, 2);
+    EXPECT_NE(search.output.find("--motion must be one of full|coarse-to-fine"), std::string::npos) << search.output;
     const test::Outcome container = test::runCli("video -i " + kClip + " -o " + path("out.gif"));
     EXPECT_EQ(container.exit_code, 2);
     EXPECT_NE(container.output.find("unknown video format"), std::string::npos) << container.output;
