@@ -18,7 +18,7 @@ struct TemporalParams {
     AnalogyParams analogy;
     CoherenceThresholds coherence;   // eps1 0.3, eps2 0.8, tau 6, n 5
     float motion_smoothness = 0.16f; // see estimateMotion; 0 is the paper's plain MAD
-    MotionSearch motion_search = MotionSearch::Full;  // CoarseToFine: the window at the coarsest level only
+    MotionSearch motion_search = MotionSearch::CoarseToFine;  // Full: the paper's window at every level
     bool temporal = true;            // false: every frame alone (the --independent baseline)
 };
 
