@@ -138,7 +138,22 @@ void addTemporalOptions(ArgParser& parser) {
         .option("--coh-slack", "PX", "change of a neighbour's position relative to a pixel still counted as kept, "
                                      "0-2 px (default 1; 0: the paper's exact rule)")
         .option("--motion-n", "N", "motion and coh neighbourhood, odd 1-9 (default 5: a 31x31 search window)");
+    addMotionSearchOption(parser);
     addAnalogyOptions(parser);
+}
+
+void addMotionSearchOption(ArgParser& parser) {
+    parser.option("--motion", "full|coarse-to-fine",
+                  "motion search: the whole window at every level (the paper's), or the coarsest level's window and "
+                  "finer levels near the coarser motion (default " +
+                      std::string(TemporalParams().motion_search == MotionSearch::Full ? "full" : "coarse-to-fine") +
+                      ")");
+}
+
+MotionSearch readMotionSearch(const ArgParser& parser, MotionSearch fallback) {
+    if (!parser.has("--motion")) return fallback;
+    return parser.choice("--motion", {"full", "coarse-to-fine"}) == "full" ? MotionSearch::Full
+                                                                          : MotionSearch::CoarseToFine;
 }
 
 TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& style) {
@@ -158,6 +173,7 @@ TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& 
     c.slack_px = parser.integer("--coh-slack", c.slack_px, 0, 2);
     c.n = parser.integer("--motion-n", c.n, 1, 9);
     if (c.n % 2 == 0) throw UsageError("--motion-n must be odd, in [1, 9], got " + std::to_string(c.n));
+    params.motion_search = readMotionSearch(parser, params.motion_search);
     return params;
 }
 

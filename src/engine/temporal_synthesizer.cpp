@@ -95,6 +95,7 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
     CoherenceThresholds thresholds = params_.coherence;
     thresholds.tau = static_cast<float>(thresholds.tau * to_model_->gain);
     current_.resize(levels);
+    std::vector<cv::Mat> level_motion(levels);  // each level's displacement, where motion was estimated
     cv::Mat modes;
     auto synthesize = [&](const StyleModel& source, int i) {
         Level& level = current_[i];
@@ -110,8 +111,10 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
         std::optional<PreviousLevel> previous;
         if (!first) {
             const auto motion_start = Clock::now();
+            const bool from_coarser = params_.motion_search == MotionSearch::CoarseToFine && i > 0;
             motion = estimateMotion(level.unfiltered_u8, previous_[i].unfiltered_u8, params_.coherence.n,
-                                    params_.motion_smoothness);
+                                    params_.motion_smoothness, from_coarser ? level_motion[i - 1] : cv::Mat());
+            level_motion[i] = motion->displacement;
             stats.levels[i].motion_ms = msSince(motion_start);
             previous.emplace(PreviousLevel{previous_[i].unfiltered, previous_[i].filtered, previous_[i].source_map,
                                            *motion, thresholds});
