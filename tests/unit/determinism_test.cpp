@@ -60,7 +60,9 @@ TEST(Determinism, TwoRunsGiveTheSameBits) {
 TEST(Determinism, ThreadCountDoesNotChangeTheOutput) {
     for (const Pair& pair : pairs()) {
         SCOPED_TRACE(pair.name);
-        const AnalogyResult one = run(1, pair), two = run(2, pair), four = run(4, pair);
+        // Most threads first: once OpenCV's TBB pool has been held to one worker, it ignores
+        // later requests for more (TBB says so once on stderr).
+        const AnalogyResult four = run(4, pair), two = run(2, pair), one = run(1, pair);
         EXPECT_TRUE(identical(one.output, two.output));
         EXPECT_TRUE(identical(one.output, four.output));
         EXPECT_TRUE(identical(one.source_map, four.source_map));

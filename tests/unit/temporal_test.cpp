@@ -191,7 +191,7 @@ TEST(TemporalSynthesizer, IdenticalAcrossThreadCounts) {
         SCOPED_TRACE(f.name);
         std::vector<cv::Mat> outputs[2];
         const int before = cv::getNumThreads();
-        for (int threads : {1, 2}) {
+        for (int threads : {2, 1}) {  // more first: a pool held to one worker stays so
             cv::setNumThreads(threads);
             TemporalSynthesizer synthesizer(f.a, f.a_prime, TemporalParams());
             for (const cv::Mat* frame : {&f.first, &f.second, &f.first})
