@@ -60,6 +60,8 @@ void setKey(StyleSettings& s, const std::string& key, const std::string& value) 
     } else if (key == "remap") s.remap = onOff(key, value);
     else if (key == "levels") s.levels = integer(key, value, 0, 5);
     else if (key == "example_scale") s.example_scale = static_cast<float>(number(key, value, 0.25, 4.0));
+    else if (key == "pca") s.pca = integer(key, value, 4, 55);
+    else if (key == "ann_leaves") s.ann_leaves = integer(key, value, 0, 1000000);
     else if (key == "eps1") s.eps1 = static_cast<float>(number(key, value, 0.0, 1.01));
     else if (key == "eps2") s.eps2 = static_cast<float>(number(key, value, 0.0, 1.01));
     else if (key == "tau") s.tau = static_cast<float>(number(key, value, 0.0, 255.0));
@@ -70,7 +72,7 @@ void setKey(StyleSettings& s, const std::string& key, const std::string& value) 
     } else if (key == "labels") s.labels = integer(key, value, 2, 16);
     else
         throw std::invalid_argument("unknown key '" + key +
-                                    "' (known: description, kappa, color, remap, levels, example_scale, eps1, eps2, "
+                                    "' (known: description, kappa, color, remap, levels, example_scale, pca, ann_leaves, eps1, eps2, "
                                     "tau, coh_slack, motion_n, labels)");
 }
 
@@ -131,6 +133,8 @@ std::string formatStyleSettings(const StyleSettings& s) {
     if (s.remap) out += std::string("remap = ") + (*s.remap ? "on" : "off") + "\n";
     if (s.levels) out += "levels = " + std::to_string(*s.levels) + "\n";
     if (s.example_scale) out += "example_scale = " + text(*s.example_scale) + "\n";
+    if (s.pca) out += "pca = " + std::to_string(*s.pca) + "\n";
+    if (s.ann_leaves) out += "ann_leaves = " + std::to_string(*s.ann_leaves) + "\n";
     if (s.eps1) out += "eps1 = " + text(*s.eps1) + "\n";
     if (s.eps2) out += "eps2 = " + text(*s.eps2) + "\n";
     if (s.tau) out += "tau = " + text(*s.tau) + "\n";
@@ -148,6 +152,8 @@ void applyStyleSettings(const StyleSettings& s, TemporalParams& params) {
     a.remap_luminance = s.remap.value_or(a.remap_luminance);
     a.levels = s.levels.value_or(a.levels);
     a.example_scale = s.example_scale.value_or(a.example_scale);
+    a.pca_dims = s.pca.value_or(a.pca_dims);
+    a.ann_leaves = s.ann_leaves.value_or(a.ann_leaves);
     c.eps1 = s.eps1.value_or(c.eps1);
     c.eps2 = s.eps2.value_or(c.eps2);
     c.tau = s.tau.value_or(c.tau);
@@ -163,6 +169,8 @@ StyleSettings settingsFrom(const TemporalParams& params, const std::string& desc
     s.remap = params.analogy.remap_luminance;
     s.levels = params.analogy.levels;
     s.example_scale = params.analogy.example_scale;
+    s.pca = params.analogy.pca_dims;
+    s.ann_leaves = params.analogy.ann_leaves;
     s.eps1 = params.coherence.eps1;
     s.eps2 = params.coherence.eps2;
     s.tau = params.coherence.tau;

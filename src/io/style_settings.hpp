@@ -16,6 +16,7 @@ struct StyleSettings {
     std::optional<bool> remap;
     std::optional<int> levels;         // 0: automatic
     std::optional<float> example_scale;  // working size: A's long side at most this times B's
+    std::optional<int> pca, ann_leaves;  // the ANN search's dimensions and leaf limit
     std::optional<float> eps1, eps2, tau;
     std::optional<int> coh_slack;
     std::optional<int> motion_n;
