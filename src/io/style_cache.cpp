@@ -222,9 +222,9 @@ void StyleCache::keep(const StyleModelKey& key, const StyleModel& model) {
     std::string partial;
     try {
         std::error_code ec;
-        fs::create_directories(folder_, ec);
+        // Only a folder made here is made private: --style-cache may name one the user owns.
+        if (fs::create_directories(folder_, ec)) ::chmod(folder_.c_str(), 0700);
         if (ec) throw fileError(folder_, "cannot create the folder: " + ec.message());
-        ::chmod(folder_.c_str(), 0700);
         partial = createPartialFile(path);
         Descriptor fd(::open(partial.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC));
         if (fd.get() < 0) throw fileError(partial, "cannot open: " + systemReason());

@@ -185,6 +185,22 @@ TEST(StyleCache, AFolderThatCannotBeWrittenIsSaidOnceAndSynthesisGoesOn) {
     EXPECT_NE(notes[0].find(blocked), std::string::npos) << notes[0];
 }
 
+// A folder made for the cache is private; one that existed (the user's own, named by
+// --style-cache) keeps its mode.
+TEST(StyleCache, OnlyAFolderItMadeIsMadePrivate) {
+    const Clip clip = smallClip();
+    CacheFolder made, existing;
+    fs::create_directories(existing.str());
+    fs::permissions(existing.str(), fs::perms(0755));
+    for (const CacheFolder* folder : {&made, &existing}) {
+        StyleCache cache(folder->str(), [](const std::string&) {});
+        synthesize(clip, &cache);
+        ASSERT_EQ(folder->models().size(), 1u);
+    }
+    EXPECT_EQ(fs::status(made.str()).permissions() & fs::perms::all, fs::perms(0700));
+    EXPECT_EQ(fs::status(existing.str()).permissions() & fs::perms::all, fs::perms(0755));
+}
+
 TEST(StyleCache, PartialFilesOfKilledRunsAreRemoved) {
     const Clip clip = smallClip();
     CacheFolder folder;
