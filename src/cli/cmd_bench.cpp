@@ -3,6 +3,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/file_roles.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/options.hpp"
 #include "cli/summary.hpp"
@@ -32,6 +33,7 @@ int benchImage(const std::vector<std::string>& args) {
     const StylePair style = loadStyle(parser);
     const AnalogyParams params = readAnalogyParams(parser, style.settings);
     const std::string b_path = parser.has("--b") ? parser.text("--b") : demoStill();
+    FileRoles().input("--b", b_path).output("--style-cache", styleCacheFolder(parser), OutputKind::Inside).check();
     const cv::Mat b = fitFrame(readImage(b_path), {width, height});
     const cv::Mat a = fitFrame(style.a, {ex_width, ex_height}), ap = fitFrame(style.a_prime, {ex_width, ex_height});
 

@@ -107,7 +107,11 @@ int benchVideo(const std::vector<std::string>& args) {
     if (independent_count > 0 && independent_count < 4) throw UsageError("--independent-frames takes 0 or 4-100000");
     const StylePair style = loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, style.settings);
-    FileRoles().input("-i", clip).output("--save-baseline", parser.text("--save-baseline"), OutputKind::Text).check();
+    FileRoles()
+        .input("-i", clip)
+        .output("--save-baseline", parser.text("--save-baseline"), OutputKind::Text)
+        .output("--style-cache", styleCacheFolder(parser), OutputKind::Inside)
+        .check();
     const std::optional<BenchBaseline> baseline =
         parser.has("--baseline") ? std::optional<BenchBaseline>(readBenchBaseline(parser.text("--baseline"))) : std::nullopt;
 

@@ -39,6 +39,7 @@ int runImage(const std::vector<std::string>& args) {
         .input("--b", b_path)
         .style(style.dir, style.a_path, style.a_prime_path)
         .output("-o", out_path, OutputKind::Image)
+        .output("--style-cache", styleCacheFolder(parser), OutputKind::Inside)
         .output("--save-source-map", parser.text("--save-source-map"), OutputKind::Image)
         .check();
     const AnalogyParams params = readAnalogyParams(parser, style.settings);

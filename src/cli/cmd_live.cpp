@@ -190,6 +190,7 @@ int runLive(const std::vector<std::string>& args) {
         .output(parser.has("-o") ? "-o" : "--record", record_path, OutputKind::Video)
         .output("--progress", progressFile(parser), OutputKind::Stream)
         .output("--virtual-camera", virtual_camera, OutputKind::Device)
+        .output("--style-cache", styleCacheFolder(parser), OutputKind::Inside)
         .output("--screenshot", parser.text("--screenshot"), OutputKind::Image)
         .output("--screenshot", parser.has("--screenshot") ? ui::screenshotOutputPath(parser.text("--screenshot")) : "",
                 OutputKind::Image)

@@ -99,6 +99,7 @@ int runVideo(const std::vector<std::string>& args) {
         .input("-i", input)
         .style(style.dir, style.a_path, style.a_prime_path)
         .output("-o", output, OutputKind::Video)
+        .output("--style-cache", styleCacheFolder(parser), OutputKind::Inside)
         .output("--save-modes", parser.text("--save-modes"), OutputKind::Video)
         .output("--stats", parser.text("--stats"), OutputKind::Text)
         .output("--contact-sheet", parser.text("--contact-sheet"), OutputKind::Image)

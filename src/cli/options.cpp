@@ -31,9 +31,14 @@ void addStyleCacheOption(ArgParser& parser) {
                   "(default: $ANALOGIES_CACHE, else $XDG_CACHE_HOME/analogies, else ~/.cache/analogies)");
 }
 
-std::unique_ptr<StyleCache> openStyleCache(const ArgParser& parser) {
+std::string styleCacheFolder(const ArgParser& parser) {
     const std::string folder = parser.has("--style-cache") ? parser.text("--style-cache") : StyleCache::defaultFolder();
-    if (folder.empty() || folder == "off") return nullptr;
+    return folder == "off" ? "" : folder;
+}
+
+std::unique_ptr<StyleCache> openStyleCache(const ArgParser& parser) {
+    const std::string folder = styleCacheFolder(parser);
+    if (folder.empty()) return nullptr;
     return std::make_unique<StyleCache>(folder, [](const std::string& note) { std::fprintf(stderr, "%s\n", note.c_str()); });
 }
 

@@ -32,8 +32,10 @@ std::string styleDir(const std::string& name_or_path);
 
 // --style-cache DIR|off
 void addStyleCacheOption(ArgParser& parser);
-// The folder of prepared style models it names (default StyleCache::defaultFolder()), or null
-// for off or where there is no folder. Its notes go to stderr.
+// The folder of prepared style models it names (default StyleCache::defaultFolder()), or "" for
+// off or where there is none: an output of the command (FileRoles), as it may be created.
+std::string styleCacheFolder(const ArgParser& parser);
+// The cache in that folder, or null. Its notes go to stderr.
 std::unique_ptr<StyleCache> openStyleCache(const ArgParser& parser);
 
 // A texture-by-numbers style (style.ini: labels = K) paints label maps; footage given to it

@@ -64,6 +64,10 @@ TEST_F(OutputSafety, AnOutputIsNeverAnInputNorAnotherOutput) {
         {"video -i " + clip + " -o ''", "-o needs a OUTPUT, got an empty one"},
         {"live --headless -i " + clip + " --record " + clip, "--record " + clip + " is the same file as -i"},
         {"labels -i " + clip + " -o " + path("hard.mkv"), "is the same file as -i"},
+        // The style cache is a folder the run may create: never where an output goes, nor an input.
+        {"image --b " + b + " -o " + path("new.png") + " --style-cache " + path("new.png"), "give each output its own name"},
+        {"video -i " + clip + " -o " + path("new.mkv") + " --style-cache " + path("new.mkv"), "give each output its own name"},
+        {"video -i " + clip + " -o " + path("o.mkv") + " --style-cache " + clip, "--style-cache " + clip + " is the same file as -i"},
         {"styles --sheet " + b + " -i " + b, "is the same file as -i"},
         {"style make --painting " + path("seq/0003.png") + " -o " + path("seq") + " --force", "is the same file as --painting"},
     };
@@ -87,6 +91,8 @@ TEST_F(OutputSafety, AnOutputIsNeverAnInputNorAnotherOutput) {
     EXPECT_EQ(contents(path("seq/Ap.png")), before_ap);
     EXPECT_FALSE(fs::exists(path("o.mkv")));
     EXPECT_FALSE(fs::exists(path("x.png")));
+    EXPECT_FALSE(fs::exists(path("new.png")));
+    EXPECT_FALSE(fs::exists(path("new.mkv")));
     EXPECT_TRUE(partialFiles().empty());
 }
 
