@@ -119,7 +119,11 @@ void StyleModel::write(ModelSink& sink) const {
     }
     writeMat(sink, a_prime_bgr_);
     writeValue(sink, example_luma_);
-    writeValue(sink, params_);
+    // The settings indexLevel reads, field by field: the struct's padding would make the bytes
+    // differ from run to run.
+    writeValue<int32_t>(sink, params_.pca_dims);
+    writeValue(sink, params_.ann_eps);
+    writeValue<int32_t>(sink, params_.ann_leaves);
 }
 
 StyleModel StyleModel::read(ModelSource& source) {
@@ -145,7 +149,9 @@ StyleModel StyleModel::read(ModelSource& source) {
     }
     model.a_prime_bgr_ = readMat(source);
     model.example_luma_ = readValue<LumaStats>(source);
-    model.params_ = readValue<AnalogyParams>(source);
+    model.params_.pca_dims = readValue<int32_t>(source);
+    model.params_.ann_eps = readValue<float>(source);
+    model.params_.ann_leaves = readValue<int32_t>(source);
     if (model.a_prime_bgr_.type() != CV_8UC3 || model.a_prime_bgr_.size() != model.finest().planes.unfiltered.size())
         throw ModelFormatError("A' in colour does not fit the finest level");
     return model;

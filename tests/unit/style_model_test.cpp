@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <new>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -97,6 +98,25 @@ TEST(StyleModel, ReadBackIsTheSameModel) {
             }
         EXPECT_EQ(differences, 0) << "level " << i;
     }
+}
+
+// The same model written twice, and a model built twice, are the same bytes (a cache file is an
+// output too).
+TEST(StyleModel, ItsBytesAreTheSameEachTime) {
+    const cv::Mat a = colourTexture({96, 72}, 12);
+    std::vector<uint8_t> bytes[2];
+    for (int k = 0; k < 2; ++k) {
+        // The settings in storage that held other bytes before (their padding keeps them).
+        alignas(AnalogyParams) unsigned char storage[sizeof(AnalogyParams)];
+        std::memset(storage, k == 0 ? 0x00 : 0xa5, sizeof storage);
+        const AnalogyParams* params = new (storage) AnalogyParams;
+        StyleModel model(a, gaussianBlur(a), a.size(), *params);
+        model.indexAllLevels();
+        MemorySink sink;
+        model.write(sink);
+        bytes[k] = sink.bytes_;
+    }
+    EXPECT_TRUE(bytes[0] == bytes[1]);
 }
 
 TEST(StyleModel, DamagedBytesAreRefusedNotTrusted) {
