@@ -78,6 +78,21 @@ void printFirstFrames(const cv::Mat& frame, const StylePair& style, const Tempor
                 m.median, samples);
 }
 
+// A shot cut in a running synthesizer (reset, same size): the style model stays in memory, so
+// its first frame is synthesis alone.
+void printShotCuts(const cv::Mat& frame, const StylePair& style, const TemporalParams& params, int samples) {
+    TemporalSynthesizer synthesizer(style.a, style.a_prime, params);
+    synthesizer.process(frame);
+    std::vector<double> total;
+    for (int k = 0; k < samples; ++k) {
+        synthesizer.reset();
+        total.push_back(synthesizer.process(frame).stats.total_ms);
+    }
+    const Summary t = summarize(total);
+    std::printf("first frame after a shot cut, style model kept in memory: %.1f ms median (min %.1f, max %.1f; "
+                "%d samples)\n", t.median, t.min, t.max, samples);
+}
+
 }  // namespace
 
 int benchVideo(const std::vector<std::string>& args) {
@@ -92,8 +107,8 @@ int benchVideo(const std::vector<std::string>& args) {
         .option("--size", "WxH", "frame size (default 320x240)")
         .option("--frames", "N", "frames to time, 4-100000 (default 100)")
         .option("--independent-frames", "N", "frames of the --independent run, 0 (none) or 4-100000 (default 10)")
-        .option("--first-frames", "N", "new synthesizers timed on the first frame, with the style model prepared and "
-                                       "from the style cache, N each, 0-100 (default 3)")
+        .option("--first-frames", "N", "first frames timed, N each: new synthesizers with the style model prepared "
+                                       "and from the style cache, and shot cuts in one, 0-100 (default 3)")
         .option("--save-baseline", "FILE", "save this run's figures, for --baseline later (key=value lines)")
         .option("--baseline", "FILE", "print the ratio against a saved run");
     addTemporalOptions(parser);
@@ -133,6 +148,7 @@ int benchVideo(const std::vector<std::string>& args) {
     if (first_frames > 0) {
         printFirstFrames(frames.front(), style, params, nullptr, first_frames);
         if (style_cache) printFirstFrames(frames.front(), style, params, style_cache.get(), first_frames);
+        printShotCuts(frames.front(), style, params, first_frames);
     }
     std::printf("steady state %.1f fps (median), modes copy %.1f%% shortcut %.1f%% full %.1f%%, peak RSS %.0f MiB\n",
                 1000.0 / frame.median, 100 * timing.modeShare(PixelMode::Copy),
