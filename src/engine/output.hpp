@@ -8,7 +8,7 @@
 namespace analogies {
 
 // B' at the finest level from its source map: A''s colours (style) or Y from A' with B's I, Q.
-// b_filtered_y: B''s luminance in B's grey levels.
+// b_filtered_y: B''s luminance in B's grey levels (read in luminance mode only).
 cv::Mat composeOutput(const StyleModel& model, const cv::Mat& source_map, const cv::Mat& b_bgr,
                       const cv::Mat& b_filtered_y, ColorMode mode);
 // s as (x, y) pairs (CV_32SC2) instead of row-major indices into a level `source_width` wide.

@@ -145,8 +145,11 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
         stats.motion_ms += l.motion_ms;
         stats.synthesis_ms += l.synthesis_ms;
     }
+    // B''s luminance is read in luminance mode only: style mode takes A''s colours.
+    const bool luminance_mode = params_.analogy.color == ColorMode::Luminance;
     result.output = composeOutput(model, current_.back().source_map, frame,
-                                  to_model_->inverse().apply(current_.back().filtered), params_.analogy.color);
+                                  luminance_mode ? to_model_->inverse().apply(current_.back().filtered) : cv::Mat(),
+                                  params_.analogy.color);
     result.modes = modes;
     result.source_map = sourceMapToXY(current_.back().source_map, model.finest().width());
     std::swap(current_, previous_);
