@@ -14,7 +14,7 @@ set(CMAKE_EXE_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
 set(CMAKE_CXX_FLAGS_TSAN "-O1 -g -fsanitize=thread")
 set(CMAKE_EXE_LINKER_FLAGS_TSAN "-fsanitize=thread")
 
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio video photo)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio video photo objdetect)
 find_package(flann 1.9 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)

@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(cmake g++ make pkg-config libopencv-dev libflann-dev liblz4-dev libgtest-dev ffmpeg
           libavformat-dev libavcodec-dev libavutil-dev libswresample-dev  # the audio of `analogies video`
           libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool
-          libx11-dev)  # libx11-dev: the GUI test builds an XDND drag source to drop files on the window
+          libx11-dev   # libx11-dev: the GUI test builds an XDND drag source to drop files on the window
+          opencv-data) # the frontal-face Haar cascade that eval style and the face tests measure with
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -38,17 +38,20 @@ analogies_test(unit_tests
   unit/style_settings_test.cpp
   unit/label_map_test.cpp
   unit/style_quality_test.cpp
+  unit/structure_quality_test.cpp
   unit/y4m_test.cpp
   unit/virtual_camera_format_test.cpp
   unit/camera_modes_test.cpp
 )
 target_link_libraries(unit_tests PRIVATE analogies_video)
+target_compile_definitions(unit_tests PRIVATE ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 analogies_test(quality_tests
   quality/learned_filters_test.cpp
   quality/texture_by_numbers_test.cpp
   quality/motion_test.cpp
   quality/temporal_quality_test.cpp
   quality/styles_test.cpp
+  quality/faces_test.cpp
 )
 target_compile_definitions(quality_tests PRIVATE ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 analogies_test(cli_tests support/cli_runner.cpp support/media_probe.cpp cli/image_command_test.cpp

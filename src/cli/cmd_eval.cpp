@@ -1,5 +1,6 @@
 // analogies eval: the quality measures of QUALITY.md on files, as a table or JSON.
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <cstdio>
 #include <map>
@@ -13,9 +14,11 @@
 #include "cli/options.hpp"
 #include "engine/label_map.hpp"
 #include "engine/motion.hpp"
+#include "engine/painting_pair.hpp"
 #include "engine/pyramid.hpp"
 #include "engine/style_model.hpp"
 #include "eval/metrics.hpp"
+#include "eval/structure_quality.hpp"
 #include "eval/style_quality.hpp"
 #include "eval/video_metrics.hpp"
 #include "io/flow_io.hpp"
@@ -209,17 +212,21 @@ struct StyleBar {
 };
 
 int style(const std::vector<std::string>& args) {
-    ArgParser parser("analogies eval style [--style NAME|DIR | --a A --ap Ap] -i CLIP [--size WxH] [--frames N] [options]",
+    ArgParser parser("analogies eval style [--style NAME|DIR | --a A --ap Ap] -i CLIP|PHOTO [--size WxH] [--frames N] [options]",
                      "Runs a style over a clip (temporal and --independent) and prints the style bars: content and\n"
                      "contrast kept (blurred luminance of B' against B), texture taken (residual histogram of B'\n"
                      "against A', over that of B), flicker and warping error against --independent (bars meant\n"
-                     "for a static camera) and speed. A texture-by-numbers style (style.ini: labels = K) turns\n"
-                     "the clip into label maps first and measures the share of pixels that keep their label.\n"
-                     "Exit code 0 with every bar held, 3 with any missed.");
+                     "for a static camera) and speed; then the fine structure kept (the detail between 1 and 3 px\n"
+                     "of B in B', ZNCC) and the faces kept: the share of the faces OpenCV's frontal-face cascade\n"
+                     "finds in B that it still finds in B' at the same place (\"no faces found\" where B has none).\n"
+                     "A photo is a one-frame clip, without the temporal figures. A texture-by-numbers style\n"
+                     "(style.ini: labels = K) turns the clip into label maps first and measures the share of\n"
+                     "pixels that keep their label. Exit code 0 with every bar held, 3 with any missed.");
     addStyleOptions(parser);
-    parser.option("-i", "CLIP", "real footage the style was not tuned on")
-        .option("--size", "WxH", "working size (default 320x240)")
+    parser.option("-i", "CLIP|PHOTO", "real footage or a photo the style was not tuned on")
+        .option("--size", "WxH", "working size (default 320x240; a photo keeps its aspect ratio inside it)")
         .option("--frames", "N", "frames, 2-10000 (default 30)")
+        .option("--faces", "CASCADE", std::string("the face cascade, or off (default ") + kDefaultFaceCascade + ", Debian's opencv-data)")
         .flag("--json", "print one JSON object instead of a table");
     addTemporalOptions(parser);
     if (!parser.parse(args)) return 0;
@@ -227,14 +234,33 @@ int style(const std::vector<std::string>& args) {
     const StylePair pair = loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, pair.settings);
     const cv::Size size = readSize(parser, "--size", {320, 240});
-    std::vector<cv::Mat> frames = readClip(parser.required("-i"), parser.integer("--frames", 30, 2, 10000), size);
-    if (frames.size() < 2) throw IoError(parser.text("-i") + ": needs at least two frames");
+    const std::string input = parser.required("-i");
+    const bool photo = !isSequencePattern(input) && cv::haveImageReader(input);
+    std::vector<cv::Mat> frames =
+        photo ? loadFrames(input, {}, 1) : readClip(input, parser.integer("--frames", 30, 2, 10000), size);
+    if (photo) frames.front() = fitLongSide(frames.front(), std::max(size.width, size.height));
+    if (!photo && frames.size() < 2) throw IoError(input + ": needs at least two frames");
+    const std::string cascade = parser.has("--faces") ? parser.text("--faces") : kDefaultFaceCascade;
+    std::optional<FaceDetector> faces;
+    if (cascade != "off") {
+        if (parser.has("--faces")) requireRegularFile(cascade, "a face cascade");
+        if (std::filesystem::exists(cascade)) {
+            try {
+                faces.emplace(cascade);
+            } catch (const std::runtime_error& e) {
+                throw IoError(e.what());
+            }
+        } else {
+            std::fprintf(stderr, "faces: not measured: no cascade at %s (Debian: apt-get install opencv-data)\n",
+                         cascade.c_str());
+        }
+    }
     std::optional<LabelClasses> classes;
     if (pair.settings.labels) {
         classes = fitLabelClasses(frames.front(), *pair.settings.labels);
         for (cv::Mat& f : frames) f = labelMap(f, *classes);
     }
-    const StyleQuality q = evaluateStyle(frames, pair.a, pair.a_prime, params, classes);
+    const StyleQuality q = evaluateStyle(frames, pair.a, pair.a_prime, params, classes, !photo, faces ? &*faces : nullptr);
     std::vector<StyleBar> bars;
     if (q.own_labels) {
         bars.push_back({"own_labels", *q.own_labels, true, StyleBars::kLabelsMin});
@@ -243,25 +269,44 @@ int style(const std::vector<std::string>& args) {
         bars.push_back({"contrast", q.contrast, true, StyleBars::kContrastMin});
         bars.push_back({"texture_ratio", q.textureRatio(), false, StyleBars::kTextureMax});
     }
-    bars.push_back({"flicker_ratio", q.flicker_ratio, false, StyleBars::kFlickerMax});
-    if (!q.own_labels) bars.push_back({"warp_ratio", q.warp_ratio, false, StyleBars::kWarpMax});
+    if (!photo) {
+        bars.push_back({"flicker_ratio", q.flicker_ratio, false, StyleBars::kFlickerMax});
+        if (!q.own_labels) bars.push_back({"warp_ratio", q.warp_ratio, false, StyleBars::kWarpMax});
+    }
+    const std::optional<double> kept = q.faces.keptShare();
+    if (kept) bars.push_back({"faces_kept", *kept, true, StructureBars::kFacesKeptMin});
     int missed = 0;
     for (const StyleBar& bar : bars) missed += !bar.holds();
     Figures figures = {{"frames", static_cast<double>(q.frames)}};
     for (const StyleBar& bar : bars) figures.emplace_back(bar.what, bar.value);
+    const double undefined = std::numeric_limits<double>::quiet_NaN();
+    if (faces) {
+        if (!kept) figures.emplace_back("faces_kept", undefined);  // null in JSON: no faces found
+        figures.emplace_back("faces_found", q.faces.found);
+        figures.emplace_back("face_detail", q.faces.fineZncc().value_or(undefined));
+    }
+    figures.emplace_back("structure", q.structure);
     figures.insert(figures.end(), {{"median_frame_ms", q.median_frame_ms}, {"copy_share", q.copy_share},
                                    {"bars_missed", static_cast<double>(missed)}});
     if (parser.has("--json")) {
         report("style", figures, true);
         return missed ? 3 : 0;
     }
-    std::printf("style %s on %s, %d frames at %dx%d\n", pair.dir.empty() ? pair.a_prime_path.c_str() : pair.dir.c_str(),
-                parser.text("-i").c_str(), q.frames, size.width, size.height);
+    std::printf("style %s on %s, %d frame(s) at %dx%d\n", pair.dir.empty() ? pair.a_prime_path.c_str() : pair.dir.c_str(),
+                input.c_str(), q.frames, frames.front().cols, frames.front().rows);
     for (const StyleBar& bar : bars)
         std::printf("  %-16s %8.3f   bar %s %-5.3g %s\n", bar.what, bar.value, bar.at_least ? ">=" : "<=", bar.limit,
                     bar.holds() ? "holds" : "MISSED");
-    std::printf("  median %.1f ms a frame (%.1f fps), copy %.0f %%; %d bar(s) missed\n", q.median_frame_ms,
-                q.median_frame_ms > 0 ? 1000.0 / q.median_frame_ms : 0.0, 100 * q.copy_share, missed);
+    std::printf("  %-16s %8.3f   (agreement of the detail between 1 and 3 px, B against B')\n", "structure", q.structure);
+    if (faces && kept)
+        std::printf("  faces: %d of %d kept; detail inside them (ZNCC, sigma 1 px) %.3f\n", q.faces.kept, q.faces.found,
+                    *q.faces.fineZncc());
+    else if (faces)
+        std::printf("  faces: no faces found in B (nothing to measure)\n");
+    if (!photo)
+        std::printf("  median %.1f ms a frame (%.1f fps), copy %.0f %%; ", q.median_frame_ms,
+                    q.median_frame_ms > 0 ? 1000.0 / q.median_frame_ms : 0.0, 100 * q.copy_share);
+    std::printf("%d bar(s) missed\n", missed);
     return missed ? 3 : 0;
 }
 

@@ -57,7 +57,7 @@ StyleSettings settingsFromOptions(const ArgParser& parser) {
     std::ostringstream ini;
     const std::pair<const char*, const char*> keys[] = {
         {"--description", "description"}, {"--kappa", "kappa"}, {"--color", "color"},  {"--remap", "remap"},
-        {"--levels", "levels"},           {"--example-scale", "example_scale"},         {"--eps1", "eps1"},
+        {"--structure", "structure"},     {"--levels", "levels"},           {"--example-scale", "example_scale"},         {"--eps1", "eps1"},
         {"--eps2", "eps2"},               {"--tau", "tau"},     {"--motion-n", "motion_n"}};
     for (const auto& [option, key] : keys)
         if (parser.has(option)) ini << key << " = " << parser.text(option) << "\n";
@@ -153,6 +153,7 @@ int makeStyle(const std::vector<std::string>& args) {
         .option("--kappa", "K", "settings written to style.ini (each optional; see analogies video --help)")
         .option("--color", "style|luminance", "")
         .option("--remap", "on|off", "")
+        .option("--structure", "on|off", "carry the target's faces and fine lines (default on with --painting but --labels)")
         .option("--levels", "L", "")
         .option("--example-scale", "S", "working size: A's long side at most S times the target's")
         .option("--eps1", "E", "")
@@ -187,6 +188,7 @@ int makeStyle(const std::vector<std::string>& args) {
         settings.labels = labels;
         if (!settings.remap) settings.remap = false;  // label greys are labels, not tones to match
     }
+    if (painting && !labels && !settings.structure) settings.structure = true;
     FileRoles roles;
     roles.input("--painting", parser.text("--painting")).input("--a", parser.text("--a")).input("--ap", parser.text("--ap"));
     roles.output("-o", dir, OutputKind::Folder);

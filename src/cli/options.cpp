@@ -107,6 +107,9 @@ void addAnalogyOptions(ArgParser& parser) {
         .option("--levels", "L", "pyramid levels, 1-5, or 0 (the default): as many as keep the coarsest short side >= 24 px")
         .option("--color", "style|luminance", "output colour from A' (style) or Y from A', I/Q from B")
         .option("--remap", "on|off", "match A's luminance statistics to B's (default on; off for label maps)")
+        .option("--structure", "on|off", "carry B's fine structure (faces, thin lines) into B': local tone, B's shapes "
+                                         "weighted up, kappa falling at B's edges (default off: the paper's method; "
+                                         "the bundled styles turn it on)")
         .option("--pca", "D", "dimensions the ANN index searches in, 4-55 (default " +
                                   std::to_string(AnalogyParams().pca_dims) + ")")
         .option("--ann-eps", "E", "ANN approximation: matches within (1 + E) of the nearest, 0-10 (default " +
@@ -129,6 +132,7 @@ AnalogyParams readAnalogyParams(const ArgParser& parser, const StyleSettings& st
         params.color = parser.choice("--color", {"style", "luminance"}) == "style" ? ColorMode::Style : ColorMode::Luminance;
     params.pca_dims = parser.integer("--pca", params.pca_dims, 4, 55);
     if (parser.has("--remap")) params.remap_luminance = parser.choice("--remap", {"on", "off"}) == "on";
+    if (parser.has("--structure")) params.structure = parser.choice("--structure", {"on", "off"}) == "on";
     params.ann_eps = static_cast<float>(parser.number("--ann-eps", params.ann_eps, 0.0, 10.0));
     params.ann_leaves = parser.integer("--ann-leaves", params.ann_leaves, 0, 1000000);
     if (parser.has("--threads")) cv::setNumThreads(parser.integer("--threads", 0, 1, 64));

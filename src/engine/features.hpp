@@ -33,7 +33,9 @@ public:
     static constexpr int kFineDims = 25 + 12;
     static constexpr int kCoarseDims = 9 + 9;
 
-    explicit FeatureLayout(bool has_coarser_level);
+    // unfiltered_weight: the fine 5x5 of A_l / B_l weighs this much against the rest (1 in the
+    // paper; StructureGuide::kUnfilteredWeight where structure is carried).
+    explicit FeatureLayout(bool has_coarser_level, float unfiltered_weight = 1.0f);
 
     int dims() const { return has_coarser_ ? kFineDims + kCoarseDims : kFineDims; }
 
@@ -46,6 +48,7 @@ public:
 private:
     bool has_coarser_;
     std::array<float, 25> fine_weight_{};    // sqrt of the 5x5 Gaussian, normalised to sum 1
+    std::array<float, 25> unfiltered_weight_{};  // fine_weight_ times the unfiltered block's weight
     std::array<float, 9> coarse_weight_{};   // sqrt of the 3x3 Gaussian, normalised to sum 1
 };
 

@@ -78,7 +78,8 @@ int shortcutSubtreeSize(int points, float coh) {
 // target.filtered starts as a copy of B_l: a clamped causal read that falls on a pixel not yet
 // synthesised (top rows) sees B_l's value there.
 void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& source_map, cv::Mat& modes,
-                     float coherence_factor, const PreviousLevel* previous, LevelStats& stats) {
+                     float coherence_factor, const cv::Mat& kappa_share, const PreviousLevel* previous,
+                     LevelStats& stats) {
     const auto start = Clock::now();
     const int w = target.unfiltered.cols, h = target.unfiltered.rows;
     source_map.create(h, w, CV_32S);
@@ -99,11 +100,15 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
         std::vector<float> feature(source.layout.dims());
         ApproximateSearch approximate(source);
 
+        auto factorAt = [&](int x, int y) {
+            return kappa_share.empty() ? coherence_factor
+                                       : 1.0f + (coherence_factor - 1.0f) * kappa_share.ptr<float>(y)[x];
+        };
         auto decide = [&](int x, int y) -> Decision {
             if (!previous) {
                 source.layout.gather(target, x, y, feature.data());
                 const BestMatchResult best =
-                    bestMatch(source, approximate, feature.data(), source_map, x, y, coherence_factor, {});
+                    bestMatch(source, approximate, feature.data(), source_map, x, y, factorAt(x, y), {});
                 return {best.match.source, PixelMode::FirstFrame, best.coherent};
             }
             const CoherenceThresholds& t = previous->thresholds;
@@ -120,7 +125,7 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
                 scope.subtree_size = shortcutSubtreeSize(source.index->size(), coh);
             }
             const BestMatchResult best =
-                bestMatch(source, approximate, feature.data(), source_map, x, y, coherence_factor, scope);
+                bestMatch(source, approximate, feature.data(), source_map, x, y, factorAt(x, y), scope);
             return {best.match.source, shortcut ? PixelMode::Shortcut : PixelMode::Full, best.coherent};
         };
 

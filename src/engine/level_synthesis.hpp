@@ -74,9 +74,12 @@ private:
 // never below two leaves.
 int shortcutSubtreeSize(int points, float coh);
 
-// target.filtered must start as a copy of target.unfiltered (see the .cpp). previous: null for
-// a first frame. Writes s_l into source_map and each pixel's PixelMode into modes.
+// target.filtered must start as a copy of target.unfiltered (see the .cpp). kappa_share: empty,
+// or the share of the kappa term of coherence_factor that holds at each pixel (CV_32F; see
+// structure.hpp). previous: null for a first frame. Writes s_l into source_map and each pixel's
+// PixelMode into modes.
 void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& source_map, cv::Mat& modes,
-                     float coherence_factor, const PreviousLevel* previous, LevelStats& stats);
+                     float coherence_factor, const cv::Mat& kappa_share, const PreviousLevel* previous,
+                     LevelStats& stats);
 
 }  // namespace analogies

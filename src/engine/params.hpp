@@ -17,6 +17,7 @@ struct AnalogyParams {
     int ann_leaves = 32;             // leaves the ANN walk reads at most per query; 0: no limit
     bool remap_luminance = true;     // match A's luminance statistics to B's before building features
     float example_scale = 1.5f;      // example pair's working size: long side at most this times B's
+    bool structure = false;          // carry B's fine structure into B' (engine/structure.hpp); off: the paper's method
 };
 
 // Levels run from 1 (coarsest) to L (finest); the kappa term halves at each coarser level.

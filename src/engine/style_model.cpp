@@ -6,6 +6,7 @@
 #include <string>
 
 #include "engine/huge_pages.hpp"
+#include "engine/structure.hpp"
 
 namespace analogies {
 namespace {
@@ -87,7 +88,8 @@ void StyleModel::addLevels(const Pyramid& a_pyramid, const Pyramid& ap_pyramid) 
             planes.coarse_unfiltered = a_pyramid[i - 1];
             planes.coarse_filtered = ap_pyramid[i - 1];
         }
-        levels_.push_back({planes, FeatureLayout(i > 0), {}, {}});
+        const float unfiltered_weight = params_.structure ? StructureGuide::kUnfilteredWeight : 1.0f;
+        levels_.push_back({planes, FeatureLayout(i > 0, unfiltered_weight), {}, {}});
     }
 }
 
@@ -107,6 +109,7 @@ void StyleModel::indexAllLevels() {
 // The planes of every level (the coarser pair of a level is the level before it), then each
 // level's PCA and index.
 void StyleModel::write(ModelSink& sink) const {
+    writeValue<int32_t>(sink, params_.structure);  // first: the feature layout of every level depends on it
     writeValue<int32_t>(sink, levels());
     for (const SourceLevel& level : levels_) {
         CV_Assert(level.index);
@@ -128,6 +131,9 @@ void StyleModel::write(ModelSink& sink) const {
 
 StyleModel StyleModel::read(ModelSource& source) {
     StyleModel model;
+    const auto structure = readValue<int32_t>(source);
+    if (structure != 0 && structure != 1) throw ModelFormatError("a structure setting of " + std::to_string(structure));
+    model.params_.structure = structure == 1;
     const auto levels = readValue<int32_t>(source);
     if (levels < 1 || levels > kMaxLevels) throw ModelFormatError("a model of " + std::to_string(levels) + " levels");
     Pyramid a_pyramid, ap_pyramid;

@@ -11,6 +11,7 @@ uint64_t StyleModelKey::digest() const {
     const int32_t fields[] = {working_width, working_height, levels, pca_dims, ann_leaves};
     hash.add(fields, sizeof fields);
     hash.add(&ann_eps, sizeof ann_eps);
+    hash.add(&structure, sizeof structure);
     return hash.value();
 }
 
@@ -25,7 +26,7 @@ StyleModelKey styleModelKey(uint64_t pair_hash, cv::Size example_size, cv::Size 
                             const AnalogyParams& params) {
     const cv::Size working = workingSizeFor(example_size, target_size, params.example_scale);
     return {pair_hash, working.width, working.height, levelsFor(target_size, params), params.pca_dims,
-            params.ann_leaves, params.ann_eps};
+            params.ann_leaves, params.ann_eps, params.structure};
 }
 
 }  // namespace analogies

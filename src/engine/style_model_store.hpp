@@ -12,7 +12,7 @@ namespace analogies {
 
 // Bumped with every change to what StyleModel::write writes or to how a model is built: a model
 // kept under another format is built again.
-constexpr uint32_t kStyleModelFormat = 2;
+constexpr uint32_t kStyleModelFormat = 3;
 
 // Everything a StyleModel is built from: the example pair's pixels and the settings that shape
 // its preparation (the working size stands for the pair's size, the target's and example_scale).
@@ -21,10 +21,13 @@ struct StyleModelKey {
     int32_t working_width = 0, working_height = 0;
     int32_t levels = 0, pca_dims = 0, ann_leaves = 0;
     float ann_eps = 0.0f;
+    int32_t structure = 0;
+    int32_t padding = 0;  // always 0: the key is written to a cache file as it is in memory
 
     bool operator==(const StyleModelKey& o) const {
         return pair_hash == o.pair_hash && working_width == o.working_width && working_height == o.working_height &&
-               levels == o.levels && pca_dims == o.pca_dims && ann_leaves == o.ann_leaves && ann_eps == o.ann_eps;
+               levels == o.levels && pca_dims == o.pca_dims && ann_leaves == o.ann_leaves && ann_eps == o.ann_eps &&
+               structure == o.structure;
     }
     bool operator!=(const StyleModelKey& o) const { return !(*this == o); }
     // One number for the whole key (a file name), the format included.

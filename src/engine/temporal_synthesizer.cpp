@@ -4,6 +4,7 @@
 
 #include "engine/output.hpp"
 #include "engine/pyramid.hpp"
+#include "engine/structure.hpp"
 #include "engine/timing.hpp"
 
 namespace analogies {
@@ -14,7 +15,7 @@ namespace {
 bool samePreparation(const AnalogyParams& a, const AnalogyParams& b) {
     return a.levels == b.levels && a.pca_dims == b.pca_dims && a.ann_eps == b.ann_eps &&
            a.ann_leaves == b.ann_leaves && a.remap_luminance == b.remap_luminance &&
-           a.example_scale == b.example_scale;
+           a.example_scale == b.example_scale && a.structure == b.structure;
 }
 
 }  // namespace
@@ -49,6 +50,7 @@ TemporalSynthesizer::~TemporalSynthesizer() = default;
 void TemporalSynthesizer::reset() {
     has_previous_ = false;
     to_model_.reset();
+    shot_mean_.reset();
 }
 
 void TemporalSynthesizer::setParams(const TemporalParams& params) {
@@ -83,24 +85,31 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
     const StyleModel& model = building ? *building : *model_;
     const int levels = model.levels();
     const cv::Mat b_y = luminance(frame);
+    const bool structure = params_.analogy.structure;
+    if (structure && !shot_mean_) shot_mean_ = cv::mean(b_y)[0];
+    // What is matched: B's luminance, in local tone where structure is carried (motion reads B's own).
+    const cv::Mat b_matched = structure ? localTone(b_y, *shot_mean_) : b_y;
     if (!to_model_)
-        to_model_ = params_.analogy.remap_luminance ? LumaMap::between(measureLuma(b_y), model.exampleLuma()) : LumaMap{};
+        to_model_ = params_.analogy.remap_luminance ? LumaMap::between(measureLuma(b_matched), model.exampleLuma())
+                                                    : LumaMap{};
     const bool first = !params_.temporal || !has_previous_;
     stats.first = first;
     stats.levels.resize(levels);
 
     // B's pyramid in its own grey levels for motion, and mapped onto A's for matching; coh's
-    // tau, in B's grey levels, is mapped alike.
+    // tau, in B's grey levels, is mapped alike (local tone multiplies B's detail, its noise too).
     gaussianPyramid(b_y, levels, b_pyramid_);
+    if (structure) gaussianPyramid(b_matched, levels, matched_pyramid_);
+    const Pyramid& matched = structure ? matched_pyramid_ : b_pyramid_;
     CoherenceThresholds thresholds = params_.coherence;
-    thresholds.tau = static_cast<float>(thresholds.tau * to_model_->gain);
+    thresholds.tau = static_cast<float>(thresholds.tau * to_model_->gain * (structure ? StructureGuide::kToneDetailGain : 1.0));
     current_.resize(levels);
     std::vector<cv::Mat> level_motion(levels);  // each level's displacement, where motion was estimated
     cv::Mat modes;
     auto synthesize = [&](const StyleModel& source, int i) {
         Level& level = current_[i];
         b_pyramid_[i].convertTo(level.unfiltered_u8, CV_8U);
-        to_model_->apply(b_pyramid_[i], level.unfiltered);
+        to_model_->apply(matched[i], level.unfiltered);
         level.unfiltered.copyTo(level.filtered);
         LevelPlanes target{level.unfiltered, level.filtered, {}, {}};
         if (i > 0) {
@@ -119,9 +128,10 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
             previous.emplace(PreviousLevel{previous_[i].unfiltered, previous_[i].filtered, previous_[i].source_map,
                                            *motion, thresholds});
         }
+        if (structure) kappaShare(level.unfiltered, level.kappa_share);
         synthesizeLevel(source.level(i), target, level.source_map, modes,
-                        coherenceFactor(params_.analogy.kappa, i + 1, levels), previous ? &*previous : nullptr,
-                        stats.levels[i]);
+                        coherenceFactor(params_.analogy.kappa, i + 1, levels), structure ? level.kappa_share : cv::Mat(),
+                        previous ? &*previous : nullptr, stats.levels[i]);
     };
     int synthesised = 0;
     if (building) {

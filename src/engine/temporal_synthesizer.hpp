@@ -71,6 +71,7 @@ private:
         cv::Mat unfiltered_u8;  // B_l rounded, for motion estimation
         cv::Mat filtered;       // B'_l
         cv::Mat source_map;     // s_l
+        cv::Mat kappa_share;    // where structure is carried: the share of kappa at each pixel
     };
 
     // model_ for frames of this size: kept if it is that model, else found in the store. Where
@@ -85,9 +86,12 @@ private:
     StyleModelKey model_key_;
     cv::Size shot_size_;
     std::optional<LumaMap> to_model_;  // this shot's luminance onto A's statistics (its first frame's fit)
+    std::optional<double> shot_mean_;  // this shot's first frame's mean luminance, for localTone
+
     // Buffers kept from frame to frame, as a shot keeps its size: B's pyramid, and the levels of
     // this frame and the previous one, swapped after each frame.
     Pyramid b_pyramid_;
+    Pyramid matched_pyramid_;  // B in local tone, where structure is carried
     std::vector<Level> current_, previous_;
     bool has_previous_ = false;  // false: the next frame is a first frame
     int frame_ = 0;

@@ -71,7 +71,7 @@ double ownLabelShare(const cv::Mat& b_labels, const cv::Mat& a_labels, const cv:
 
 StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::Mat& a_prime,
                            const TemporalParams& params, const std::optional<LabelClasses>& labels,
-                           bool temporal_figures) {
+                           bool temporal_figures, const FaceDetector* faces) {
     CV_Assert(!frames.empty());
     const TextureHistogram style_texture = textureHistogram(a_prime);
     cv::Mat a_labels;
@@ -87,6 +87,8 @@ StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a,
         q.contrast += blurredContrast(frames[t], r.output);
         q.texture_output += chiSquare(textureHistogram(r.output), style_texture);
         q.texture_input += chiSquare(textureHistogram(frames[t]), style_texture);
+        q.structure += fineStructure(frames[t], r.output);
+        if (faces) q.faces += measureFaces(*faces, frames[t], r.output);
         if (labels) own_labels += ownLabelShare(frames[t], a_labels, r.source_map, *labels);
     };
     ClipQuality clip;
@@ -102,6 +104,7 @@ StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a,
     q.contrast /= n;
     q.texture_output /= n;
     q.texture_input /= n;
+    q.structure /= n;
     if (labels) q.own_labels = own_labels / n;
     q.flicker_ratio = clip.flickerRatio();
     q.warp_ratio = clip.warpRatio();

@@ -12,6 +12,7 @@
 #include "engine/label_map.hpp"
 #include "engine/temporal_synthesizer.hpp"
 #include "eval/clip_quality.hpp"
+#include "eval/structure_quality.hpp"
 
 namespace analogies {
 
@@ -49,6 +50,8 @@ struct StyleQuality {
     int frames = 0;
     double content = 0.0, contrast = 0.0;  // means over frames
     double texture_output = 0.0, texture_input = 0.0;  // chi2(B', A') and chi2(B, A'), means
+    double structure = 0.0;  // fineStructure(B, B'), mean over frames
+    FaceFigures faces;       // over every frame, where a detector was given
     double flicker_ratio = 0.0, warp_ratio = 0.0;
     std::optional<double> own_labels;  // texture by numbers only
     double median_frame_ms = 0.0;
@@ -61,8 +64,9 @@ struct StyleQuality {
 // labels: the example pair is a label map (A) and its painting (A'), and `frames` are label maps
 // drawn with these classes: the own-label share is measured too. Without `temporal_figures` the
 // baseline and the reference flow are not run, and flicker and warp ratios are left at 0.
+// faces: where given, the faces of every frame are measured (structure_quality.hpp).
 StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::Mat& a_prime,
                            const TemporalParams& params, const std::optional<LabelClasses>& labels = {},
-                           bool temporal_figures = true);
+                           bool temporal_figures = true, const FaceDetector* faces = nullptr);
 
 }  // namespace analogies

@@ -58,6 +58,7 @@ void setKey(StyleSettings& s, const std::string& key, const std::string& value) 
             throw std::invalid_argument("color must be style or luminance, got '" + value + "'");
         s.color = value == "style" ? ColorMode::Style : ColorMode::Luminance;
     } else if (key == "remap") s.remap = onOff(key, value);
+    else if (key == "structure") s.structure = onOff(key, value);
     else if (key == "levels") s.levels = integer(key, value, 0, 5);
     else if (key == "example_scale") s.example_scale = static_cast<float>(number(key, value, 0.25, 4.0));
     else if (key == "pca") s.pca = integer(key, value, 4, 55);
@@ -72,7 +73,7 @@ void setKey(StyleSettings& s, const std::string& key, const std::string& value) 
     } else if (key == "labels") s.labels = integer(key, value, 2, 16);
     else
         throw std::invalid_argument("unknown key '" + key +
-                                    "' (known: description, kappa, color, remap, levels, example_scale, pca, ann_leaves, eps1, eps2, "
+                                    "' (known: description, kappa, color, remap, structure, levels, example_scale, pca, ann_leaves, eps1, eps2, "
                                     "tau, coh_slack, motion_n, labels)");
 }
 
@@ -131,6 +132,7 @@ std::string formatStyleSettings(const StyleSettings& s) {
     if (s.kappa) out += "kappa = " + text(*s.kappa) + "\n";
     if (s.color) out += std::string("color = ") + (*s.color == ColorMode::Style ? "style" : "luminance") + "\n";
     if (s.remap) out += std::string("remap = ") + (*s.remap ? "on" : "off") + "\n";
+    if (s.structure) out += std::string("structure = ") + (*s.structure ? "on" : "off") + "\n";
     if (s.levels) out += "levels = " + std::to_string(*s.levels) + "\n";
     if (s.example_scale) out += "example_scale = " + text(*s.example_scale) + "\n";
     if (s.pca) out += "pca = " + std::to_string(*s.pca) + "\n";
@@ -150,6 +152,7 @@ void applyStyleSettings(const StyleSettings& s, TemporalParams& params) {
     a.kappa = s.kappa.value_or(a.kappa);
     a.color = s.color.value_or(a.color);
     a.remap_luminance = s.remap.value_or(a.remap_luminance);
+    a.structure = s.structure.value_or(a.structure);
     a.levels = s.levels.value_or(a.levels);
     a.example_scale = s.example_scale.value_or(a.example_scale);
     a.pca_dims = s.pca.value_or(a.pca_dims);
@@ -167,6 +170,7 @@ StyleSettings settingsFrom(const TemporalParams& params, const std::string& desc
     s.kappa = params.analogy.kappa;
     s.color = params.analogy.color;
     s.remap = params.analogy.remap_luminance;
+    s.structure = params.analogy.structure;
     s.levels = params.analogy.levels;
     s.example_scale = params.analogy.example_scale;
     s.pca = params.analogy.pca_dims;

@@ -14,6 +14,7 @@ struct StyleSettings {
     std::optional<float> kappa;
     std::optional<ColorMode> color;
     std::optional<bool> remap;
+    std::optional<bool> structure;     // carry B's fine structure into B' (off: the paper's method)
     std::optional<int> levels;         // 0: automatic
     std::optional<float> example_scale;  // working size: A's long side at most this times B's
     std::optional<int> pca, ann_leaves;  // the ANN search's dimensions and leaf limit

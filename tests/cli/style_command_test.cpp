@@ -63,19 +63,20 @@ TEST_F(StyleCommand, MakesAFolderFromAPaintingThatStyleUses) {
     EXPECT_NE(settings.find("kappa = 4"), std::string::npos) << settings;
     EXPECT_NE(settings.find("color = luminance"), std::string::npos) << settings;
     EXPECT_NE(settings.find("description = a test style"), std::string::npos) << settings;
+    EXPECT_NE(settings.find("structure = on"), std::string::npos) << "a painting's style carries structure\n" << settings;
 
     const Outcome used = runCli("image --style " + path("mine") + " --b " + path("b.png") + " -o " + path("out.png"));
     EXPECT_EQ(used.exit_code, 0) << used.output;
     // The folder's settings are the run's: the same as giving them on the command line.
     ASSERT_EQ(runCli("image --a " + path("mine/A.png") + " --ap " + path("mine/Ap.png") + " --kappa 4 --color luminance"
-                     " --b " + path("b.png") + " -o " + path("given.png")).exit_code, 0);
+                     " --structure on --b " + path("b.png") + " -o " + path("given.png")).exit_code, 0);
     EXPECT_TRUE(same("out.png", "given.png"));
     ASSERT_EQ(runCli("image --a " + path("mine/A.png") + " --ap " + path("mine/Ap.png") + " --b " + path("b.png") +
                      " -o " + path("plain.png")).exit_code, 0);
     EXPECT_FALSE(same("out.png", "plain.png")) << "the settings must change the result";
     // The command line overrides the folder.
-    ASSERT_EQ(runCli("image --style " + path("mine") + " --kappa 2 --color style --b " + path("b.png") + " -o " +
-                     path("overridden.png")).exit_code, 0);
+    ASSERT_EQ(runCli("image --style " + path("mine") + " --kappa 2 --color style --structure off --b " + path("b.png") +
+                     " -o " + path("overridden.png")).exit_code, 0);
     EXPECT_TRUE(same("overridden.png", "plain.png"));
 }
 

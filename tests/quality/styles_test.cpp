@@ -33,22 +33,15 @@ StyleQuality measure(const StyleFolder& style, const std::vector<cv::Mat>& frame
     return q;
 }
 
-std::vector<StyleFolder> painterlyStyles() {
-    std::vector<StyleFolder> styles;
-    for (const StyleFolder& s : listStyleFolders({ANALOGIES_STYLES_DIR}).styles)
-        if (!s.settings.labels) styles.push_back(s);
-    return styles;
-}
-
 TEST(BundledStyles, AtLeastSixPainterlyStylesAndTextureByNumbers) {
-    EXPECT_GE(painterlyStyles().size(), 7u);
+    EXPECT_GE(test::painterlyStyles().size(), 7u);
     EXPECT_TRUE(openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/texture-by-numbers").settings.labels);
 }
 
 TEST(BundledStyles, KeepTheSceneAndTakeTheStyleOnAStaticCamera) {
     REQUIRE_SHARED_DATA();
     const std::vector<cv::Mat> frames = test::loadClip("video/vtest.avi", kFrames, kSize);
-    for (const StyleFolder& style : painterlyStyles()) {
+    for (const StyleFolder& style : test::painterlyStyles()) {
         const StyleQuality q = measure(style, frames);
         EXPECT_GE(q.content, StyleBars::kContentMin) << style.name;
         EXPECT_GE(q.contrast, StyleBars::kContrastMin) << style.name;
@@ -61,7 +54,7 @@ TEST(BundledStyles, KeepTheSceneAndTakeTheStyleOnAStaticCamera) {
 TEST(BundledStyles, KeepTheSceneAndTakeTheStyleHandheld) {
     REQUIRE_SHARED_DATA();
     const std::vector<cv::Mat> frames = test::loadClip("video/realshort.mp4", kFrames, kSize);
-    for (const StyleFolder& style : painterlyStyles()) {
+    for (const StyleFolder& style : test::painterlyStyles()) {
         const StyleQuality q = measure(style, frames, {}, false);  // the temporal bars are a static camera's
         EXPECT_GE(q.content, StyleBars::kContentMin) << style.name;
         EXPECT_GE(q.contrast, StyleBars::kContrastMin) << style.name;

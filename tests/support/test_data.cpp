@@ -13,6 +13,13 @@ std::string dataPath(const std::string& relative) { return std::string(ANALOGIES
 
 bool haveData() { return std::filesystem::is_directory(ANALOGIES_DATA_DIR); }
 
+std::vector<StyleFolder> painterlyStyles() {
+    std::vector<StyleFolder> styles;
+    for (const StyleFolder& s : listStyleFolders({ANALOGIES_STYLES_DIR}).styles)
+        if (!s.settings.labels) styles.push_back(s);
+    return styles;
+}
+
 StyleImages bundledStyle() {
     return {cv::imread(std::string(ANALOGIES_STYLES_DIR) + "/oil/A.png"),
             cv::imread(std::string(ANALOGIES_STYLES_DIR) + "/oil/Ap.png")};

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "io/style_folder.hpp"
+
 namespace analogies::test {
 
 // Absolute path of a file under ../shared/data.
@@ -19,6 +21,8 @@ struct StyleImages {
     cv::Mat a, a_prime;
 };
 StyleImages bundledStyle();
+// Every bundled style but texture by numbers (styles/*, in name order).
+std::vector<StyleFolder> painterlyStyles();
 
 // Uniform random 8-bit texture in [60, 200), reproducible from its seed.
 cv::Mat randomTexture(cv::Size size, int seed);

@@ -1,0 +1,31 @@
+#include "engine/structure.hpp"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+
+namespace analogies {
+
+cv::Mat localTone(const cv::Mat& y, double mean) {
+    CV_Assert(y.type() == CV_32F);
+    using G = StructureGuide;
+    cv::Mat base;
+    cv::GaussianBlur(y, base, cv::Size(), G::kToneBaseScale * std::max(y.cols, y.rows));
+    cv::Mat out = G::kToneDetailGain * y + (G::kToneBaseKept - G::kToneDetailGain) * base;
+    out += (1.0 - G::kToneBaseKept) * mean;
+    return out;
+}
+
+void kappaShare(const cv::Mat& unfiltered, cv::Mat& share) {
+    CV_Assert(unfiltered.type() == CV_32F);
+    cv::Mat gx, gy, magnitude;
+    // Sobel's 3x3 sums 8 differences of one pixel: scaled by 1/8 it is grey levels a pixel.
+    cv::Sobel(unfiltered, gx, CV_32F, 1, 0, 3, 0.125, 0.0, cv::BORDER_REPLICATE);
+    cv::Sobel(unfiltered, gy, CV_32F, 0, 1, 3, 0.125, 0.0, cv::BORDER_REPLICATE);
+    cv::magnitude(gx, gy, magnitude);
+    cv::GaussianBlur(magnitude, magnitude, cv::Size(), 1.0, 0.0, cv::BORDER_REPLICATE);
+    magnitude *= 1.0f / StructureGuide::kEdgeScale;
+    cv::Mat squared = magnitude.mul(magnitude) + 1.0f;
+    cv::divide(1.0, squared, share);
+}
+
+}  // namespace analogies

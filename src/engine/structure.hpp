@@ -1,0 +1,31 @@
+// Carrying B's fine structure into B' (AnalogyParams::structure; docs/DEPARTURES.md, "Structure"):
+// the eyes and mouth of a face, a lamp post, text. The paper's method matches B's luminance to
+// A's, and A is the painting smoothed: a face, bright and of low contrast, falls wholly in the
+// painting's sky or paper and comes out as one flat patch. Three changes, each measured:
+// - local tone: B's luminance keeps a part of its large-scale tone and gains detail, so that a
+//   bright face still spans A's darks and lights;
+// - the fine 5x5 of the unfiltered image weighs more than the filtered neighbourhood in F_l(q),
+//   so B's shapes steer the match more than the continuation of A''s strokes;
+// - the coherence bias kappa falls where B has edges, so a stroke is not continued across them.
+#pragma once
+#include <opencv2/core.hpp>
+
+namespace analogies {
+
+struct StructureGuide {
+    static constexpr double kToneBaseScale = 0.05;  // large-scale tone: Gaussian, sigma this share of the long side
+    static constexpr double kToneBaseKept = 0.3;    // share of the large-scale tone's contrast kept
+    static constexpr double kToneDetailGain = 2.0;  // gain on the detail above it
+    static constexpr float kUnfilteredWeight = 3.0f;  // weight of the 5x5 of A_l / B_l in F_l(q)
+    static constexpr float kEdgeScale = 4.0f;  // gradient (grey levels a pixel) at which kappa halves
+};
+
+// y' = mean + kToneBaseKept (base - mean) + kToneDetailGain (y - base), base = y blurred at
+// kToneBaseScale. mean: the shot's mean luminance (fixed over a shot, as the luminance remap is).
+cv::Mat localTone(const cv::Mat& y, double mean);
+
+// The share of kappa that holds at each pixel of one level's unfiltered plane (CV_32F, in A's
+// grey levels): 1 / (1 + (|grad| / kEdgeScale)^2), the gradient smoothed over a pixel.
+void kappaShare(const cv::Mat& unfiltered, cv::Mat& share);
+
+}  // namespace analogies
