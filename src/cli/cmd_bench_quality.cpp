@@ -1,14 +1,18 @@
 // analogies bench quality: the temporal method against its frame-by-frame baseline on the
 // shared clips, every figure of issue 3 beside its bar, saying which hold.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/options.hpp"
+#include "engine/painting_pair.hpp"
 #include "eval/clip_quality.hpp"
 #include "eval/known_filters.hpp"
+#include "eval/structure_quality.hpp"
+#include "eval/style_quality.hpp"
 #include "io/image_io.hpp"
 
 namespace analogies::cli {
@@ -21,11 +25,43 @@ struct ClipSpec {
 };
 const ClipSpec kClips[] = {{"vtest", "video/vtest.avi", 60}, {"realshort", "video/realshort.mp4", 36}};
 
+// People, for the structure issue's face bar: a photo and a webcam clip of a talking head.
+const ClipSpec kPeople[] = {{"astronaut", "stills/astronaut.png", 1}, {"webcam", "video/kphotoalbum_movie.avi", 30}};
+
 int bars_missed = 0;
 
 void bar(const char* what, double value, const char* relation, double limit, bool holds) {
     std::printf("    %-34s %8.3f  bar %s %-6.3g %s\n", what, value, relation, limit, holds ? "holds" : "MISSED");
     bars_missed += !holds;
+}
+
+// The style over the photos and clips of people: faces kept (the bar) and the fine structure.
+void benchFaces(const std::string& data, const StylePair& style, const TemporalParams& params, cv::Size size) {
+    if (!std::filesystem::exists(kDefaultFaceCascade)) {
+        std::printf("people: not measured: no face cascade at %s (Debian: apt-get install opencv-data)\n",
+                    kDefaultFaceCascade);
+        return;
+    }
+    const FaceDetector detector(kDefaultFaceCascade);
+    for (const ClipSpec& people : kPeople) {
+        const std::string path = data + "/" + people.path;
+        const std::vector<cv::Mat> frames =
+            people.frames == 1 ? std::vector<cv::Mat>{fitLongSide(readImage(path), std::max(size.width, size.height))}
+                               : readClip(path, people.frames, size);
+        std::fprintf(stderr, "%s / style: %zu frame(s), faces...\n", people.name, frames.size());
+        const StyleQuality q = evaluateStyle(frames, style.a, style.a_prime, params, {}, false, &detector);
+        std::printf("%s, style, %zu frame(s) at %dx%d (temporal)\n", people.name, frames.size(), frames.front().cols,
+                    frames.front().rows);
+        std::printf("    fine structure kept                %.3f\n", q.structure);
+        if (!q.faces.keptShare()) {
+            std::printf("    faces                              no faces found\n");
+            continue;
+        }
+        std::printf("    faces kept                         %d of %d; detail inside them %.3f\n", q.faces.kept,
+                    q.faces.found, *q.faces.fineZncc());
+        bar("faces kept", *q.faces.keptShare(), ">=", StructureBars::kFacesKeptMin,
+            *q.faces.keptShare() >= StructureBars::kFacesKeptMin);
+    }
 }
 
 }  // namespace
@@ -34,9 +70,11 @@ int benchQuality(const std::vector<std::string>& args) {
     ArgParser parser("analogies bench quality [options]",
                      "Runs the temporal method and the --independent baseline on vtest.avi (static camera, 60\n"
                      "frames) and realshort.mp4 (handheld, 36 frames) at 320x240, with a style (--style, default\n"
-                     "the default style) and a learned Gaussian blur (A = stills/baboon.jpg), and prints every figure beside its bar.");
+                     "the default style) and a learned Gaussian blur (A = stills/baboon.jpg), and prints every figure beside its bar;\n"
+                     "then the style on people (stills/astronaut.png and 30 frames of video/kphotoalbum_movie.avi): the\n"
+                     "faces OpenCV's frontal-face cascade finds in B that it still finds in B', and the fine structure kept.");
     parser.option("--data", "DIR", "the shared data folder (default: ../shared/data beside the checkout)")
-        .option("--clip", "NAME", "vtest, realshort or all (default all)")
+        .option("--clip", "NAME", "vtest, realshort, people or all (default all)")
         .option("--pair", "NAME", "style, blur or all (default all)")
         .option("--frames", "N", "frames per clip instead of 60 / 36")
         .option("--temporal-candidate", "on|off", "offer s_t-1(prev(p)) to searched pixels (default on)");
@@ -44,7 +82,7 @@ int benchQuality(const std::vector<std::string>& args) {
     addTemporalOptions(parser);
     if (!parser.parse(args)) return 0;
     const std::string data = parser.has("--data") ? parser.text("--data") : sharedDataDir("--data DIR");
-    const std::string clip_choice = parser.choice("--clip", {"all", "vtest", "realshort"});
+    const std::string clip_choice = parser.choice("--clip", {"all", "vtest", "realshort", "people"});
     const std::string pair_choice = parser.choice("--pair", {"all", "style", "blur"});
     const StylePair style = loadStyle(parser);
     TemporalParams base = readTemporalParams(parser, style.settings);
@@ -97,6 +135,7 @@ int benchQuality(const std::vector<std::string>& args) {
             std::fflush(stdout);
         }
     }
+    if ((clip_choice == "all" || clip_choice == "people") && pair_choice != "blur") benchFaces(data, style, base, size);
     std::printf("%d bar(s) missed\n", bars_missed);
     return bars_missed ? 3 : 0;
 }
