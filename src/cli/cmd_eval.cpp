@@ -286,8 +286,8 @@ int style(const std::vector<std::string>& args) {
         figures.emplace_back("face_detail", q.faces.fineZncc().value_or(undefined));
     }
     figures.emplace_back("structure", q.structure);
-    figures.insert(figures.end(), {{"median_frame_ms", q.median_frame_ms}, {"copy_share", q.copy_share},
-                                   {"bars_missed", static_cast<double>(missed)}});
+    if (!photo) figures.insert(figures.end(), {{"median_frame_ms", q.median_frame_ms}, {"copy_share", q.copy_share}});
+    figures.emplace_back("bars_missed", missed);
     if (parser.has("--json")) {
         report("style", figures, true);
         return missed ? 3 : 0;
