@@ -5,14 +5,18 @@
 
 namespace analogies {
 
-cv::Mat localTone(const cv::Mat& y, double mean) {
+LocalTone::LocalTone(const cv::Mat& y, double mean) {
     CV_Assert(y.type() == CV_32F);
     using G = StructureGuide;
     cv::Mat base;
     cv::GaussianBlur(y, base, cv::Size(), G::kToneBaseScale * std::max(y.cols, y.rows));
-    cv::Mat out = G::kToneDetailGain * y + (G::kToneBaseKept - G::kToneDetailGain) * base;
-    out += (1.0 - G::kToneBaseKept) * mean;
-    return out;
+    offset_ = (G::kToneBaseKept - G::kToneDetailGain) * base + (1.0 - G::kToneBaseKept) * mean;
+    toned_ = G::kToneDetailGain * y + offset_;
+}
+
+cv::Mat LocalTone::invert(const cv::Mat& toned) const {
+    CV_Assert(toned.size() == offset_.size() && toned.type() == CV_32F);
+    return (toned - offset_) * (1.0 / StructureGuide::kToneDetailGain);
 }
 
 void kappaShare(const cv::Mat& unfiltered, cv::Mat& share) {

@@ -20,9 +20,20 @@ struct StructureGuide {
     static constexpr float kEdgeScale = 4.0f;  // gradient (grey levels a pixel) at which kappa halves
 };
 
-// y' = mean + kToneBaseKept (base - mean) + kToneDetailGain (y - base), base = y blurred at
-// kToneBaseScale. mean: the shot's mean luminance (fixed over a shot, as the luminance remap is).
-cv::Mat localTone(const cv::Mat& y, double mean);
+// B's luminance in local tone: y' = mean + kToneBaseKept (base - mean) + kToneDetailGain (y - base),
+// base = y blurred at kToneBaseScale, mean the shot's mean luminance (fixed over a shot, as the
+// luminance remap is). And back: in luminance colour mode B''s luminance is A''s, matched in
+// that tone, so it is mapped back to B's before it is shown.
+class LocalTone {
+public:
+    LocalTone(const cv::Mat& y, double mean);  // y: CV_32F
+    const cv::Mat& toned() const { return toned_; }
+    cv::Mat invert(const cv::Mat& toned) const;
+
+private:
+    cv::Mat offset_;  // (kToneBaseKept - kToneDetailGain) base + (1 - kToneBaseKept) mean
+    cv::Mat toned_;
+};
 
 // The share of kappa that holds at each pixel of one level's unfiltered plane (CV_32F, in A's
 // grey levels): 1 / (1 + (|grad| / kEdgeScale)^2), the gradient smoothed over a pixel.

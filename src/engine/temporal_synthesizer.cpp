@@ -88,7 +88,9 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
     const bool structure = params_.analogy.structure;
     if (structure && !shot_mean_) shot_mean_ = cv::mean(b_y)[0];
     // What is matched: B's luminance, in local tone where structure is carried (motion reads B's own).
-    const cv::Mat b_matched = structure ? localTone(b_y, *shot_mean_) : b_y;
+    std::optional<LocalTone> tone;
+    if (structure) tone.emplace(b_y, *shot_mean_);
+    const cv::Mat& b_matched = tone ? tone->toned() : b_y;
     if (!to_model_)
         to_model_ = params_.analogy.remap_luminance ? LumaMap::between(measureLuma(b_matched), model.exampleLuma())
                                                     : LumaMap{};
@@ -157,9 +159,12 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
     }
     // B''s luminance is read in luminance mode only: style mode takes A''s colours.
     const bool luminance_mode = params_.analogy.color == ColorMode::Luminance;
-    result.output = composeOutput(model, current_.back().source_map, frame,
-                                  luminance_mode ? to_model_->inverse().apply(current_.back().filtered) : cv::Mat(),
-                                  params_.analogy.color);
+    cv::Mat filtered_y;
+    if (luminance_mode) {
+        filtered_y = to_model_->inverse().apply(current_.back().filtered);
+        if (tone) filtered_y = tone->invert(filtered_y);
+    }
+    result.output = composeOutput(model, current_.back().source_map, frame, filtered_y, params_.analogy.color);
     result.modes = modes;
     result.source_map = sourceMapToXY(current_.back().source_map, model.finest().width());
     std::swap(current_, previous_);
