@@ -62,7 +62,7 @@ void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStat
 
 void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions) {
     ImGui::SetNextWindowPos(ImVec2(440, 500), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(520, 232), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(520, 256), ImGuiCond_FirstUseEver);
     ImGui::Begin("Method");
     CoherenceThresholds& c = state.params.coherence;
     ImGui::TextDisabled("live from the next frame:");
@@ -87,6 +87,7 @@ void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions
     }
     ImGui::TextDisabled("start a new shot:");
     actions.params_changed |= ImGui::SliderInt("levels", &state.params.analogy.levels, 0, 5, state.params.analogy.levels ? "%d" : "auto");
+    actions.params_changed |= ImGui::Checkbox("carry structure (faces, fine lines)", &state.params.analogy.structure);
     const char* sizes[] = {"160x120", "320x240", "640x480"};
     actions.size_changed |= ImGui::Combo("working size", &state.size_index, sizes, kWorkingSizeCount);
     actions.reset |= ImGui::Button("reset temporal state");
