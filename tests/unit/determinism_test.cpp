@@ -35,10 +35,11 @@ std::vector<Pair> pairs() {
     return all;
 }
 
-AnalogyResult run(int threads, const Pair& pair) {
+AnalogyResult run(int threads, const Pair& pair, bool structure = false) {
     const int before = cv::getNumThreads();
     cv::setNumThreads(threads);
     AnalogyParams params;
+    params.structure = structure;
     AnalogyResult result = synthesizeImage(pair.a, emboss(pair.a), pair.b, params);
     cv::setNumThreads(before);
     return result;
@@ -58,15 +59,23 @@ TEST(Determinism, TwoRunsGiveTheSameBits) {
 }
 
 TEST(Determinism, ThreadCountDoesNotChangeTheOutput) {
-    for (const Pair& pair : pairs()) {
-        SCOPED_TRACE(pair.name);
-        // Most threads first: once OpenCV's TBB pool has been held to one worker, it ignores
-        // later requests for more (TBB says so once on stderr).
-        const AnalogyResult four = run(4, pair), two = run(2, pair), one = run(1, pair);
-        EXPECT_TRUE(identical(one.output, two.output));
-        EXPECT_TRUE(identical(one.output, four.output));
-        EXPECT_TRUE(identical(one.source_map, four.source_map));
+    // Most threads first: once OpenCV's TBB pool has been held to one worker, it ignores later
+    // requests for more (TBB says so once on stderr). Both methods: the paper's, and with B's
+    // structure carried (its local tone, gradients and weights).
+    std::vector<AnalogyResult> by_threads[2];
+    for (int threads : {4, 2, 1})
+        for (const Pair& pair : pairs())
+            for (bool structure : {false, true}) by_threads[structure].push_back(run(threads, pair, structure));
+    for (const auto& results : by_threads) {
+        const size_t n = results.size() / 3;  // per thread count: one result per pair
+        for (size_t i = 0; i < n; ++i) {
+            EXPECT_TRUE(identical(results[2 * n + i].output, results[n + i].output)) << "pair " << i;
+            EXPECT_TRUE(identical(results[2 * n + i].output, results[i].output)) << "pair " << i;
+            EXPECT_TRUE(identical(results[2 * n + i].source_map, results[i].source_map)) << "pair " << i;
+        }
     }
+    EXPECT_FALSE(identical(by_threads[0].front().output, by_threads[1].front().output))
+        << "carrying structure must change the result";
 }
 
 }  // namespace
