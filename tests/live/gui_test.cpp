@@ -1,5 +1,6 @@
 // The live window under Xvfb, driven the way a user drives it (xdotool keys).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -116,7 +117,12 @@ protected:
     // Runs the script in the test's folder under Xvfb; returns the log (printed).
     std::string drive(const std::string& script) {
         std::ofstream(path("drive.sh")) << "cd " << dir_.string() << "\n" << script << "\n";
-        const test::Outcome r = test::runShell("xvfb-run -a -s '-screen 0 1280x800x24' sh " + path("drive.sh"));
+        // xvfb-run -a takes the first free display from -n on, and two started together can take
+        // the same one: each test process starts its search elsewhere (the installed-tree test
+        // from 400 on).
+        const std::string display = std::to_string(100 + ::getpid() % 100 * 3);
+        const test::Outcome r =
+            test::runShell("xvfb-run -a -n " + display + " -s '-screen 0 1280x800x24' sh " + path("drive.sh"));
         std::ifstream in(path("log.txt"));
         std::stringstream text;
         text << in.rdbuf();
