@@ -39,6 +39,7 @@ analogies_test(unit_tests
   unit/label_map_test.cpp
   unit/style_quality_test.cpp
   unit/structure_quality_test.cpp
+  unit/structure_test.cpp
   unit/y4m_test.cpp
   unit/virtual_camera_format_test.cpp
   unit/camera_modes_test.cpp

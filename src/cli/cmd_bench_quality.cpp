@@ -1,5 +1,6 @@
 // analogies bench quality: the temporal method against its frame-by-frame baseline on the
 // shared clips, every figure of issue 3 beside its bar, saying which hold.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -8,7 +9,6 @@
 #include "cli/commands.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/options.hpp"
-#include "engine/painting_pair.hpp"
 #include "eval/clip_quality.hpp"
 #include "eval/known_filters.hpp"
 #include "eval/structure_quality.hpp"
@@ -42,11 +42,12 @@ void benchFaces(const std::string& data, const StylePair& style, const TemporalP
                     kDefaultFaceCascade);
         return;
     }
-    const FaceDetector detector(kDefaultFaceCascade);
+    FaceDetector detector(kDefaultFaceCascade);
     for (const ClipSpec& people : kPeople) {
         const std::string path = data + "/" + people.path;
         const std::vector<cv::Mat> frames =
-            people.frames == 1 ? std::vector<cv::Mat>{fitLongSide(readImage(path), std::max(size.width, size.height))}
+            people.frames == 1 ? std::vector<cv::Mat>{fitInside(readImage(path), {std::max(size.width, size.height),
+                                                                                  std::max(size.width, size.height)})}
                                : readClip(path, people.frames, size);
         std::fprintf(stderr, "%s / style: %zu frame(s), faces...\n", people.name, frames.size());
         const StyleQuality q = evaluateStyle(frames, style.a, style.a_prime, params, {}, false, &detector);

@@ -14,7 +14,6 @@
 #include "cli/options.hpp"
 #include "engine/label_map.hpp"
 #include "engine/motion.hpp"
-#include "engine/painting_pair.hpp"
 #include "engine/pyramid.hpp"
 #include "engine/style_model.hpp"
 #include "eval/metrics.hpp"
@@ -216,15 +215,15 @@ int style(const std::vector<std::string>& args) {
                      "Runs a style over a clip (temporal and --independent) and prints the style bars: content and\n"
                      "contrast kept (blurred luminance of B' against B), texture taken (residual histogram of B'\n"
                      "against A', over that of B), flicker and warping error against --independent (bars meant\n"
-                     "for a static camera) and speed; then the fine structure kept (the detail between 1 and 3 px\n"
-                     "of B in B', ZNCC) and the faces kept: the share of the faces OpenCV's frontal-face cascade\n"
+                     "for a static camera) and speed; then the fine structure kept (the agreement 2 cov / (var +\n"
+                     "var') of B's and B''s detail between 1 and 3 px) and the faces kept: the share of the faces OpenCV's frontal-face cascade\n"
                      "finds in B that it still finds in B' at the same place (\"no faces found\" where B has none).\n"
                      "A photo is a one-frame clip, without the temporal figures. A texture-by-numbers style\n"
                      "(style.ini: labels = K) turns the clip into label maps first and measures the share of\n"
                      "pixels that keep their label. Exit code 0 with every bar held, 3 with any missed.");
     addStyleOptions(parser);
     parser.option("-i", "CLIP|PHOTO", "real footage or a photo the style was not tuned on")
-        .option("--size", "WxH", "working size (default 320x240; a photo keeps its aspect ratio inside it)")
+        .option("--size", "WxH", "working size (default 320x240; a photo is scaled down to fit inside it, keeping its aspect ratio)")
         .option("--frames", "N", "frames, 2-10000 (default 30)")
         .option("--faces", "CASCADE", std::string("the face cascade, or off (default ") + kDefaultFaceCascade + ", Debian's opencv-data)")
         .flag("--json", "print one JSON object instead of a table");
@@ -236,9 +235,10 @@ int style(const std::vector<std::string>& args) {
     const cv::Size size = readSize(parser, "--size", {320, 240});
     const std::string input = parser.required("-i");
     const bool photo = !isSequencePattern(input) && cv::haveImageReader(input);
+    if (photo && parser.has("--frames")) throw UsageError("--frames: " + input + " is a photo, one frame");
     std::vector<cv::Mat> frames =
-        photo ? loadFrames(input, {}, 1) : readClip(input, parser.integer("--frames", 30, 2, 10000), size);
-    if (photo) frames.front() = fitLongSide(frames.front(), std::max(size.width, size.height));
+        photo ? std::vector<cv::Mat>{fitInside(readImage(input), size)}
+              : readClip(input, parser.integer("--frames", 30, 2, 10000), size);
     if (!photo && frames.size() < 2) throw IoError(input + ": needs at least two frames");
     const std::string cascade = parser.has("--faces") ? parser.text("--faces") : kDefaultFaceCascade;
     std::optional<FaceDetector> faces;
@@ -283,7 +283,7 @@ int style(const std::vector<std::string>& args) {
     if (faces) {
         if (!kept) figures.emplace_back("faces_kept", undefined);  // null in JSON: no faces found
         figures.emplace_back("faces_found", q.faces.found);
-        figures.emplace_back("face_detail", q.faces.fineZncc().value_or(undefined));
+        figures.emplace_back("face_zncc", q.faces.fineZncc().value_or(undefined));
     }
     figures.emplace_back("structure", q.structure);
     if (!photo) figures.insert(figures.end(), {{"median_frame_ms", q.median_frame_ms}, {"copy_share", q.copy_share}});
@@ -299,7 +299,7 @@ int style(const std::vector<std::string>& args) {
                     bar.holds() ? "holds" : "MISSED");
     std::printf("  %-16s %8.3f   (agreement of the detail between 1 and 3 px, B against B')\n", "structure", q.structure);
     if (faces && kept)
-        std::printf("  faces: %d of %d kept; detail inside them (ZNCC, sigma 1 px) %.3f\n", q.faces.kept, q.faces.found,
+        std::printf("  faces: %d of %d kept; ZNCC of sigma-1 px luminance inside them %.3f\n", q.faces.kept, q.faces.found,
                     *q.faces.fineZncc());
     else if (faces)
         std::printf("  faces: no faces found in B (nothing to measure)\n");

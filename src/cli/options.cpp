@@ -1,6 +1,7 @@
 #include "cli/options.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -109,7 +110,7 @@ void addAnalogyOptions(ArgParser& parser) {
         .option("--remap", "on|off", "match A's luminance statistics to B's (default on; off for label maps)")
         .option("--structure", "on|off", "carry B's fine structure (faces, thin lines) into B': local tone, B's shapes "
                                          "weighted up, kappa falling at B's edges (default off: the paper's method; "
-                                         "the bundled styles turn it on)")
+                                         "most bundled styles turn it on in their style.ini)")
         .option("--pca", "D", "dimensions the ANN index searches in, 4-55 (default " +
                                   std::to_string(AnalogyParams().pca_dims) + ")")
         .option("--ann-eps", "E", "ANN approximation: matches within (1 + E) of the nearest, 0-10 (default " +
@@ -217,6 +218,17 @@ cv::Size readVideoSize(const ArgParser& parser, const std::string& option, cv::S
                          "(%s sets another)\n",
                  input_path.c_str(), size.width, size.height, even_text.c_str(), option.c_str());
     return even;
+}
+
+cv::Mat fitInside(const cv::Mat& photo, cv::Size size) {
+    const double scale = std::min({1.0, static_cast<double>(size.width) / photo.cols,
+                                   static_cast<double>(size.height) / photo.rows});
+    if (scale == 1.0) return photo;
+    cv::Mat out;
+    cv::resize(photo, out, cv::Size(std::max(1, static_cast<int>(std::lround(photo.cols * scale))),
+                                    std::max(1, static_cast<int>(std::lround(photo.rows * scale)))),
+               0, 0, cv::INTER_AREA);
+    return out;
 }
 
 cv::Mat fitFrame(const cv::Mat& frame, cv::Size size) {

@@ -77,6 +77,8 @@ cv::Size readVideoSize(const ArgParser& parser, const std::string& option, cv::S
 
 // The frame scaled to `size` (area averaging), or itself where it has that size already.
 cv::Mat fitFrame(const cv::Mat& frame, cv::Size size);
+// A photo scaled down (area averaging) to fit inside `size`, keeping its aspect ratio.
+cv::Mat fitInside(const cv::Mat& photo, cv::Size size);
 // Up to `max_frames` frames of a clip, each scaled to `size` (an empty size keeps theirs).
 std::vector<cv::Mat> readClip(const std::string& path, int max_frames, cv::Size size);
 

@@ -33,7 +33,7 @@ FeatureLayout::FeatureLayout(bool has_coarser_level, float unfiltered_weight)
     : has_coarser_(has_coarser_level),
       fine_weight_(sqrtGaussianBlock<25>(2)),
       coarse_weight_(sqrtGaussianBlock<9>(1)) {
-    for (size_t i = 0; i < fine_weight_.size(); ++i) unfiltered_weight_[i] = unfiltered_weight * fine_weight_[i];
+    for (size_t i = 0; i < fine_weight_.size(); ++i) unfiltered_block_weight_[i] = unfiltered_weight * fine_weight_[i];
 }
 
 void FeatureLayout::gather(const LevelPlanes& planes, int x, int y, float* out) const {
@@ -45,7 +45,7 @@ void FeatureLayout::gather(const LevelPlanes& planes, int x, int y, float* out) 
     }
     for (int j = 0; j < 5; ++j) {
         const float* row = planes.unfiltered.ptr<float>(rows[j]);
-        for (int i = 0; i < 5; ++i) *out++ = unfiltered_weight_[j * 5 + i] * row[xs[i]];
+        for (int i = 0; i < 5; ++i) *out++ = unfiltered_block_weight_[j * 5 + i] * row[xs[i]];
     }
     for (const Offset& o : kCausalOffsets) {
         const int i = o.dx + 2, j = o.dy + 2;

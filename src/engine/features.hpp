@@ -48,7 +48,7 @@ public:
 private:
     bool has_coarser_;
     std::array<float, 25> fine_weight_{};    // sqrt of the 5x5 Gaussian, normalised to sum 1
-    std::array<float, 25> unfiltered_weight_{};  // fine_weight_ times the unfiltered block's weight
+    std::array<float, 25> unfiltered_block_weight_{};  // fine_weight_ times the unfiltered block's weight
     std::array<float, 9> coarse_weight_{};   // sqrt of the 3x3 Gaussian, normalised to sum 1
 };
 

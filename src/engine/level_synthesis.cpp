@@ -86,6 +86,7 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
     source_map.setTo(-1);
     modes.create(h, w, CV_8U);
     const float* a_filtered = source.planes.filtered.ptr<float>();
+    CV_Assert(kappa_share.empty() || (kappa_share.size() == target.unfiltered.size() && kappa_share.type() == CV_32F));
     std::optional<CoherenceDegree> coherence;
     if (previous) coherence.emplace(*previous, target);
 

@@ -16,7 +16,7 @@ struct StructureGuide {
     static constexpr double kToneBaseScale = 0.05;  // large-scale tone: Gaussian, sigma this share of the long side
     static constexpr double kToneBaseKept = 0.3;    // share of the large-scale tone's contrast kept
     static constexpr double kToneDetailGain = 2.0;  // gain on the detail above it
-    static constexpr float kUnfilteredWeight = 3.0f;  // weight of the 5x5 of A_l / B_l in F_l(q)
+    static constexpr float kUnfilteredWeight = 3.0f;  // on the 5x5 of A_l / B_l in F_l(q): 9x in the squared distance
     static constexpr float kEdgeScale = 4.0f;  // gradient (grey levels a pixel) at which kappa halves
 };
 

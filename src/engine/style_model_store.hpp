@@ -33,6 +33,8 @@ struct StyleModelKey {
     // One number for the whole key (a file name), the format included.
     uint64_t digest() const;
 };
+// 8 + 5 x 4 + 4 + 4 + 4: a cache file holds the key as it is in memory, so no byte may be padding.
+static_assert(sizeof(StyleModelKey) == 40, "StyleModelKey has padding bytes");
 
 uint64_t pairHash(const cv::Mat& a, const cv::Mat& a_prime);
 // The key of StyleModel(a, a_prime, target_size, params), with pair_hash = pairHash(a, a_prime).

@@ -34,7 +34,7 @@ double fineStructure(const cv::Mat& b, const cv::Mat& b_prime) {
 }
 
 struct FaceDetector::Cascade {
-    mutable cv::CascadeClassifier classifier;  // detectMultiScale is not const, and keeps no state between calls
+    cv::CascadeClassifier classifier;
 };
 
 FaceDetector::FaceDetector(const std::string& cascade_path) : cascade_(std::make_unique<Cascade>()) {
@@ -50,7 +50,7 @@ FaceDetector::FaceDetector(const std::string& cascade_path) : cascade_(std::make
 FaceDetector::~FaceDetector() = default;
 FaceDetector::FaceDetector(FaceDetector&&) noexcept = default;
 
-std::vector<cv::Rect> FaceDetector::detect(const cv::Mat& bgr, int min_neighbours) const {
+std::vector<cv::Rect> FaceDetector::detect(const cv::Mat& bgr, int min_neighbours) {
     cv::Mat grey;
     cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
     std::vector<cv::Rect> faces;
@@ -76,7 +76,7 @@ std::optional<double> FaceFigures::fineZncc() const {
     return fine_zncc_sum / found;
 }
 
-FaceFigures measureFaces(const FaceDetector& detector, const cv::Mat& b, const cv::Mat& b_prime) {
+FaceFigures measureFaces(FaceDetector& detector, const cv::Mat& b, const cv::Mat& b_prime) {
     CV_Assert(b.size() == b_prime.size());
     const std::vector<cv::Rect> in_b = detector.detect(b, StructureBars::kSureFaceNeighbours);
     if (in_b.empty()) return {};
@@ -91,7 +91,7 @@ FaceFigures measureFaces(const FaceDetector& detector, const cv::Mat& b, const c
                 ++f.kept;
                 break;
             }
-        f.fine_zncc_sum += zncc(y_b(face).clone(), y_bp(face).clone());
+        f.fine_zncc_sum += zncc(y_b(face), y_bp(face));
     }
     return f;
 }

@@ -19,7 +19,7 @@ struct StructureBars {
     static constexpr double kFacesKeptMin = 0.85;   // share of B's faces found again in B'
     static constexpr double kFaceOverlapMin = 0.3;  // intersection over union of the two boxes
     static constexpr double kFineSigma_px = 1.0;    // fine scale: faces' ZNCC, and the band's finer edge
-    static constexpr double kCoarseSigma_px = 3.0;  // the content measure's scale: the band's coarser edge
+    static constexpr double kCoarseSigma_px = 3.0;  // the content measure's scale (StyleBars): the band's coarser edge
     // The cascade's minNeighbors: a face of B must be a sure one (OpenCV's default of 3 also
     // fires on a glass or a dog's nose in real photos); B' is asked at OpenCV's default whether
     // the cascade still sees a face there.
@@ -40,8 +40,9 @@ public:
     explicit FaceDetector(const std::string& cascade_path);
     ~FaceDetector();
     FaceDetector(FaceDetector&&) noexcept;
-    // min_neighbours: the cascade's minNeighbors, how many overlapping hits make a face.
-    std::vector<cv::Rect> detect(const cv::Mat& bgr, int min_neighbours) const;
+    // min_neighbours: the cascade's minNeighbors, how many overlapping hits make a face. Not
+    // const: the cascade works in buffers of its own (one detector per thread).
+    std::vector<cv::Rect> detect(const cv::Mat& bgr, int min_neighbours);
 
 private:
     struct Cascade;
@@ -62,6 +63,6 @@ struct FaceFigures {
     std::optional<double> fineZncc() const;
 };
 
-FaceFigures measureFaces(const FaceDetector& detector, const cv::Mat& b, const cv::Mat& b_prime);
+FaceFigures measureFaces(FaceDetector& detector, const cv::Mat& b, const cv::Mat& b_prime);
 
 }  // namespace analogies

@@ -71,7 +71,7 @@ double ownLabelShare(const cv::Mat& b_labels, const cv::Mat& a_labels, const cv:
 
 StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::Mat& a_prime,
                            const TemporalParams& params, const std::optional<LabelClasses>& labels,
-                           bool temporal_figures, const FaceDetector* faces) {
+                           bool temporal_figures, FaceDetector* faces) {
     CV_Assert(!frames.empty());
     const TextureHistogram style_texture = textureHistogram(a_prime);
     cv::Mat a_labels;

@@ -24,7 +24,7 @@ struct StyleBars {
     static constexpr double kFlickerMax = TemporalBars::kFlickerMax;
     static constexpr double kWarpMax = TemporalBars::kWarpMax;
     static constexpr double kLabelsMin = 0.90;    // texture by numbers: own-label share
-    static constexpr double kBlurSigma_px = 3.0;  // for content and contrast
+    static constexpr double kBlurSigma_px = StructureBars::kCoarseSigma_px;  // for content and contrast
 };
 
 // Zero-mean normalised cross-correlation of the two images' luminances, Gaussian-blurred by
@@ -67,6 +67,6 @@ struct StyleQuality {
 // faces: where given, the faces of every frame are measured (structure_quality.hpp).
 StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::Mat& a_prime,
                            const TemporalParams& params, const std::optional<LabelClasses>& labels = {},
-                           bool temporal_figures = true, const FaceDetector* faces = nullptr);
+                           bool temporal_figures = true, FaceDetector* faces = nullptr);
 
 }  // namespace analogies

@@ -32,7 +32,7 @@ FaceFigures facesKept(const StyleFolder& style, const std::vector<cv::Mat>& phot
     TemporalParams params;
     applyStyleSettings(style.settings, params);
     params.analogy.structure = structure;
-    const FaceDetector detector(kDefaultFaceCascade);
+    FaceDetector detector(kDefaultFaceCascade);
     const cv::Mat a = readImage(style.aPath()), a_prime = readImage(style.aPrimePath());
     FaceFigures all;
     for (const cv::Mat& b : photos) all += measureFaces(detector, b, synthesizeImage(a, a_prime, b, params.analogy).output);

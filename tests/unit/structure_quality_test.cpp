@@ -1,6 +1,7 @@
 // The structure measures themselves (eval/structure_quality.hpp): they must be able to say no.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <opencv2/imgproc.hpp>
 
 #include "eval/structure_quality.hpp"
@@ -10,6 +11,12 @@ namespace analogies {
 namespace {
 
 const std::string kAstronaut = ANALOGIES_SOURCE_DIR "/tests/data/faces/astronaut.png";
+
+FaceDetector cascade() {
+    if (!std::filesystem::exists(kDefaultFaceCascade))
+        ADD_FAILURE() << "no face cascade at " << kDefaultFaceCascade << ": scripts/setup.sh installs opencv-data";
+    return FaceDetector(kDefaultFaceCascade);
+}
 
 TEST(FineStructure, IsOneForTheImageItselfAndLowOnceItsDetailIsBlurredAway) {
     const cv::Mat b = readImage(kAstronaut);
@@ -21,7 +28,7 @@ TEST(FineStructure, IsOneForTheImageItselfAndLowOnceItsDetailIsBlurredAway) {
 }
 
 TEST(Faces, AFaceIsKeptByItselfAndLostInAFlatImage) {
-    const FaceDetector detector(kDefaultFaceCascade);
+    FaceDetector detector = cascade();
     const cv::Mat b = readImage(kAstronaut);
     const FaceFigures same = measureFaces(detector, b, b);
     ASSERT_EQ(same.found, 1);
@@ -35,7 +42,7 @@ TEST(Faces, AFaceIsKeptByItselfAndLostInAFlatImage) {
 }
 
 TEST(Faces, AFaceMovedAwayIsNotKept) {
-    const FaceDetector detector(kDefaultFaceCascade);
+    FaceDetector detector = cascade();
     const cv::Mat b = readImage(kAstronaut);
     cv::Mat moved;
     cv::warpAffine(b, moved, cv::Matx23d(1, 0, 120, 0, 1, 120), b.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
@@ -45,7 +52,7 @@ TEST(Faces, AFaceMovedAwayIsNotKept) {
 }
 
 TEST(Faces, NoFaceIsNothingToMeasureNotAScoreOfZero) {
-    const FaceDetector detector(kDefaultFaceCascade);
+    FaceDetector detector = cascade();
     const cv::Mat flat(240, 320, CV_8UC3, cv::Scalar(90, 120, 150));
     const FaceFigures f = measureFaces(detector, flat, flat);
     EXPECT_EQ(f.found, 0);

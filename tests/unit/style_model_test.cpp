@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/style_model.hpp"
+#include "engine/style_model_store.hpp"
 #include "eval/known_filters.hpp"
 #include "support/test_data.hpp"
 
@@ -67,6 +68,30 @@ TEST(StyleModel, ExampleLumaIsTheExamplesOwn) {
     cv::meanStdDev(grey, mean, stddev);
     EXPECT_NEAR(model.exampleLuma().mean, mean[0], 1.0);
     EXPECT_NEAR(model.exampleLuma().stddev, stddev[0], 1.0);
+}
+
+TEST(StyleModel, StructureIsAnotherModelAndComesBackWithItsBytes) {
+    const cv::Mat a = colourTexture({200, 150}, 9);
+    AnalogyParams plain, carried;
+    carried.structure = true;
+    const cv::Size target(160, 120);
+    EXPECT_NE(styleModelKey(1, a.size(), target, plain), styleModelKey(1, a.size(), target, carried));
+    StyleModel model(a, gaussianBlur(a), target, carried);
+    model.indexAllLevels();
+    MemorySink sink;
+    model.write(sink);
+    MemorySource source(sink.bytes_);
+    const StyleModel back = StyleModel::read(source);
+    // One pixel's vector, gathered through each model's own layout: the weight came back.
+    const SourceLevel &was = model.finest(), &is = back.finest();
+    std::vector<float> written(was.layout.dims()), read(is.layout.dims());
+    was.layout.gather(was.planes, 10, 10, written.data());
+    is.layout.gather(is.planes, 10, 10, read.data());
+    EXPECT_EQ(written, read);
+    const StyleModel paper(a, gaussianBlur(a), target, plain);
+    std::vector<float> paper_vector(paper.finest().layout.dims());
+    paper.finest().layout.gather(paper.finest().planes, 10, 10, paper_vector.data());
+    EXPECT_NE(written, paper_vector) << "structure weighs the unfiltered 5x5 more";
 }
 
 TEST(StyleModel, ReadBackIsTheSameModel) {

@@ -11,7 +11,8 @@ namespace {
 TEST(StyleSettings, ReadsEveryKeyAndIgnoresComments) {
     const StyleSettings s = parseStyleSettings(
         "# a comment\n\ndescription = oil, thick strokes  \nkappa = 4.5\ncolor = luminance\nremap = off\n"
-        "levels = 3\nexample_scale = 2\neps1 = 0.2 # trailing comment\neps2 = 0.9\ntau = 8\nmotion_n = 3\nlabels = 5\n",
+        "levels = 3\nexample_scale = 2\neps1 = 0.2 # trailing comment\neps2 = 0.9\ntau = 8\nmotion_n = 3\nlabels = 5\n"
+        "structure = on\n",
         "style.ini");
     EXPECT_EQ(s.description, "oil, thick strokes");
     EXPECT_FLOAT_EQ(*s.kappa, 4.5f);
@@ -24,6 +25,7 @@ TEST(StyleSettings, ReadsEveryKeyAndIgnoresComments) {
     EXPECT_FLOAT_EQ(*s.tau, 8.0f);
     EXPECT_EQ(*s.motion_n, 3);
     EXPECT_EQ(*s.labels, 5);
+    EXPECT_TRUE(*s.structure);
 }
 
 TEST(StyleSettings, AByteOrderMarkIsNoPartOfTheFirstKey) {
@@ -45,6 +47,7 @@ TEST(StyleSettings, SavedSettingsReadBackAsTheyWere) {
     params.analogy.color = ColorMode::Luminance;
     params.coherence.eps1 = 0.15f;
     params.coherence.n = 7;
+    params.analogy.structure = true;
     const StyleSettings saved = settingsFrom(params, "tuned");
     TemporalParams read;
     applyStyleSettings(parseStyleSettings(formatStyleSettings(saved), "style.ini"), read);
@@ -52,6 +55,7 @@ TEST(StyleSettings, SavedSettingsReadBackAsTheyWere) {
     EXPECT_EQ(read.analogy.color, ColorMode::Luminance);
     EXPECT_FLOAT_EQ(read.coherence.eps1, 0.15f);
     EXPECT_EQ(read.coherence.n, 7);
+    EXPECT_TRUE(read.analogy.structure);
     EXPECT_EQ(parseStyleSettings(formatStyleSettings(saved), "style.ini").description, "tuned");
 }
 

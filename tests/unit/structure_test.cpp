@@ -1,0 +1,46 @@
+// The structure mode's parts (engine/structure.hpp): the local tone and its inverse, and the
+// share of kappa at edges (its style model: style_model_test.cpp).
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "engine/structure.hpp"
+
+namespace analogies {
+namespace {
+
+cv::Mat ramp(cv::Size size) {
+    cv::Mat y(size, CV_32F);
+    for (int r = 0; r < y.rows; ++r)
+        for (int c = 0; c < y.cols; ++c) y.at<float>(r, c) = 40.0f + 0.5f * c + 20.0f * ((r / 4 + c / 4) % 2);
+    return y;
+}
+
+TEST(LocalTone, DoublesTheDetailCompressesTheLayoutAndInvertsExactly) {
+    const cv::Mat y = ramp({160, 120});
+    const LocalTone tone(y, cv::mean(y)[0]);
+    cv::Mat back = tone.invert(tone.toned());
+    EXPECT_LT(cv::norm(back, y, cv::NORM_INF), 1e-3);
+    // The checker (detail) gains, the ramp (layout) shrinks.
+    cv::Mat detail_in, detail_out;
+    cv::GaussianBlur(y, detail_in, cv::Size(), 8.0);
+    cv::GaussianBlur(tone.toned(), detail_out, cv::Size(), 8.0);
+    const double detail_gain = cv::norm(tone.toned() - detail_out) / cv::norm(y - detail_in);
+    EXPECT_GT(detail_gain, 1.5);
+    const double layout_in = y.at<float>(60, 150) - y.at<float>(60, 10);
+    const double layout_out = detail_out.at<float>(60, 150) - detail_out.at<float>(60, 10);
+    EXPECT_LT(std::abs(layout_out), 0.6 * std::abs(layout_in));
+}
+
+TEST(KappaShare, IsWholeOnFlatGroundAndHalfAtTheEdgeScale) {
+    cv::Mat share;
+    kappaShare(cv::Mat(40, 40, CV_32F, cv::Scalar(100.0f)), share);
+    EXPECT_NEAR(cv::norm(share - 1.0f, cv::NORM_INF), 0.0, 1e-6);
+    cv::Mat slope(40, 40, CV_32F);
+    for (int c = 0; c < slope.cols; ++c) slope.col(c).setTo(StructureGuide::kEdgeScale * c);
+    kappaShare(slope, share);
+    EXPECT_NEAR(share.at<float>(20, 20), 0.5f, 1e-4);  // a gradient of kEdgeScale grey levels a pixel
+}
+
+}  // namespace
+}  // namespace analogies
