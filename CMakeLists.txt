@@ -19,7 +19,7 @@ find_package(flann 1.9 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 # FFmpeg's own libraries, for the audio that OpenCV's video writer leaves out.
-pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswresample)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil libswresample libswscale)
 
 # __FILE__ (in OpenCV's CV_Assert messages) as src/..., not this checkout's path: the executable
 # carries no source path, and finds its data at run time (src/cli/install_paths.hpp).

@@ -51,7 +51,7 @@ int runLabels(const std::vector<std::string>& args) {
     VideoReader reader(input, interrupted);
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
     requireTargetSize(parser, input, size);
-    VideoWriter writer(output, size, reader.fps(), interrupted);
+    VideoWriter writer(output, size, reader.fps(), scaledTags(reader.tags(), reader.frameSize(), size), interrupted);
     ProgressReport report(parser);
     ProgressLine progress("labels", max_frames == INT_MAX ? -1 : max_frames, &report);
     LabelClasses fitted;

@@ -112,7 +112,7 @@ int runVideo(const std::vector<std::string>& args) {
 
     const std::unique_ptr<StyleCache> style_cache = openStyleCache(parser);
     TemporalSynthesizer synthesizer(style.a, style.a_prime, params, style_cache.get());
-    VideoWriter writer(output, size, reader.fps(), interrupted);
+    VideoWriter writer(output, size, reader.fps(), scaledTags(reader.tags(), reader.frameSize(), size), interrupted);
     std::optional<VideoWriter> modes_writer;
     if (parser.has("--save-modes")) modes_writer.emplace(parser.text("--save-modes"), size, reader.fps());
     std::string csv;
@@ -184,7 +184,7 @@ int runVideo(const std::vector<std::string>& args) {
         writer.close();
         if (modes_writer) modes_writer->close();
         throw IoError(disk_full + "; stopped after " + std::to_string(writer.framesWritten()) +
-                      " frames, which the file keeps");
+                      " frames, which the output keeps");
     }
     // The side outputs first: where one fails, nothing is left under OUTPUT's name either.
     if (parser.has("--stats")) writeTextFile(parser.text("--stats"), csv);

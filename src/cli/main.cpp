@@ -1,4 +1,5 @@
 // analogies: learn a style from an example pair A : A' and apply it to images and videos.
+#include <csignal>
 #include <cstdio>
 #include <malloc.h>
 #include <exception>
@@ -39,6 +40,9 @@ int main(int argc, char** argv) {
     // synthesis, recorder and OpenCV worker threads, and per-thread arenas left the resident
     // memory creeping (live, 320x240, 5,000 frames: +1 MiB over the last 3,000; flat with two).
     mallopt(M_ARENA_MAX, 2);
+    // At ulimit -f a write fails with EFBIG instead of killing the process, so that an output
+    // is finished with the frames it holds, as on a full disk.
+    signal(SIGXFSZ, SIG_IGN);
     if (argc < 2) {
         printUsage(stderr);
         return 2;

@@ -64,6 +64,7 @@ struct AudioStream {
     const AVStream* source;
     AVStream* out;
     std::unique_ptr<AudioTranscoder> transcoder;  // none: the packets are copied
+    int64_t priming = 0;  // an encoder's lead-in before time 0, moved to 0 where the container has fixed frame slots
     bool copy_done = false;
     bool finished() const { return transcoder ? transcoder->finished() : copy_done; }
 };
@@ -231,6 +232,12 @@ void Mux::takeAudio(AVPacket& packet) {
 AudioTranscoder::PacketSink Mux::sinkFor(AudioStream& stream) {
     return [this, &stream](AVPacket& encoded) {
         av_packet_rescale_ts(&encoded, stream.transcoder->encoder().time_base, stream.out->time_base);
+        // AVI holds no time before 0: its muxer would move every stream by the lead-in, and the
+        // frames, rounded to their slots, would no longer be evenly spaced.
+        const bool fixed_slots = !(out_->oformat->flags & (AVFMT_TS_NEGATIVE | AVFMT_VARIABLE_FPS));
+        if (fixed_slots && encoded.pts != AV_NOPTS_VALUE && encoded.pts + stream.priming < 0) stream.priming = -encoded.pts;
+        if (encoded.pts != AV_NOPTS_VALUE) encoded.pts += stream.priming;
+        if (encoded.dts != AV_NOPTS_VALUE) encoded.dts += stream.priming;
         encoded.stream_index = stream.out->index;
         send(encoded);
     };

@@ -15,31 +15,13 @@
 #include "io/image_io.hpp"
 #include "io/image_sequence.hpp"
 #include "io/partial_file.hpp"
+#include "io/video_encoder.hpp"
 #include "io/y4m.hpp"
 
 namespace analogies {
 namespace fs = std::filesystem;
 namespace {
 
-
-int fourccFor(const std::string& path) {
-    const std::string ext = lowerExtension(path);
-    if (ext == ".mp4") return cv::VideoWriter::fourcc('a', 'v', 'c', '1');
-    if (ext == ".mkv" || ext == ".avi") return cv::VideoWriter::fourcc('F', 'F', 'V', '1');
-    return 0;
-}
-
-int countFrames(const std::string& path) {
-    cv::VideoCapture capture;
-    try {
-        if (!capture.open(path, cv::CAP_FFMPEG)) return 0;
-        int frames = 0;
-        while (capture.grab()) ++frames;
-        return frames;
-    } catch (const cv::Exception&) {
-        return 0;
-    }
-}
 
 // Renames a finished partial file onto its output; removes it where that fails.
 void renameInto(const std::string& partial, const std::string& path) {
@@ -51,10 +33,20 @@ void renameInto(const std::string& partial, const std::string& path) {
     throw fileError(path, "could not be written: " + reason);
 }
 
+// Why an image could not be written where the encoder does not say.
+std::string writeFailureCause(const std::string& path, const cv::Mat& image) {
+    const std::uintmax_t raw_bytes = image.total() * image.elemSize();
+    if (availableBytes(path) < raw_bytes + (64u << 10)) return "the disk is full";
+    if (fileSizeLimitBytes() < raw_bytes) return "the file reached the size limit (ulimit -f)";
+    return "the image could not be written";
+}
+
 // The frame rate as y4m's ratio: NTSC's 30000:1001 family exactly, others to a thousandth.
-Y4mHeader y4mHeaderFor(cv::Size size, double fps) {
+Y4mHeader y4mHeaderFor(cv::Size size, double fps, const VideoTags& tags) {
     Y4mHeader header;
     header.size = size;
+    header.sar_num = tags.sar_num;
+    header.sar_den = tags.sar_num > 0 ? tags.sar_den : 0;
     const long ntsc = std::lround(fps * 1001.0);
     if (ntsc % 1000 == 0 && std::abs(ntsc / 1001.0 - fps) < 1e-6) {
         header.fps_num = static_cast<int>(ntsc);
@@ -71,40 +63,38 @@ Y4mHeader y4mHeaderFor(cv::Size size, double fps) {
 
 class ContainerSink : public FrameSink {
 public:
-    ContainerSink(const std::string& path, cv::Size size, double fps)
+    ContainerSink(const std::string& path, cv::Size size, double fps, const VideoTags& tags)
         : path_(path), partial_(createPartialFile(path)), fps_(fps) {
-        if (size.width % 2 || size.height % 2) {
+        try {
+            if (size.width % 2 || size.height % 2)
+                throw fileError(path, std::to_string(size.width) + "x" + std::to_string(size.height) +
+                                          ": video files take even sides only");
+            encoder_ = std::make_unique<VideoEncoder>(partial_, path, size, fps, tags);
+        } catch (...) {
             removePartial();
-            throw fileError(path, std::to_string(size.width) + "x" + std::to_string(size.height) +
-                                      ": video files take even sides only");
-        }
-        if (!writer_.open(partial_, cv::CAP_FFMPEG, fourccFor(path), fps, size, true)) {
-            removePartial();
-            throw fileError(path, "the encoder could not be opened");
+            throw;
         }
     }
     ~ContainerSink() override {
         if (finished_) return;
-        writer_.release();
+        encoder_.reset();
         removePartial();
     }
-    void write(const cv::Mat& bgr) override { writer_.write(bgr); }
-    int finish(int frames_written) override {
-        writer_.release();
+    void write(const cv::Mat& bgr) override { encoder_->write(bgr); }
+    int finish() override {
         finished_ = true;
-        // The encoder does not report failed writes; where the device ran out of room after all,
-        // count what the file really holds (only then: decoding it all is slow for long files).
-        const int playable =
-            frames_written > 0 && availableBytes(partial_) < (64u << 10) ? countFrames(partial_) : frames_written;
-        if (frames_written > 0 && playable == 0) {
-            removePartial();
-            throw fileError(path_, "the disk filled up: the file could not be finished");
+        const int frames_written = static_cast<int>(encoder_->frames());
+        try {
+            encoder_->finish();
+        } catch (const IoError& e) {
+            // A write failed outright: what reached the file may still play in part.
+            throw IoError(std::string(e.what()) + "; what was written is kept in " + partial_);
         }
-        const std::string audio_problem = !audio_source_.empty() && playable > 0 ? addAudio(playable) : std::string();
+        encoder_.reset();
+        const std::string audio_problem = audio_source_.empty() ? std::string() : addAudio(frames_written);
         renameInto(partial_, path_);
-        if (!audio_problem.empty() && playable == frames_written)
-            throw IoError(audio_problem + ": the file holds the video without it");
-        return playable;
+        if (!audio_problem.empty()) throw IoError(audio_problem + ": the file holds the video without it");
+        return frames_written;
     }
     void keepAudioOf(const std::string& source) override { audio_source_ = source; }
     std::vector<std::string> takeNotes() override {
@@ -148,17 +138,17 @@ private:
     std::string path_, partial_, audio_source_;
     double fps_;
     std::vector<std::string> notes_;
-    cv::VideoWriter writer_;
+    std::unique_ptr<VideoEncoder> encoder_;
     bool finished_ = false;
 };
 
 class Y4mSink : public FrameSink {
 public:
     // A file: through a partial file; stdout: straight into the stream.
-    Y4mSink(const std::string& path, cv::Size size, double fps, std::function<bool()> stop)
+    Y4mSink(const std::string& path, cv::Size size, double fps, const VideoTags& tags, std::function<bool()> stop)
         : path_(path), partial_(path == "-" ? "" : createPartialFile(path)),
           fd_(path == "-" ? stdoutForFrames() : open(partial_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC)),
-          writer_(fd_, path == "-" ? "stdout" : path, y4mHeaderFor(size, fps), std::move(stop)) {
+          writer_(fd_, path == "-" ? "stdout" : path, y4mHeaderFor(size, fps, tags), std::move(stop)) {
         if (fd_ < 0) {
             const std::string reason = std::strerror(errno);
             std::error_code ec;
@@ -172,10 +162,20 @@ public:
         std::error_code ec;
         if (!finished_) fs::remove(partial_, ec);
     }
-    void write(const cv::Mat& bgr) override { writer_.write(bgr); }
-    int finish(int frames_written) override {
+    // A frame the disk cannot take is cut off again: the file ends with the last whole frame.
+    void write(const cv::Mat& bgr) override {
+        try {
+            writer_.write(bgr);
+        } catch (const DiskFullError&) {
+            if (!partial_.empty() && ftruncate(fd_, whole_bytes_) != 0) throw fileError(path_, "could not be cut to its last whole frame");
+            throw;
+        }
+        if (!partial_.empty()) whole_bytes_ = lseek(fd_, 0, SEEK_CUR);
+    }
+    int finish() override {
         finished_ = true;
-        if (partial_.empty()) return frames_written;
+        const int frames = static_cast<int>(writer_.framesWritten());
+        if (partial_.empty()) return frames;
         const int closed = close(fd_);
         fd_ = -1;
         if (closed != 0) {
@@ -185,12 +185,13 @@ public:
             throw fileError(path_, "could not be written: " + reason);
         }
         renameInto(partial_, path_);
-        return frames_written;
+        return frames;
     }
 
 private:
     std::string path_, partial_;
     int fd_;
+    off_t whole_bytes_ = 0;  // the header and the frames written whole
     Y4mWriter writer_;
     bool finished_ = false;
 };
@@ -214,10 +215,16 @@ public:
         } catch (const cv::Exception&) {
             written = false;
         }
-        if (!written) throw fileError(staged, "could not be written (disk full?)");
+        if (!written) {
+            std::error_code ec;
+            fs::remove(staged, ec);
+            // The frames before stay: finish() puts them in place.
+            throw DiskFullError(
+                fileError(pattern_, writeFailureCause(staged, bgr) + " at frame " + std::to_string(number_)).what());
+        }
         names_.push_back(name);
     }
-    int finish(int) override {
+    int finish() override {
         const fs::path folder = fs::path(pattern_).parent_path();
         for (size_t i = 0; i < names_.size(); ++i) {
             std::error_code ec;
@@ -247,15 +254,15 @@ SinkKind sinkKind(const std::string& path) {
     return SinkKind::Container;
 }
 
-std::unique_ptr<FrameSink> openFrameSink(const std::string& path, cv::Size size, double fps,
+std::unique_ptr<FrameSink> openFrameSink(const std::string& path, cv::Size size, double fps, const VideoTags& tags,
                                          std::function<bool()> stop) {
     switch (sinkKind(path)) {
         case SinkKind::Stdout:
-        case SinkKind::Y4mFile: return std::make_unique<Y4mSink>(path, size, fps, std::move(stop));
+        case SinkKind::Y4mFile: return std::make_unique<Y4mSink>(path, size, fps, tags, std::move(stop));
         case SinkKind::ImageSequence: return std::make_unique<SequenceSink>(path);
         case SinkKind::Container: break;
     }
-    return std::make_unique<ContainerSink>(path, size, fps);
+    return std::make_unique<ContainerSink>(path, size, fps, tags);
 }
 
 void checkVideoWritable(const std::string& path) {
@@ -269,7 +276,7 @@ void checkVideoWritable(const std::string& path) {
         }
         case SinkKind::Y4mFile: break;
         case SinkKind::Container:
-            if (!fourccFor(path))
+            if (!VideoEncoder::knownContainer(path))
                 throw fileError(path, "unknown video format (use .mp4 for H.264, .mkv or .avi for lossless FFV1, .y4m, "
                                       "- for y4m to stdout, or a sequence such as out/%05d.png)");
             break;

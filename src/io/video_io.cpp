@@ -31,10 +31,6 @@ void quietFfmpeg() {
 }
 
 
-// Frames of either codec that the encoder still holds (x264's lookahead, FFmpeg's I/O buffer)
-// and the container's index take far less than four raw frames and a MiB.
-std::uintmax_t reserveFor(cv::Size size) { return (1u << 20) + 4u * 3u * static_cast<std::uintmax_t>(size.area()); }
-
 }  // namespace
 
 VideoReader::VideoReader(const std::string& path, std::function<bool()> stop) : path_(path) {
@@ -52,6 +48,8 @@ VideoReader::VideoReader(const std::string& path, std::function<bool()> stop) : 
             y4m_ = std::make_unique<Y4mReader>(path == "-" ? STDIN_FILENO : y4m_fd_, path == "-" ? "stdin" : path,
                                                std::move(stop));
             fps_ = y4m_->header().fps();
+            tags_.sar_num = y4m_->header().sar_num;
+            tags_.sar_den = std::max(1, y4m_->header().sar_den);
             if (!decode(first_)) throw fileError(path == "-" ? "stdin" : path, "holds no frame");
         } catch (...) {
             if (y4m_fd_ >= 0) close(y4m_fd_);
@@ -88,6 +86,7 @@ VideoReader::VideoReader(const std::string& path, std::function<bool()> stop) : 
     if (!decode(first_)) throw fileError(path, "holds no decodable frame");
     first_timestamp_ms_ = decodedTimestampMs();
     size_ = first_.size();
+    tags_ = probeVideoTags(path);
 }
 
 VideoReader::~VideoReader() {
@@ -173,30 +172,18 @@ bool VideoReader::decode(cv::Mat& frame) {
     return true;
 }
 
-VideoWriter::VideoWriter(const std::string& path, cv::Size size, double fps, std::function<bool()> stop)
+VideoWriter::VideoWriter(const std::string& path, cv::Size size, double fps, const VideoTags& tags,
+                         std::function<bool()> stop)
     : path_(path), size_(size) {
     quietFfmpeg();
     checkVideoWritable(path);
-    reserve_bytes_ = reserveFor(size);
-    requireRoom();
-    sink_ = openFrameSink(path, size, fps, std::move(stop));
+    sink_ = openFrameSink(path, size, fps, tags, std::move(stop));
 }
 
 VideoWriter::~VideoWriter() = default;
 
-void VideoWriter::requireRoom() const {
-    if (path_ == "-") return;
-    const std::uintmax_t available = availableBytes(path_);
-    if (available >= reserve_bytes_) return;
-    char problem[160];
-    std::snprintf(problem, sizeof problem, "the disk is nearly full (%.1f MiB left; %.1f MiB is kept to finish the file)",
-                  mib(available), mib(reserve_bytes_));
-    throw DiskFullError(fileError(path_, problem).what());
-}
-
 void VideoWriter::write(const cv::Mat& frame) {
     CV_Assert(frame.size() == size_);
-    requireRoom();
     cv::Mat bgr = frame;
     if (frame.type() == CV_8UC1) cv::cvtColor(frame, bgr, cv::COLOR_GRAY2BGR);
     sink_->write(bgr);
@@ -206,10 +193,7 @@ void VideoWriter::write(const cv::Mat& frame) {
 void VideoWriter::close() {
     if (closed_) return;
     closed_ = true;
-    const int playable = sink_->finish(frames_);
-    if (playable < frames_)
-        throw fileError(path_, "the disk filled up: the file holds " + std::to_string(playable) + " of the " +
-                                   std::to_string(frames_) + " frames written");
+    frames_ = sink_->finish();
 }
 
 }  // namespace analogies

@@ -43,6 +43,8 @@ public:
     // The gap between the two frames last read, where it strays from 1 / fps() by more than half
     // of that (a variable-frame-rate file); 0 while the timing is regular.
     double irregularGapMs() const { return irregular_gap_ms_; }
+    // The pixel shape and colour tags of a video file's stream (a y4m stream's pixel shape; none for sequences).
+    const VideoTags& tags() const { return tags_; }
     // What was left out since the last call, a line each (a gap in a sequence's numbers, a file
     // that does not decode, a damaged stretch of a video), for the caller to say.
     std::vector<std::string> takeNotes();
@@ -64,53 +66,47 @@ private:
     double fps_ = 25.0;
     int frames_read_ = 0, claimed_frames_ = 0;
     double timestamp_ms_ = 0.0, irregular_gap_ms_ = 0.0;
-};
-
-// The device that holds the output is nearly full. write() throws it before the frame reaches
-// the encoder, while there is still room for close() to finish a playable file that holds every
-// frame written so far.
-class DiskFullError : public IoError {
-public:
-    using IoError::IoError;
+    VideoTags tags_;
 };
 
 class VideoWriter {
 public:
     // Frames go to a hidden file (or folder, for a sequence) beside `path`, given its name by
     // close(): a run that fails never leaves a partial output under the final name. Containers
-    // take even sides only. "-" streams y4m to stdout. Throws IoError, or DiskFullError where
-    // the device has less room than a reserve (1 MiB and four raw frames).
+    // take even sides only, and carry `tags` (the input's, video_tags.hpp). "-" streams y4m to
+    // stdout. Throws IoError, or DiskFullError where the device has not the room that a
+    // container keeps back to be finished (1 MiB and four raw frames).
     // `stop` is asked while a stream's reader takes nothing: a stop request then ends the
     // write (StreamStopped) instead of waiting on a stalled downstream.
-    VideoWriter(const std::string& path, cv::Size size, double fps, std::function<bool()> stop = {});
+    VideoWriter(const std::string& path, cv::Size size, double fps, const VideoTags& tags = {},
+                std::function<bool()> stop = {});
     ~VideoWriter();  // without close(): what was written is removed (a stream keeps what it sent)
     VideoWriter(const VideoWriter&) = delete;
     VideoWriter& operator=(const VideoWriter&) = delete;
 
-    // BGR 8-bit, or 8-bit grey, of the size given. Throws DiskFullError, writing nothing,
-    // BrokenPipeError where a stream's reader has gone, and StreamStopped.
+    // BGR 8-bit, or 8-bit grey, of the size given. Throws DiskFullError where the output can
+    // take no more (the disk filled up, or the file reached ulimit -f; close() still finishes it
+    // with every whole frame), BrokenPipeError where a stream's reader has gone, and
+    // StreamStopped.
     void write(const cv::Mat& frame);
     // close() adds the audio streams of `source` (a video file), cut to the frames written
     // (audio_mux.hpp): the video is written again with them, into a second partial file. Only
     // containers take audio: for a stream or a sequence this does nothing.
     void keepAudioOf(const std::string& source) { sink_->keepAudioOf(source); }
     // Finishes the container and gives the file its name; it plays with every frame written.
-    // Throws IoError where the device filled up all the same (another writer took the room):
-    // the file is kept if it holds any frame, and the error says how many. Where the audio
-    // cannot be added (no room for the second copy), the file keeps the video and the error
-    // says so.
+    // Throws IoError where a write failed outright (the partial file is kept then, and the error
+    // names it). Where the audio cannot be added (no room for the second copy), the file keeps
+    // the video and the error says so.
     void close();
     // The audio close() left out, a line each (a stream that cannot be read), for the caller to say.
     std::vector<std::string> takeNotes() { return sink_->takeNotes(); }
+    // Given to write() without an error; after close(), those the output holds.
     int framesWritten() const { return frames_; }
     const std::string& path() const { return path_; }
 
 private:
-    void requireRoom() const;
-
     std::string path_;
     cv::Size size_;
-    std::uintmax_t reserve_bytes_ = 0;
     std::unique_ptr<FrameSink> sink_;
     int frames_ = 0;
     bool closed_ = false;

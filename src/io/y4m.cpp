@@ -1,5 +1,7 @@
 #include "io/y4m.hpp"
 
+#include "io/disk_reserve.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <climits>
@@ -9,6 +11,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "io/disk_reserve.hpp"
 #include "io/image_io.hpp"
 
 namespace analogies {
@@ -96,6 +99,11 @@ Y4mHeader parseY4mHeader(const std::string& line, const std::string& name) {
             if (num <= 0 || den <= 0) throw fileError(name, "y4m header: bad frame rate '" + value + "'");
             header.fps_num = num;
             header.fps_den = den;
+        } else if (tag == 'A') {
+            int num = 0, den = 0;
+            if (!parseRatio(value, num, den) || num < 0 || den < 0)
+                throw fileError(name, "y4m header: bad pixel aspect ratio '" + value + "'");
+            if (num > 0 && den > 0 && num != den) header.sar_num = num, header.sar_den = den;
         } else if (tag == 'I') {
             if (value != "p" && value != "?")
                 throw fileError(name, "an interlaced y4m stream (I" + value + "): deinterlace it first (ffmpeg -vf yadif)");
@@ -120,7 +128,8 @@ std::string formatY4mHeader(const Y4mHeader& h) {
     const char* chroma = h.chroma == Y4mChroma::C420 ? "420jpeg" : h.chroma == Y4mChroma::C422 ? "422"
                          : h.chroma == Y4mChroma::C444 ? "444" : "mono";
     return std::string(kMagic) + " W" + std::to_string(h.size.width) + " H" + std::to_string(h.size.height) + " F" +
-           std::to_string(h.fps_num) + ":" + std::to_string(h.fps_den) + " Ip A1:1 C" + chroma +
+           std::to_string(h.fps_num) + ":" + std::to_string(h.fps_den) + " Ip A" +
+           (h.sar_num > 0 ? std::to_string(h.sar_num) + ":" + std::to_string(h.sar_den) : std::string("1:1")) + " C" + chroma +
            (h.full_range ? " XCOLORRANGE=FULL\n" : " XCOLORRANGE=LIMITED\n");
 }
 
@@ -259,6 +268,9 @@ void Y4mWriter::writeAll(const char* data, size_t bytes) {
         if (put < 0 && (errno == EINTR || errno == EAGAIN)) continue;
         if (put < 0 && errno == EPIPE)
             throw BrokenPipeError(name_ + ": the reader closed the stream after " + std::to_string(frames_) + " frames");
+        if (put < 0 && (errno == ENOSPC || errno == EFBIG))
+            throw DiskFullError(fileError(name_, errno == ENOSPC ? "the disk is full"
+                                                                 : "the file reached the size limit (ulimit -f)").what());
         if (put < 0) throw fileError(name_, std::string("could not be written: ") + std::strerror(errno));
         data += put;
         bytes -= static_cast<size_t>(put);

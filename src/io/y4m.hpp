@@ -17,6 +17,7 @@ struct Y4mHeader {
     int fps_num = 25, fps_den = 1;
     Y4mChroma chroma = Y4mChroma::C420;
     bool full_range = false;  // XCOLORRANGE=FULL (a JPEG-like yuvj stream, from an MJPEG camera)
+    int sar_num = 0, sar_den = 0;  // A, the pixel aspect ratio; 0:0 where unknown (square)
     double fps() const { return static_cast<double>(fps_num) / fps_den; }
     size_t frameBytes() const;
 };
@@ -75,7 +76,8 @@ public:
     // stream's reader takes nothing, so that a stop request never waits on a stalled downstream.
     Y4mWriter(int fd, std::string name, Y4mHeader header, std::function<bool()> stop = {});
     // Throws BrokenPipeError where the reader has gone, StreamStopped on a stop request while it
-    // takes nothing, IoError for another failure.
+    // takes nothing, DiskFullError where the file can take no more (part of the frame may be
+    // written), IoError for another failure.
     void write(const cv::Mat& bgr);
     long framesWritten() const { return frames_; }
 

@@ -56,7 +56,7 @@ private:
 class FileSource : public FrameSource {
 public:
     explicit FileSource(const SourceSpec& spec)
-        : spec_(spec), reader_(open()), size_(reader_->frameSize()), pass_start_(Clock::now()) {}
+        : spec_(spec), reader_(open()), size_(reader_->frameSize()), tags_(reader_->tags()), pass_start_(Clock::now()) {}
 
     // Paced replay follows the file's own timestamps, so a variable-frame-rate file plays as
     // recorded; a reader that falls behind by more than 100 ms starts counting again from now.
@@ -77,6 +77,7 @@ public:
     }
     double fps() const override { return reader_->fps(); }
     cv::Size frameSize() const override { return size_; }
+    VideoTags tags() const override { return tags_; }
     std::string describe() const override { return spec_.file == "-" ? "stdin" : spec_.file; }
     void interrupt() override { interrupted_ = true; }
 
@@ -93,6 +94,7 @@ private:
     std::atomic<bool> interrupted_{false};
     std::unique_ptr<VideoReader> reader_;
     const cv::Size size_;  // the first pass's, read while reader_ may be replaced
+    const VideoTags tags_;
     Clock::time_point pass_start_;  // when the current pass through the file began
 };
 

@@ -29,6 +29,7 @@ public:
     virtual bool read(cv::Mat& frame) = 0;
     virtual double fps() const = 0;
     virtual cv::Size frameSize() const = 0;  // of the first frame
+    virtual VideoTags tags() const { return {}; }  // a file's pixel shape and colour tags
     virtual std::string describe() const = 0;
     // From another thread: a read that waits on a silent pipe returns false soon after.
     virtual void interrupt() {}

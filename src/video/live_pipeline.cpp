@@ -270,7 +270,7 @@ void LivePipeline::startRecording(const std::string& path) {
     if (recorder_) return;
     const cv::Size size = outputSize();
     if (size.area() == 0) throw IoError(path + ": nothing to record yet (no frame synthesised)");
-    recorder_ = std::make_shared<Recorder>(path, size, fps_);
+    recorder_ = std::make_shared<Recorder>(path, size, fps_, scaledTags(source_->tags(), source_->frameSize(), size));
 }
 
 void LivePipeline::startVirtualCamera(const std::string& path) {

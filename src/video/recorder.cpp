@@ -5,8 +5,8 @@
 
 namespace analogies {
 
-Recorder::Recorder(const std::string& path, cv::Size size, double fps, int capacity)
-    : writer_(path, size, fps, [this] { return abandon_.load(); }), size_(size), capacity_(capacity), thread_([this] { run(); }) {}
+Recorder::Recorder(const std::string& path, cv::Size size, double fps, const VideoTags& tags, int capacity)
+    : writer_(path, size, fps, tags, [this] { return abandon_.load(); }), size_(size), capacity_(capacity), thread_([this] { run(); }) {}
 
 Recorder::~Recorder() {
     try {

@@ -24,7 +24,8 @@ public:
     static constexpr int kDefaultCapacity = 16;
 
     // Opens the file at once, so that a bad path fails here (IoError), not on the thread.
-    Recorder(const std::string& path, cv::Size size, double fps, int capacity = kDefaultCapacity);
+    Recorder(const std::string& path, cv::Size size, double fps, const VideoTags& tags = {},
+             int capacity = kDefaultCapacity);
     ~Recorder();  // stop()
     Recorder(const Recorder&) = delete;
     Recorder& operator=(const Recorder&) = delete;

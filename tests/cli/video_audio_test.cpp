@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "support/cli_runner.hpp"
 #include "support/media_probe.hpp"
@@ -143,16 +144,37 @@ TEST_F(VideoAudio, AudioThatCannotBeDecodedIsNamedAndTheVideoWrittenWithoutIt) {
     EXPECT_TRUE(test::streamsOf(test::probeStreams(path("out.mp4")), "audio").empty());
 }
 
-// A file size limit that the video fits under and the copy with audio (5 kB more) does not: the
-// write fails halfway through the copy.
+// Opus and ALAC are encoded again as AAC for AVI, whose encoder starts before time 0: the frames
+// still come one slot apart, none shown twice.
+TEST_F(VideoAudio, AnAviWithAudioEncodedAgainKeepsItsFramesEvenlySpaced) {
+    for (const std::string codec : {"libopus", "alac"}) {
+        make(codec + ".mkv", "-f lavfi -i testsrc=size=64x48:rate=25:duration=1 -f lavfi -i sine=sample_rate=48000:duration=1",
+             "-c:v ffv1 -c:a " + codec);
+        const test::Outcome r =
+            test::runCli("video --style oil --independent -i " + path(codec + ".mkv") + " -o " + path(codec + ".avi"));
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        const test::Outcome times = test::runShell("ffprobe -v error -select_streams v:0 -show_entries packet=pts -of csv=p=0 " +
+                                                   path(codec + ".avi"));
+        std::istringstream lines(times.output);
+        std::vector<long> slots;
+        for (long slot = 0; lines >> slot;) slots.push_back(slot);
+        ASSERT_EQ(slots.size(), 25u) << times.output;
+        for (size_t i = 0; i < slots.size(); ++i) EXPECT_EQ(slots[i], static_cast<long>(i)) << codec << ": " << times.output;
+        test::expectAudioInSync(path(codec + ".avi"), {"aac"});
+    }
+}
+
+// A file size limit that the video fits under, with the room it keeps to be finished, and the
+// copy with audio (384 kB of PCM more) does not: the write fails halfway through the copy.
 TEST_F(VideoAudio, AFailureToAddTheAudioKeepsTheVideoAndSaysSo) {
-    REQUIRE_SHARED_DATA();
-    ASSERT_EQ(stylize("box.mp4", "silent.mkv", "--frames 10 --no-audio").exit_code, 0);
-    const auto limit_blocks = (fs::file_size(path("silent.mkv")) + 511) / 512;  // dash's ulimit -f counts 512 bytes
-    const test::Outcome r = test::runShell("trap '' XFSZ; ulimit -f " + std::to_string(limit_blocks) + "; " +
-                                           std::string(ANALOGIES_EXE) + " video --style oil -i " +
-                                           test::dataPath("video/box.mp4") + " --size 64x48 --frames 10 -o " +
-                                           path("out.mkv"));
+    make("pcm.mkv", "-f lavfi -i testsrc=size=64x48:rate=10:duration=2 -f lavfi -i sine=duration=2:sample_rate=48000",
+         "-ac 2 -c:v ffv1 -c:a pcm_s16le");
+    const std::string stylize_pcm =
+        std::string(ANALOGIES_EXE) + " video --style oil --independent -i " + path("pcm.mkv") + " -o ";
+    ASSERT_EQ(test::runShell(stylize_pcm + path("silent.mkv") + " --no-audio").exit_code, 0);
+    const auto limit_blocks = (fs::file_size(path("silent.mkv")) + (128 << 10)) / 512;  // dash's ulimit -f counts 512 bytes
+    const test::Outcome r =
+        test::runShell("ulimit -f " + std::to_string(limit_blocks) + "; " + stylize_pcm + path("out.mkv"));
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find(path("out.mkv") + ": the audio could not be added (writing: File too large): the file "
                             "holds the video without it\n"),

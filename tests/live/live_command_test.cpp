@@ -53,7 +53,7 @@ TEST_F(LiveCommand, ADiskThatFillsUpEndsTheRecordingWithAPlayableFile) {
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     EXPECT_EQ(r->exit_code, 1) << r->output;
     std::smatch m;
-    const std::regex stopped(path("disk/rec.mkv") + ": the disk is nearly full .*; the recording was stopped and keeps its (\\d+) frames");
+    const std::regex stopped(path("disk/rec.mkv") + ": the disk is full; the recording was stopped and keeps its (\\d+) frames");
     ASSERT_TRUE(std::regex_search(r->output, m, stopped)) << r->output;
     const int kept = std::stoi(m[1]);
     EXPECT_GT(kept, 0);

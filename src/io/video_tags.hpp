@@ -1,0 +1,32 @@
+// What a video's pixels mean beyond their values: the shape of a pixel, and the
+// colour conversion behind its YUV. Read from an input so that the output can
+// say the same, since a player that finds no tags guesses (BT.709 for HD,
+// BT.601 for SD).
+#pragma once
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace analogies {
+
+struct VideoTags {
+  // Sample (pixel) aspect ratio; 0/1 where none is given, which players show as
+  // square.
+  int sar_num = 0, sar_den = 1;
+  // FFmpeg's codes (AVColorSpace, AVColorRange, AVColorPrimaries,
+  // AVColorTransferCharacteristic); FFmpeg's "unspecified" where none is given.
+  // They describe YUV that the decoder turned into BGR without them (OpenCV's
+  // takes every YUV as BT.601, studio range unless the pixel format says full
+  // range, as yuvj420p does): an RGB input's matrix is RGB, and a range the
+  // pixel format gave, which the decoder applied, is not kept.
+  int matrix = 2, range = 0, primaries = 2, transfer = 2;
+};
+
+// The tags of the first video stream of a file FFmpeg reads; none where it
+// cannot be read.
+VideoTags probeVideoTags(const std::string &path);
+
+// The pixel shape of frames scaled from `from` to `to`: the picture keeps its
+// shape on screen.
+VideoTags scaledTags(VideoTags tags, cv::Size from, cv::Size to);
+
+} // namespace analogies
