@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <filesystem>
+#include <set>
 #include <thread>
 
 #include "io/image_io.hpp"
@@ -64,6 +65,7 @@ public:
         if (!reader_->read(frame)) {
             if (!spec_.loop || reader_->framesRead() == 0) return false;
             const double pass_ms = reader_->timestampMs() + 1000.0 / reader_->fps();
+            keepNotes();
             reader_ = open();
             if (!reader_->read(frame)) return false;
             pass_start_ += since(pass_ms);
@@ -79,8 +81,19 @@ public:
     cv::Size frameSize() const override { return size_; }
     std::string describe() const override { return spec_.file == "-" ? "stdin" : spec_.file; }
     void interrupt() override { interrupted_ = true; }
+    std::vector<std::string> takeNotes() override {
+        keepNotes();
+        std::vector<std::string> notes;
+        notes.swap(notes_);
+        return notes;
+    }
 
 private:
+    void keepNotes() {
+        for (std::string& note : reader_->takeNotes())
+            if (said_.insert(note).second) notes_.push_back(std::move(note));
+    }
+
     std::unique_ptr<VideoReader> open() {
         return std::make_unique<VideoReader>(spec_.file, [this] { return interrupted_.load(); });
     }
@@ -94,6 +107,8 @@ private:
     std::unique_ptr<VideoReader> reader_;
     const cv::Size size_;  // the first pass's, read while reader_ may be replaced
     Clock::time_point pass_start_;  // when the current pass through the file began
+    std::vector<std::string> notes_;  // not yet taken
+    std::set<std::string> said_;      // every note taken or waiting, for a file that loops
 };
 
 }  // namespace

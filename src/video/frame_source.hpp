@@ -32,6 +32,9 @@ public:
     virtual std::string describe() const = 0;
     // From another thread: a read that waits on a silent pipe returns false soon after.
     virtual void interrupt() {}
+    // What a file's reader left out since the last call (VideoReader::takeNotes: a stream cut
+    // mid-frame, a damaged stretch), a line each, each said once however often the file loops.
+    virtual std::vector<std::string> takeNotes() { return {}; }
 };
 
 // Throws IoError with a one-line message (missing or busy camera, unreadable file).

@@ -83,8 +83,14 @@ void LivePipeline::noteRate(std::deque<LiveClock::time_point>& times, LiveClock:
 
 void LivePipeline::captureLoop() {
     cv::Mat frame;
+    const auto keep_notes = [this] {
+        std::vector<std::string> notes = source_->takeNotes();
+        std::lock_guard<std::mutex> lock(mutex_);
+        notes_.insert(notes_.end(), notes.begin(), notes.end());
+    };
     try {
         while (running_ && source_->read(frame)) {
+            keep_notes();
             const LiveClock::time_point now = LiveClock::now();
             {
                 std::lock_guard<std::mutex> lock(mutex_);
@@ -93,6 +99,7 @@ void LivePipeline::captureLoop() {
             }
             if (!mailbox_.put({frame.clone(), now})) break;
         }
+        keep_notes();
     } catch (const std::exception& e) {
         // A file deleted or damaged while it loops, a camera gone: the source has ended, and
         // says why; the synthesis thread finishes what it has, and any recording is kept.
@@ -211,6 +218,13 @@ LiveStats LivePipeline::stats() const {
         s.record_blocked_ms = recorder_->blockedMs();
     }
     return s;
+}
+
+std::vector<std::string> LivePipeline::takeNotes() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<std::string> notes;
+    notes.swap(notes_);
+    return notes;
 }
 
 void LivePipeline::setParams(const TemporalParams& params) {

@@ -80,6 +80,8 @@ public:
     // The newest output, if it is newer than `after_index`.
     bool latest(LiveFrame& frame, long after_index) const;
     LiveStats stats() const;
+    // What the source left out since the last call (FrameSource::takeNotes), a line each.
+    std::vector<std::string> takeNotes();
 
     // Controls, applied by the synthesis thread before its next frame.
     void setParams(const TemporalParams& params);
@@ -140,6 +142,7 @@ private:
     std::deque<LiveClock::time_point> capture_times_, output_times_;
     std::deque<double> latencies_ms_;
     std::string error_;
+    std::vector<std::string> notes_;  // the source's, not yet taken
     bool record_reader_gone_ = false;
     std::shared_ptr<Recorder> recorder_;  // shared, so a push that blocks holds no lock here
     std::shared_ptr<VirtualCamera> virtual_camera_;  // kept once stopped, for its figures

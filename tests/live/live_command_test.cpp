@@ -121,5 +121,24 @@ TEST_F(LiveCommand, CameraModeOptionsAreCheckedAndNeedACamera) {
     }
 }
 
+// A y4m file or stream that ends inside a frame: live says so in one line, as video does, once
+// however often the file loops.
+TEST_F(LiveCommand, AY4mCutMidFrameIsSaid) {
+    ASSERT_EQ(test::runShell("ffmpeg -v error -f lavfi -i testsrc=size=64x48:rate=10 -pix_fmt yuv420p -frames:v 3 "
+                             "-f yuv4mpegpipe " + path("full.y4m")).exit_code, 0);
+    const size_t bytes = std::filesystem::file_size(path("full.y4m"));
+    std::filesystem::copy_file(path("full.y4m"), path("cut.y4m"));
+    std::filesystem::resize_file(path("cut.y4m"), bytes - 100);
+    const std::string cut = ": the stream ends inside frame 3 (after 2 whole frames)";
+    const test::Outcome file = test::runCli("live --headless --lock-step --frames 6 --size 64x48 -i " + path("cut.y4m"));
+    EXPECT_EQ(file.exit_code, 0) << file.output;
+    const size_t at = file.output.find(path("cut.y4m") + cut);
+    EXPECT_NE(at, std::string::npos) << file.output;
+    EXPECT_EQ(file.output.find(cut, at + path("cut.y4m").size() + 1), std::string::npos) << "said once: " << file.output;
+    const test::Outcome pipe = test::runShell(std::string(ANALOGIES_EXE) + " live --headless -i - < " + path("cut.y4m"));
+    EXPECT_EQ(pipe.exit_code, 0) << pipe.output;
+    EXPECT_NE(pipe.output.find("stdin" + cut), std::string::npos) << pipe.output;
+}
+
 }  // namespace
 }  // namespace analogies
