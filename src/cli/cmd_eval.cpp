@@ -28,26 +28,38 @@
 namespace analogies::cli {
 namespace {
 
-using Figures = std::vector<std::pair<std::string, double>>;
+struct Figure {
+    std::string name;
+    double value;
+    std::string why_undefined = "nothing to measure (0 / 0)";  // said where the value is NaN
+};
+using Figures = std::vector<Figure>;
 
-// JSON has no inf or nan: such a figure is null, with a "<name>_note" that says why.
+// What a figure that is no number says instead: "undefined: why" or "infinite: why".
+std::string notANumber(const Figure& figure) {
+    return std::isnan(figure.value) ? "undefined: " + figure.why_undefined
+                                    : "infinite: a division by zero (for PSNR: the two are identical)";
+}
+
+// JSON has no inf or nan: such a figure is null, with a "<name>_note" that says why; the table
+// says it in words.
 void report(const std::string& title, const Figures& figures, bool json) {
     if (json) {
         std::printf("{\"measure\": \"%s\"", title.c_str());
-        for (const auto& [name, value] : figures) {
-            if (std::isfinite(value)) {
-                std::printf(", \"%s\": %.6g", name.c_str(), std::abs(value) < 1e-12 ? 0.0 : value);
+        for (const Figure& f : figures) {
+            if (std::isfinite(f.value)) {
+                std::printf(", \"%s\": %.6g", f.name.c_str(), std::abs(f.value) < 1e-12 ? 0.0 : f.value);
                 continue;
             }
-            std::printf(", \"%s\": null, \"%s_note\": \"%s\"", name.c_str(), name.c_str(),
-                        std::isnan(value) ? "undefined: nothing to measure (0 / 0)"
-                                          : "infinite: a division by zero (for PSNR: the two are identical)");
+            std::printf(", \"%s\": null, \"%s_note\": \"%s\"", f.name.c_str(), f.name.c_str(), notANumber(f).c_str());
         }
         std::printf("}\n");
         return;
     }
     std::printf("%s\n", title.c_str());
-    for (const auto& [name, value] : figures) std::printf("  %-28s %12.4f\n", name.c_str(), value);
+    for (const Figure& f : figures)
+        if (std::isfinite(f.value)) std::printf("  %-28s %12.4f\n", f.name.c_str(), f.value);
+        else std::printf("  %-28s %s\n", f.name.c_str(), notANumber(f).c_str());
 }
 
 // A still image (as one frame) or every frame of a video, scaled to `size` where it is given.
@@ -93,19 +105,23 @@ int flicker(const std::vector<std::string>& args) {
     if (!parser.parse(args)) return 0;
     const Pair p = loadPair(parser);
     const Flicker f = staticFlicker(p.input, p.result);
-    report("flicker", {{"frames", static_cast<double>(p.input.size())}, {"static_pixel_change", f.mean_change},
+    report("flicker", {{"frames", static_cast<double>(p.input.size())}, {"static_pixel_change", f.mean_change, "no pixel of the input is static"},
                        {"static_pixels", static_cast<double>(f.static_pixels)}},
            parser.has("--json"));
     return 0;
 }
 
+constexpr const char* kFlowNeeds = "the reference flow (OpenCV's DIS)";
+constexpr const char* kNoValidFlow = "the input's flow passes its forward-backward check nowhere";
+
 int warp(const std::vector<std::string>& args) {
     ArgParser parser = pairParser("warp", "Warping error of the result along DIS flow of the input (forward-backward checked).");
     if (!parser.parse(args)) return 0;
     const Pair p = loadPair(parser);
+    requireTargetSize(parser, parser.text("--result"), p.result.front().size(), kMinFlowSide_px, kFlowNeeds);
     const ReferenceFlow flow(p.input);
-    report("warp", {{"frames", static_cast<double>(p.input.size())}, {"warping_error", flow.warpingError(p.result)},
-                    {"input_warping_error", flow.warpingError(p.input)}, {"valid_share", flow.validShare()}},
+    report("warp", {{"frames", static_cast<double>(p.input.size())}, {"warping_error", flow.warpingError(p.result), kNoValidFlow},
+                    {"input_warping_error", flow.warpingError(p.input), kNoValidFlow}, {"valid_share", flow.validShare()}},
            parser.has("--json"));
     return 0;
 }
@@ -152,7 +168,7 @@ int psnr(const std::vector<std::string>& args) {
     if (more_a || more_b)
         std::fprintf(stderr, "%s is longer than %s: compared over the first %ld frames\n",
                      (more_a ? a_path : b_path).c_str(), (more_a ? b_path : a_path).c_str(), n);
-    report("psnr", {{"frames", static_cast<double>(n)}, {"psnr_db", psnr_sum / n}, {"ssim", ssim_sum / n}},
+    report("psnr", {{"frames", static_cast<double>(n)}, {"psnr_db", psnr_sum / n, "no frame to compare"}, {"ssim", ssim_sum / n, "no frame to compare"}},
            parser.has("--json"));
     return 0;
 }
@@ -195,8 +211,10 @@ int epe(const std::vector<std::string>& args) {
     const EndpointError zero = endpointError(cv::Mat::zeros(truth.size(), CV_32FC2), truth, mask);
     const double nothing = std::numeric_limits<double>::quiet_NaN();  // no pixel has a known truth
     const double ours_px = ours.pixels ? ours.mean : nothing, zero_px = zero.pixels ? zero.mean : nothing;
-    report("epe", {{"endpoint_error_px", ours_px}, {"zero_flow_error_px", zero_px},
-                   {"ratio", zero_px > 0 ? ours_px / zero_px : (ours_px == 0 ? nothing : ours_px / 0.0)},
+    const std::string no_truth = "no pixel has a known (and unmasked) truth";
+    report("epe", {{"endpoint_error_px", ours_px, no_truth}, {"zero_flow_error_px", zero_px, no_truth},
+                   {"ratio", zero_px > 0 ? ours_px / zero_px : (ours_px == 0 ? nothing : ours_px / 0.0),
+                    ours.pixels ? "the truth is zero motion and so is the estimate" : no_truth},
                    {"pixels", static_cast<double>(ours.pixels)}},
            parser.has("--json"));
     return 0;
@@ -204,9 +222,11 @@ int epe(const std::vector<std::string>& args) {
 
 struct StyleBar {
     const char* what;
-    double value;
+    double value;  // NaN: could not be measured, neither held nor missed
     bool at_least;  // the bar is a minimum (else a maximum)
     double limit;
+    std::string why_undefined;
+    bool measured() const { return !std::isnan(value); }
     bool holds() const { return at_least ? value >= limit : value <= limit; }
 };
 
@@ -220,7 +240,9 @@ int style(const std::vector<std::string>& args) {
                      "finds in B that it still finds in B' at the same place (\"no faces found\" where B has none).\n"
                      "A photo is a one-frame clip, without the temporal figures. A texture-by-numbers style\n"
                      "(style.ini: labels = K) turns the clip into label maps first and measures the share of\n"
-                     "pixels that keep their label. Exit code 0 with every bar held, 3 with any missed.");
+                     "pixels that keep their label. A figure this input cannot give (a flat clip has no content to\n"
+                     "keep) is undefined: null in --json. Exit code 0 with every bar held, 3 with any missed or\n"
+                     "not measured.");
     addStyleOptions(parser);
     parser.option("-i", "CLIP|PHOTO", "real footage or a photo the style was not tuned on")
         .option("--size", "WxH", "working size (default 320x240; a photo is scaled down to fit inside it, keeping its aspect ratio)")
@@ -240,6 +262,8 @@ int style(const std::vector<std::string>& args) {
         photo ? std::vector<cv::Mat>{fitInside(readImage(input), size)}
               : readClip(input, parser.integer("--frames", 30, 2, 10000), size);
     if (!photo && frames.size() < 2) throw IoError(input + ": needs at least two frames");
+    if (photo) requireTargetSize(parser, input, frames.front().size());
+    else requireTargetSize(parser, input, frames.front().size(), kMinFlowSide_px, std::string("the synthesis and ") + kFlowNeeds);
     const std::string cascade = parser.has("--faces") ? parser.text("--faces") : kDefaultFaceCascade;
     std::optional<FaceDetector> faces;
     if (cascade != "off") {
@@ -261,43 +285,60 @@ int style(const std::vector<std::string>& args) {
         for (cv::Mat& f : frames) f = labelMap(f, *classes);
     }
     const StyleQuality q = evaluateStyle(frames, pair.a, pair.a_prime, params, classes, !photo, faces ? &*faces : nullptr);
+    const std::string flat = "B is flat: it has no scene to keep";
     std::vector<StyleBar> bars;
     if (q.own_labels) {
-        bars.push_back({"own_labels", *q.own_labels, true, StyleBars::kLabelsMin});
+        bars.push_back({"own_labels", *q.own_labels, true, StyleBars::kLabelsMin,
+                        "no pixel's 5x5 neighbourhood has one label"});
     } else {
-        bars.push_back({"content", q.content, true, StyleBars::kContentMin});
-        bars.push_back({"contrast", q.contrast, true, StyleBars::kContrastMin});
-        bars.push_back({"texture_ratio", q.textureRatio(), false, StyleBars::kTextureMax});
+        bars.push_back({"content", q.content, true, StyleBars::kContentMin, flat});
+        bars.push_back({"contrast", q.contrast, true, StyleBars::kContrastMin, flat});
+        bars.push_back({"texture_ratio", q.textureRatio(), false, StyleBars::kTextureMax,
+                        "B's texture is A''s already: chi2(B, A') is 0"});
     }
     if (!photo) {
-        bars.push_back({"flicker_ratio", q.flicker_ratio, false, StyleBars::kFlickerMax});
-        if (!q.own_labels) bars.push_back({"warp_ratio", q.warp_ratio, false, StyleBars::kWarpMax});
+        bars.push_back({"flicker_ratio", q.flicker_ratio, false, StyleBars::kFlickerMax,
+                        "--independent does not flicker on static pixels (or none is static): nothing to compare with"});
+        if (!q.own_labels)
+            bars.push_back({"warp_ratio", q.warp_ratio, false, StyleBars::kWarpMax,
+                            "--independent has no warping error (or the flow is valid nowhere): nothing to compare with"});
     }
     const std::optional<double> kept = q.faces.keptShare();
-    if (kept) bars.push_back({"faces_kept", *kept, true, StructureBars::kFacesKeptMin});
-    int missed = 0;
-    for (const StyleBar& bar : bars) missed += !bar.holds();
+    if (kept) bars.push_back({"faces_kept", *kept, true, StructureBars::kFacesKeptMin, ""});
+    int missed = 0, unmeasured = 0;
+    for (const StyleBar& bar : bars) {
+        unmeasured += !bar.measured();
+        missed += bar.measured() && !bar.holds();
+    }
+    const int exit_code = missed || unmeasured ? 3 : 0;
     Figures figures = {{"frames", static_cast<double>(q.frames)}};
-    for (const StyleBar& bar : bars) figures.emplace_back(bar.what, bar.value);
+    for (const StyleBar& bar : bars) figures.push_back({bar.what, bar.value, bar.why_undefined});
     const double undefined = std::numeric_limits<double>::quiet_NaN();
     if (faces) {
-        if (!kept) figures.emplace_back("faces_kept", undefined);  // null in JSON: no faces found
-        figures.emplace_back("faces_found", q.faces.found);
-        figures.emplace_back("face_zncc", q.faces.fineZncc().value_or(undefined));
+        if (!kept) figures.push_back({"faces_kept", undefined, "no faces found in B"});
+        figures.push_back({"faces_found", static_cast<double>(q.faces.found)});
+        figures.push_back({"face_zncc", q.faces.fineZncc().value_or(undefined), "no faces found in B"});
     }
-    figures.emplace_back("structure", q.structure);
+    const std::string no_detail = "B has no detail between 1 and 3 px to keep";
+    figures.push_back({"structure", q.structure, no_detail});
     if (!photo) figures.insert(figures.end(), {{"median_frame_ms", q.median_frame_ms}, {"copy_share", q.copy_share}});
-    figures.emplace_back("bars_missed", missed);
+    figures.push_back({"bars_missed", static_cast<double>(missed)});
+    figures.push_back({"bars_unmeasured", static_cast<double>(unmeasured)});
     if (parser.has("--json")) {
         report("style", figures, true);
-        return missed ? 3 : 0;
+        return exit_code;
     }
     std::printf("style %s on %s, %d frame(s) at %dx%d\n", pair.dir.empty() ? pair.a_prime_path.c_str() : pair.dir.c_str(),
                 input.c_str(), q.frames, frames.front().cols, frames.front().rows);
     for (const StyleBar& bar : bars)
-        std::printf("  %-16s %8.3f   bar %s %-5.3g %s\n", bar.what, bar.value, bar.at_least ? ">=" : "<=", bar.limit,
-                    bar.holds() ? "holds" : "MISSED");
-    std::printf("  %-16s %8.3f   (agreement of the detail between 1 and 3 px, B against B')\n", "structure", q.structure);
+        if (bar.measured())
+            std::printf("  %-16s %8.3f   bar %s %-5.3g %s\n", bar.what, bar.value, bar.at_least ? ">=" : "<=", bar.limit,
+                        bar.holds() ? "holds" : "MISSED");
+        else
+            std::printf("  %-16s undefined (%s)   bar %s %-5.3g not measured\n", bar.what, bar.why_undefined.c_str(),
+                        bar.at_least ? ">=" : "<=", bar.limit);
+    if (std::isnan(q.structure)) std::printf("  %-16s undefined (%s)\n", "structure", no_detail.c_str());
+    else std::printf("  %-16s %8.3f   (agreement of the detail between 1 and 3 px, B against B')\n", "structure", q.structure);
     if (faces && kept)
         std::printf("  faces: %d of %d kept; ZNCC of sigma-1 px luminance inside them %.3f\n", q.faces.kept, q.faces.found,
                     *q.faces.fineZncc());
@@ -306,8 +347,12 @@ int style(const std::vector<std::string>& args) {
     if (!photo)
         std::printf("  median %.1f ms a frame (%.1f fps), copy %.0f %%; ", q.median_frame_ms,
                     q.median_frame_ms > 0 ? 1000.0 / q.median_frame_ms : 0.0, 100 * q.copy_share);
-    std::printf("%d bar(s) missed\n", missed);
-    return missed ? 3 : 0;
+    std::printf("%d bar(s) missed", missed);
+    if (unmeasured)
+        std::printf(", %d not measured (undefined on this input: it says nothing of the style; use footage with "
+                    "texture and motion)", unmeasured);
+    std::printf("\n");
+    return exit_code;
 }
 
 }  // namespace

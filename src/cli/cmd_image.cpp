@@ -1,4 +1,5 @@
 // analogies image: one still through Image Analogies.
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 
@@ -42,6 +43,9 @@ int runImage(const std::vector<std::string>& args) {
         .output("--style-cache", styleCacheFolder(parser), OutputKind::Inside)
         .output("--save-source-map", parser.text("--save-source-map"), OutputKind::Image)
         .check();
+    if (parser.has("--save-source-map"))
+        requireExactFormat("--save-source-map", parser.text("--save-source-map"),
+                           {"the source map's coordinates in A'", std::max(style.a_prime.cols, style.a_prime.rows) - 1});
     const AnalogyParams params = readAnalogyParams(parser, style.settings);
     const cv::Mat b = readImage(b_path);
     requireTargetSize(parser, b_path, b.size());

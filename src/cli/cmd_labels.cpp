@@ -36,10 +36,7 @@ int runLabels(const std::vector<std::string>& args) {
         .output("-o", output, still ? OutputKind::Image : OutputKind::Video)
         .output("--progress", progressFile(parser), OutputKind::Stream)
         .check();
-    const std::string extension = lowerExtension(output);
-    for (const char* lossy : {".mp4", ".jpg", ".jpeg", ".webp"})
-        if (extension == lossy)
-            throw UsageError(output + ": a lossy format blurs a label map's greys into new ones; use .mkv, .avi or .png");
+    requireExactFormat("-o", output, {"a label map's greys", 255, !still});
     if (still) {
         const cv::Mat image = readImage(input);
         const cv::Mat frame = fitFrame(image, readSize(parser, "--size", image.size()));
@@ -49,8 +46,8 @@ int runLabels(const std::vector<std::string>& args) {
     }
     installInterruptHandler();
     VideoReader reader(input, interrupted);
+    requireTargetSize(parser, input, readSize(parser, "--size", reader.frameSize()));  // before its sides are made even
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
-    requireTargetSize(parser, input, size);
     VideoWriter writer(output, size, reader.fps(), interrupted);
     ProgressReport report(parser);
     ProgressLine progress("labels", max_frames == INT_MAX ? -1 : max_frames, &report);

@@ -77,6 +77,10 @@ CameraRequest readCameraRequest(const ArgParser& parser) {
     return mode;
 }
 
+void printNotes(LivePipeline& pipeline) {
+    for (const std::string& note : pipeline.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
+}
+
 int runHeadless(LivePipeline& pipeline, double max_seconds, ProgressReport& report) {
     const auto start = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
@@ -85,6 +89,7 @@ int runHeadless(LivePipeline& pipeline, double max_seconds, ProgressReport& repo
     while (!interrupted() && !pipeline.finished()) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
         pipeline.latest(frame, frame.index);
+        printNotes(pipeline);
         const LiveStats s = pipeline.stats();
         if (!s.error.empty()) break;
         report.write(liveFields(s, frame.stats));
@@ -95,6 +100,7 @@ int runHeadless(LivePipeline& pipeline, double max_seconds, ProgressReport& repo
         if (elapsed() >= max_seconds) break;
     }
     pipeline.stop();  // closes any recording, playable, before an error is said
+    printNotes(pipeline);
     const LiveStats s = pipeline.stats();
     report.write(liveFields(s, frame.stats), true);
     if (s.record_reader_gone) {
@@ -130,7 +136,8 @@ int runLive(const std::vector<std::string>& args) {
                                    "out/%05d.png, or - for y4m to stdout)")
         .option("-o", "OUT", "the same as --record (- writes y4m to stdout; the figures then go to stderr)")
         .option("--virtual-camera", "DEVICE",
-                "send the stylized frames to a v4l2loopback device (/dev/video10), or a FIFO or file that exists, as YUYV")
+                "send the stylized frames to a v4l2loopback device (/dev/video10), or a FIFO or file that exists, as YUYV "
+                "(a file that is not empty must be named .yuyv or .yuv: it is replaced)")
         .flag("--headless", "no window: print the figures once a second")
         .option("--frames", "N", "stop after N synthesised frames")
         .option("--seconds", "S", "stop after S seconds")
@@ -230,6 +237,7 @@ int runLive(const std::vector<std::string>& args) {
     pipeline.start();
     const auto start = std::chrono::steady_clock::now();
     const bool completed = window.run(interrupted);
+    printNotes(pipeline);
     printSummary(pipeline.stats(), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return completed ? 0 : kInterruptedExitCode;
 }

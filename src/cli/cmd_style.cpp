@@ -195,6 +195,7 @@ int makeStyle(const std::vector<std::string>& args) {
     for (const char* file : {"A.png", "Ap.png", "style.ini", "thumb.png", "NOTICE.md"})
         roles.output("-o", dir + "/" + file, OutputKind::Inside);
     roles.check();
+    checkStyleFolderWritable(dir, parser.has("--force"));
 
     const std::string source = painting ? parser.text("--painting") : parser.text("--ap");
     NewStyle style;

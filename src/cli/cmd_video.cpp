@@ -105,10 +105,12 @@ int runVideo(const std::vector<std::string>& args) {
         .output("--contact-sheet", parser.text("--contact-sheet"), OutputKind::Image)
         .output("--progress", progressFile(parser), OutputKind::Stream)
         .check();
+    if (parser.has("--save-modes"))
+        requireExactFormat("--save-modes", parser.text("--save-modes"), {"the search modes' colours", 255, true});
     ProgressReport report(parser);
     VideoReader reader(input, interrupted);
+    requireTargetSize(parser, input, readSize(parser, "--size", reader.frameSize()));  // before its sides are made even
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
-    requireTargetSize(parser, input, size);
 
     const std::unique_ptr<StyleCache> style_cache = openStyleCache(parser);
     TemporalSynthesizer synthesizer(style.a, style.a_prime, params, style_cache.get());

@@ -1,5 +1,6 @@
 #include "cli/file_roles.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sys/stat.h>
@@ -62,6 +63,13 @@ void checkDeviceThere(const std::string& path) {
     const fs::file_status status = fs::status(path, ec);
     if (!fs::exists(status)) throw IoError(path + ": no such device or file (is v4l2loopback loaded? see README)");
     if (fs::is_directory(status)) throw IoError(path + ": is a folder, not a device");
+    // Raw YUYV has no header: only its name tells an earlier run's frames from a user's file,
+    // which opening for frames would truncate.
+    const std::string ext = lowerExtension(path);
+    if (fs::is_regular_file(status) && fs::file_size(path, ec) > 0 && ext != ".yuyv" && ext != ".yuv")
+        throw IoError(path + ": is a file that holds something (" + std::to_string(fs::file_size(path, ec)) +
+                      " bytes) and the frames would replace it; give a V4L2 device, a FIFO, an empty file, or a raw "
+                      "video file named .yuyv or .yuv");
     struct stat target {}, out {};
     if (stat(path.c_str(), &target) == 0 && fstat(STDOUT_FILENO, &out) == 0 && target.st_dev == out.st_dev &&
         target.st_ino == out.st_ino)
@@ -131,6 +139,22 @@ void FileRoles::check() const {
                                                    : "%s: %s was left by a run that was killed; it may hold frames: look "
                                                      "at it, then remove it\n",
                          out.path.c_str(), left.path.c_str());
+}
+
+void requireExactFormat(const std::string& option, const std::string& path, const MapValues& map) {
+    std::vector<std::string> exact = {".png", ".tif", ".tiff", ".ppm", ".pnm"};
+    if (map.max_value <= 255) exact.insert(exact.end(), {".bmp", ".dib", ".webp", ".ras", ".sr"});
+    const bool video = map.video && sinkKind(path) != SinkKind::ImageSequence;
+    if (video) exact = {".mkv", ".avi"};
+    const std::string ext = lowerExtension(path);
+    if (path != "-" && std::find(exact.begin(), exact.end(), ext) != exact.end()) return;
+    const bool lossy = path == "-" || ext == ".jpg" || ext == ".jpeg" || ext == ".jpe" || ext == ".mp4" || ext == ".y4m";
+    std::string why = "a format that does not keep every value exactly";
+    if (lossy) why = "a lossy format: the values come back changed";
+    else if (video) why = "not a lossless video format";
+    else if (map.max_value > 255) why = "at most 8 bits a channel, and the values reach " + std::to_string(map.max_value);
+    throw UsageError(option + " " + path + ": " + why + " for " + map.what + "; use " +
+                     (video ? ".mkv or .avi (lossless FFV1), or a .png sequence" : ".png or .tif"));
 }
 
 }  // namespace analogies::cli

@@ -18,7 +18,8 @@ enum class OutputKind {
     Text,    // any name
     Folder,  // a folder to create (its parent must exist)
     Inside,  // a file in a folder still to be made: compared, not checked for writing
-    Device,  // a device, FIFO or file written in place (--virtual-camera): it must be there, no folder
+    Device,  // a device, FIFO or file written in place (--virtual-camera): it must be there, no folder,
+             // and a file that is not empty must be raw video by its name (.yuyv, .yuv)
     Stream,  // a file, FIFO or device written in place as it goes (--progress FILE), no folder
 };
 
@@ -40,5 +41,17 @@ private:
     };
     std::vector<Role> inputs_, outputs_;
 };
+
+// What a map written by --save-source-map or --save-modes holds, for the format check below.
+struct MapValues {
+    std::string what;       // "the source map's coordinates"
+    int max_value = 255;    // the largest value a channel takes
+    bool video = false;     // written by a VideoWriter (else one still image)
+};
+
+// Throws UsageError naming `option` where `path`'s format cannot hold the map exactly: a lossy
+// one (JPEG, H.264, y4m's 4:2:0), or one of 8 bits a channel where a value may exceed 255. Call
+// before the work.
+void requireExactFormat(const std::string& option, const std::string& path, const MapValues& map);
 
 }  // namespace analogies::cli

@@ -76,6 +76,10 @@ StylePair loadStyle(const ArgParser& parser) {
         ap_path = folder.aPrimePath();
     }
     StylePair pair{readImage(a_path), readImage(ap_path), a_path, ap_path, dir, settings};
+    if (std::min(pair.a.cols, pair.a.rows) < kMinCoarsestSide_px)
+        throw IoError(a_path + ": " + std::to_string(pair.a.cols) + "x" + std::to_string(pair.a.rows) +
+                      " is smaller than the " + std::to_string(kMinCoarsestSide_px) + "x" +
+                      std::to_string(kMinCoarsestSide_px) + " needed by an example pair");
     if (pair.a.size() != pair.a_prime.size())
         throw IoError(ap_path + ": A' is " + std::to_string(pair.a_prime.cols) + "x" +
                          std::to_string(pair.a_prime.rows) + " but A (" + a_path + ") is " +
@@ -187,13 +191,19 @@ TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& 
     return params;
 }
 
-void requireTargetSize(const ArgParser& parser, const std::string& path, cv::Size size) {
-    if (size.width <= kMaxTargetSide_px && size.height <= kMaxTargetSide_px) return;
-    const std::string limit = " is larger than the " + std::to_string(kMaxTargetSide_px) + "x" +
-                              std::to_string(kMaxTargetSide_px) + " this tool synthesises";
+void requireTargetSize(const ArgParser& parser, const std::string& path, cv::Size size, int min_side_px,
+                       const std::string& needed_by) {
+    const bool small = std::min(size.width, size.height) < min_side_px;
+    if (!small && size.width <= kMaxTargetSide_px && size.height <= kMaxTargetSide_px) return;
+    const std::string limit =
+        small ? (parser.has("--size") ? ": " + std::to_string(size.width) + "x" + std::to_string(size.height) : "") +
+                    " is smaller than the " + std::to_string(min_side_px) + "x" + std::to_string(min_side_px) +
+                    " needed by " + needed_by
+              : " is larger than the " + std::to_string(kMaxTargetSide_px) + "x" + std::to_string(kMaxTargetSide_px) +
+                    " this tool synthesises";
     if (parser.has("--size")) throw UsageError("--size " + parser.text("--size") + limit);
     throw std::runtime_error(path + ": " + std::to_string(size.width) + "x" + std::to_string(size.height) + limit +
-                             "; scale it down" + (parser.declares("--size") ? " (or use --size)" : ""));
+                             (small ? "" : std::string("; scale it down") + (parser.declares("--size") ? " (or use --size)" : "")));
 }
 
 cv::Size readSize(const ArgParser& parser, const std::string& option, cv::Size fallback) {

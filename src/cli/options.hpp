@@ -7,6 +7,7 @@
 
 #include "cli/args.hpp"
 #include "engine/params.hpp"
+#include "engine/pyramid.hpp"
 #include "engine/temporal_synthesizer.hpp"
 #include "io/style_cache.hpp"
 #include "io/style_settings.hpp"
@@ -62,10 +63,13 @@ void addMotionSearchOption(ArgParser& parser);
 MotionSearch readMotionSearch(const ArgParser& parser, MotionSearch fallback);
 
 // The largest target this tool synthesises (memory and time grow with it; example pairs are
-// scaled to their working size instead). Beyond it: UsageError naming --size where that set the
-// size, else std::runtime_error naming `path` (suggesting --size only where the command has it).
+// scaled to their working size instead), and the smallest: one pyramid level whose short side
+// is kMinCoarsestSide_px. Outside them: UsageError naming --size where that set the size, else
+// std::runtime_error naming `path` (for a large one suggesting --size where the command has it).
+// `min_side_px` and `needed_by` raise the smallest for a measure that needs more.
 constexpr int kMaxTargetSide_px = 4096;
-void requireTargetSize(const ArgParser& parser, const std::string& path, cv::Size size);
+void requireTargetSize(const ArgParser& parser, const std::string& path, cv::Size size,
+                       int min_side_px = kMinCoarsestSide_px, const std::string& needed_by = "the synthesis");
 
 // --size WxH, or `fallback` where it is not given.
 cv::Size readSize(const ArgParser& parser, const std::string& option, cv::Size fallback);

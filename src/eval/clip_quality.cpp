@@ -1,6 +1,7 @@
 #include "eval/clip_quality.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "eval/metrics.hpp"
 #include "eval/video_metrics.hpp"
@@ -52,11 +53,13 @@ RunFigures run(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::M
 }  // namespace
 
 double ClipQuality::flickerRatio() const {
-    return independent.flicker.mean_change > 0 ? temporal.flicker.mean_change / independent.flicker.mean_change : 0.0;
+    return independent.flicker.mean_change > 0 ? temporal.flicker.mean_change / independent.flicker.mean_change
+                                               : std::numeric_limits<double>::quiet_NaN();
 }
 
 double ClipQuality::warpRatio() const {
-    return independent.warping_error > 0 ? temporal.warping_error / independent.warping_error : 0.0;
+    return independent.warping_error > 0 ? temporal.warping_error / independent.warping_error
+                                         : std::numeric_limits<double>::quiet_NaN();
 }
 
 ClipQuality evaluateClip(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::Mat& a_prime,

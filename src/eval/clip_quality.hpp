@@ -37,6 +37,7 @@ struct ClipQuality {
     double input_warping_error = 0.0;  // the footage's own, for scale
     double valid_flow_share = 0.0;
 
+    // Temporal over independent; NaN where the baseline's figure is 0 or NaN (nothing to compare with).
     double flickerRatio() const;
     double warpRatio() const;
 };

@@ -1,5 +1,6 @@
 #include "eval/structure_quality.hpp"
 
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 #include <stdexcept>
@@ -29,8 +30,9 @@ double fineStructure(const cv::Mat& b, const cv::Mat& b_prime) {
         return cv::Mat(d - cv::mean(d)[0]);
     };
     const cv::Mat x = band(b), y = band(b_prime);
-    const double energy = x.dot(x) + y.dot(y);
-    return energy > 0 ? 2.0 * x.dot(y) / energy : 0.0;
+    const double energy_b = x.dot(x);
+    constexpr double kFlatEnergy = 1e-6;  // a pixel's, below which B's band is float rounding, not detail
+    return energy_b > kFlatEnergy * static_cast<double>(x.total()) ? 2.0 * x.dot(y) / (energy_b + y.dot(y)) : std::numeric_limits<double>::quiet_NaN();
 }
 
 struct FaceDetector::Cascade {

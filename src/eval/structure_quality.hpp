@@ -29,7 +29,7 @@ struct StructureBars {
 
 // Agreement of the two luminances' band between kFineSigma_px and kCoarseSigma_px (a difference
 // of Gaussians): 2 cov / (var + var'), in [-1, 1]. Unlike a ZNCC it falls where B' keeps B's
-// detail faintly (blurred) or drowns it in its own; 0 where neither has detail.
+// detail faintly (blurred) or drowns it in its own; NaN where B has no detail (none to keep).
 double fineStructure(const cv::Mat& b, const cv::Mat& b_prime);
 
 // OpenCV's Haar cascade for frontal faces; the same one reads B and B'.

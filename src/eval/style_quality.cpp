@@ -1,5 +1,7 @@
 #include "eval/style_quality.hpp"
 
+#include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 #include "engine/style_model.hpp"
@@ -8,6 +10,28 @@
 
 namespace analogies {
 namespace {
+
+constexpr double kUndefined = std::numeric_limits<double>::quiet_NaN();
+// Below this standard deviation (0-255) a blurred luminance is flat: float rounding, not content.
+constexpr double kFlatSd = 1e-3;
+
+bool isFlat(const cv::Mat& y) {
+    cv::Scalar mean, sd;
+    cv::meanStdDev(y, mean, sd);
+    return sd[0] <= kFlatSd;
+}
+
+// A mean over the frames where a figure is defined (not NaN); NaN where it is in none.
+struct DefinedMean {
+    double sum = 0.0;
+    int n = 0;
+    void add(double value) {
+        if (std::isnan(value)) return;
+        sum += value;
+        ++n;
+    }
+    double value() const { return n ? sum / n : kUndefined; }
+};
 
 cv::Mat blurredLuma(const cv::Mat& bgr) {
     cv::Mat y;
@@ -18,14 +42,15 @@ cv::Mat blurredLuma(const cv::Mat& bgr) {
 }  // namespace
 
 double blurredContent(const cv::Mat& b, const cv::Mat& b_prime) {
-    return zncc(blurredLuma(b), blurredLuma(b_prime));
+    const cv::Mat y_b = blurredLuma(b);
+    return isFlat(y_b) ? kUndefined : zncc(y_b, blurredLuma(b_prime));
 }
 
 double blurredContrast(const cv::Mat& b, const cv::Mat& b_prime) {
     cv::Scalar mean, sd_b, sd_bp;
     cv::meanStdDev(blurredLuma(b), mean, sd_b);
     cv::meanStdDev(blurredLuma(b_prime), mean, sd_bp);
-    return sd_b[0] > 0 ? sd_bp[0] / sd_b[0] : 0.0;
+    return sd_b[0] > kFlatSd ? sd_bp[0] / sd_b[0] : kUndefined;
 }
 
 TextureHistogram textureHistogram(const cv::Mat& bgr) {
@@ -66,7 +91,7 @@ double ownLabelShare(const cv::Mat& b_labels, const cv::Mat& a_labels, const cv:
             ++unambiguous;
             own += classes.classOfGrey(a_grey.at<uchar>(s[1], s[0])) == classes.classOfGrey(b_grey.at<uchar>(y, x));
         }
-    return unambiguous ? static_cast<double>(own) / unambiguous : 0.0;
+    return unambiguous ? static_cast<double>(own) / unambiguous : kUndefined;
 }
 
 StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a, const cv::Mat& a_prime,
@@ -81,15 +106,15 @@ StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a,
                    cv::INTER_NEAREST);
     }
     StyleQuality q;
-    double own_labels = 0.0;
+    DefinedMean content, contrast, structure, own_labels;
     const FrameObserver observe = [&](size_t t, const FrameResult& r) {
-        q.content += blurredContent(frames[t], r.output);
-        q.contrast += blurredContrast(frames[t], r.output);
+        content.add(blurredContent(frames[t], r.output));
+        contrast.add(blurredContrast(frames[t], r.output));
         q.texture_output += chiSquare(textureHistogram(r.output), style_texture);
         q.texture_input += chiSquare(textureHistogram(frames[t]), style_texture);
-        q.structure += fineStructure(frames[t], r.output);
+        structure.add(fineStructure(frames[t], r.output));
         if (faces) q.faces += measureFaces(*faces, frames[t], r.output);
-        if (labels) own_labels += ownLabelShare(frames[t], a_labels, r.source_map, *labels);
+        if (labels) own_labels.add(ownLabelShare(frames[t], a_labels, r.source_map, *labels));
     };
     ClipQuality clip;
     if (temporal_figures) {
@@ -100,12 +125,12 @@ StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a,
     }
     const double n = static_cast<double>(frames.size());
     q.frames = static_cast<int>(frames.size());
-    q.content /= n;
-    q.contrast /= n;
+    q.content = content.value();
+    q.contrast = contrast.value();
     q.texture_output /= n;
     q.texture_input /= n;
-    q.structure /= n;
-    if (labels) q.own_labels = own_labels / n;
+    q.structure = structure.value();
+    if (labels) q.own_labels = own_labels.value();
     q.flicker_ratio = clip.flickerRatio();
     q.warp_ratio = clip.warpRatio();
     q.median_frame_ms = clip.temporal.median_frame_ms;

@@ -5,6 +5,7 @@
 // and the quality tests.
 #pragma once
 #include <array>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
@@ -28,9 +29,10 @@ struct StyleBars {
 };
 
 // Zero-mean normalised cross-correlation of the two images' luminances, Gaussian-blurred by
-// StyleBars::kBlurSigma_px: is the scene still there?
+// StyleBars::kBlurSigma_px: is the scene still there? NaN where B is flat (no scene to keep).
 double blurredContent(const cv::Mat& b, const cv::Mat& b_prime);
-// The standard deviation of b_prime's blurred luminance over b's: is it still visible?
+// The standard deviation of b_prime's blurred luminance over b's: is it still visible? NaN
+// where B is flat.
 double blurredContrast(const cv::Mat& b, const cv::Mat& b_prime);
 
 using TextureHistogram = std::array<double, 40>;
@@ -41,14 +43,17 @@ TextureHistogram textureHistogram(const cv::Mat& bgr);
 double chiSquare(const TextureHistogram& p, const TextureHistogram& q);
 
 // Share of the pixels whose whole 5x5 neighbourhood has one label (the unambiguous ones) that
-// copied a pixel of A' whose label in A is their own. b_labels: the target's label map;
+// copied a pixel of A' whose label in A is their own (NaN where no pixel is unambiguous). b_labels: the target's label map;
 // a_labels: A's label map at the working size the source map points into; source_map: CV_32SC2.
 double ownLabelShare(const cv::Mat& b_labels, const cv::Mat& a_labels, const cv::Mat& source_map,
                      const LabelClasses& classes);
 
 struct StyleQuality {
     int frames = 0;
-    double content = 0.0, contrast = 0.0;  // means over frames
+    // Means over the frames where each is defined; NaN (undefined) where it is in none: a flat
+    // clip has no content, contrast or structure to keep, and a baseline that does not flicker
+    // or warp gives no ratio.
+    double content = 0.0, contrast = 0.0;
     double texture_output = 0.0, texture_input = 0.0;  // chi2(B', A') and chi2(B, A'), means
     double structure = 0.0;  // fineStructure(B, B'), mean over frames
     FaceFigures faces;       // over every frame, where a detector was given
@@ -57,7 +62,9 @@ struct StyleQuality {
     double median_frame_ms = 0.0;
     double copy_share = 0.0;
 
-    double textureRatio() const { return texture_input > 0 ? texture_output / texture_input : 0.0; }
+    double textureRatio() const {
+        return texture_input > 0 ? texture_output / texture_input : std::numeric_limits<double>::quiet_NaN();
+    }
 };
 
 // Runs the temporal method and the --independent baseline over `frames` (BGR 8-bit, one size).

@@ -1,5 +1,6 @@
 #include "eval/video_metrics.hpp"
 
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
@@ -32,7 +33,7 @@ Flicker staticFlicker(const std::vector<cv::Mat>& input, const std::vector<cv::M
         sum += cv::sum(out_change.setTo(0, ~still))[0];
         result.static_pixels += cv::countNonZero(still);
     }
-    result.mean_change = result.static_pixels ? sum / result.static_pixels : 0.0;
+    result.mean_change = result.static_pixels ? sum / result.static_pixels : std::numeric_limits<double>::quiet_NaN();
     return result;
 }
 
@@ -76,7 +77,7 @@ double ReferenceFlow::warpingError(const std::vector<cv::Mat>& frames) const {
         sum += cv::sum(diff.setTo(0, ~valid_[t - 1]))[0];
         count += cv::countNonZero(valid_[t - 1]);
     }
-    return count ? sum / count : 0.0;
+    return count ? sum / count : std::numeric_limits<double>::quiet_NaN();
 }
 
 double ReferenceFlow::validShare() const {

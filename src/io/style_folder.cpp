@@ -64,12 +64,25 @@ std::string noticeTemplate(const std::string& name, const std::string& source, c
            "- How A was made: " + how_a + "\n";
 }
 
-void writeStyleFolder(const std::string& dir, const NewStyle& style, bool replace) {
+void checkStyleFolderWritable(const std::string& dir, bool replace) {
     std::error_code ec;
     if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw IoError(dir + ": exists and is not a folder");
     if (fs::exists(dir, ec) && !replace) throw IoError(dir + ": the folder exists (--force replaces its style files)");
-    if (style.a.size() != style.a_prime.size()) throw IoError(dir + ": A and A' differ in size");
+    if (fs::exists(dir, ec) && !isStyleFolder(dir) && !fs::is_empty(dir, ec)) {
+        std::string replaced;
+        for (const char* file : {"A.png", "Ap.png", "thumb.png", "style.ini"})
+            if (fs::exists(fs::path(dir) / file, ec)) replaced += std::string(replaced.empty() ? "" : ", ") + file;
+        throw IoError(dir + ": not a style folder (it has no A.png and Ap.png)" +
+                      (replaced.empty() ? std::string(" but other files") : "; --force would replace its " + replaced) +
+                      ": --force replaces a style folder's files only; give a new folder");
+    }
     checkFolderWritable(dir);
+}
+
+void writeStyleFolder(const std::string& dir, const NewStyle& style, bool replace) {
+    checkStyleFolderWritable(dir, replace);
+    if (style.a.size() != style.a_prime.size()) throw IoError(dir + ": A and A' differ in size");
+    std::error_code ec;
     const bool created = !fs::exists(dir, ec);
     if (created && !fs::create_directory(dir, ec)) throw IoError(dir + ": the folder could not be made: " + ec.message());
     try {

@@ -48,7 +48,11 @@ struct NewStyle {
 // A NOTICE.md for a new style, with the blanks a maker fills in: artwork, artist, licence.
 std::string noticeTemplate(const std::string& name, const std::string& source, const std::string& how_a);
 
-// Writes every file of a style folder at `dir`, creating it. An existing folder is refused
+// Throws IoError unless writeStyleFolder(dir, ..., replace) may write there: a new folder, or with
+// `replace` one that exists and is empty or a style folder (isStyleFolder): --force never
+// replaces the files of a folder that is not a style. Call before the work.
+void checkStyleFolderWritable(const std::string& dir, bool replace);
+// Writes every file of a style folder at `dir`, creating it (checkStyleFolderWritable first). An existing folder is refused
 // (IoError) unless `replace`, and then keeps its NOTICE.md (someone's filled-in credits). The
 // files are written beside their names and renamed, so a failed write leaves the old files; a
 // folder made here is removed again where a write fails.

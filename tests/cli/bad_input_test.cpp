@@ -57,8 +57,37 @@ TEST_F(BadInput, AOnePixelImageIsTooSmall) {
     cv::imwrite(path("dot.png"), cv::Mat(1, 1, CV_8UC3, cv::Scalar(5, 6, 7)));
     const test::Outcome r = test::runCli("image " + style() + " --b " + path("dot.png") + " -o " + path("out.png"));
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.output.find(path("dot.png") + ": the target is too small"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(path("dot.png") + ": 1x1 is smaller than the 8x8 needed by the synthesis"), std::string::npos)
+        << r.output;
     EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
+// One pixel on a side, as an example or as a clip (whose sides, made even, would be 0): one line
+// naming the file, before any work, never an OpenCV assertion or an encoder that cannot open.
+TEST_F(BadInput, InputsOnePixelWideAreRefusedNamingTheFile) {
+    cv::imwrite(path("thin.png"), cv::Mat(5, 1, CV_8UC3, cv::Scalar(5, 6, 7)));
+    ASSERT_EQ(test::runShell("ffmpeg -v error -f lavfi -i testsrc=size=64x48:rate=10 -vf scale=1:6 -pix_fmt gray "
+                             "-frames:v 3 -c:v ffv1 " + path("thin.mkv")).exit_code, 0);
+    struct Case {
+        std::string args, message;
+    };
+    const Case cases[] = {
+        {"image --a " + path("thin.png") + " --ap " + path("thin.png") + " --b " + path("a.png") + " -o " + path("o.png"),
+         path("thin.png") + ": 1x5 is smaller than the 8x8 needed by an example pair"},
+        {"live --headless --frames 1 --a " + path("thin.png") + " --ap " + path("thin.png"),
+         path("thin.png") + ": 1x5 is smaller than the 8x8 needed by an example pair"},
+        {"video " + style() + " -i " + path("thin.mkv") + " -o " + path("o.mkv"),
+         path("thin.mkv") + ": 1x6 is smaller than the 8x8 needed by the synthesis"},
+        {"labels -i " + path("thin.mkv") + " -o " + path("o.mkv"), path("thin.mkv") + ": 1x6 is smaller than the 8x8"},
+    };
+    for (const Case& c : cases) {
+        const test::Outcome r = test::runCli(c.args);
+        EXPECT_EQ(r.exit_code, 1) << c.args << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+    }
+    EXPECT_FALSE(fs::exists(path("o.png")));
+    EXPECT_FALSE(fs::exists(path("o.mkv")));
 }
 
 TEST_F(BadInput, AHugeTargetIsRefusedWithItsSize) {

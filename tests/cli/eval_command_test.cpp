@@ -61,5 +61,43 @@ TEST_F(EvalCommand, AFloHeaderThatLiesIsRefusedBeforeAllocating) {
               std::string::npos) << r.output;
 }
 
+// A constant grey clip has no scene, detail or flicker to compare: those figures are undefined
+// (null with a note in JSON, "undefined (why)" in the table), never a 0 that holds, and the run
+// does not pass (exit 3).
+TEST_F(EvalCommand, AFlatClipGivesUndefinedFiguresThatNeverHold) {
+    ASSERT_EQ(test::runShell("ffmpeg -v error -f lavfi -i color=gray:size=64x48:rate=10 -frames:v 3 -c:v ffv1 " +
+                             path("grey.mkv")).exit_code, 0);
+    const std::string args = "eval style --faces off -i " + path("grey.mkv") + " --size 64x48 --frames 3";
+    const Outcome json = runCli(args + " --json");
+    EXPECT_EQ(json.exit_code, 3) << json.output;
+    EXPECT_TRUE(validJson(json.output.substr(0, json.output.find('\n')))) << json.output;
+    for (const char* figure : {"content", "contrast", "flicker_ratio", "structure"})
+        EXPECT_NE(json.output.find("\"" + std::string(figure) + "\": null, \"" + figure + "_note\": \"undefined: "),
+                  std::string::npos) << figure << "\n" << json.output;
+    EXPECT_NE(json.output.find("\"bars_unmeasured\": "), std::string::npos) << json.output;
+    const Outcome table = runCli(args);
+    EXPECT_EQ(table.exit_code, 3) << table.output;
+    EXPECT_NE(table.output.find("content          undefined (B is flat: it has no scene to keep)"), std::string::npos)
+        << table.output;
+    for (const char* figure : {"content ", "contrast ", "flicker_ratio ", "structure "}) {
+        const size_t line = table.output.find(std::string("  ") + figure);
+        ASSERT_NE(line, std::string::npos) << figure << "\n" << table.output;
+        const std::string text = table.output.substr(line, table.output.find('\n', line) - line);
+        EXPECT_EQ(text.find("holds"), std::string::npos) << text;
+        EXPECT_NE(text.find("undefined ("), std::string::npos) << text;
+    }
+}
+
+TEST_F(EvalCommand, SizesTooSmallToMeasureAreRefusedBeforeAnyWork) {
+    const Outcome style = runCli("eval style --faces off -i " + kClip + " --size 8x8");
+    EXPECT_EQ(style.exit_code, 2) << style.output;
+    EXPECT_NE(style.output.find("--size 8x8: 8x8 is smaller than the 12x12 needed by the synthesis and the reference "
+                                "flow (OpenCV's DIS)"), std::string::npos) << style.output;
+    const Outcome warp = runCli("eval warp -i " + kClip + " --result " + kClip + " --size 10x10");
+    EXPECT_EQ(warp.exit_code, 2) << warp.output;
+    EXPECT_NE(warp.output.find("--size 10x10: 10x10 is smaller than the 12x12"), std::string::npos) << warp.output;
+    EXPECT_EQ(warp.output.find("OpenCV"), warp.output.find("OpenCV's DIS")) << warp.output;
+}
+
 }  // namespace
 }  // namespace analogies

@@ -167,5 +167,65 @@ TEST_F(OutputSafety, NamesTooLongForTheirPartialFileAndFoldersAreRefusedBeforeWo
     EXPECT_TRUE(partialFiles().empty());
 }
 
+// Raw YUYV frames have no header: --virtual-camera replaces a file that holds something only
+// where its name says it is raw video; a user's video is refused before any work, as it was.
+TEST_F(OutputSafety, TheVirtualCameraNeverTruncatesAFileThatIsNotRawVideo) {
+    fs::copy_file(path("clip.mkv"), path("mine.mp4"));
+    const std::string before = contents(path("mine.mp4"));
+    const std::string live = "live --headless --lock-step --frames 2 --size 64x48 -i " + path("clip.mkv") + " --virtual-camera ";
+    const Outcome refused = runCli(live + path("mine.mp4"));
+    EXPECT_EQ(refused.exit_code, 2) << refused.output;
+    EXPECT_NE(refused.output.find(path("mine.mp4") + ": is a file that holds something"), std::string::npos) << refused.output;
+    EXPECT_EQ(contents(path("mine.mp4")), before);
+    std::ofstream(path("earlier.yuyv")) << std::string(64 * 48 * 2, 'x');
+    const Outcome raw = runCli(live + path("earlier.yuyv"));
+    EXPECT_EQ(raw.exit_code, 0) << raw.output;
+    EXPECT_EQ(fs::file_size(path("earlier.yuyv")), 2u * 64 * 48 * 2);
+}
+
+// --force replaces a style folder's own files, never those of a folder that is not a style.
+TEST_F(OutputSafety, StyleMakeForceNeverReplacesTheFilesOfAFolderThatIsNoStyle) {
+    fs::create_directory(path("photos"));
+    fs::copy_file(path("b.png"), path("photos/A.png"));
+    fs::copy_file(path("b.png"), path("photos/thumb.png"));
+    const std::string before = contents(path("photos/A.png"));
+    const Outcome r = runCli("style make --painting " + path("b.png") + " --force -o " + path("photos"));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(path("photos") + ": not a style folder (it has no A.png and Ap.png); --force would replace "
+                                             "its A.png, thumb.png"), std::string::npos) << r.output;
+    EXPECT_EQ(contents(path("photos/A.png")), before);
+    EXPECT_EQ(contents(path("photos/thumb.png")), before);
+    EXPECT_FALSE(fs::exists(path("photos/style.ini")));
+    fs::create_directory(path("empty"));
+    EXPECT_EQ(runCli("style make --painting " + path("b.png") + " --force -o " + path("empty")).exit_code, 0);
+    EXPECT_EQ(runCli("style make --painting " + path("b.png") + " --radius 6 --force -o " + path("empty")).exit_code, 0);
+}
+
+// A source map holds A' coordinates (beyond 255 in the default style) and a mode map exact
+// colours: a format that cannot hold them is refused before any work.
+TEST_F(OutputSafety, MapsAreRefusedInFormatsThatCannotHoldThem) {
+    const std::string image = "image --b " + path("b.png") + " -o " + path("o.png") + " --save-source-map ";
+    const std::string video = "video -i " + path("clip.mkv") + " --size 64x48 -o " + path("o.mkv") + " --save-modes ";
+    struct Case {
+        std::string args, message;
+    };
+    const Case cases[] = {
+        {image + path("map.jpg"), "--save-source-map " + path("map.jpg") + ": a lossy format"},
+        {image + path("map.bmp"), "--save-source-map " + path("map.bmp") + ": at most 8 bits a channel, and the values reach "},
+        {video + path("modes.mp4"), "--save-modes " + path("modes.mp4") + ": a lossy format"},
+        {video + path("modes.y4m"), "--save-modes " + path("modes.y4m") + ": a lossy format"},
+        {video + path("m%03d.jpg"), "--save-modes " + path("m%03d.jpg") + ": a lossy format"},
+    };
+    for (const Case& c : cases) {
+        const Outcome r = runCli(c.args);
+        EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    }
+    EXPECT_FALSE(fs::exists(path("o.png")));
+    EXPECT_FALSE(fs::exists(path("o.mkv")));
+    EXPECT_EQ(runCli("image --a " + path("seq/0001.png") + " --ap " + path("seq/0002.png") + " --b " + path("b.png") +
+                     " -o " + path("o.png") + " --save-source-map " + path("map.tif")).exit_code, 0);
+}
+
 }  // namespace
 }  // namespace analogies
