@@ -3,7 +3,11 @@
 #include <malloc.h>
 #include <exception>
 #include <map>
+#include <new>
+#include <opencv2/core.hpp>
+#include <opencv2/core/utils/logger.hpp>
 #include <string>
+#include <sys/resource.h>
 #include <vector>
 
 #include "cli/args.hpp"
@@ -25,6 +29,39 @@ const std::map<std::string, std::pair<Command, const char*>>& commands() {
         {"labels", {analogies::cli::runLabels, "turn a video into a label video for texture by numbers"}},
     };
     return table;
+}
+
+// A run opens its inputs, outputs, partial files and FFmpeg's own handles: fewer than this and
+// one of them fails part-way with EMFILE (ulimit -n 6 failed a video with audio at its end).
+constexpr rlim_t kMinOpenFiles = 32;
+
+// Control bytes of a file name (a newline, an escape sequence) as \xNN: a message stays one line
+// and cannot drive the terminal.
+std::string printable(const std::string& message) {
+    std::string out;
+    for (const char c : message) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte >= 0x20 && byte != 0x7f) {
+            out += c;
+            continue;
+        }
+        char escaped[8];
+        std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
+        out += escaped;
+    }
+    return out;
+}
+
+// The open-file limit raised to its hard limit; false where even that is below kMinOpenFiles.
+bool enoughOpenFiles(rlim_t& limit) {
+    rlimit files{};
+    if (getrlimit(RLIMIT_NOFILE, &files) != 0) return true;
+    if (files.rlim_cur < kMinOpenFiles && files.rlim_cur < files.rlim_max) {
+        files.rlim_cur = files.rlim_max;
+        setrlimit(RLIMIT_NOFILE, &files);
+    }
+    limit = files.rlim_cur;
+    return files.rlim_cur >= kMinOpenFiles;
 }
 
 void printUsage(std::FILE* to) {
@@ -53,13 +90,39 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "analogies: unknown command '%s' (see analogies --help)\n", name.c_str());
         return 2;
     }
+    // Our messages say what went wrong; OpenCV's own log lines ("[ WARN:0@0.1] global ...") would
+    // follow them with its view of the same thing.
+    cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    rlim_t open_files = 0;
+    if (!enoughOpenFiles(open_files)) {
+        std::fprintf(stderr, "analogies %s: too many open files (EMFILE) ahead: ulimit -n allows %llu, and a run may "
+                             "need %llu (its inputs, outputs, partial files and FFmpeg's own); raise it with ulimit -n\n",
+                     name.c_str(), static_cast<unsigned long long>(open_files),
+                     static_cast<unsigned long long>(kMinOpenFiles));
+        return 1;
+    }
+    const char* doing = command->second.second;
+    const auto outOfMemory = [&](const std::string& detail) {
+        std::fprintf(stderr, "analogies %s: out of memory (%s): %s; give it more memory (ulimit -v, or free the "
+                             "machine's)\n",
+                     name.c_str(), doing, detail.c_str());
+        return 1;
+    };
     try {
         return command->second.first(std::vector<std::string>(argv + 2, argv + argc));
     } catch (const analogies::cli::UsageError& e) {
-        std::fprintf(stderr, "analogies %s: %s\n", name.c_str(), e.what());
+        std::fprintf(stderr, "analogies %s: %s\n", name.c_str(), printable(e.what()).c_str());
         return 2;
+    } catch (const std::bad_alloc&) {
+        return outOfMemory("an allocation failed");
+    } catch (const cv::Exception& e) {
+        if (e.code == cv::Error::StsNoMem) return outOfMemory(e.err);
+        // An OpenCV check that failed: its own words, on one line.
+        std::fprintf(stderr, "analogies %s: error: OpenCV: %s (in %s)\n", name.c_str(), printable(e.err).c_str(),
+                     e.func.c_str());
+        return 1;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "analogies %s: error: %s\n", name.c_str(), e.what());
+        std::fprintf(stderr, "analogies %s: error: %s\n", name.c_str(), printable(e.what()).c_str());
         return 1;
     }
 }

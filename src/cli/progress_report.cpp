@@ -49,7 +49,12 @@ ProgressReport::ProgressReport(const ArgParser& parser) : last_(std::chrono::ste
     } else {
         // Without a reader a FIFO would hold the run in open(): refused instead (ENXIO).
         fd_ = open(target.c_str(), O_WRONLY | O_CREAT | O_NONBLOCK | O_CLOEXEC, 0666);
-        if (fd_ < 0 && errno == ENXIO) throw UsageError("--progress " + target + ": a FIFO with no reader");
+        struct stat kind {};
+        if (fd_ < 0 && errno == ENXIO && stat(target.c_str(), &kind) == 0 && S_ISFIFO(kind.st_mode))
+            throw UsageError("--progress " + target + ": a FIFO with no reader");
+        if (fd_ < 0 && errno == ENXIO)
+            throw UsageError("--progress " + target + ": a device that cannot be opened now (" + std::strerror(ENXIO) +
+                             "; /dev/tty: this run has no terminal)");
         if (fd_ < 0) throw IoError(target + ": could not be created: " + std::strerror(errno));
         owns_fd_ = true;
         fcntl(fd_, F_SETFL, fcntl(fd_, F_GETFL) & ~O_NONBLOCK);

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include "io/partial_file.hpp"
@@ -16,6 +18,24 @@ namespace analogies {
 namespace fs = std::filesystem;
 namespace {
 
+
+// /proc, /sys, cgroups: file systems whose files are the kernel's answers, not stored data. They
+// have no blocks, so statvfs says 0 bytes free and file_size 0 for files that read as text.
+bool kernelFileSystem(const fs::path& path) {
+    struct statvfs vfs {};
+    return statvfs(path.c_str(), &vfs) == 0 && vfs.f_blocks == 0;
+}
+
+// A PNG ends with its IEND chunk; one cut short makes libpng print its own error on stderr
+// before ours, so it is told here without decoding.
+bool truncatedPng(const std::string& path) {
+    static const char kSignature[] = "\x89PNG\r\n\x1a\n", kEnd[] = "IEND\xae\x42\x60\x82";
+    std::ifstream in(path, std::ios::binary);
+    char head[8] = {}, tail[8] = {};
+    if (!in.read(head, 8) || std::memcmp(head, kSignature, 8) != 0) return false;
+    in.seekg(-8, std::ios::end);
+    return !in.read(tail, 8) || std::memcmp(tail, kEnd, 8) != 0;
+}
 
 cv::Mat toBgr8(const cv::Mat& image) {
     cv::Mat eight = image;
@@ -37,6 +57,8 @@ void requireRegularFile(const std::string& path, const std::string& what) {
     if (!fs::exists(path, ec)) throw fileError(path, "no such file");
     if (fs::is_directory(path, ec)) throw fileError(path, "is a folder, not " + what);
     if (!fs::is_regular_file(path, ec)) throw fileError(path, "is a pipe or a device, not a file (give " + what + ")");
+    if (kernelFileSystem(path))
+        throw fileError(path, "is a file of the kernel's (/proc, /sys: no stored data), not " + what);
 }
 
 cv::Mat readImage(const std::string& path) {
@@ -44,6 +66,7 @@ cv::Mat readImage(const std::string& path) {
     std::error_code ec;
     if (fs::file_size(path, ec) == 0) throw fileError(path, "the file is empty");
     if (access(path.c_str(), R_OK) != 0) throw fileError(path, std::strerror(errno));
+    if (truncatedPng(path)) throw fileError(path, "a truncated PNG (it ends before its IEND chunk)");
     cv::Mat image;
     try {
         // Not IMREAD_UNCHANGED, which ignores EXIF orientation: a portrait phone photo is upright
@@ -51,6 +74,11 @@ cv::Mat readImage(const std::string& path) {
         image = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
     } catch (const cv::Exception&) {
         image.release();
+    }
+    if (image.empty() && lowerExtension(path) == ".gif") {
+        // OpenCV's imread has no GIF decoder; FFmpeg's has: the first frame.
+        cv::VideoCapture gif(path, cv::CAP_FFMPEG);
+        if (!gif.read(image)) throw fileError(path, "a GIF that cannot be decoded (convert it to PNG)");
     }
     if (image.empty()) {
         const std::string ext = fs::path(path).extension().string();
@@ -63,6 +91,17 @@ cv::Mat readImage(const std::string& path) {
 
 void checkImageWritable(const std::string& path) {
     if (!cv::haveImageWriter(path)) throw fileError(path, "unknown image format (use .png, .jpg, .bmp, .tif)");
+    // A writer may be there and refuse at run time (OpenEXR is off in Debian's OpenCV): try it on
+    // a small image now rather than after the work.
+    std::vector<uchar> bytes;
+    bool encodes = false;
+    try {
+        encodes = cv::imencode(lowerExtension(path), cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(128)), bytes);
+    } catch (const cv::Exception&) {
+        encodes = false;
+    }
+    if (!encodes)
+        throw fileError(path, "OpenCV here cannot write " + lowerExtension(path) + " images (use .png, .jpg, .bmp, .tif)");
     checkFolderWritable(path);
     checkPartialName(path);
 }
@@ -88,6 +127,9 @@ void checkFolderWritable(const std::string& path) {
     const fs::path parent = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
     std::error_code ec;
     if (!fs::is_directory(parent, ec)) throw fileError(path, "folder " + parent.string() + " does not exist");
+    if (kernelFileSystem(parent))
+        throw fileError(path, "folder " + parent.string() + " is the kernel's (/proc, /sys), not a file system that "
+                              "stores files: nothing can be written there");
     if (access(parent.c_str(), W_OK) != 0) throw fileError(path, "folder " + parent.string() + " is not writable");
 }
 

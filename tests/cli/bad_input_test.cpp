@@ -312,5 +312,86 @@ TEST_F(BadInput, ImageSequencesSayWhatTheyLeaveOut) {
     EXPECT_EQ(percent.exit_code, 0) << percent.output;
 }
 
+// Each cause said as itself, in one line naming the file: never an OpenCV assertion, a disk that
+// is "nearly full", a FIFO that is a terminal, nor libpng's or OpenCV's own lines after ours.
+TEST_F(BadInput, OutOfMemoryIsSaidAsSuch) {
+    const std::string limit = "ulimit -v 600000; exec " + std::string(ANALOGIES_EXE);
+    if (test::runShell("sh -c '" + limit + " --help'").exit_code != 0)
+        GTEST_SKIP() << "the executable does not start under ulimit -v (a sanitizer's shadow memory): skipped";
+    ASSERT_EQ(test::runShell("ffmpeg -v error -f lavfi -i testsrc=size=2000x1500 -frames:v 1 " + path("big.png")).exit_code, 0);
+    const test::Outcome r = test::runShell("sh -c '" + limit + " image --style-cache off --b " + path("big.png") + " -o " +
+                                           path("o.png") + "'");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("analogies image: out of memory (stylize one image"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("OpenCV("), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+}
+
+TEST_F(BadInput, TooFewOpenFilesAreSaidAsEmfileBeforeAnyWork) {
+    const test::Outcome r = test::runShell("sh -c 'ulimit -n 12; exec " + std::string(ANALOGIES_EXE) + " video " + style() +
+                                           " -i " + kClip + " --size 64x48 -o " + path("o.mkv") + "'");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("too many open files (EMFILE) ahead: ulimit -n allows 12"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("o.mkv")));
+}
+
+TEST_F(BadInput, TheKernelsFileSystemsAreNamedAsSuch) {
+    const test::Outcome in = test::runCli("image " + style() + " --b /proc/self/status -o " + path("o.png"));
+    EXPECT_EQ(in.exit_code, 1) << in.output;
+    EXPECT_NE(in.output.find("/proc/self/status: is a file of the kernel's (/proc, /sys: no stored data), not an image"),
+              std::string::npos) << in.output;
+    const test::Outcome out = test::runCli("video " + style() + " -i " + kClip + " --size 64x48 -o /proc/o.mkv");
+    EXPECT_EQ(out.exit_code, 2) << out.output;
+    EXPECT_NE(out.output.find("/proc/o.mkv: folder /proc is the kernel's"), std::string::npos) << out.output;
+    EXPECT_EQ(out.output.find("full"), std::string::npos) << out.output;
+}
+
+TEST_F(BadInput, AProgressDeviceIsNoFifo) {
+    const std::string video = std::string(ANALOGIES_EXE) + " video " + style() + " -i " + kClip + " --size 64x48 -o " +
+                              path("o.mkv") + " --progress ";
+    const test::Outcome tty = test::runShell("setsid " + video + "/dev/tty < /dev/null");
+    EXPECT_EQ(tty.exit_code, 2) << tty.output;
+    EXPECT_NE(tty.output.find("--progress /dev/tty: a device that cannot be opened now"), std::string::npos) << tty.output;
+    EXPECT_EQ(tty.output.find("FIFO"), std::string::npos) << tty.output;
+    EXPECT_EQ(test::runShell(video + "/dev/null").exit_code, 0);
+}
+
+TEST_F(BadInput, AGifIsReadThroughFfmpeg) {
+    ASSERT_EQ(test::runShell("ffmpeg -v error -f lavfi -i testsrc=size=64x48:rate=5 -frames:v 3 " + path("b.gif")).exit_code, 0);
+    const test::Outcome r = test::runCli("image " + style() + " --b " + path("b.gif") + " -o " + path("o.png"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(cv::imread(path("o.png")).size(), cv::Size(64, 48));
+}
+
+TEST_F(BadInput, AStillFormatThatCannotBeWrittenIsRefusedBeforeAnyWork) {
+    const test::Outcome r = test::runCli("image " + style() + " --b " + path("a.png") + " -o " + path("o.exr"));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find(path("o.exr") + ": OpenCV here cannot write .exr images"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find(" ms "), std::string::npos) << "refused before the synthesis: " << r.output;
+}
+
+TEST_F(BadInput, ControlBytesInFileNamesAreEscaped) {
+    const test::Outcome r = test::runCli("image " + style() + " --b \"$(printf 'a\\nb\\033[31m.png')\" -o " + path("o.png"));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("a\\x0ab\\x1b[31m.png: no such file"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find('\x1b'), std::string::npos) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << "one line: " << r.output;
+}
+
+TEST_F(BadInput, LibpngAndOpenCvPrintNothingOfTheirOwn) {
+    std::ifstream in(path("a.png"), std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(path("cut.png"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+    const test::Outcome cut = test::runCli("image " + style() + " --b " + path("cut.png") + " -o " + path("o.png"));
+    EXPECT_EQ(cut.exit_code, 1) << cut.output;
+    EXPECT_NE(cut.output.find(path("cut.png") + ": a truncated PNG (it ends before its IEND chunk)"), std::string::npos)
+        << cut.output;
+    EXPECT_EQ(cut.output.find("libpng"), std::string::npos) << cut.output;
+    const test::Outcome missing = test::runCli("eval style -i " + path("none.png"));
+    EXPECT_EQ(missing.exit_code, 1) << missing.output;
+    EXPECT_EQ(missing.output.find("[ WARN"), std::string::npos) << missing.output;
+    EXPECT_EQ(std::count(missing.output.begin(), missing.output.end(), '\n'), 1) << "one line: " << missing.output;
+}
+
 }  // namespace
 }  // namespace analogies
