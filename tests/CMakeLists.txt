@@ -58,9 +58,10 @@ target_compile_definitions(quality_tests PRIVATE ANALOGIES_SOURCE_DIR="${CMAKE_S
 analogies_test(cli_tests support/cli_runner.cpp support/media_probe.cpp cli/image_command_test.cpp
                cli/video_command_test.cpp cli/video_audio_test.cpp cli/bad_input_test.cpp
                cli/style_command_test.cpp cli/output_safety_test.cpp cli/eval_command_test.cpp
-               cli/stream_command_test.cpp cli/bench_command_test.cpp)
+               cli/stream_command_test.cpp cli/bench_command_test.cpp cli/conventions_test.cpp)
 target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
-                                             ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+                                             ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                             ANALOGIES_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_tests analogies)
 
 analogies_test(pipeline_tests support/cli_runner.cpp live/pipeline_test.cpp live/engine_threads_test.cpp

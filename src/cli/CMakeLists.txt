@@ -26,4 +26,5 @@ add_executable(analogies
 )
 target_link_libraries(analogies PRIVATE analogies_cli_options analogies_engine analogies_io analogies_eval
                       analogies_video analogies_ui project_warnings)
+set_source_files_properties(main.cpp PROPERTIES COMPILE_DEFINITIONS ANALOGIES_VERSION="${PROJECT_VERSION}")
 set_target_properties(analogies PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

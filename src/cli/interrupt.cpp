@@ -19,7 +19,6 @@ void installInterruptHandler() {
     sigaction(SIGINT, &action, nullptr);
     sigaction(SIGTERM, &action, nullptr);
     sigaction(SIGHUP, &action, nullptr);  // a closed terminal: keep what is done, as for SIGTERM
-    signal(SIGPIPE, SIG_IGN);
 }
 
 bool interrupted() { return g_interrupted.load(); }

@@ -1,6 +1,6 @@
 // SIGINT / SIGTERM / SIGHUP as a flag that long-running commands poll between frames, so that they can
-// close their outputs cleanly (exit code 130 says the run was interrupted). SIGPIPE is ignored:
-// a closed pipe is an error that the writer reports, not a kill.
+// close their outputs cleanly (exit code 130 says the run was interrupted). SIGPIPE is ignored
+// by main() for every command: a closed pipe is an error that the writer reports, not a kill.
 #pragma once
 
 namespace analogies::cli {

@@ -1,13 +1,21 @@
 // analogies: learn a style from an example pair A : A' and apply it to images and videos.
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
-#include <malloc.h>
+#include <cstring>
 #include <exception>
+#include <iostream>
+#include <malloc.h>
 #include <map>
+#include <poll.h>
 #include <string>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/interrupt.hpp"
 
 namespace {
 
@@ -30,6 +38,70 @@ const std::map<std::string, std::pair<Command, const char*>>& commands() {
 void printUsage(std::FILE* to) {
     std::fprintf(to, "usage: analogies COMMAND [options]   (analogies COMMAND --help for its options)\n\ncommands:\n");
     for (const auto& [name, entry] : commands()) std::fprintf(to, "  %-8s %s\n", name.c_str(), entry.second);
+    std::fprintf(to, "\n  --version  print the version\n");
+}
+
+struct FileId {
+    bool open;
+    dev_t dev;
+    ino_t ino;
+};
+
+FileId stdoutId() {
+    struct stat st {};
+    const bool open = fstat(STDOUT_FILENO, &st) == 0;
+    return {open, st.st_dev, st.st_ino};
+}
+
+// Whether stdout is a pipe that nobody reads any more.
+bool readerGone() {
+    pollfd p{STDOUT_FILENO, POLLOUT, 0};
+    return poll(&p, 1, 0) == 1 && (p.revents & POLLERR);
+}
+
+// What a command printed must have reached stdout: a full disk or a reader that went away is an
+// error in one line (exit 1, or 141 for the reader, as a shell reports a broken pipe), whatever
+// the command. Frames on stdout (-o -) moved it (stdoutForFrames): their writer reports its own.
+int finishStdout(const std::string& who, const FileId& at_start, int code) {
+    const FileId now = stdoutId();
+    if (at_start.open && (now.dev != at_start.dev || now.ino != at_start.ino)) return code;
+    errno = 0;
+    const bool flush_failed = std::fflush(stdout) != 0;  // first: std::cout's flush flushes stdout too
+    const int reason = flush_failed ? errno : 0;
+    std::cout.flush();
+    if (!flush_failed && !std::ferror(stdout) && !std::cout.bad()) return code;
+    if (reason == EPIPE || readerGone()) {
+        std::fprintf(stderr, "%s: stdout: the reader closed the pipe\n", who.c_str());
+        return analogies::cli::kBrokenPipeExitCode;
+    }
+    std::fprintf(stderr, "%s: stdout: could not be written: %s\n", who.c_str(),
+                 reason ? std::strerror(reason) : "a write failed");
+    return code != 0 ? code : 1;
+}
+
+int run(const std::string& name, const std::vector<std::string>& args) {
+    if (name == "--help" || name == "-h" || name == "help") {
+        printUsage(stdout);
+        return 0;
+    }
+    if (name == "--version") {
+        std::printf("analogies %s\n", ANALOGIES_VERSION);
+        return 0;
+    }
+    const auto command = commands().find(name);
+    if (command == commands().end()) {
+        std::fprintf(stderr, "analogies: unknown command '%s' (see analogies --help)\n", name.c_str());
+        return 2;
+    }
+    try {
+        return command->second.first(args);
+    } catch (const analogies::cli::UsageError& e) {
+        std::fprintf(stderr, "analogies %s: %s\n", name.c_str(), e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "analogies %s: error: %s\n", name.c_str(), e.what());
+        return 1;
+    }
 }
 
 }  // namespace
@@ -43,23 +115,10 @@ int main(int argc, char** argv) {
         printUsage(stderr);
         return 2;
     }
+    // A closed pipe is an error that the writer reports (exit 141), not a kill.
+    signal(SIGPIPE, SIG_IGN);
+    const FileId stdout_at_start = stdoutId();
     const std::string name = argv[1];
-    if (name == "--help" || name == "-h" || name == "help") {
-        printUsage(stdout);
-        return 0;
-    }
-    const auto command = commands().find(name);
-    if (command == commands().end()) {
-        std::fprintf(stderr, "analogies: unknown command '%s' (see analogies --help)\n", name.c_str());
-        return 2;
-    }
-    try {
-        return command->second.first(std::vector<std::string>(argv + 2, argv + argc));
-    } catch (const analogies::cli::UsageError& e) {
-        std::fprintf(stderr, "analogies %s: %s\n", name.c_str(), e.what());
-        return 2;
-    } catch (const std::exception& e) {
-        std::fprintf(stderr, "analogies %s: error: %s\n", name.c_str(), e.what());
-        return 1;
-    }
+    const int code = run(name, std::vector<std::string>(argv + 2, argv + argc));
+    return finishStdout(commands().count(name) ? "analogies " + name : "analogies", stdout_at_start, code);
 }
