@@ -1,8 +1,8 @@
 #include "cli/args.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <sstream>
 
 namespace analogies::cli {
@@ -11,6 +11,31 @@ std::string formatNumber(double v) {
     std::ostringstream out;
     out << v;
     return out.str();
+}
+
+bool parseDecimal(const std::string& text, double& value) {
+    const char* end = text.data() + text.size();
+    const auto [stop, error] = std::from_chars(text.data(), end, value, std::chars_format::general);
+    return error == std::errc() && stop == end && std::isfinite(value);
+}
+
+bool parseWhole(const std::string& text, long& value) {
+    const char* end = text.data() + text.size();
+    const auto [stop, error] = std::from_chars(text.data(), end, value, 10);
+    return error == std::errc() && stop == end;
+}
+
+bool parseWholes(const std::string& text, char separator, size_t count, std::vector<long>& values) {
+    values.clear();
+    size_t at = 0;
+    for (size_t i = 0; i < count; ++i) {
+        const size_t end = i + 1 < count ? text.find(separator, at) : text.size();
+        long v = 0;
+        if (end == std::string::npos || !parseWhole(text.substr(at, end - at), v)) return false;
+        values.push_back(v);
+        at = end + 1;
+    }
+    return true;
 }
 
 ArgParser::ArgParser(std::string usage, std::string summary)
@@ -24,18 +49,32 @@ ArgParser& ArgParser::option(const std::string& name, const std::string& value_n
     return *this;
 }
 
+ArgParser& ArgParser::file(const std::string& name, const std::string& value_name, const std::string& help, Dash dash) {
+    option(name, value_name, help);
+    specs_[name].file = true;
+    specs_[name].dash = dash;
+    return *this;
+}
+
 bool ArgParser::parse(const std::vector<std::string>& tokens) {
     for (size_t i = 0; i < tokens.size(); ++i) {
-        const std::string& token = tokens[i];
+        const size_t equals = tokens[i].rfind("--", 0) == 0 ? tokens[i].find('=') : std::string::npos;
+        const std::string token = tokens[i].substr(0, equals);
         const auto spec = specs_.find(token);
         if (spec == specs_.end()) throw UsageError("unknown option '" + token + "' (see --help)");
         if (values_.count(token)) throw UsageError("option " + token + " given twice");
         if (spec->second.value_name.empty()) {
+            if (equals != std::string::npos) throw UsageError("option " + token + " takes no value, got '" + tokens[i] + "'");
             values_[token] = "";
             continue;
         }
-        if (i + 1 >= tokens.size()) throw UsageError("option " + token + " needs a value: " + spec->second.value_name);
-        values_[token] = tokens[++i];
+        if (equals == std::string::npos && i + 1 >= tokens.size())
+            throw UsageError("option " + token + " needs a value: " + spec->second.value_name);
+        const std::string value = equals != std::string::npos ? tokens[i].substr(equals + 1) : tokens[++i];
+        if (spec->second.file && spec->second.dash == Dash::Refused && value == "-")
+            throw UsageError(token + " -: this option takes no standard input or output, only a file (a file named - "
+                                     "is ./-)");
+        values_[token] = value;
     }
     if (!has("--help")) return true;
     std::printf("%s", help().c_str());
@@ -71,9 +110,8 @@ std::string ArgParser::required(const std::string& name) const {
 double ArgParser::number(const std::string& name, double fallback, double min, double max) const {
     if (!has(name)) return fallback;
     const std::string& s = values_.at(name);
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || !std::isfinite(v) || v < min || v > max)
+    double v = 0.0;
+    if (!parseDecimal(s, v) || v < min || v > max)
         throw UsageError(name + " must be a number in [" + formatNumber(min) + ", " + formatNumber(max) +
                          "], got '" + s + "'");
     return v;
@@ -82,9 +120,8 @@ double ArgParser::number(const std::string& name, double fallback, double min, d
 int ArgParser::integer(const std::string& name, int fallback, int min, int max) const {
     if (!has(name)) return fallback;
     const std::string& s = values_.at(name);
-    char* end = nullptr;
-    const long v = std::strtol(s.c_str(), &end, 10);
-    if (s.empty() || *end != '\0' || v < min || v > max)
+    long v = 0;
+    if (!parseWhole(s, v) || v < min || v > max)
         throw UsageError(name + " must be a whole number in [" + std::to_string(min) + ", " + std::to_string(max) +
                          "], got '" + s + "'");
     return static_cast<int>(v);
@@ -102,19 +139,11 @@ std::string ArgParser::choice(const std::string& name, const std::vector<std::st
 }
 
 void parseSize(const std::string& option, const std::string& text, int& width, int& height) {
-    char* end = nullptr;
-    const long w = std::strtol(text.c_str(), &end, 10);
-    long h = 0;
-    bool ok = end != text.c_str() && *end == 'x';
-    if (ok) {
-        const char* rest = end + 1;
-        h = std::strtol(rest, &end, 10);
-        ok = end != rest && *end == '\0';
-    }
-    if (!ok || w < 8 || h < 8 || w > 8192 || h > 8192)
+    std::vector<long> sides;
+    if (!parseWholes(text, 'x', 2, sides) || sides[0] < 8 || sides[1] < 8 || sides[0] > 8192 || sides[1] > 8192)
         throw UsageError(option + " must be WIDTHxHEIGHT with each side in [8, 8192], got '" + text + "'");
-    width = static_cast<int>(w);
-    height = static_cast<int>(h);
+    width = static_cast<int>(sides[0]);
+    height = static_cast<int>(sides[1]);
 }
 
 }  // namespace analogies::cli

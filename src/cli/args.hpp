@@ -11,6 +11,20 @@ namespace analogies::cli {
 // A number as a user would type it: 2, 0.5, 1e+06.
 std::string formatNumber(double v);
 
+// The one syntax of numbers in options: decimal, an optional minus sign, fraction and exponent
+// (2, -0.5, 1e+06); no hex, no spaces before or after, no inf or nan. False for anything else.
+bool parseDecimal(const std::string& text, double& value);
+// A whole number in that syntax (digits, an optional minus sign).
+bool parseWhole(const std::string& text, long& value);
+// Whole numbers separated by `separator` ("320x240", "0,0,64,48"), `count` of them.
+bool parseWholes(const std::string& text, char separator, size_t count, std::vector<long>& values);
+
+// What `-` means as the value of an option that names a file.
+enum class Dash {
+    Refused,  // no stream here: refused in one line (a file named - is ./-)
+    Stdio,    // standard input for a file read, standard output for a file written
+};
+
 // Bad usage: printed as one line, exit code 2.
 class UsageError : public std::runtime_error {
 public:
@@ -21,12 +35,16 @@ class ArgParser {
 public:
     ArgParser(std::string usage, std::string summary);
 
-    // An option with a value (`--name VALUE`); `value_name` empty declares a flag without one.
+    // An option with a value (`--name VALUE` or `--name=VALUE`); `value_name` empty declares a
+    // flag without one.
     ArgParser& option(const std::string& name, const std::string& value_name, const std::string& help);
     ArgParser& flag(const std::string& name, const std::string& help) { return option(name, "", help); }
+    // An option whose value names a file (or folder, or device), and what `-` is for it.
+    ArgParser& file(const std::string& name, const std::string& value_name, const std::string& help, Dash dash);
 
-    // Throws UsageError on unknown options, missing values and repeated options. With --help,
-    // prints the help and returns false: the command has nothing more to do.
+    // Throws UsageError on unknown options, missing values, repeated options, and `-` for a file
+    // option that refuses it. With --help, prints the help and returns false: the command has
+    // nothing more to do.
     bool parse(const std::vector<std::string>& tokens);
 
     std::string help() const;
@@ -42,6 +60,8 @@ public:
 private:
     struct Spec {
         std::string value_name, help;
+        bool file = false;
+        Dash dash = Dash::Refused;
     };
     std::string usage_, summary_;
     std::vector<std::string> order_;

@@ -18,7 +18,7 @@ int benchImage(const std::vector<std::string>& args) {
                      "Times whole still-image syntheses (example pair preparation included) and prints\n"
                      "the median, min and max per stage over --runs runs.");
     addStyleOptions(parser);
-    parser.option("--b", "B.png", "target image (default: the demo clip's first frame, recordings/demo.png)")
+    parser.file("--b", "B.png", "target image (default: the demo clip's first frame, recordings/demo.png)", Dash::Refused)
         .option("--size", "WxH", "target size (default 320x240)")
         .option("--example-size", "WxH", "example pair size (default: the target size)")
         .option("--runs", "N", "number of runs, 1-1000 (default 20)");

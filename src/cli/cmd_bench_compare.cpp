@@ -71,8 +71,8 @@ int benchCompare(const std::vector<std::string>& args) {
                      "Runs `bench video` of two builds in turn (old, new, new, old, ...: drift in the machine's\n"
                      "speed falls on both), and prints each build's median frame time over the rounds with the\n"
                      "min and max of the rounds' medians (the noise), and the ratio new / old.");
-    parser.option("--old", "BUILD", "the analogies executable to compare against")
-        .option("--new", "BUILD", "the analogies executable under test")
+    parser.file("--old", "BUILD", "the analogies executable to compare against", Dash::Refused)
+        .file("--new", "BUILD", "the analogies executable under test", Dash::Refused)
         .option("--rounds", "N", "runs of each, 1-100 (default 5)")
         .option("--bench", "\"OPTIONS\"", "options for bench video, in one argument (default: its defaults)");
     if (!parser.parse(args)) return 0;

@@ -74,7 +74,7 @@ int benchQuality(const std::vector<std::string>& args) {
                      "the default style) and a learned Gaussian blur (A = stills/baboon.jpg), and prints every figure beside its bar;\n"
                      "then the style on people (stills/astronaut.png and 30 frames of video/kphotoalbum_movie.avi): the\n"
                      "faces OpenCV's frontal-face cascade finds in B that it still finds in B', and the fine structure kept.");
-    parser.option("--data", "DIR", "the shared data folder (default: ../shared/data beside the checkout)")
+    parser.file("--data", "DIR", "the shared data folder (default: ../shared/data beside the checkout)", Dash::Refused)
         .option("--clip", "NAME", "vtest, realshort, people or all (default all)")
         .option("--pair", "NAME", "style, blur or all (default all)")
         .option("--frames", "N", "frames per clip instead of 60 / 36")

@@ -103,14 +103,15 @@ int benchVideo(const std::vector<std::string>& args) {
                      "--independent in this process, and the ratio of the two medians, and with --baseline the\n"
                      "ratio against a run saved by --save-baseline.");
     addStyleOptions(parser);
-    parser.option("-i", "CLIP", "the clip (default: ../shared/data/video/vtest.avi)")
+    parser.file("-i", "CLIP", "the clip (default: ../shared/data/video/vtest.avi; - reads y4m from stdin)", Dash::Stdio)
         .option("--size", "WxH", "frame size (default 320x240)")
         .option("--frames", "N", "frames to time, 4-100000 (default 100)")
         .option("--independent-frames", "N", "frames of the --independent run, 0 (none) or 4-100000 (default 10)")
         .option("--first-frames", "N", "first frames timed, N each: new synthesizers with the style model prepared "
                                        "and from the style cache, and shot cuts in one, 0-100 (default 3)")
-        .option("--save-baseline", "FILE", "save this run's figures, for --baseline later (key=value lines)")
-        .option("--baseline", "FILE", "print the ratio against a saved run");
+        .file("--save-baseline", "FILE", "save this run's figures, for --baseline later (key=value lines)",
+              Dash::Refused)
+        .file("--baseline", "FILE", "print the ratio against a saved run", Dash::Refused);
     addTemporalOptions(parser);
     addStyleCacheOption(parser);
     if (!parser.parse(args)) return 0;

@@ -64,8 +64,8 @@ struct Pair {
 
 ArgParser pairParser(const std::string& name, const std::string& summary) {
     ArgParser parser("analogies eval " + name + " -i INPUT --result STYLIZED [--size WxH] [--frames N] [--json]", summary);
-    parser.option("-i", "INPUT", "the unfiltered video")
-        .option("--result", "STYLIZED", "its stylization, frame for frame")
+    parser.file("-i", "INPUT", "the unfiltered video", Dash::Refused)
+        .file("--result", "STYLIZED", "its stylization, frame for frame", Dash::Refused)
         .option("--size", "WxH", "compare at this size (default: the result's)")
         .option("--frames", "N", "only the first N frames")
         .flag("--json", "print one JSON object instead of a table");
@@ -134,7 +134,8 @@ private:
 
 int psnr(const std::vector<std::string>& args) {
     ArgParser parser("analogies eval psnr --a X --b Y [--json]", "Luminance PSNR and SSIM of two images or two videos.");
-    parser.option("--a", "X", "image or video").option("--b", "Y", "image or video of the same size and length")
+    parser.file("--a", "X", "image or video", Dash::Refused)
+        .file("--b", "Y", "image or video of the same size and length", Dash::Refused)
         .flag("--json", "print one JSON object instead of a table");
     if (!parser.parse(args)) return 0;
     const std::string a_path = parser.required("--a"), b_path = parser.required("--b");
@@ -161,8 +162,9 @@ int epe(const std::vector<std::string>& args) {
     ArgParser parser("analogies eval epe --frame0 A.png --frame1 B.png --flow truth.flo [options]",
                      "Endpoint error of the motion estimator (frame0 -> frame1) against Middlebury ground truth: the\n"
                      "finest level's motion as the synthesizer finds it, over a pyramid of both frames.");
-    parser.option("--frame0", "A.png", "first frame").option("--frame1", "B.png", "second frame")
-        .option("--flow", "truth.flo", "ground truth flow frame0 -> frame1")
+    parser.file("--frame0", "A.png", "first frame", Dash::Refused)
+        .file("--frame1", "B.png", "second frame", Dash::Refused)
+        .file("--flow", "truth.flo", "ground truth flow frame0 -> frame1", Dash::Refused)
         .option("--motion-n", "N", "neighbourhood, odd 1-9 (default 5)")
         .option("--levels", "L", "pyramid levels, 1-5, or 0 (the default): as many as the synthesizer makes of frames "
                                  "this size");
@@ -222,10 +224,11 @@ int style(const std::vector<std::string>& args) {
                      "(style.ini: labels = K) turns the clip into label maps first and measures the share of\n"
                      "pixels that keep their label. Exit code 0 with every bar held, 3 with any missed.");
     addStyleOptions(parser);
-    parser.option("-i", "CLIP|PHOTO", "real footage or a photo the style was not tuned on")
+    parser.file("-i", "CLIP|PHOTO", "real footage or a photo the style was not tuned on", Dash::Refused)
         .option("--size", "WxH", "working size (default 320x240; a photo is scaled down to fit inside it, keeping its aspect ratio)")
         .option("--frames", "N", "frames, 2-10000 (default 30)")
-        .option("--faces", "CASCADE", std::string("the face cascade, or off (default ") + kDefaultFaceCascade + ", Debian's opencv-data)")
+        .file("--faces", "CASCADE", std::string("the face cascade, or off (default ") + kDefaultFaceCascade + ", Debian's opencv-data)",
+              Dash::Refused)
         .flag("--json", "print one JSON object instead of a table");
     addTemporalOptions(parser);
     if (!parser.parse(args)) return 0;

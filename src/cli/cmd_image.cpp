@@ -28,10 +28,11 @@ int runImage(const std::vector<std::string>& args) {
     ArgParser parser("analogies image (--a A.png --ap Ap.png | --style NAME) --b B.png -o out.png [options]",
                      "Learns the filter that turns A into A' and applies it to B.");
     addStyleOptions(parser);
-    parser.option("--b", "B.png", "the image to stylize").option("-o", "out.png", "where to write B'");
+    parser.file("--b", "B.png", "the image to stylize", Dash::Refused)
+        .file("-o", "out.png", "where to write B'", Dash::Refused);
     addAnalogyOptions(parser);
     addStyleCacheOption(parser);
-    parser.option("--save-source-map", "map.png", "also write s: 16-bit PNG, red = x, green = y in A'");
+    parser.file("--save-source-map", "map.png", "also write s: 16-bit PNG, red = x, green = y in A'", Dash::Refused);
     if (!parser.parse(args)) return 0;
     const std::string b_path = parser.required("--b"), out_path = parser.required("-o");
     const StylePair style = loadStyle(parser);

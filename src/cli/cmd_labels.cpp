@@ -21,7 +21,8 @@ int runLabels(const std::vector<std::string>& args) {
                      "frame, then kept, so a region keeps its label), each one grey level. The result is a B for\n"
                      "a texture-by-numbers style (one made with analogies style make --labels K). INPUT and\n"
                      "OUTPUT: videos, or two images.");
-    parser.option("-i", "INPUT", "the video or image").option("-o", "OUTPUT", "the label video or image")
+    parser.file("-i", "INPUT", "the video or image; - reads y4m from stdin", Dash::Stdio)
+        .file("-o", "OUTPUT", "the label video or image; - writes y4m to stdout", Dash::Stdio)
         .option("--classes", "K", "label classes, 2-16 (default 4; match the style's)")
         .option("--size", "WxH", "scale frames to this size first (default: the input's)")
         .option("--frames", "N", "stop after N frames (default: all)");

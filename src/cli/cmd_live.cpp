@@ -115,9 +115,9 @@ int runLive(const std::vector<std::string>& args) {
                      "Stylizes a camera or a file live: a window with input and output side by side, live\n"
                      "figures and the method's thresholds to tune while it runs; --headless for no window.\n"
                      "Without -i or --camera it replays the bundled demo clip, looping.");
-    parser.option("-i", "CLIP", "a video file, replayed at its own frame rate (looping); - reads y4m from stdin, "
-                                "taking the newest frame as from a camera")
-        .option("--camera", "DEVICE", "a camera by index (0) or device path (/dev/video2), through V4L2")
+    parser.file("-i", "CLIP", "a video file, replayed at its own frame rate (looping); - reads y4m from stdin, "
+                              "taking the newest frame as from a camera", Dash::Stdio)
+        .file("--camera", "DEVICE", "a camera by index (0) or device path (/dev/video2), through V4L2", Dash::Refused)
         .option("--camera-size", "WxH", "capture the camera at this size (default: its own; see --list-cameras)")
         .option("--camera-fps", "N", "capture the camera at this rate, 1-240")
         .option("--camera-format", "MJPG|YUYV", "the camera's pixel format (MJPG takes 640x480 at 30 fps on USB 2)")
@@ -126,9 +126,9 @@ int runLive(const std::vector<std::string>& args) {
     addStyleOptions(parser);
     addStyleCacheOption(parser);
     parser.option("--size", "WxH", "working size (default 320x240; for -i -, the stream's)")
-        .option("--record", "OUT", "record every stylized frame from the start (.mkv lossless, .mp4 H.264, .y4m, "
-                                   "out/%05d.png, or - for y4m to stdout)")
-        .option("-o", "OUT", "the same as --record (- writes y4m to stdout; the figures then go to stderr)")
+        .file("--record", "OUT", "record every stylized frame from the start (.mkv lossless, .mp4 H.264, .y4m, "
+                                 "out/%05d.png, or - for y4m to stdout)", Dash::Stdio)
+        .file("-o", "OUT", "the same as --record (- writes y4m to stdout; the figures then go to stderr)", Dash::Stdio)
         .option("--virtual-camera", "DEVICE",
                 "send the stylized frames to a v4l2loopback device (/dev/video10), or a FIFO or file that exists, as YUYV")
         .flag("--headless", "no window: print the figures once a second")
@@ -136,7 +136,8 @@ int runLive(const std::vector<std::string>& args) {
         .option("--seconds", "S", "stop after S seconds")
         .flag("--lock-step", "replay every frame of the file, none dropped, as fast as it goes (tests)")
         .option("--screenshot-after", "K", "window: save a screenshot once K frames have been shown")
-        .option("--screenshot", "shot.png", "where --screenshot-after saves (and shot-output.png, the frame)");
+        .file("--screenshot", "shot.png", "where --screenshot-after saves (and shot-output.png, the frame)",
+              Dash::Refused);
     addTemporalOptions(parser);
     addProgressOption(parser);
     if (!parser.parse(args)) return 0;
@@ -159,12 +160,12 @@ int runLive(const std::vector<std::string>& args) {
     std::string camera_path;  // the device it reads, for the check that no output is it
     if (parser.has("--camera")) {
         const std::string& c = spec.camera;
-        const bool index = !c.empty() && c.size() <= 2 && c.find_first_not_of("0123456789") == std::string::npos &&
-                           std::stoi(c) <= kMaxCameraIndex;
+        long number = -1;
+        const bool index = parseWhole(c, number) && number >= 0 && number <= kMaxCameraIndex;
         if (!index && c.find('/') == std::string::npos)
             throw UsageError("--camera takes a camera's index, 0-" + std::to_string(kMaxCameraIndex) +
                              ", or its device path (/dev/video2), got '" + c + "' (see --list-cameras)");
-        camera_path = index ? "/dev/video" + std::to_string(std::stoi(c)) : c;
+        camera_path = index ? "/dev/video" + std::to_string(number) : c;
     }
     spec.camera_mode = readCameraRequest(parser);
     const std::string virtual_camera = parser.text("--virtual-camera");

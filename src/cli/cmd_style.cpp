@@ -25,17 +25,10 @@ constexpr int kMinSide_px = 48;  // smaller pairs have no room for the pyramid's
 
 // "x,y,w,h" inside an image of `size`; throws UsageError naming what is wrong.
 cv::Rect parseCrop(const std::string& text, cv::Size size, const std::string& image_path) {
-    long long v[4] = {};
-    size_t at = 0;
-    for (int i = 0; i < 4; ++i) {
-        size_t end = at;
-        while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
-        const bool separator_ok = i < 3 ? end < text.size() && text[end] == ',' : end == text.size();
-        if (end == at || end - at > 9 || !separator_ok)
-            throw UsageError("--crop must be x,y,w,h in whole pixels, got '" + text + "'");
-        v[i] = std::stoll(text.substr(at, end - at));
-        at = end + 1;
-    }
+    std::vector<long> v;
+    if (!parseWholes(text, ',', 4, v) || *std::min_element(v.begin(), v.end()) < 0 ||
+        *std::max_element(v.begin(), v.end()) > 999999999)
+        throw UsageError("--crop must be x,y,w,h in whole pixels, got '" + text + "'");
     if (v[2] < 16 || v[3] < 16) throw UsageError("--crop must be at least 16x16, got '" + text + "'");
     if (v[0] + v[2] > size.width || v[1] + v[3] > size.height)
         throw UsageError("--crop " + text + " lies outside " + image_path + " (" + std::to_string(size.width) + "x" +
@@ -98,8 +91,8 @@ int listStyles(const std::vector<std::string>& args) {
                      "Lists the bundled styles (share/analogies/styles, or $ANALOGIES_STYLES), a line each. With\n"
                      "--sheet, runs each over a clip and writes the first and last frame through every style as\n"
                      "one image (a texture-by-numbers style gets the clip's label maps).");
-    parser.option("--sheet", "OUT.png", "write the style sheet here")
-        .option("-i", "CLIP", "the clip for --sheet (default: the bundled demo clip)")
+    parser.file("--sheet", "OUT.png", "write the style sheet here", Dash::Refused)
+        .file("-i", "CLIP", "the clip for --sheet (default: the bundled demo clip; - reads y4m from stdin)", Dash::Stdio)
         .option("--frames", "N", "frames each style runs over, 1-1000 (default 30)")
         .option("--size", "WxH", "working size (default 320x240)");
     if (!parser.parse(args)) return 0;
@@ -137,10 +130,10 @@ int makeStyle(const std::vector<std::string>& args) {
                      "Writes a style folder (A.png, Ap.png, style.ini, thumb.png, NOTICE.md) that --style DIR uses.\n"
                      "From a painting alone, A is the painting smoothed (--smooth); with --labels K it is instead\n"
                      "the painting's label map in K classes, for texture by numbers on label videos.");
-    parser.option("--painting", "P.jpg", "the painting: A' (A is made from it)")
-        .option("--a", "A.png", "the unfiltered example, with --ap")
-        .option("--ap", "Ap.png", "the filtered example, with --a")
-        .option("-o", "DIR", "the style folder to write")
+    parser.file("--painting", "P.jpg", "the painting: A' (A is made from it)", Dash::Refused)
+        .file("--a", "A.png", "the unfiltered example, with --ap", Dash::Refused)
+        .file("--ap", "Ap.png", "the filtered example, with --a", Dash::Refused)
+        .file("-o", "DIR", "the style folder to write", Dash::Refused)
         .flag("--force", "replace the style files of a folder that exists")
         .option("--crop", "x,y,w,h", "use this part of the painting (or of both A and A')")
         .option("--max-side", "N", "scale down to this long side, 64-4096 (default " +

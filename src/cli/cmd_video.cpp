@@ -77,15 +77,18 @@ int runVideo(const std::vector<std::string>& args) {
                      "(lossless FFV1), .y4m, a numbered sequence (out/%05d.png), or - (y4m to stdout; messages\n"
                      "go to stderr). A reader of stdout that goes away ends the run, keeping what was sent (exit 141).");
     addStyleOptions(parser);
-    parser.option("-i", "INPUT", "the video to stylize; - reads y4m from stdin (ffmpeg -f yuv4mpegpipe -)")
-        .option("-o", "OUTPUT", "where to write the stylized video: a file, out/%05d.png, or - for y4m to stdout");
+    parser.file("-i", "INPUT", "the video to stylize; - reads y4m from stdin (ffmpeg -f yuv4mpegpipe -)", Dash::Stdio)
+        .file("-o", "OUTPUT", "where to write the stylized video: a file, out/%05d.png, or - for y4m to stdout",
+              Dash::Stdio);
     addTemporalOptions(parser);
     addStyleCacheOption(parser);
     parser.option("--size", "WxH", "scale frames to this size first (default: the input's)")
         .option("--frames", "N", "stop after N frames (default: all)")
-        .option("--stats", "stats.csv", "per-frame statistics: times per stage and level, mode shares")
-        .option("--save-modes", "modes.mkv", "the finest level's search mode per pixel as a colour video")
-        .option("--contact-sheet", "sheet.png", "four frames, input beside output, as one image")
+        .file("--stats", "stats.csv", "per-frame statistics: times per stage and level, mode shares (- : stdout)",
+              Dash::Stdio)
+        .file("--save-modes", "modes.mkv", "the finest level's search mode per pixel as a colour video (- : y4m "
+                                           "to stdout)", Dash::Stdio)
+        .file("--contact-sheet", "sheet.png", "four frames, input beside output, as one image", Dash::Refused)
         .flag("--no-audio", "leave the input's audio out (by default every audio stream is kept, cut to the frames)");
     addProgressOption(parser);
     if (!parser.parse(args)) return 0;
@@ -105,6 +108,9 @@ int runVideo(const std::vector<std::string>& args) {
         .output("--contact-sheet", parser.text("--contact-sheet"), OutputKind::Image)
         .output("--progress", progressFile(parser), OutputKind::Stream)
         .check();
+    const bool stats_on_stdout = parser.text("--stats") == "-";
+    if (stats_on_stdout && progressOnStdout(parser))
+        throw UsageError("--stats - and --progress " + parser.text("--progress") + " are both stdout: give one a file");
     ProgressReport report(parser);
     VideoReader reader(input, interrupted);
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
@@ -187,15 +193,17 @@ int runVideo(const std::vector<std::string>& args) {
                       " frames, which the file keeps");
     }
     // The side outputs first: where one fails, nothing is left under OUTPUT's name either.
-    if (parser.has("--stats")) writeTextFile(parser.text("--stats"), csv);
+    if (stats_on_stdout) std::fputs(csv.c_str(), stdout);
+    else if (parser.has("--stats")) writeTextFile(parser.text("--stats"), csv);
     if (parser.has("--contact-sheet")) writeImage(parser.text("--contact-sheet"), sheet.image());
     if (modes_writer) modes_writer->close();
     // Not on a full disk (above): the copy with audio would need the room of the video again.
     if (!parser.has("--no-audio") && input != "-" && !isSequencePattern(input)) writer.keepAudioOf(input);
     writer.close();
     for (const std::string& note : writer.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
-    std::printf("%s: %d frames %dx%d%s\n", output == "-" ? "stdout" : output.c_str(), writer.framesWritten(), size.width,
-                size.height, interrupted() ? " (interrupted: every finished frame kept)" : "");
+    std::fprintf(stats_on_stdout ? stderr : stdout, "%s: %d frames %dx%d%s\n", output == "-" ? "stdout" : output.c_str(),
+                 writer.framesWritten(), size.width, size.height,
+                 interrupted() ? " (interrupted: every finished frame kept)" : "");
     noteOlderSequenceFrames(output, writer.framesWritten());
     return interrupted() ? kInterruptedExitCode : 0;
 }

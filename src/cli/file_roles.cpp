@@ -88,6 +88,7 @@ FileRoles& FileRoles::style(const std::string& dir, const std::string& a_path, c
 
 void FileRoles::check() const {
     for (const Role& out : outputs_) {
+        if (out.path == "-") continue;  // stdout: no folder to write in
         try {
             switch (out.kind) {
                 case OutputKind::Image: checkImageWritable(out.path); break;

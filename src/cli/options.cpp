@@ -20,16 +20,17 @@ namespace analogies::cli {
 namespace fs = std::filesystem;
 
 void addStyleOptions(ArgParser& parser) {
-    parser.option("--a", "A.png", "the unfiltered example A")
-        .option("--ap", "Ap.png", "the filtered example A' (same size as A)")
-        .option("--style", "NAME|DIR", std::string("a bundled style (analogies styles lists them) or a style folder, "
-                                                   "instead of --a/--ap (default: ") + kDefaultStyle + ")");
+    parser.file("--a", "A.png", "the unfiltered example A", Dash::Refused)
+        .file("--ap", "Ap.png", "the filtered example A' (same size as A)", Dash::Refused)
+        .file("--style", "NAME|DIR", std::string("a bundled style (analogies styles lists them) or a style folder, "
+                                                 "instead of --a/--ap (default: ") + kDefaultStyle + ")", Dash::Refused);
 }
 
 void addStyleCacheOption(ArgParser& parser) {
-    parser.option("--style-cache", "DIR|off",
-                  "where prepared styles are kept, so that a style starts at once the next time, or off "
-                  "(default: $ANALOGIES_CACHE, else $XDG_CACHE_HOME/analogies, else ~/.cache/analogies)");
+    parser.file("--style-cache", "DIR|off",
+                "where prepared styles are kept, so that a style starts at once the next time, or off "
+                "(default: $ANALOGIES_CACHE, else $XDG_CACHE_HOME/analogies where it is an absolute path, else "
+                "~/.cache/analogies)", Dash::Refused);
 }
 
 std::string styleCacheFolder(const ArgParser& parser) {

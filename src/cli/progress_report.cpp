@@ -15,13 +15,18 @@ namespace analogies::cli {
 constexpr auto kReportPeriod = std::chrono::milliseconds(500);  // ffmpeg's -stats_period
 
 void addProgressOption(ArgParser& parser) {
-    parser.option("--progress", "pipe:N|FILE", "key=value progress blocks for scripts, as ffmpeg's -progress "
-                                               "(pipe:2 is stderr; a FILE is written as it goes)");
+    parser.file("--progress", "pipe:N|FILE|-", "key=value progress blocks for scripts, as ffmpeg's -progress "
+                                              "(pipe:2 is stderr, - or pipe:1 stdout; a FILE is written as it goes)",
+                Dash::Stdio);
 }
 
 std::string progressFile(const ArgParser& parser) {
     const std::string target = parser.text("--progress");
-    return target.rfind("pipe:", 0) == 0 ? "" : target;
+    return target.rfind("pipe:", 0) == 0 || target == "-" ? "" : target;
+}
+
+bool progressOnStdout(const ArgParser& parser) {
+    return parser.text("--progress") == "-" || parser.text("--progress") == "pipe:1";
 }
 
 namespace {
@@ -35,17 +40,18 @@ bool framesOnStdout(const ArgParser& parser) {
 
 ProgressReport::ProgressReport(const ArgParser& parser) : last_(std::chrono::steady_clock::now() - kReportPeriod) {
     if (!parser.has("--progress")) return;
-    const std::string target = parser.text("--progress");
-    target_ = target;
+    target_ = parser.text("--progress");
+    const std::string target = target_ == "-" ? "pipe:1" : target_;  // stdout, as for ffmpeg's -progress -
     if (target.rfind("pipe:", 0) == 0) {
         const std::string number = target.substr(5);
-        if (number.empty() || number.size() > 4 || number.find_first_not_of("0123456789") != std::string::npos)
-            throw UsageError("--progress " + target + ": pipe: takes a file descriptor's number (pipe:2 is stderr)");
-        fd_ = std::stoi(number);
+        long fd = -1;
+        if (!parseWhole(number, fd) || fd < 0 || fd > 9999)
+            throw UsageError("--progress " + target_ + ": pipe: takes a file descriptor's number (pipe:2 is stderr)");
+        fd_ = static_cast<int>(fd);
         if (fd_ == 1 && framesOnStdout(parser))
-            throw UsageError("--progress pipe:1: stdout carries the frames (-o -); use pipe:2 or a file");
+            throw UsageError("--progress " + target_ + ": stdout carries the frames (-o -); use pipe:2 or a file");
         if (fcntl(fd_, F_GETFD) < 0)
-            throw UsageError("--progress " + target + ": descriptor " + number + " is not open");
+            throw UsageError("--progress " + target_ + ": descriptor " + number + " is not open");
     } else {
         // Without a reader a FIFO would hold the run in open(): refused instead (ENXIO).
         fd_ = open(target.c_str(), O_WRONLY | O_CREAT | O_NONBLOCK | O_CLOEXEC, 0666);

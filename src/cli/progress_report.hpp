@@ -18,6 +18,8 @@ using ProgressFields = std::vector<std::pair<std::string, std::string>>;
 void addProgressOption(ArgParser& parser);
 // The file --progress names, for the checks of what a command writes; empty for a pipe.
 std::string progressFile(const ArgParser& parser);
+// Whether --progress writes to stdout (- or pipe:1).
+bool progressOnStdout(const ArgParser& parser);
 
 class ProgressReport {
 public:

@@ -2,6 +2,7 @@
 // syntax, and `-` as standard input or output or refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
@@ -60,6 +61,80 @@ TEST(Conventions, VersionPrintsTheProjectsVersion) {
     const Outcome r = runCli("--version 2>/dev/null");
     EXPECT_EQ(r.exit_code, 0);
     EXPECT_EQ(r.output, std::string("analogies ") + ANALOGIES_VERSION + "\n");
+}
+
+TEST(Conventions, OptionsTakeTheirValueAfterAnEqualsSign) {
+    const Outcome r = runCli("eval psnr --a=" + kPhoto + " --b=" + kPhoto + " --json");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("\"psnr_db\""), std::string::npos) << r.output;
+    const Outcome flag = runCli("eval psnr --a=" + kPhoto + " --b=" + kPhoto + " --json=yes");
+    EXPECT_EQ(flag.exit_code, 2);
+    EXPECT_NE(flag.output.find("option --json takes no value, got '--json=yes'"), std::string::npos) << flag.output;
+}
+
+TEST(Conventions, NumbersAreDecimalWithNothingAroundThem) {
+    // Each is read before the missing target is: a number taken would end in its error (exit 1).
+    const std::string run = "bench image --b /nonexistent/b.png ";
+    for (const std::string bad : {"--kappa 0x1", "--kappa ' 2'", "--kappa '2 '", "--kappa inf", "--runs ' 3'",
+                                   "--runs 0x3", "--size ' 64x48'", "--size '64x 48'", "--size 64x+48", "--ann-eps=1e"}) {
+        const Outcome r = runCli(run + bad);
+        EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.output;
+        const std::string option = bad.substr(0, bad.find_first_of(" ="));
+        EXPECT_NE(r.output.find(option + " must be"), std::string::npos) << bad << "\n" << r.output;
+        EXPECT_TRUE(oneLine(r.output)) << bad << "\n" << r.output;
+    }
+    const Outcome good = runCli(run + "--kappa 1e+00 --ann-eps -0 --runs 3 --size 64x48");
+    EXPECT_EQ(good.exit_code, 1) << good.output;
+    EXPECT_NE(good.output.find("/nonexistent/b.png"), std::string::npos) << good.output;
+}
+
+class Dash : public test::TempFolderTest {
+protected:
+    std::string inFolder() const { return "cd " + dir_.string() + " && "; }
+    // What `args` writes to stdout alone, and to stderr alone.
+    Outcome stdoutOf(const std::string& args) const {
+        return test::runShell(inFolder() + "{ " + kExe + " " + args + " 2>/dev/null; }");
+    }
+    Outcome stderrOf(const std::string& args) const {
+        return test::runShell(inFolder() + "{ " + kExe + " " + args + " >/dev/null; }");
+    }
+    const std::string clip_ = kSource + "/tests/data/labels_vtest.mkv";
+};
+
+TEST_F(Dash, StatsAndProgressGoToStdout) {
+    const Outcome stats = stdoutOf("video --style oil -i " + clip_ + " -o out.mkv --size 64x48 --frames 2 --stats -");
+    EXPECT_EQ(stats.exit_code, 0) << stats.output;
+    EXPECT_EQ(stats.output.rfind("frame,first,total_ms,", 0), 0u) << stats.output;
+    EXPECT_EQ(std::count(stats.output.begin(), stats.output.end(), '\n'), 3) << stats.output;  // the header, 2 frames
+    const Outcome progress = stdoutOf("labels -i " + clip_ + " -o labels.mkv --frames 2 --progress=-");
+    EXPECT_EQ(progress.exit_code, 0) << progress.output;
+    EXPECT_NE(progress.output.find("progress=end\n"), std::string::npos) << progress.output;
+    EXPECT_FALSE(fs::exists(path("-")));
+}
+
+TEST_F(Dash, TwoStreamsOnStdoutAreRefused) {
+    const Outcome frames = stderrOf("video --style oil -i " + clip_ + " -o - --stats -");
+    EXPECT_EQ(frames.exit_code, 2);
+    EXPECT_NE(frames.output.find("--stats - is the same file as -o -"), std::string::npos) << frames.output;
+    const Outcome both = runCli("video --style oil -i " + clip_ + " -o out.mkv --stats - --progress -", inFolder());
+    EXPECT_EQ(both.exit_code, 2);
+    EXPECT_NE(both.output.find("--stats - and --progress - are both stdout"), std::string::npos) << both.output;
+    const Outcome progress = stderrOf("labels -i " + clip_ + " -o - --progress -");
+    EXPECT_EQ(progress.exit_code, 2);
+    EXPECT_NE(progress.output.find("--progress -: stdout carries the frames"), std::string::npos) << progress.output;
+}
+
+TEST_F(Dash, AFileOptionWithoutAStreamRefusesIt) {
+    for (const std::string& command : std::vector<std::string>{"image --b - -o out.png", "image --b b.png -o -", "image --b b.png -o out.png --style-cache -",
+                                       "video -i " + clip_ + " -o out.mkv --contact-sheet=-",
+                                       "bench video -i " + clip_ + " --save-baseline -"}) {
+        const Outcome r = runCli(command, inFolder());
+        EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.output;
+        EXPECT_NE(r.output.find(" -: this option takes no standard input or output, only a file (a file named - is ./-)"),
+                  std::string::npos) << command << "\n" << r.output;
+        EXPECT_TRUE(oneLine(r.output)) << command << "\n" << r.output;
+    }
+    EXPECT_FALSE(fs::exists(path("-")));
 }
 
 }  // namespace
