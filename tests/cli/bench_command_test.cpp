@@ -2,6 +2,7 @@
 // compare`, on a tiny clip: what they print, not how fast this machine is.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <regex>
 
@@ -57,6 +58,27 @@ TEST_F(BenchCommand, CompareRunsBothBuildsInTurnAndGivesTheRatio) {
     const test::Outcome missing = test::runCli("bench compare --old /nonexistent/analogies --new " + std::string(ANALOGIES_EXE));
     EXPECT_EQ(missing.exit_code, 2);
     EXPECT_NE(missing.output.find("/nonexistent/analogies: not an executable"), std::string::npos) << missing.output;
+}
+
+TEST_F(BenchCommand, CompareSplitsBenchAsAShellDoesAndItsOptionsOverrideItsOwn) {
+    std::filesystem::create_directory(path("a b"));
+    std::filesystem::copy_file(kClip, path("a b/clip.mp4"));
+    const std::string compare = "bench compare --old " + std::string(ANALOGIES_EXE) + " --new " +
+                                std::string(ANALOGIES_EXE) + " --rounds 1 --bench ";
+    // A quoted path with a space; --independent-frames, which compare gives too, once.
+    const test::Outcome r = test::runCli(compare + "\"-i '" + path("a b/clip.mp4") +
+                                         "' --size 64x48 --frames=4 --independent-frames 4\"");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("new / old: "), std::string::npos) << r.output;
+    const test::Outcome bad = test::runCli(compare + "\"-i " + kClip + " --size 64x48 --frames 4 --kappa 'not a number'\"");
+    EXPECT_EQ(bad.exit_code, 1);
+    EXPECT_NE(bad.output.find("\nanalogies bench: error: " + std::string(ANALOGIES_EXE) + ": bench video failed (exit 2): "
+                              "analogies bench: --kappa must be a number in [0, 100], got 'not a number'\n"),
+              std::string::npos) << bad.output;
+    const test::Outcome open_quote = test::runCli(compare + "\"--frames '4\"");
+    EXPECT_EQ(open_quote.exit_code, 2);
+    EXPECT_NE(open_quote.output.find("--bench: a ' without its closing ' in '--frames '4'"), std::string::npos)
+        << open_quote.output;
 }
 
 }  // namespace
