@@ -170,7 +170,8 @@ StyleCache::StyleCache(std::string folder, Note note, uint64_t budget_bytes)
 
 std::string StyleCache::defaultFolder() {
     if (const std::string own = envOrEmpty("ANALOGIES_CACHE"); !own.empty()) return own;
-    if (const std::string xdg = envOrEmpty("XDG_CACHE_HOME"); !xdg.empty()) return xdg + "/analogies";
+    // A relative path is ignored, as the XDG Base Directory spec says.
+    if (const std::string xdg = envOrEmpty("XDG_CACHE_HOME"); !xdg.empty() && xdg[0] == '/') return xdg + "/analogies";
     if (const std::string home = envOrEmpty("HOME"); !home.empty()) return home + "/.cache/analogies";
     return "";
 }

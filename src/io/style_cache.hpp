@@ -24,8 +24,8 @@ public:
     // folder: created (mode 0700) when the first model is kept.
     StyleCache(std::string folder, Note note, uint64_t budget_bytes = kDefaultBudgetBytes);
 
-    // $ANALOGIES_CACHE, else $XDG_CACHE_HOME/analogies, else $HOME/.cache/analogies; empty where
-    // none of them is set.
+    // $ANALOGIES_CACHE, else $XDG_CACHE_HOME/analogies where that is an absolute path, else
+    // $HOME/.cache/analogies; empty where none of them is set.
     static std::string defaultFolder();
 
     std::unique_ptr<StyleModel> find(const StyleModelKey& key) override;

@@ -2,9 +2,11 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -85,6 +87,31 @@ void flipByte(const fs::path& file, std::streamoff at) {
     const char c = static_cast<char>(f.get());
     f.seekp(at);
     f.put(static_cast<char>(c ^ 0x5a));
+}
+
+// Sets an environment variable for a scope (unset: nullptr), and puts back what was there.
+class ScopedEnv {
+public:
+    ScopedEnv(const char* name, const char* value) : name_(name) {
+        const char* old = std::getenv(name);
+        if (old) old_ = old;
+        value ? setenv(name, value, 1) : unsetenv(name);
+    }
+    ~ScopedEnv() { old_ ? setenv(name_, old_->c_str(), 1) : unsetenv(name_); }
+
+private:
+    const char* name_;
+    std::optional<std::string> old_;
+};
+
+TEST(StyleCache, TheDefaultFolderIgnoresARelativeXdgCacheHome) {
+    const ScopedEnv own("ANALOGIES_CACHE", nullptr), home("HOME", "/home/someone");
+    {
+        const ScopedEnv xdg("XDG_CACHE_HOME", "relative/cache");
+        EXPECT_EQ(StyleCache::defaultFolder(), "/home/someone/.cache/analogies");
+    }
+    const ScopedEnv xdg("XDG_CACHE_HOME", "/var/cache/someone");
+    EXPECT_EQ(StyleCache::defaultFolder(), "/var/cache/someone/analogies");
 }
 
 TEST(StyleCache, AModelKeptIsFoundAndSynthesisesTheSameFrames) {
