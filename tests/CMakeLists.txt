@@ -41,6 +41,7 @@ analogies_test(unit_tests
   unit/structure_quality_test.cpp
   unit/structure_test.cpp
   unit/y4m_test.cpp
+  unit/image_sequence_test.cpp
   unit/virtual_camera_format_test.cpp
   unit/camera_modes_test.cpp
 )

@@ -7,7 +7,8 @@
 namespace analogies {
 
 // A sequence pattern: it holds a %d or %0Nd, and no file has that very name (a real file name
-// with a '%' in it is that file).
+// with a '%' in it is that file). As for printf, "%%" is a literal % (100%%_%04d.png names
+// 100%_0001.png).
 bool isSequencePattern(const std::string& path);
 
 // `name` is what the pattern's file name part makes of some number (%d and %0Nd: digits).
