@@ -102,9 +102,13 @@ Y4mHeader parseY4mHeader(const std::string& line, const std::string& name) {
         } else if (token == "XCOLORRANGE=FULL") {
             header.full_range = true;
         } else if (tag == 'C') {
-            if (value == "420" || value == "420jpeg" || value == "420paldv" || value == "420mpeg2")
+            if (value == "420" || value == "420jpeg" || value == "420paldv" || value == "420mpeg2") {
                 header.chroma = Y4mChroma::C420;
-            else if (value == "422") header.chroma = Y4mChroma::C422;
+                header.siting = value == "420mpeg2" ? Y4mSiting::Mpeg2
+                                : value == "420paldv" ? Y4mSiting::Paldv
+                                : value == "420"      ? Y4mSiting::Unnamed
+                                                      : Y4mSiting::Jpeg;
+            } else if (value == "422") header.chroma = Y4mChroma::C422;
             else if (value == "444") header.chroma = Y4mChroma::C444;
             else if (value == "mono") header.chroma = Y4mChroma::Mono;
             else
@@ -117,7 +121,10 @@ Y4mHeader parseY4mHeader(const std::string& line, const std::string& name) {
 }
 
 std::string formatY4mHeader(const Y4mHeader& h) {
-    const char* chroma = h.chroma == Y4mChroma::C420 ? "420jpeg" : h.chroma == Y4mChroma::C422 ? "422"
+    const char* siting = h.siting == Y4mSiting::Mpeg2 ? "420mpeg2"
+                         : h.siting == Y4mSiting::Paldv ? "420paldv"
+                         : h.siting == Y4mSiting::Unnamed ? "420" : "420jpeg";
+    const char* chroma = h.chroma == Y4mChroma::C420 ? siting : h.chroma == Y4mChroma::C422 ? "422"
                          : h.chroma == Y4mChroma::C444 ? "444" : "mono";
     return std::string(kMagic) + " W" + std::to_string(h.size.width) + " H" + std::to_string(h.size.height) + " F" +
            std::to_string(h.fps_num) + ":" + std::to_string(h.fps_den) + " Ip A1:1 C" + chroma +

@@ -11,11 +11,17 @@
 namespace analogies {
 
 enum class Y4mChroma { C420, C422, C444, Mono };
+// Where 4:2:0's chroma samples sit: C420jpeg (between the luma samples), C420mpeg2 (left),
+// C420paldv (top left), or C420 (not said). Kept from reader to writer as it is: frames are
+// read and written with the samples between, so a stream labelled as it came keeps its colours
+// where they were.
+enum class Y4mSiting { Jpeg, Mpeg2, Paldv, Unnamed };
 
 struct Y4mHeader {
     cv::Size size;
-    int fps_num = 25, fps_den = 1;
+    int fps_num = 25, fps_den = 1;  // exactly as the stream gives it (30000:1001)
     Y4mChroma chroma = Y4mChroma::C420;
+    Y4mSiting siting = Y4mSiting::Jpeg;  // C420 only
     bool full_range = false;  // XCOLORRANGE=FULL (a JPEG-like yuvj stream, from an MJPEG camera)
     double fps() const { return static_cast<double>(fps_num) / fps_den; }
     size_t frameBytes() const;

@@ -74,6 +74,23 @@ TEST(Y4mHeader, ReadsWhatFfmpegWritesAndRefusesWhatItCannotRead) {
     EXPECT_NE(problem("YUV4MPEG2 W64 H48 Fx:1").find("bad frame rate"), std::string::npos);
 }
 
+TEST(Y4mHeader, KeepsTheRateAndTheChromaSitingExactly) {
+    for (const std::string siting : {"C420jpeg", "C420mpeg2", "C420paldv", "C420"}) {
+        const std::string line = "YUV4MPEG2 W64 H48 F30000:1001 Ip A1:1 " + siting + " XCOLORRANGE=LIMITED";
+        EXPECT_EQ(formatY4mHeader(parseY4mHeader(line, "in")), line + "\n");
+    }
+    const Y4mHeader odd = parseY4mHeader("YUV4MPEG2 W64 H48 F1000000:33367 C420mpeg2", "in");
+    EXPECT_NE(formatY4mHeader(odd).find(" F1000000:33367 "), std::string::npos) << formatY4mHeader(odd);
+    Pipe p;
+    Y4mWriter out(p.write_end, "stdout", odd);
+    out.write(smoothImage(odd.size));
+    p.closeWrite();
+    Y4mReader in(p.read_end, "stdin");
+    EXPECT_EQ(in.header().fps_num, 1000000);
+    EXPECT_EQ(in.header().fps_den, 33367);
+    EXPECT_EQ(in.header().siting, Y4mSiting::Mpeg2);
+}
+
 TEST(Y4mColour, RoundTripsWithinRoundingAndMatchesOpenCvsI420) {
     const cv::Mat image = smoothImage({64, 48});
     for (Y4mChroma chroma : {Y4mChroma::C420, Y4mChroma::C422, Y4mChroma::C444})
