@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "cli/args.hpp"
 #include "io/image_io.hpp"
 
 namespace analogies::cli {
@@ -14,12 +15,7 @@ std::string BenchBaseline::text(const std::string& key) const {
 
 double BenchBaseline::number(const std::string& key) const {
     const std::string value = text(key);
-    try {
-        size_t used = 0;
-        const double n = std::stod(value, &used);
-        if (used == value.size()) return n;
-    } catch (const std::exception&) {
-    }
+    if (double n = 0.0; parseDecimal(value, n)) return n;
     throw IoError(path + ": " + key + (value.empty() ? " is missing" : " is no number: '" + value + "'"));
 }
 
