@@ -160,12 +160,12 @@ int runLive(const std::vector<std::string>& args) {
     std::string camera_path;  // the device it reads, for the check that no output is it
     if (parser.has("--camera")) {
         const std::string& c = spec.camera;
-        long number = -1;
-        const bool index = parseWhole(c, number) && number >= 0 && number <= kMaxCameraIndex;
+        const bool index = !c.empty() && c.size() <= 2 && c.find_first_not_of("0123456789") == std::string::npos &&
+                           std::stoi(c) <= kMaxCameraIndex;
         if (!index && c.find('/') == std::string::npos)
             throw UsageError("--camera takes a camera's index, 0-" + std::to_string(kMaxCameraIndex) +
                              ", or its device path (/dev/video2), got '" + c + "' (see --list-cameras)");
-        camera_path = index ? "/dev/video" + std::to_string(number) : c;
+        camera_path = index ? "/dev/video" + std::to_string(std::stoi(c)) : c;
     }
     spec.camera_mode = readCameraRequest(parser);
     const std::string virtual_camera = parser.text("--virtual-camera");
