@@ -121,9 +121,9 @@ int runLive(const std::vector<std::string>& args) {
                      "Stylizes a camera or a file live: a window with input and output side by side, live\n"
                      "figures and the method's thresholds to tune while it runs; --headless for no window.\n"
                      "Without -i or --camera it replays the bundled demo clip, looping.");
-    parser.option("-i", "CLIP", "a video file, replayed at its own frame rate (looping); - reads y4m from stdin, "
-                                "taking the newest frame as from a camera")
-        .option("--camera", "DEVICE", "a camera by index (0) or device path (/dev/video2), through V4L2")
+    parser.file("-i", "CLIP", "a video file, replayed at its own frame rate (looping); - reads y4m from stdin, "
+                              "taking the newest frame as from a camera", Dash::Stdio)
+        .file("--camera", "DEVICE", "a camera by index (0) or device path (/dev/video2), through V4L2", Dash::Refused)
         .option("--camera-size", "WxH", "capture the camera at this size (default: its own; see --list-cameras)")
         .option("--camera-fps", "N", "capture the camera at this rate, 1-240")
         .option("--camera-format", "MJPG|YUYV", "the camera's pixel format (MJPG takes 640x480 at 30 fps on USB 2)")
@@ -132,9 +132,9 @@ int runLive(const std::vector<std::string>& args) {
     addStyleOptions(parser);
     addStyleCacheOption(parser);
     parser.option("--size", "WxH", "working size (default 320x240; for -i -, the stream's)")
-        .option("--record", "OUT", "record every stylized frame from the start (.mkv lossless, .mp4 H.264, .y4m, "
-                                   "out/%05d.png, or - for y4m to stdout)")
-        .option("-o", "OUT", "the same as --record (- writes y4m to stdout; the figures then go to stderr)")
+        .file("--record", "OUT", "record every stylized frame from the start (.mkv lossless, .mp4 H.264, .y4m, "
+                                 "out/%05d.png, or - for y4m to stdout)", Dash::Stdio)
+        .file("-o", "OUT", "the same as --record (- writes y4m to stdout; the figures then go to stderr)", Dash::Stdio)
         .option("--virtual-camera", "DEVICE",
                 "send the stylized frames to a v4l2loopback device (/dev/video10), or a FIFO or file that exists, as YUYV "
                 "(a file that is not empty must be named .yuyv or .yuv: it is replaced)")
@@ -143,7 +143,8 @@ int runLive(const std::vector<std::string>& args) {
         .option("--seconds", "S", "stop after S seconds")
         .flag("--lock-step", "replay every frame of the file, none dropped, as fast as it goes (tests)")
         .option("--screenshot-after", "K", "window: save a screenshot once K frames have been shown")
-        .option("--screenshot", "shot.png", "where --screenshot-after saves (and shot-output.png, the frame)");
+        .file("--screenshot", "shot.png", "where --screenshot-after saves (and shot-output.png, the frame)",
+              Dash::Refused);
     addTemporalOptions(parser);
     addProgressOption(parser);
     if (!parser.parse(args)) return 0;
