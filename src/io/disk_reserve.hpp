@@ -15,7 +15,7 @@ namespace analogies {
 // the size limit (ulimit -f). The frames written before it are kept.
 class DiskFullError : public IoError {
 public:
-  using IoError::IoError;
+    using IoError::IoError;
 };
 
 // The largest file this process may write (ulimit -f), or the largest value
@@ -24,24 +24,24 @@ std::uintmax_t fileSizeLimitBytes();
 
 class DiskReserve {
 public:
-  // Holds `bytes` on the device of `path`'s folder. Throws DiskFullError where
-  // the device has not that much room, IoError for any other failure.
-  DiskReserve(const std::string &path, std::uintmax_t bytes);
-  ~DiskReserve();
-  DiskReserve(const DiskReserve &) = delete;
-  DiskReserve &operator=(const DiskReserve &) = delete;
+    // Holds `bytes` on the device of `path`'s folder. Throws DiskFullError where
+    // the device has not that much room, IoError for any other failure.
+    DiskReserve(const std::string& path, std::uintmax_t bytes);
+    ~DiskReserve();
+    DiskReserve(const DiskReserve&) = delete;
+    DiskReserve& operator=(const DiskReserve&) = delete;
 
-  // Holds `bytes` in all (no more than the file size limit); false (holding
-  // what it held) where the device has not the room. Nothing to do where it
-  // holds that already.
-  bool grow(std::uintmax_t bytes);
-  void release();
-  bool released() const { return fd_ < 0; }
-  std::uintmax_t bytes() const { return bytes_; }
+    // Holds `bytes` in all (no more than the file size limit); false (holding
+    // what it held) where the device has not the room. Nothing to do where it
+    // holds that already.
+    bool grow(std::uintmax_t bytes);
+    void release();
+    bool released() const { return fd_ < 0; }
+    std::uintmax_t bytes() const { return bytes_; }
 
 private:
-  int fd_ = -1;
-  std::uintmax_t bytes_ = 0;
+    int fd_ = -1;
+    std::uintmax_t bytes_ = 0;
 };
 
-} // namespace analogies
+}  // namespace analogies

@@ -47,6 +47,12 @@ Y4mHeader y4mHeaderFor(cv::Size size, double fps, const VideoTags& tags) {
     header.size = size;
     header.sar_num = tags.sar_num;
     header.sar_den = tags.sar_num > 0 ? tags.sar_den : 0;
+    header.siting = tags.siting;
+    if (tags.rate_num > 0 && tags.rate_den > 0 && std::abs(static_cast<double>(tags.rate_num) / tags.rate_den - fps) < 1e-9) {
+        header.fps_num = tags.rate_num;
+        header.fps_den = tags.rate_den;
+        return header;
+    }
     const long ntsc = std::lround(fps * 1001.0);
     if (ntsc % 1000 == 0 && std::abs(ntsc / 1001.0 - fps) < 1e-6) {
         header.fps_num = static_cast<int>(ntsc);

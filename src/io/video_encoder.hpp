@@ -15,31 +15,29 @@ namespace analogies {
 
 class VideoEncoder {
 public:
-  // Writes to `file` (which exists, empty), in the container its extension
-  // names; `name` is the output's name, for messages. Throws IoError, or
-  // DiskFullError where the device has not the room to finish even a short
-  // file.
-  VideoEncoder(const std::string &file, const std::string &name, cv::Size size,
-               double fps, const VideoTags &tags);
-  ~VideoEncoder();
-  VideoEncoder(const VideoEncoder &) = delete;
-  VideoEncoder &operator=(const VideoEncoder &) = delete;
+    // Writes to `file` (which exists, empty), in the container its extension
+    // names; `name` is the output's name, for messages. Throws IoError, or
+    // DiskFullError where the device has not the room to finish even a short
+    // file.
+    VideoEncoder(const std::string& file, const std::string& name, cv::Size size, double fps, const VideoTags& tags);
+    ~VideoEncoder();
+    VideoEncoder(const VideoEncoder&) = delete;
+    VideoEncoder& operator=(const VideoEncoder&) = delete;
 
-  // Encodes a BGR 8-bit frame. Throws DiskFullError once the output can take no
-  // more: that frame and those before it are still finished by finish(). Throws
-  // IoError where a write failed outright (the file cannot be finished then).
-  void write(const cv::Mat &bgr);
-  // Writes the encoder's last frames and the container's index. Throws IoError.
-  void finish();
-  long
-  frames() const; // given to write(), and in the file once finish() returns
+    // Encodes a BGR 8-bit frame. Throws DiskFullError once the output can take no
+    // more: that frame and those before it are still finished by finish(). Throws
+    // IoError where a write failed outright (the file cannot be finished then).
+    void write(const cv::Mat& bgr);
+    // Writes the encoder's last frames and the container's index. Throws IoError.
+    void finish();
+    long frames() const;  // given to write(), and in the file once finish() returns
 
-  // .mp4, .mkv or .avi.
-  static bool knownContainer(const std::string &path);
+    // .mp4, .mkv or .avi.
+    static bool knownContainer(const std::string& path);
 
 private:
-  struct State;
-  std::unique_ptr<State> state_;
+    struct State;
+    std::unique_ptr<State> state_;
 };
 
-} // namespace analogies
+}  // namespace analogies

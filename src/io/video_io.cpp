@@ -50,6 +50,9 @@ VideoReader::VideoReader(const std::string& path, std::function<bool()> stop) : 
             fps_ = y4m_->header().fps();
             tags_.sar_num = y4m_->header().sar_num;
             tags_.sar_den = std::max(1, y4m_->header().sar_den);
+            tags_.rate_num = y4m_->header().fps_num;
+            tags_.rate_den = y4m_->header().fps_den;
+            tags_.siting = y4m_->header().siting;
             if (!decode(first_)) throw fileError(path == "-" ? "stdin" : path, "holds no frame");
         } catch (...) {
             if (y4m_fd_ >= 0) close(y4m_fd_);

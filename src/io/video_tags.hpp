@@ -6,27 +6,33 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "io/y4m.hpp"
+
 namespace analogies {
 
 struct VideoTags {
-  // Sample (pixel) aspect ratio; 0/1 where none is given, which players show as
-  // square.
-  int sar_num = 0, sar_den = 1;
-  // FFmpeg's codes (AVColorSpace, AVColorRange, AVColorPrimaries,
-  // AVColorTransferCharacteristic); FFmpeg's "unspecified" where none is given.
-  // They describe YUV that the decoder turned into BGR without them (OpenCV's
-  // takes every YUV as BT.601, studio range unless the pixel format says full
-  // range, as yuvj420p does): an RGB input's matrix is RGB, and a range the
-  // pixel format gave, which the decoder applied, is not kept.
-  int matrix = 2, range = 0, primaries = 2, transfer = 2;
+    // Sample (pixel) aspect ratio; 0/1 where none is given, which players show as
+    // square.
+    int sar_num = 0, sar_den = 1;
+    // FFmpeg's codes (AVColorSpace, AVColorRange, AVColorPrimaries,
+    // AVColorTransferCharacteristic); FFmpeg's "unspecified" where none is given.
+    // They describe YUV that the decoder turned into BGR without them (OpenCV's
+    // takes every YUV as BT.601, studio range unless the pixel format says full
+    // range, as yuvj420p does): an RGB input's matrix is RGB, and a range the
+    // pixel format gave, which the decoder applied, is not kept.
+    int matrix = 2, range = 0, primaries = 2, transfer = 2;
+    // What a y4m input says exactly, for a y4m output: its frame rate as a ratio (0/0 where none
+    // is known: the rate as a number then), and where its 4:2:0 chroma sits.
+    int rate_num = 0, rate_den = 0;
+    Y4mSiting siting = Y4mSiting::Jpeg;
 };
 
 // The tags of the first video stream of a file FFmpeg reads; none where it
 // cannot be read.
-VideoTags probeVideoTags(const std::string &path);
+VideoTags probeVideoTags(const std::string& path);
 
 // The pixel shape of frames scaled from `from` to `to`: the picture keeps its
 // shape on screen.
 VideoTags scaledTags(VideoTags tags, cv::Size from, cv::Size to);
 
-} // namespace analogies
+}  // namespace analogies

@@ -119,7 +119,7 @@ TEST_F(Dash, TwoStreamsOnStdoutAreRefused) {
     const Outcome both = runCli("video --style oil -i " + clip_ + " -o out.mkv --stats - --progress -", inFolder());
     EXPECT_EQ(both.exit_code, 2);
     EXPECT_NE(both.output.find("--stats - and --progress - are both stdout"), std::string::npos) << both.output;
-    const Outcome progress = stderrOf("labels -i " + clip_ + " -o - --progress -");
+    const Outcome progress = stderrOf("video --style oil -i " + clip_ + " -o - --progress -");
     EXPECT_EQ(progress.exit_code, 2);
     EXPECT_NE(progress.output.find("--progress -: stdout carries the frames"), std::string::npos) << progress.output;
 }

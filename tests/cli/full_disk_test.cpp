@@ -17,8 +17,7 @@ namespace analogies {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kClip =
-    std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
+const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
 // More than x264 holds back (its lookahead): the disk must fill under the
 // encoder.
 constexpr int kFedFrames = 64, kFramesBeforeTheFill = 3;
@@ -26,147 +25,116 @@ const cv::Size kSize(160, 120);
 
 class FullDisk : public test::TempFolderTest {
 protected:
-  // The demo clip, twice over, as a y4m stream, fed to the command's stdin in
-  // two parts: the disk is filled by another process (dd) between them, so it
-  // fills while the run goes on whatever the machine's speed.
-  std::string fillingScript(const std::string &command) {
-    const std::string stream = path("in.y4m");
-    {
-      VideoWriter writer(stream, kSize, VideoReader(kClip).fps());
-      for (int pass = 0; pass < 2; ++pass) {
-        VideoReader reader(kClip);
-        cv::Mat frame, small;
-        while (writer.framesWritten() < kFedFrames && reader.read(frame)) {
-          cv::resize(frame, small, kSize, 0, 0, cv::INTER_AREA);
-          writer.write(small);
+    // The demo clip, twice over, as a y4m stream, fed to the command's stdin in
+    // two parts: the disk is filled by another process (dd) between them, so it
+    // fills while the run goes on whatever the machine's speed.
+    std::string fillingScript(const std::string& command) {
+        const std::string stream = path("in.y4m");
+        {
+            VideoWriter writer(stream, kSize, VideoReader(kClip).fps());
+            for (int pass = 0; pass < 2; ++pass) {
+                VideoReader reader(kClip);
+                cv::Mat frame, small;
+                while (writer.framesWritten() < kFedFrames && reader.read(frame)) {
+                    cv::resize(frame, small, kSize, 0, 0, cv::INTER_AREA);
+                    writer.write(small);
+                }
+            }
+            EXPECT_EQ(writer.framesWritten(), kFedFrames);
+            writer.close();
         }
-      }
-      EXPECT_EQ(writer.framesWritten(), kFedFrames);
-      writer.close();
+        std::ifstream in(stream);
+        std::string header;
+        std::getline(in, header);
+        const size_t first_part = header.size() + 1 + kFramesBeforeTheFill * (6 + kSize.area() * 3 / 2);
+        const std::string script = path("fill.sh");
+        std::ofstream(script) << "mkdir -p " << path("disk/out") << "\n{ head -c " << first_part << " " << stream
+                              << "; sleep 1; dd if=/dev/zero of=" << path("disk/fill")
+                              << " bs=64k 2>/dev/null; tail -c +" << first_part + 1 << " " << stream << "; } | "
+                              << command << "\ncode=$?; ls -A " << path("disk") << "; cp -r " << path("disk")
+                              << "/out* " << path(".") << " 2>/dev/null; exit $code\n";
+        return "sh " + script;
     }
-    std::ifstream in(stream);
-    std::string header;
-    std::getline(in, header);
-    const size_t first_part =
-        header.size() + 1 + kFramesBeforeTheFill * (6 + kSize.area() * 3 / 2);
-    const std::string script = path("fill.sh");
-    std::ofstream(script) << "mkdir -p " << path("disk/out") << "\n{ head -c "
-                          << first_part << " " << stream
-                          << "; sleep 1; dd if=/dev/zero of="
-                          << path("disk/fill")
-                          << " bs=64k 2>/dev/null; tail -c +" << first_part + 1
-                          << " " << stream << "; } | " << command
-                          << "\ncode=$?; ls -A " << path("disk") << "; cp -r "
-                          << path("disk") << "/out* " << path(".")
-                          << " 2>/dev/null; exit $code\n";
-    return "sh " + script;
-  }
 
-  // The run stopped on the full disk with one line, and the output holds the
-  // frames it says.
-  void expectStoppedAndKept(const test::Outcome &r, const std::string &output,
-                            const std::string &kept) {
-    EXPECT_EQ(r.exit_code, 1) << r.output;
-    std::smatch m;
-    const std::regex stopped(
-        std::regex_replace(output, std::regex(R"([.^$|()\[\]{}*+?\\%])"),
-                           R"(\$&)") +
-        ": the disk is full.*; stopped after (\\d+) frames, which the output "
-        "keeps");
-    ASSERT_TRUE(std::regex_search(r.output, m, stopped)) << r.output;
-    const int frames = std::stoi(m[1]);
-    EXPECT_GE(frames, 1);
-    EXPECT_LT(frames, kFedFrames);
-    EXPECT_EQ(test::countFrames(kept), frames);
-    EXPECT_EQ(r.output.find(".partial"), std::string::npos)
-        << "no partial file left: " << r.output;
-  }
+    // The run stopped on the full disk with one line, and the output holds the
+    // frames it says.
+    void expectStoppedAndKept(const test::Outcome& r, const std::string& output, const std::string& kept) {
+        EXPECT_EQ(r.exit_code, 1) << r.output;
+        std::smatch m;
+        const std::regex stopped(std::regex_replace(output, std::regex(R"([.^$|()\[\]{}*+?\\%])"), R"(\$&)") +
+                                 ": the disk is full.*; stopped after (\\d+) frames, which the output "
+                                 "keeps");
+        ASSERT_TRUE(std::regex_search(r.output, m, stopped)) << r.output;
+        const int frames = std::stoi(m[1]);
+        EXPECT_GE(frames, 1);
+        EXPECT_LT(frames, kFedFrames);
+        EXPECT_EQ(test::countFrames(kept), frames);
+        EXPECT_EQ(r.output.find(".partial"), std::string::npos) << "no partial file left: " << r.output;
+    }
 };
 
-class FullDiskVideo : public FullDisk,
-                      public ::testing::WithParamInterface<std::string> {};
+class FullDiskVideo : public FullDisk, public ::testing::WithParamInterface<std::string> {};
 
 TEST_P(FullDiskVideo, ADiskFilledByAnotherProcessKeepsEveryFrameFinished) {
-  const std::string output = GetParam();
-  const std::optional<test::Outcome> r = test::runOnRamDisk(
-      path("disk"), "size=4m",
-      fillingScript(std::string(ANALOGIES_EXE) + " video --style oil -i - -o " +
-                    path("disk/" + output)));
-  if (!r)
-    GTEST_SKIP() << "no mount namespace here (needs root): skipped";
-  expectStoppedAndKept(*r, path("disk/" + output), path(output));
+    const std::string output = GetParam();
+    const std::optional<test::Outcome> r = test::runOnRamDisk(
+        path("disk"), "size=4m",
+        fillingScript(std::string(ANALOGIES_EXE) + " video --style oil -i - -o " + path("disk/" + output)));
+    if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
+    expectStoppedAndKept(*r, path("disk/" + output), path(output));
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryWriter, FullDiskVideo,
-                         ::testing::Values("out.mkv", "out.mp4", "out.avi",
-                                           "out.y4m", "out/%04d.png"),
-                         [](const auto &info) {
-                           return info.param.substr(4, 3) == "%04"
-                                      ? "sequence"
-                                      : info.param.substr(4);
+                         ::testing::Values("out.mkv", "out.mp4", "out.avi", "out.y4m", "out/%04d.png"),
+                         [](const auto& info) {
+                             return info.param.substr(4, 3) == "%04" ? "sequence" : info.param.substr(4);
                          });
 
 TEST_F(FullDisk, ALiveRecordingOnADiskFilledByAnotherProcessKeepsItsFrames) {
-  for (const std::string output : {"out.mkv", "out.mp4"}) {
-    fs::remove(path(output));
-    const std::optional<test::Outcome> r = test::runOnRamDisk(
-        path("disk"), "size=4m",
-        fillingScript(
-            std::string(ANALOGIES_EXE) +
-            " live --headless --lock-step --style oil -i - --record " +
-            path("disk/" + output)));
-    if (!r)
-      GTEST_SKIP() << "no mount namespace here (needs root): skipped";
-    EXPECT_NE(r->output.find(path("disk/" + output) + ": the disk is full"),
-              std::string::npos)
-        << r->output;
-    EXPECT_NE(r->exit_code, 0) << r->output;
-    std::smatch m;
-    ASSERT_TRUE(
-        std::regex_search(r->output, m, std::regex("keeps its (\\d+) frames")))
-        << r->output;
-    EXPECT_GE(std::stoi(m[1]), 1);
-    EXPECT_EQ(test::countFrames(path(output)), std::stoi(m[1])) << r->output;
-  }
+    for (const std::string output : {"out.mkv", "out.mp4"}) {
+        fs::remove(path(output));
+        const std::optional<test::Outcome> r = test::runOnRamDisk(
+            path("disk"), "size=4m",
+            fillingScript(std::string(ANALOGIES_EXE) + " live --headless --lock-step --style oil -i - --record " +
+                          path("disk/" + output)));
+        if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
+        EXPECT_NE(r->output.find(path("disk/" + output) + ": the disk is full"), std::string::npos) << r->output;
+        EXPECT_NE(r->exit_code, 0) << r->output;
+        std::smatch m;
+        ASSERT_TRUE(std::regex_search(r->output, m, std::regex("keeps its (\\d+) frames"))) << r->output;
+        EXPECT_GE(std::stoi(m[1]), 1);
+        EXPECT_EQ(test::countFrames(path(output)), std::stoi(m[1])) << r->output;
+    }
 }
 
 struct Limit {
-  std::string output;
-  int kib; // below what the whole clip takes in that format
+    std::string output;
+    int kib;  // below what the whole clip takes in that format
 };
-void PrintTo(const Limit &limit, std::ostream *os) {
-  *os << limit.output << " at " << limit.kib << " KiB";
-}
-class FileSizeLimit : public FullDisk,
-                      public ::testing::WithParamInterface<Limit> {};
+void PrintTo(const Limit& limit, std::ostream* os) { *os << limit.output << " at " << limit.kib << " KiB"; }
+class FileSizeLimit : public FullDisk, public ::testing::WithParamInterface<Limit> {};
 
 // Without SIGXFSZ ignored the process is killed at the limit and leaves only a
 // hidden partial.
 TEST_P(FileSizeLimit, IsTreatedAsAFullDisk) {
-  const std::string output = path(GetParam().output);
-  const test::Outcome r =
-      test::runShell("ulimit -f " + std::to_string(GetParam().kib) + "; exec " +
-                     std::string(ANALOGIES_EXE) + " video --style oil -i " +
-                     kClip + " --size 160x120 -o " + output);
-  EXPECT_EQ(r.exit_code, 1) << r.output;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(
-      r.output, m,
-      std::regex(": the file reached the size limit \\(ulimit -f.*; stopped "
-                 "after (\\d+) frames, which the output keeps")))
-      << r.output;
-  EXPECT_GE(std::stoi(m[1]), 1);
-  EXPECT_EQ(test::countFrames(output), std::stoi(m[1]));
-  EXPECT_TRUE(partialFiles().empty());
+    const std::string output = path(GetParam().output);
+    const test::Outcome r =
+        test::runShell("ulimit -f " + std::to_string(GetParam().kib) + "; exec " + std::string(ANALOGIES_EXE) +
+                       " video --style oil -i " + kClip + " --size 160x120 -o " + output);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.output, m,
+                                  std::regex(": the file reached the size limit \\(ulimit -f.*; stopped "
+                                             "after (\\d+) frames, which the output keeps")))
+        << r.output;
+    EXPECT_GE(std::stoi(m[1]), 1);
+    EXPECT_EQ(test::countFrames(output), std::stoi(m[1]));
+    EXPECT_TRUE(partialFiles().empty());
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryContainer, FileSizeLimit,
-                         ::testing::Values(Limit{"out.mkv", 400},
-                                           Limit{"out.mp4", 16},
-                                           Limit{"out.y4m", 400}),
-                         [](const auto &info) {
-                           return info.param.output.substr(4);
-                         });
+                         ::testing::Values(Limit{"out.mkv", 400}, Limit{"out.mp4", 16}, Limit{"out.y4m", 400}),
+                         [](const auto& info) { return info.param.output.substr(4); });
 
-} // namespace
-} // namespace analogies
+}  // namespace
+}  // namespace analogies
