@@ -118,6 +118,11 @@ int runVideo(const std::vector<std::string>& args) {
     requireTargetSize(parser, input, readSize(parser, "--size", reader.frameSize()));  // before its sides are made even
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
 
+    const bool keep_audio = !parser.has("--no-audio") && input != "-" && !isSequencePattern(input);
+    for (const std::string& line :
+         streamsLeftOut(input, reader.file(), parser.has("--no-audio") || (keep_audio && sinkKind(output) == SinkKind::Container)))
+        std::fprintf(stderr, "%s\n", line.c_str());
+
     const std::unique_ptr<StyleCache> style_cache = openStyleCache(parser);
     TemporalSynthesizer synthesizer(style.a, style.a_prime, params, style_cache.get());
     VideoWriter writer(output, size, reader.fps(), scaledTags(reader.tags(), reader.frameSize(), size), interrupted);
@@ -183,11 +188,12 @@ int runVideo(const std::vector<std::string>& args) {
         std::fprintf(stderr, "%s: stopped\n", broken_pipe.c_str());
         return kBrokenPipeExitCode;
     }
-    if (disk_full.empty() && !interrupted() && writer.framesWritten() < max_frames &&
-        reader.framesRead() < reader.claimedFrames())
-        std::fprintf(stderr, "%s: the stream ended after %d frames, where the container suggests %d (a damaged or "
+    // Only a count the container keeps: Matroska's estimate from its duration may be the audio's.
+    const int counted = reader.file().counted_frames;
+    if (disk_full.empty() && !interrupted() && writer.framesWritten() < max_frames && reader.framesRead() < counted)
+        std::fprintf(stderr, "%s: the stream ended after %d frames, where the container counts %d (a damaged or "
                              "cut file, or a wrong header): the output holds every frame that could be decoded\n",
-                     input.c_str(), reader.framesRead(), reader.claimedFrames());
+                     input.c_str(), reader.framesRead(), counted);
     if (!disk_full.empty()) {
         writer.close();
         if (modes_writer) modes_writer->close();
@@ -200,7 +206,7 @@ int runVideo(const std::vector<std::string>& args) {
     if (parser.has("--contact-sheet")) writeImage(parser.text("--contact-sheet"), sheet.image());
     if (modes_writer) modes_writer->close();
     // Not on a full disk (above): the copy with audio would need the room of the video again.
-    if (!parser.has("--no-audio") && input != "-" && !isSequencePattern(input)) writer.keepAudioOf(input);
+    if (keep_audio) writer.keepAudioOf(input);
     writer.close();
     for (const std::string& note : writer.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
     std::fprintf(stats_on_stdout ? stderr : stdout, "%s: %d frames %dx%d%s\n", output == "-" ? "stdout" : output.c_str(),

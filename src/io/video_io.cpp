@@ -48,11 +48,12 @@ VideoReader::VideoReader(const std::string& path, std::function<bool()> stop) : 
             y4m_ = std::make_unique<Y4mReader>(path == "-" ? STDIN_FILENO : y4m_fd_, path == "-" ? "stdin" : path,
                                                std::move(stop));
             fps_ = y4m_->header().fps();
-            tags_.sar_num = y4m_->header().sar_num;
-            tags_.sar_den = std::max(1, y4m_->header().sar_den);
-            tags_.rate_num = y4m_->header().fps_num;
-            tags_.rate_den = y4m_->header().fps_den;
-            tags_.siting = y4m_->header().siting;
+            VideoTags& tags = file_.tags;
+            tags.sar_num = y4m_->header().sar_num;
+            tags.sar_den = std::max(1, y4m_->header().sar_den);
+            tags.rate_num = y4m_->header().fps_num;
+            tags.rate_den = y4m_->header().fps_den;
+            tags.siting = y4m_->header().siting;
             if (!decode(first_)) throw fileError(path == "-" ? "stdin" : path, "holds no frame");
         } catch (...) {
             if (y4m_fd_ >= 0) close(y4m_fd_);
@@ -76,6 +77,9 @@ VideoReader::VideoReader(const std::string& path, std::function<bool()> stop) : 
         size_ = first_.size();
         return;
     }
+    file_ = probeVideoFile(path);
+    // OpenCV would give the cover as a video of one frame.
+    if (file_.cover_art_only) throw fileError(path, "not a video that can be decoded (audio with a cover picture)");
     try {
         capture_.open(path, cv::CAP_FFMPEG);
     } catch (const cv::Exception&) {
@@ -89,7 +93,6 @@ VideoReader::VideoReader(const std::string& path, std::function<bool()> stop) : 
     if (!decode(first_)) throw fileError(path, "holds no decodable frame");
     first_timestamp_ms_ = decodedTimestampMs();
     size_ = first_.size();
-    tags_ = probeVideoTags(path);
 }
 
 VideoReader::~VideoReader() {

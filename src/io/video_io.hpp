@@ -44,7 +44,9 @@ public:
     // of that (a variable-frame-rate file); 0 while the timing is regular.
     double irregularGapMs() const { return irregular_gap_ms_; }
     // The pixel shape and colour tags of a video file's stream (a y4m stream's pixel shape; none for sequences).
-    const VideoTags& tags() const { return tags_; }
+    const VideoTags& tags() const { return file_.tags; }
+    // What a video file holds beside the frames (its other streams); nothing for y4m and sequences.
+    const VideoFile& file() const { return file_; }
     // What was left out since the last call, a line each (a gap in a sequence's numbers, a file
     // that does not decode, a damaged stretch of a video), for the caller to say.
     std::vector<std::string> takeNotes();
@@ -66,7 +68,7 @@ private:
     double fps_ = 25.0;
     int frames_read_ = 0, claimed_frames_ = 0;
     double timestamp_ms_ = 0.0, irregular_gap_ms_ = 0.0;
-    VideoTags tags_;
+    VideoFile file_;
 };
 
 class VideoWriter {

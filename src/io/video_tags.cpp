@@ -10,17 +10,12 @@ extern "C" {
 
 namespace analogies {
 
-VideoTags probeVideoTags(const std::string& path) {
+namespace {
+
+VideoTags tagsOf(AVFormatContext& file, AVStream& stream) {
     VideoTags tags;
-    AVFormatContext* opened = nullptr;
-    if (avformat_open_input(&opened, path.c_str(), nullptr, nullptr) < 0) return tags;
-    const av::Input input(opened);
-    if (avformat_find_stream_info(opened, nullptr) < 0) return tags;
-    const int index = av_find_best_stream(opened, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-    if (index < 0) return tags;
-    const AVStream& stream = *opened->streams[index];
     const AVCodecParameters& par = *stream.codecpar;
-    const AVRational sar = av_guess_sample_aspect_ratio(opened, opened->streams[index], nullptr);
+    const AVRational sar = av_guess_sample_aspect_ratio(&file, &stream, nullptr);
     if (sar.num > 0 && sar.den > 0 && sar.num != sar.den) tags.sar_num = sar.num, tags.sar_den = sar.den;
     tags.primaries = par.color_primaries;
     tags.transfer = par.color_trc;
@@ -33,6 +28,70 @@ VideoTags probeVideoTags(const std::string& path) {
     const bool range_by_format = format && std::string(format->name).rfind("yuvj", 0) == 0;
     if (!range_by_format) tags.range = par.color_range;
     return tags;
+}
+
+AVMediaTypeCode typeOf(AVMediaType type) {
+    switch (type) {
+        case AVMEDIA_TYPE_VIDEO:
+            return AVMediaTypeCode::Video;
+        case AVMEDIA_TYPE_AUDIO:
+            return AVMediaTypeCode::Audio;
+        case AVMEDIA_TYPE_SUBTITLE:
+            return AVMediaTypeCode::Subtitle;
+        default:
+            return AVMediaTypeCode::Other;
+    }
+}
+
+std::string describe(unsigned index, const AVStream& stream) {
+    const AVCodecParameters& par = *stream.codecpar;
+    const char* type = av_get_media_type_string(par.codec_type);
+    std::string text = std::string(type ? type : "unknown") + " stream " + std::to_string(index) + " (" +
+                       (par.codec_id == AV_CODEC_ID_NONE ? "an unknown codec" : avcodec_get_name(par.codec_id));
+    if (par.codec_type == AVMEDIA_TYPE_VIDEO)
+        text += ", " + std::to_string(par.width) + "x" + std::to_string(par.height);
+    return text + ")";
+}
+
+}  // namespace
+
+VideoFile probeVideoFile(const std::string& path) {
+    VideoFile file;
+    AVFormatContext* opened = nullptr;
+    if (avformat_open_input(&opened, path.c_str(), nullptr, nullptr) < 0) return file;
+    const av::Input input(opened);
+    if (avformat_find_stream_info(opened, nullptr) < 0) return file;
+    int picture = -1;
+    bool cover_art = false;
+    for (unsigned i = 0; i < opened->nb_streams; ++i) {
+        AVStream& stream = *opened->streams[i];
+        const bool video = stream.codecpar->codec_type == AVMEDIA_TYPE_VIDEO;
+        const bool attached = video && (stream.disposition & AV_DISPOSITION_ATTACHED_PIC);
+        cover_art = cover_art || attached;
+        if (video && !attached && picture < 0) {
+            picture = static_cast<int>(i);
+            file.tags = tagsOf(*opened, stream);
+            file.counted_frames =
+                stream.nb_frames > 0 && stream.nb_frames < (1 << 30) ? static_cast<int>(stream.nb_frames) : 0;
+        } else if (!attached) {
+            file.others.push_back({typeOf(stream.codecpar->codec_type), describe(i, stream)});
+        }
+    }
+    file.cover_art_only = picture < 0 && cover_art;
+    return file;
+}
+
+std::vector<std::string> streamsLeftOut(const std::string& path, const VideoFile& file, bool audio_kept) {
+    std::vector<std::string> lines;
+    for (const VideoFile::Stream& stream : file.others) {
+        if (stream.type == AVMediaTypeCode::Audio && audio_kept) continue;
+        const char* why = stream.type == AVMediaTypeCode::Audio
+                              ? "this output holds no audio (.mkv, .mp4 or .avi keep it)"
+                          : stream.type == AVMediaTypeCode::Video ? "the frames come from the file's first video stream"
+                                                                  : "outputs hold video and audio only";
+        lines.push_back(path + ": " + stream.description + " is left out: " + why);
+    }
+    return lines;
 }
 
 VideoTags scaledTags(VideoTags tags, cv::Size from, cv::Size to) {

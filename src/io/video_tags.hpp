@@ -5,10 +5,14 @@
 #pragma once
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "io/y4m.hpp"
 
 namespace analogies {
+
+// FFmpeg's AVMediaType, without its headers.
+enum class AVMediaTypeCode { Video, Audio, Subtitle, Other };
 
 struct VideoTags {
     // Sample (pixel) aspect ratio; 0/1 where none is given, which players show as
@@ -27,9 +31,26 @@ struct VideoTags {
     Y4mSiting siting = Y4mSiting::Jpeg;
 };
 
-// The tags of the first video stream of a file FFmpeg reads; none where it
-// cannot be read.
-VideoTags probeVideoTags(const std::string& path);
+// What a video file holds beside the frames it is read for.
+struct VideoFile {
+    VideoTags tags;  // of the stream the frames come from: the first video stream, which OpenCV decodes
+    // That stream's frames as the container counts them (MP4, AVI); 0 where it only estimates
+    // them from the duration (Matroska, whose duration may be the audio's).
+    int counted_frames = 0;
+    bool cover_art_only = false;  // no video but a picture attached to audio (an mp3's cover)
+    struct Stream {
+        AVMediaTypeCode type;     // audio, subtitle, data, attachment, or a further video stream
+        std::string description;  // "audio stream 1 (aac)"
+    };
+    std::vector<Stream> others;
+};
+
+// What FFmpeg finds in `path`; empty where it cannot read it.
+VideoFile probeVideoFile(const std::string& path);
+
+// A line for each stream of `file` that an output leaves out; `audio_kept`: the output takes the
+// audio, or it was left out on purpose (--no-audio), so that leaving it out is no news.
+std::vector<std::string> streamsLeftOut(const std::string& path, const VideoFile& file, bool audio_kept);
 
 // The pixel shape of frames scaled from `from` to `to`: the picture keeps its
 // shape on screen.

@@ -144,6 +144,52 @@ TEST_F(VideoAudio, AudioThatCannotBeDecodedIsNamedAndTheVideoWrittenWithoutIt) {
     EXPECT_TRUE(test::streamsOf(test::probeStreams(path("out.mp4")), "audio").empty());
 }
 
+// What an output leaves out of its input is said, a line a stream; --no-audio says it for audio.
+TEST_F(VideoAudio, StreamsAnOutputLeavesOutAreSaid) {
+    std::ofstream(path("subs.srt")) << "1\n00:00:00,000 --> 00:00:00,400\nhello\n";
+    make("in.mkv", "-f lavfi -i testsrc=size=64x48:rate=10:duration=0.5 -f lavfi -i sine=duration=0.5 -i " + path("subs.srt"),
+         "-map 0 -map 1 -map 2 -c:v ffv1 -c:a aac -c:s srt");
+    for (const std::string out : {"out.y4m", "out/%03d.png"}) {
+        fs::create_directories(path("out"));
+        const test::Outcome r = test::runCli("video --style oil --independent -i " + path("in.mkv") + " -o " + path(out));
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_NE(r.output.find(path("in.mkv") + ": audio stream 1 (aac) is left out: this output holds no audio"),
+                  std::string::npos)
+            << r.output;
+    }
+    const test::Outcome mkv = test::runCli("video --style oil --independent -i " + path("in.mkv") + " -o " + path("out.mkv"));
+    ASSERT_EQ(mkv.exit_code, 0) << mkv.output;
+    EXPECT_NE(mkv.output.find(path("in.mkv") + ": subtitle stream 2 (subrip) is left out: outputs hold video and audio only"),
+              std::string::npos)
+        << mkv.output;
+    EXPECT_EQ(mkv.output.find("audio stream 1"), std::string::npos) << mkv.output;
+    const test::Outcome silent =
+        test::runCli("video --style oil --independent --no-audio -i " + path("in.mkv") + " -o " + path("silent.y4m"));
+    ASSERT_EQ(silent.exit_code, 0) << silent.output;
+    EXPECT_EQ(silent.output.find("audio stream 1"), std::string::npos) << silent.output;
+}
+
+// A file FFmpeg made whole, with audio a little longer than the picture: Matroska's frame count
+// is an estimate from the duration, and no sign of damage.
+TEST_F(VideoAudio, AWholeMkvWithLongerAudioIsNotCalledDamaged) {
+    make("long.mkv", "-f lavfi -i testsrc=size=64x48:rate=25:duration=1 -f lavfi -i sine=duration=1.06",
+         "-c:v ffv1 -c:a aac");
+    const test::Outcome r = test::runCli("video --style oil --independent -i " + path("long.mkv") + " -o " + path("out.mkv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("25 frames"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("damaged"), std::string::npos) << r.output;
+}
+
+// Audio with a cover picture is no video, as audio alone is not.
+TEST_F(VideoAudio, AudioWithACoverPictureIsNoVideo) {
+    make("cover.mp3", "-f lavfi -i sine=duration=0.5 -f lavfi -i testsrc=size=64x64:duration=0.1",
+         "-map 0 -map 1 -frames:v 1 -c:a libmp3lame -c:v mjpeg -disposition:v attached_pic -shortest");
+    const test::Outcome r = test::runCli("video --style oil -i " + path("cover.mp3") + " -o " + path("out.mkv"));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find(path("cover.mp3") + ": not a video that can be decoded"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(path("out.mkv")));
+}
+
 // Opus and ALAC are encoded again as AAC for AVI, whose encoder starts before time 0: the frames
 // still come one slot apart, none shown twice.
 TEST_F(VideoAudio, AnAviWithAudioEncodedAgainKeepsItsFramesEvenlySpaced) {
