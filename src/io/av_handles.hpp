@@ -47,6 +47,10 @@ using Frame = std::unique_ptr<AVFrame, FrameFreer>;
 using Resampler = std::unique_ptr<SwrContext, ResamplerFreer>;
 using Fifo = std::unique_ptr<AVAudioFifo, FifoFreer>;
 
+// FFmpeg's own log lines ("moov atom not found") would follow our one-line errors and say
+// nothing they do not. Process-wide, as OpenCV's FFmpeg backend sets it too.
+inline void quietLogs() { av_log_set_level(AV_LOG_PANIC); }
+
 inline std::string errorText(int code) {
     char text[AV_ERROR_MAX_STRING_SIZE] = {};
     av_strerror(code, text, sizeof text);

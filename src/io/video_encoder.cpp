@@ -149,9 +149,7 @@ bool VideoEncoder::knownContainer(const std::string& path) {
 VideoEncoder::VideoEncoder(const std::string& file, const std::string& name, cv::Size size, double fps,
                            const VideoTags& tags)
     : state_(std::make_unique<State>()) {
-    // x264's and the muxers' own lines would follow ours and say nothing the
-    // errors do not.
-    av_log_set_level(AV_LOG_PANIC);
+    av::quietLogs();  // x264 prints its settings
     State& s = *state_;
     s.name = name;
     s.size = size;

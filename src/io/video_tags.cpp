@@ -57,6 +57,7 @@ std::string describe(unsigned index, const AVStream& stream) {
 
 VideoFile probeVideoFile(const std::string& path) {
     VideoFile file;
+    av::quietLogs();
     AVFormatContext* opened = nullptr;
     if (avformat_open_input(&opened, path.c_str(), nullptr, nullptr) < 0) return file;
     const av::Input input(opened);

@@ -144,7 +144,7 @@ TEST_F(BadInput, ADecodeErrorMidStreamKeepsTheFramesBeforeItAndSaysSo) {
                                          " --size 64x48");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     std::smatch m;
-    const std::regex ended(path("damaged.mp4") + ": the stream ended after (\\d+) frames, where the container suggests 36");
+    const std::regex ended(path("damaged.mp4") + ": the stream ended after (\\d+) frames, where the container counts 36");
     ASSERT_TRUE(std::regex_search(r.output, m, ended)) << r.output;
     const size_t kept = std::stoul(m[1]);
     EXPECT_GT(kept, 0u);
