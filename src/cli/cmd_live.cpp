@@ -204,11 +204,6 @@ int runLive(const std::vector<std::string>& args) {
                 OutputKind::Image)
         .check();
 
-    if (style.settings.labels) {
-        cv::Mat first;
-        if (!spec.file.empty() && spec.file != "-") VideoReader(spec.file).read(first);  // stdin is read once
-        noteUnlabelledInput(spec.file.empty() ? "camera " + spec.camera : spec.file, *style.settings.labels, first);
-    }
     ProgressReport report(parser);
     const std::unique_ptr<StyleCache> style_cache = openStyleCache(parser);
     options.style_store = style_cache.get();

@@ -75,10 +75,8 @@ cv::Mat styleSheet(const std::vector<StyleFolder>& styles, const std::vector<cv:
         TemporalParams params;
         applyStyleSettings(style.settings, params);
         TemporalSynthesizer synthesizer(readImage(style.aPath()), readImage(style.aPrimePath()), params);
-        std::optional<LabelClasses> classes;
-        if (style.settings.labels) classes = fitLabelClasses(frames.front(), *style.settings.labels);
         std::vector<cv::Mat> outputs;
-        for (const cv::Mat& frame : frames) outputs.push_back(synthesizer.process(classes ? labelMap(frame, *classes) : frame).output);
+        for (const cv::Mat& frame : frames) outputs.push_back(synthesizer.process(frame).output);
         sheet.addColumn(style.name, pick(outputs));
         progress.update(static_cast<int>(i + 1), style.name);
     }

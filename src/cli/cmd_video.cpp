@@ -133,7 +133,7 @@ int runVideo(const std::vector<std::string>& args) {
     ProgressLine progress("video", max_frames == INT_MAX ? -1 : max_frames, &report);
     cv::Mat frame;
     FrameStats last;
-    bool size_change_noted = false, irregular_rate_noted = false;
+    bool size_change_noted = false, irregular_rate_noted = false, labels_made_noted = false;
     std::string disk_full, broken_pipe;
     while (writer.framesWritten() < max_frames && !interrupted() && reader.read(frame)) {
         for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "\n%s\n", note.c_str());
@@ -150,7 +150,6 @@ int runVideo(const std::vector<std::string>& args) {
                          reader.fps());
             irregular_rate_noted = true;
         }
-        if (writer.framesWritten() == 0 && style.settings.labels) noteUnlabelledInput(input, *style.settings.labels, frame);
         FrameResult result;
         try {
             result = synthesizer.process(fitFrame(frame, size));
@@ -171,6 +170,12 @@ int runVideo(const std::vector<std::string>& args) {
         } catch (const StreamStopped& e) {
             std::fprintf(stderr, "\n%s\n", e.what());
             break;  // interrupted(): the run ends as any interrupted run does
+        }
+        if (result.stats.labels_made && !labels_made_noted) {
+            std::fprintf(stderr, "\n%s: no label map: each shot is made into one of %d classes, fitted on its first "
+                                 "frame (analogies labels makes one to look at)\n",
+                         input.c_str(), params.label_classes);
+            labels_made_noted = true;
         }
         sheet.offer(result.stats.frame, fitFrame(frame, size), result.output);
         if (csv.empty()) csv = csvHeader(static_cast<int>(result.stats.levels.size()));

@@ -89,13 +89,6 @@ StylePair loadStyle(const ArgParser& parser) {
     return pair;
 }
 
-void noteUnlabelledInput(const std::string& input, int classes, const cv::Mat& first_frame) {
-    if (!first_frame.empty() && offLabelShare(first_frame, LabelClasses::readingGreys(classes)) < 0.05) return;
-    std::fprintf(stderr, "%s: the style paints label maps of %d classes and this is not one; make one with "
-                         "analogies labels -i CLIP -o labels.mkv --classes %d\n",
-                 input.c_str(), classes, classes);
-}
-
 void noteOlderSequenceFrames(const std::string& output, int frames_written) {
     if (sinkKind(output) != SinkKind::ImageSequence) return;
     std::vector<SequenceFrame> older;

@@ -39,10 +39,6 @@ std::string styleCacheFolder(const ArgParser& parser);
 // The cache in that folder, or null. Its notes go to stderr.
 std::unique_ptr<StyleCache> openStyleCache(const ArgParser& parser);
 
-// A texture-by-numbers style (style.ini: labels = K) paints label maps; footage given to it
-// makes noise. Says so once on stderr where `first_frame` is no label map of K classes (or, with
-// no frame, a camera: always).
-void noteUnlabelledInput(const std::string& input, int classes, const cv::Mat& first_frame);
 
 // An image sequence written over an older, longer one leaves the older frames after the new
 // ones: says so on stderr (they are not removed: they are the user's).

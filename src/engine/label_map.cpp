@@ -71,4 +71,16 @@ cv::Mat labelMap(const cv::Mat& image, const LabelClasses& classes) {
     return bgr;
 }
 
+cv::Mat LabelInput::labelled(const cv::Mat& frame) {
+    // A label map drawn with these classes' greys has next to no other pixel (a lossy copy a few).
+    constexpr double kLabelMapOffShare = 0.05;
+    if (!decided_) {
+        fitted_.reset();
+        if (offLabelShare(frame, LabelClasses::readingGreys(classes_)) >= kLabelMapOffShare)
+            fitted_ = fitLabelClasses(frame, classes_);
+        decided_ = true;
+    }
+    return fitted_ ? labelMap(frame, *fitted_) : frame;
+}
+
 }  // namespace analogies

@@ -5,6 +5,7 @@
 // one grey level, evenly spaced from black to white.
 #pragma once
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 namespace analogies {
@@ -30,5 +31,23 @@ double offLabelShare(const cv::Mat& image, const LabelClasses& classes);
 // The label map of an image (BGR 8-bit): smoothed so that regions are blobs, not noise, then
 // each pixel drawn as its class's grey. BGR 8-bit out, like every image the engine takes.
 cv::Mat labelMap(const cv::Mat& image, const LabelClasses& classes);
+
+// What a texture-by-numbers style is shown: a label map passes as it is; other footage (a
+// camera, a clip) is made into one, with classes fitted on a shot's first frame and kept for the
+// shot, so that a region keeps its class from frame to frame.
+class LabelInput {
+public:
+    explicit LabelInput(int classes) : classes_(classes) {}
+    // frame: BGR 8-bit; returns the label map the style is to read.
+    cv::Mat labelled(const cv::Mat& frame);
+    void newShot() { decided_ = false; }
+    int classes() const { return classes_; }
+    bool made() const { return fitted_.has_value(); }  // this shot's frames are made into label maps
+
+private:
+    int classes_;
+    bool decided_ = false;
+    std::optional<LabelClasses> fitted_;
+};
 
 }  // namespace analogies

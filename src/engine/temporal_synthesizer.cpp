@@ -43,7 +43,9 @@ double FrameStats::modeShare(PixelMode mode) const {
 
 TemporalSynthesizer::TemporalSynthesizer(cv::Mat a, cv::Mat a_prime, const TemporalParams& params,
                                          StyleModelStore* store)
-    : a_(std::move(a)), a_prime_(std::move(a_prime)), params_(params), store_(store) {}
+    : a_(std::move(a)), a_prime_(std::move(a_prime)), params_(params), store_(store) {
+    if (params.label_classes > 0) labels_.emplace(params.label_classes);
+}
 
 TemporalSynthesizer::~TemporalSynthesizer() = default;
 
@@ -51,11 +53,17 @@ void TemporalSynthesizer::reset() {
     has_previous_ = false;
     to_model_.reset();
     shot_mean_.reset();
+    if (labels_) labels_->newShot();
 }
 
 void TemporalSynthesizer::setParams(const TemporalParams& params) {
     if (!samePreparation(params.analogy, params_.analogy)) reset();
     if (params.temporal != params_.temporal) has_previous_ = false;
+    if (params.label_classes != params_.label_classes) {
+        labels_.reset();
+        if (params.label_classes > 0) labels_.emplace(params.label_classes);
+        has_previous_ = false;
+    }
     params_ = params;
 }
 
@@ -72,15 +80,17 @@ std::unique_ptr<StyleModel> TemporalSynthesizer::findModel(cv::Size frame_size, 
     return model_ ? nullptr : std::make_unique<StyleModel>(a_, a_prime_, frame_size, params_.analogy);
 }
 
-FrameResult TemporalSynthesizer::process(const cv::Mat& frame) {
-    CV_Assert(frame.type() == CV_8UC3);
+FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
+    CV_Assert(input.type() == CV_8UC3);
     const auto start = Clock::now();
     FrameResult result;
     FrameStats& stats = result.stats;
     stats.frame = frame_++;
 
-    if (frame.size() != shot_size_) reset();
-    shot_size_ = frame.size();
+    if (input.size() != shot_size_) reset();
+    shot_size_ = input.size();
+    const cv::Mat frame = labels_ ? labels_->labelled(input) : input;
+    stats.labels_made = labels_ && labels_->made();
     std::unique_ptr<StyleModel> building = findModel(frame.size(), stats);
     const StyleModel& model = building ? *building : *model_;
     const int levels = model.levels();

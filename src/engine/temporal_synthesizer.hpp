@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "engine/label_map.hpp"
 #include "engine/level_synthesis.hpp"
 #include "engine/params.hpp"
 #include "engine/style_model.hpp"
@@ -22,6 +23,9 @@ struct TemporalParams {
     float motion_smoothness = 0.16f; // see estimateMotion; 0 is the paper's plain MAD
     MotionSearch motion_search = MotionSearch::CoarseToFine;  // Full: the paper's window at every level
     bool temporal = true;            // false: every frame alone (the --independent baseline)
+    // Texture by numbers: A is a label map of this many classes, and B is made into one where it
+    // is not (label_map.hpp's LabelInput); 0: B as it is.
+    int label_classes = 0;
 };
 
 struct FrameStats {
@@ -29,6 +33,7 @@ struct FrameStats {
     bool first = false;        // synthesised as a first frame (start, reset or new size)
     double build_ms = 0.0;     // preparing the example pair (or loading it), on a shot's first frame
     bool model_loaded = false; // the style model came from the store, not built
+    bool labels_made = false;  // B was no label map and was made into one (texture by numbers)
     double motion_ms = 0.0;
     double synthesis_ms = 0.0;
     double total_ms = 0.0;
@@ -87,6 +92,7 @@ private:
     cv::Size shot_size_;
     std::optional<LumaMap> to_model_;  // this shot's luminance onto A's statistics (its first frame's fit)
     std::optional<double> shot_mean_;  // this shot's first frame's mean luminance, for localTone
+    std::optional<LabelInput> labels_;  // texture by numbers: B as the label map A is
 
     // Buffers kept from frame to frame, as a shot keeps its size: B's pyramid, and the levels of
     // this frame and the previous one, swapped after each frame.

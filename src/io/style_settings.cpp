@@ -162,6 +162,7 @@ void applyStyleSettings(const StyleSettings& s, TemporalParams& params) {
     c.tau = s.tau.value_or(c.tau);
     c.slack_px = s.coh_slack.value_or(c.slack_px);
     c.n = s.motion_n.value_or(c.n);
+    params.label_classes = s.labels.value_or(params.label_classes);
 }
 
 StyleSettings settingsFrom(const TemporalParams& params, const std::string& description) {
@@ -180,6 +181,7 @@ StyleSettings settingsFrom(const TemporalParams& params, const std::string& desc
     s.tau = params.coherence.tau;
     s.coh_slack = params.coherence.slack_px;
     s.motion_n = params.coherence.n;
+    if (params.label_classes > 0) s.labels = params.label_classes;
     return s;
 }
 

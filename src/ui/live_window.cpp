@@ -222,7 +222,7 @@ struct LiveWindow::Impl {
         std::fflush(stdout);
         const StyleSettings& settings = card.folder.settings;
         state.message = "style " + card.folder.name + (settings.description.empty() ? "" : ": " + settings.description);
-        if (settings.labels) state.message += " (it paints label maps: show it a label video, analogies labels)";
+        if (settings.labels) state.message += " (texture by numbers: the input is made into label maps)";
     }
 
     void saveSettingsToStyle() {

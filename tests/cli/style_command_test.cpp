@@ -168,18 +168,24 @@ TEST_F(StyleCommand, AMalformedSettingsFileIsNamedWithItsLine) {
     EXPECT_NE(missing.output.find("painting.png: a file, not a style folder"), std::string::npos) << missing.output;
 }
 
-// A texture-by-numbers style given a photo says so once; given a label clip it does not.
-TEST_F(StyleCommand, TextureByNumbersSaysWhenTheInputIsNoLabelMap) {
-    const std::string source = ANALOGIES_SOURCE_DIR;
-    const Outcome photo = runCli("video --style texture-by-numbers -i " + source + "/recordings/demo.mp4 --frames 2"
-                                 " --size 80x60 -o " + path("photo.mkv"));
-    EXPECT_EQ(photo.exit_code, 0) << photo.output;
-    EXPECT_NE(photo.output.find("the style paints label maps of 4 classes and this is not one"), std::string::npos)
-        << photo.output;
-    const Outcome labels = runCli("video --style texture-by-numbers -i " + source + "/tests/data/labels_vtest.mkv"
-                                  " --frames 2 --size 80x60 -o " + path("labels.mkv"));
-    EXPECT_EQ(labels.exit_code, 0) << labels.output;
-    EXPECT_EQ(labels.output.find("label maps"), std::string::npos) << labels.output;
+// A texture-by-numbers style given ordinary footage makes it into label maps itself, as
+// `analogies labels` does (classes fitted on the first frame, then kept), and says so once; a
+// label clip it reads as it is.
+TEST_F(StyleCommand, TextureByNumbersMakesOrdinaryFootageIntoLabelMaps) {
+    const std::string clip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
+    const Outcome direct = runCli("video --style texture-by-numbers -i " + clip + " --frames 3 --size 80x60 -o " +
+                                  path("direct.mkv"));
+    ASSERT_EQ(direct.exit_code, 0) << direct.output;
+    EXPECT_NE(direct.output.find(clip + ": no label map: each shot is made into one of 4 classes"), std::string::npos)
+        << direct.output;
+    ASSERT_EQ(runCli("labels -i " + clip + " --classes 4 --frames 3 --size 80x60 -o " + path("labels.mkv")).exit_code, 0);
+    const Outcome labels = runCli("video --style texture-by-numbers -i " + path("labels.mkv") + " -o " + path("via.mkv"));
+    ASSERT_EQ(labels.exit_code, 0) << labels.output;
+    EXPECT_EQ(labels.output.find("label map"), std::string::npos) << labels.output;
+    const std::vector<cv::Mat> made = test::decodeVideo(path("direct.mkv")), via = test::decodeVideo(path("via.mkv"));
+    ASSERT_EQ(made.size(), 3u);
+    ASSERT_EQ(via.size(), 3u);
+    for (size_t i = 0; i < made.size(); ++i) EXPECT_EQ(cv::norm(made[i], via[i], cv::NORM_INF), 0.0) << "frame " << i;
 }
 
 // eval style's exit code says whether every bar held: the bundled default holds them on a static

@@ -46,5 +46,27 @@ TEST(LabelMap, DrawsOnlyTheClassGreys) {
     EXPECT_EQ(classes.classOfGrey(120), 1);
 }
 
+// Footage is made into label maps with the classes of its shot's first frame; a label map passes.
+TEST(LabelInput, FitsOnAShotsFirstFrameKeepsThoseClassesAndPassesALabelMap) {
+    const cv::Mat ramp = horizontalRamp({400, 40});
+    cv::Mat darker;
+    ramp.convertTo(darker, -1, 0.5);
+    LabelInput input(4);
+    const cv::Mat first = input.labelled(ramp);
+    EXPECT_TRUE(input.made());
+    EXPECT_EQ(cv::norm(first, labelMap(ramp, fitLabelClasses(ramp, 4)), cv::NORM_INF), 0.0);
+    // The darker frame keeps the first frame's classes: its right half is not the top class.
+    const cv::Mat kept = input.labelled(darker);
+    EXPECT_EQ(cv::norm(kept, labelMap(darker, fitLabelClasses(ramp, 4)), cv::NORM_INF), 0.0);
+    EXPECT_LT(kept.at<cv::Vec3b>(20, 390)[0], 255);
+    // A new shot fits again.
+    input.newShot();
+    EXPECT_EQ(cv::norm(input.labelled(darker), labelMap(darker, fitLabelClasses(darker, 4)), cv::NORM_INF), 0.0);
+    // A label map is read as it is.
+    LabelInput reading(4);
+    EXPECT_EQ(cv::norm(reading.labelled(first), first, cv::NORM_INF), 0.0);
+    EXPECT_FALSE(reading.made());
+}
+
 }  // namespace
 }  // namespace analogies
