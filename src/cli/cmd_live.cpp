@@ -211,7 +211,13 @@ int runLive(const std::vector<std::string>& args) {
     installInterruptHandler();
     // The camera first: a device that refuses leaves no recording behind.
     if (!virtual_camera.empty()) pipeline.startVirtualCamera(virtual_camera);
-    if (!record_path.empty()) pipeline.startRecording(record_path);
+    if (!record_path.empty()) {
+        // A recording holds the frames as they were synthesised, live: no audio to keep in step.
+        if (!spec.file.empty() && spec.file != "-" && !isSequencePattern(spec.file))
+            for (const std::string& line : streamsLeftOut(spec.file, probeVideoFile(spec.file), false))
+                std::fprintf(stderr, "%s\n", line.c_str());
+        pipeline.startRecording(record_path);
+    }
     if (headless) {
         pipeline.start();
         return runHeadless(pipeline, max_seconds, report);

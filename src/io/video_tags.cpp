@@ -87,7 +87,7 @@ std::vector<std::string> streamsLeftOut(const std::string& path, const VideoFile
     for (const VideoFile::Stream& stream : file.others) {
         if (stream.type == AVMediaTypeCode::Audio && audio_kept) continue;
         const char* why = stream.type == AVMediaTypeCode::Audio
-                              ? "this output holds no audio (.mkv, .mp4 or .avi keep it)"
+                              ? "this output holds no audio (analogies video to .mkv, .mp4 or .avi keeps it)"
                           : stream.type == AVMediaTypeCode::Video ? "the frames come from the file's first video stream"
                                                                   : "outputs hold video and audio only";
         lines.push_back(path + ": " + stream.description + " is left out: " + why);

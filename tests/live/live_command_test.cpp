@@ -140,5 +140,18 @@ TEST_F(LiveCommand, AY4mCutMidFrameIsSaid) {
     EXPECT_NE(pipe.output.find("stdin" + cut), std::string::npos) << pipe.output;
 }
 
+// A live recording keeps no audio, and says so.
+TEST_F(LiveCommand, ARecordingSaysTheAudioItLeavesOut) {
+    ASSERT_EQ(test::runShell("ffmpeg -v error -f lavfi -i testsrc=size=64x48:rate=10:duration=0.5 -f lavfi -i "
+                             "sine=duration=0.5 -c:v ffv1 -c:a aac " + path("in.mkv")).exit_code, 0);
+    const test::Outcome r = test::runCli("live --headless --lock-step --no-loop --size 64x48 -i " + path("in.mkv") +
+                                         " --record " + path("rec.mkv"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find(path("in.mkv") + ": audio stream 1 (aac) is left out: this output holds no audio"),
+              std::string::npos)
+        << r.output;
+    EXPECT_EQ(static_cast<int>(test::decodeVideo(path("rec.mkv")).size()), 5);
+}
+
 }  // namespace
 }  // namespace analogies
