@@ -202,8 +202,9 @@ int runVideo(const std::vector<std::string>& args) {
     if (!disk_full.empty()) {
         writer.close();
         if (modes_writer) modes_writer->close();
-        throw IoError(disk_full + "; stopped after " + std::to_string(writer.framesWritten()) +
-                      " frames, which the output keeps");
+        throw IoError(disk_full + (writer.framesWritten() == 0 ? std::string("; nothing was written")
+                                                               : "; stopped after " + std::to_string(writer.framesWritten()) +
+                                                                     " frames, which the output keeps"));
     }
     // The side outputs first: where one fails, nothing is left under OUTPUT's name either.
     if (stats_on_stdout) std::fputs(csv.c_str(), stdout);

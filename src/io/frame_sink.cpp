@@ -184,6 +184,11 @@ public:
         if (partial_.empty()) return frames;
         const int closed = close(fd_);
         fd_ = -1;
+        if (frames == 0) {  // the disk took no whole frame: a header alone plays nowhere
+            std::error_code ec;
+            fs::remove(partial_, ec);
+            return 0;
+        }
         if (closed != 0) {
             const std::string reason = std::strerror(errno);
             std::error_code ec;

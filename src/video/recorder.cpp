@@ -65,7 +65,9 @@ void Recorder::fail(const std::string& why) {
     std::string failure = why;
     try {
         writer_.close();
-        failure += "; the recording was stopped and keeps its " + std::to_string(writer_.framesWritten()) + " frames";
+        failure += writer_.framesWritten() == 0
+                       ? std::string("; the recording was stopped before its first frame: nothing was written")
+                       : "; the recording was stopped and keeps its " + std::to_string(writer_.framesWritten()) + " frames";
     } catch (const IoError& e) {
         failure = e.what();
     }

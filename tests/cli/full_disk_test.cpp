@@ -90,6 +90,25 @@ INSTANTIATE_TEST_SUITE_P(EveryWriter, FullDiskVideo,
                              return info.param.substr(4, 3) == "%04" ? "sequence" : info.param.substr(4);
                          });
 
+// A disk that takes not one whole frame leaves no file: a y4m header alone, or an empty
+// sequence, is nothing to play.
+TEST_F(FullDisk, ADiskThatTakesNoWholeFrameLeavesNoFile) {
+    for (const std::string output : {"out.y4m", "out/%04d.png"}) {
+        const std::optional<test::Outcome> r = test::runOnRamDisk(
+            path("disk"), "size=1m",
+            "mkdir -p " + path("disk/out") + "; dd if=/dev/zero of=" + path("disk/fill") + " bs=64k 2>/dev/null; " +
+                ANALOGIES_EXE + " video --style oil -i " + kClip + " --size 160x120 --frames 4 -o " +
+                path("disk/" + output) + "; code=$?; ls -A " + path("disk") + " " + path("disk/out") + "; exit $code");
+        if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
+        EXPECT_EQ(r->exit_code, 1) << r->output;
+        EXPECT_NE(r->output.find(": the disk is full"), std::string::npos) << r->output;
+        EXPECT_NE(r->output.find("; nothing was written"), std::string::npos) << r->output;
+        EXPECT_EQ(r->output.find("out.y4m\n"), std::string::npos) << r->output;
+        EXPECT_EQ(r->output.find("0001.png"), std::string::npos) << r->output;
+        EXPECT_EQ(r->output.find(".partial"), std::string::npos) << r->output;
+    }
+}
+
 TEST_F(FullDisk, ALiveRecordingOnADiskFilledByAnotherProcessKeepsItsFrames) {
     for (const std::string output : {"out.mkv", "out.mp4"}) {
         fs::remove(path(output));
