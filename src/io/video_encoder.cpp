@@ -59,14 +59,17 @@ struct VideoEncoder::State {
     long frames = 0, packets = 0;
     long most_held = 0;  // frames the encoder held back at most (x264's lookahead)
     int64_t largest_packet_bytes = 0;
-    int64_t muxed_bytes = 0;  // the header and the packets given to the muxer
+    int64_t packet_bytes = 0;  // the packets given to the muxer
+    int64_t muxed_bytes = 0;   // and the header
 
     // What finishing would still write, by what this file has shown: the held
     // frames, the I/O buffer and the index. Under a size limit this, not the disk
     // reserve, is the room kept.
+    // The held frames are taken at half again the mean packet, the next at the largest.
     std::uintmax_t finishingBytes() const {
+        const int64_t mean_packet_bytes = packets > 0 ? packet_bytes / packets : 0;
         return kIoBufferBytes + kIndexBytesPerFrame * static_cast<std::uintmax_t>(frames) +
-               static_cast<std::uintmax_t>((most_held + 1) * largest_packet_bytes);
+               static_cast<std::uintmax_t>(most_held * mean_packet_bytes * 3 / 2 + largest_packet_bytes);
     }
 
     ~State() {
@@ -129,6 +132,7 @@ struct VideoEncoder::State {
             av::check(ret, "encoding");
             ++packets;
             largest_packet_bytes = std::max<int64_t>(largest_packet_bytes, packet->size);
+            packet_bytes += packet->size;
             muxed_bytes += packet->size;
             av_packet_rescale_ts(packet.get(), codec->time_base, container->streams[0]->time_base);
             packet->stream_index = 0;
