@@ -22,7 +22,7 @@ int runLabels(const std::vector<std::string>& args) {
                      "a texture-by-numbers style (one made with analogies style make --labels K). INPUT and\n"
                      "OUTPUT: videos, or two images.");
     parser.file("-i", "INPUT", "the video or image; - reads y4m from stdin", Dash::Stdio)
-        .file("-o", "OUTPUT", "the label video or image; - writes y4m to stdout", Dash::Stdio)
+        .file("-o", "OUTPUT", "the label video (lossless: .mkv, .avi or a .png sequence) or image", Dash::Refused)
         .option("--classes", "K", "label classes, 2-16 (default 4; match the style's)")
         .option("--size", "WxH", "scale frames to this size first (default: the input's)")
         .option("--frames", "N", "stop after N frames (default: all)");
@@ -52,17 +52,25 @@ int runLabels(const std::vector<std::string>& args) {
     VideoWriter writer(output, size, reader.fps(), scaledTags(reader.tags(), reader.frameSize(), size), interrupted);
     ProgressReport report(parser);
     ProgressLine progress("labels", max_frames == INT_MAX ? -1 : max_frames, &report);
+    for (const std::string& line : streamsLeftOut(input, reader.file(), "a label video holds no audio")) std::fprintf(stderr, "%s\n", line.c_str());
     LabelClasses fitted;
     cv::Mat frame;
+    std::string disk_full;
     while (writer.framesWritten() < max_frames && !interrupted() && reader.read(frame)) {
         for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "\n%s\n", note.c_str());
         const cv::Mat fitted_frame = fitFrame(frame, size);
         if (writer.framesWritten() == 0) fitted = fitLabelClasses(fitted_frame, classes);
-        writer.write(labelMap(fitted_frame, fitted));
+        try {
+            writer.write(labelMap(fitted_frame, fitted));
+        } catch (const DiskFullError& e) {
+            disk_full = e.what();
+            break;
+        }
         progress.update(writer.framesWritten(), "");
     }
     progress.finish(writer.framesWritten(), "");
     for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
+    if (!disk_full.empty()) stopOnFullOutput(writer, disk_full);
     writer.close();
     std::printf("%s: %d label frames %dx%d, %d classes%s\n", output.c_str(), writer.framesWritten(), size.width,
                 size.height, classes, interrupted() ? " (interrupted: every finished frame kept)" : "");

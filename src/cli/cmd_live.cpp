@@ -214,7 +214,7 @@ int runLive(const std::vector<std::string>& args) {
     if (!record_path.empty()) {
         // A recording holds the frames as they were synthesised, live: no audio to keep in step.
         if (!spec.file.empty() && spec.file != "-" && !isSequencePattern(spec.file))
-            for (const std::string& line : streamsLeftOut(spec.file, probeVideoFile(spec.file), false))
+            for (const std::string& line : streamsLeftOut(spec.file, probeVideoFile(spec.file), "a live recording holds no audio"))
                 std::fprintf(stderr, "%s\n", line.c_str());
         pipeline.startRecording(record_path);
     }

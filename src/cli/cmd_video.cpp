@@ -1,4 +1,5 @@
 // analogies video: a whole clip through the temporal synthesizer, frame by frame.
+#include <algorithm>
 #include <climits>
 #include <cstdio>
 #include <optional>
@@ -86,8 +87,8 @@ int runVideo(const std::vector<std::string>& args) {
         .option("--frames", "N", "stop after N frames (default: all)")
         .file("--stats", "stats.csv", "per-frame statistics: times per stage and level, mode shares (- : stdout)",
               Dash::Stdio)
-        .file("--save-modes", "modes.mkv", "the finest level's search mode per pixel as a colour video (- : y4m "
-                                           "to stdout)", Dash::Stdio)
+        .file("--save-modes", "modes.mkv", "the finest level's search mode per pixel as a colour video, lossless "
+                                           "(.mkv, .avi or a .png sequence)", Dash::Refused)
         .file("--contact-sheet", "sheet.png", "four frames, input beside output, as one image", Dash::Refused)
         .flag("--no-audio", "leave the input's audio out (by default every audio stream is kept, cut to the frames)");
     addProgressOption(parser);
@@ -119,8 +120,9 @@ int runVideo(const std::vector<std::string>& args) {
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
 
     const bool keep_audio = !parser.has("--no-audio") && input != "-" && !isSequencePattern(input);
+    const bool audio_said = keep_audio && sinkKind(output) != SinkKind::Container;
     for (const std::string& line :
-         streamsLeftOut(input, reader.file(), parser.has("--no-audio") || (keep_audio && sinkKind(output) == SinkKind::Container)))
+         streamsLeftOut(input, reader.file(), audio_said ? "this output holds no audio (.mkv, .mp4 or .avi keep it)" : ""))
         std::fprintf(stderr, "%s\n", line.c_str());
 
     const std::unique_ptr<StyleCache> style_cache = openStyleCache(parser);
@@ -200,11 +202,12 @@ int runVideo(const std::vector<std::string>& args) {
                              "cut file, or a wrong header): the output holds every frame that could be decoded\n",
                      input.c_str(), reader.framesRead(), counted);
     if (!disk_full.empty()) {
-        writer.close();
         if (modes_writer) modes_writer->close();
-        throw IoError(disk_full + (writer.framesWritten() == 0 ? std::string("; nothing was written")
-                                                               : "; stopped after " + std::to_string(writer.framesWritten()) +
-                                                                     " frames, which the output keeps"));
+        // No copy with audio: it would need the room of the video again.
+        const bool audio_lost = keep_audio && sinkKind(output) == SinkKind::Container &&
+                                std::any_of(reader.file().others.begin(), reader.file().others.end(),
+                                            [](const VideoFile::Stream& s) { return s.type == AVMediaTypeCode::Audio; });
+        stopOnFullOutput(writer, disk_full, audio_lost ? "the audio: no room for the copy that adds it" : "");
     }
     // The side outputs first: where one fails, nothing is left under OUTPUT's name either.
     if (stats_on_stdout) std::fputs(csv.c_str(), stdout);

@@ -65,8 +65,11 @@ void checkDeviceThere(const std::string& path) {
     if (fs::is_directory(status)) throw IoError(path + ": is a folder, not a device");
     // Raw YUYV has no header: only its name tells an earlier run's frames from a user's file,
     // which opening for frames would truncate.
-    const std::string ext = lowerExtension(path);
-    if (fs::is_regular_file(status) && fs::file_size(path, ec) > 0 && ext != ".yuyv" && ext != ".yuv")
+    // The file's own name, not a link's, and no other name of it (a hard link to a user's video).
+    const std::string ext = lowerExtension(fs::canonical(path, ec).string());
+    struct stat file {};
+    const bool other_names = stat(path.c_str(), &file) == 0 && S_ISREG(file.st_mode) && file.st_nlink > 1;
+    if (fs::is_regular_file(status) && fs::file_size(path, ec) > 0 && (other_names || (ext != ".yuyv" && ext != ".yuv")))
         throw IoError(path + ": is a file that holds something (" + std::to_string(fs::file_size(path, ec)) +
                       " bytes) and the frames would replace it; give a V4L2 device, a FIFO, an empty file, or a raw "
                       "video file named .yuyv or .yuv");

@@ -89,6 +89,14 @@ StylePair loadStyle(const ArgParser& parser) {
     return pair;
 }
 
+void stopOnFullOutput(VideoWriter& writer, const std::string& why, const std::string& left_out) {
+    writer.close();
+    const int kept = writer.framesWritten();
+    throw IoError(why + (kept == 0 ? std::string("; nothing was written")
+                                   : "; stopped after " + std::to_string(kept) + " frame" + (kept == 1 ? "" : "s") +
+                                         ", which the output keeps" + (left_out.empty() ? "" : " (without " + left_out + ")")));
+}
+
 void noteOlderSequenceFrames(const std::string& output, int frames_written) {
     if (sinkKind(output) != SinkKind::ImageSequence) return;
     std::vector<SequenceFrame> older;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/args.hpp"
+#include "io/video_io.hpp"
 #include "engine/params.hpp"
 #include "engine/pyramid.hpp"
 #include "engine/temporal_synthesizer.hpp"
@@ -43,6 +44,10 @@ std::unique_ptr<StyleCache> openStyleCache(const ArgParser& parser);
 // An image sequence written over an older, longer one leaves the older frames after the new
 // ones: says so on stderr (they are not removed: they are the user's).
 void noteOlderSequenceFrames(const std::string& output, int frames_written);
+
+// Closes `writer` after it took no more (DiskFullError `why`) and throws IoError saying what the
+// output keeps; `left_out`: what else the output lost with it ("the audio"), or empty.
+[[noreturn]] void stopOnFullOutput(VideoWriter& writer, const std::string& why, const std::string& left_out = "");
 
 // --kappa, --levels, --color, --remap, --pca, --threads
 void addAnalogyOptions(ArgParser& parser);

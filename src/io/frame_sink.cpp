@@ -37,7 +37,7 @@ void renameInto(const std::string& partial, const std::string& path) {
 std::string writeFailureCause(const std::string& path, const cv::Mat& image) {
     const std::uintmax_t raw_bytes = image.total() * image.elemSize();
     if (availableBytes(path) < raw_bytes + (64u << 10)) return "the disk is full";
-    if (fileSizeLimitBytes() < raw_bytes) return "the file reached the size limit (ulimit -f)";
+    if (fileSizeLimitBytes() < raw_bytes) return "the file size limit is reached (ulimit -f)";
     return "the image could not be written";
 }
 

@@ -29,6 +29,7 @@ struct ScalerFreer {
 constexpr std::uintmax_t kReserveBaseBytes = 1u << 20, kIndexBytesPerFrame = 32;
 constexpr long kFramesPerStep = 4096;  // the reserve grows seldom, by the index of this many frames
 constexpr int kIoBufferBytes = 1 << 16;
+constexpr std::uintmax_t kTrailerBytes = 4096;  // a container's headers rewritten at the end, its last cluster's
 std::uintmax_t reserveFor(cv::Size size, long frames) {
     return kReserveBaseBytes + 4u * 3u * static_cast<std::uintmax_t>(size.area()) +
            kIndexBytesPerFrame * static_cast<std::uintmax_t>(frames);
@@ -62,14 +63,16 @@ struct VideoEncoder::State {
     int64_t packet_bytes = 0;  // the packets given to the muxer
     int64_t muxed_bytes = 0;   // and the header
 
-    // What finishing would still write, by what this file has shown: the held
-    // frames, the I/O buffer and the index. Under a size limit this, not the disk
-    // reserve, is the room kept.
-    // The held frames are taken at half again the mean packet, the next at the largest.
+    // What finishing would still write beyond what the muxer was given: the frames the encoder
+    // holds, at half again the mean packet (before the first packet, at `prior_frame_bytes`),
+    // the next frame at the largest, the index and the trailer. Under a size limit this, not
+    // the disk reserve, is the room kept.
+    int64_t prior_frame_bytes = 0;
     std::uintmax_t finishingBytes() const {
-        const int64_t mean_packet_bytes = packets > 0 ? packet_bytes / packets : 0;
-        return kIoBufferBytes + kIndexBytesPerFrame * static_cast<std::uintmax_t>(frames) +
-               static_cast<std::uintmax_t>(most_held * mean_packet_bytes * 3 / 2 + largest_packet_bytes);
+        const int64_t mean_packet_bytes = packets > 0 ? packet_bytes / packets : prior_frame_bytes;
+        const int64_t next_bytes = std::max(largest_packet_bytes, packets > 0 ? 0 : prior_frame_bytes);
+        return kTrailerBytes + kIndexBytesPerFrame * static_cast<std::uintmax_t>(frames) +
+               static_cast<std::uintmax_t>(most_held * mean_packet_bytes * 3 / 2 + next_bytes);
     }
 
     ~State() {
@@ -158,6 +161,14 @@ VideoEncoder::VideoEncoder(const std::string& file, const std::string& name, cv:
     s.name = name;
     s.size = size;
     s.size_limit = fileSizeLimitBytes();
+    // H.264 takes a frame in about a twentieth of its raw bytes; lossless FFV1 in most of them.
+    const auto raw_frame_bytes = 3 * static_cast<int64_t>(size.area());
+    s.prior_frame_bytes = isH264(file) ? raw_frame_bytes / 20 : raw_frame_bytes;
+    if (s.size_limit < kTrailerBytes + 2 * static_cast<std::uintmax_t>(s.prior_frame_bytes))
+        throw DiskFullError(fileError(name, "the file size limit (ulimit -f, " + std::to_string(s.size_limit >> 10) +
+                                                " KiB) leaves no room to finish a file of " + std::to_string(size.width) +
+                                                "x" + std::to_string(size.height) + " frames")
+                                .what());
     s.reserve = std::make_unique<DiskReserve>(name, reserveFor(size, kFramesPerStep));
     s.fd = open(file.c_str(), O_WRONLY | O_CLOEXEC);
     if (s.fd < 0) throw fileError(name, std::string("could not be created: ") + std::strerror(errno));
@@ -264,7 +275,8 @@ void VideoEncoder::write(const cv::Mat& bgr) {
         s.full = "the disk is full";
     const auto in_file = static_cast<std::uintmax_t>(std::max(s.end, s.muxed_bytes));  // with what the muxer holds
     if (s.full.empty() && s.size_limit - std::min(s.size_limit, in_file) < s.finishingBytes())
-        s.full = "the file reached the size limit (ulimit -f, " + std::to_string(s.size_limit >> 10) + " KiB)";
+        s.full = "the file size limit is reached (ulimit -f, " + std::to_string(s.size_limit >> 10) +
+                 " KiB: the rest is kept to finish the file)";
     if (!s.full.empty()) throw DiskFullError(fileError(s.name, s.full).what());
 }
 

@@ -82,14 +82,13 @@ VideoFile probeVideoFile(const std::string& path) {
     return file;
 }
 
-std::vector<std::string> streamsLeftOut(const std::string& path, const VideoFile& file, bool audio_kept) {
+std::vector<std::string> streamsLeftOut(const std::string& path, const VideoFile& file, const std::string& audio_left_out) {
     std::vector<std::string> lines;
     for (const VideoFile::Stream& stream : file.others) {
-        if (stream.type == AVMediaTypeCode::Audio && audio_kept) continue;
-        const char* why = stream.type == AVMediaTypeCode::Audio
-                              ? "this output holds no audio (analogies video to .mkv, .mp4 or .avi keeps it)"
-                          : stream.type == AVMediaTypeCode::Video ? "the frames come from the file's first video stream"
-                                                                  : "outputs hold video and audio only";
+        if (stream.type == AVMediaTypeCode::Audio && audio_left_out.empty()) continue;
+        const std::string why = stream.type == AVMediaTypeCode::Audio   ? audio_left_out
+                                : stream.type == AVMediaTypeCode::Video ? "the frames come from the file's first video stream"
+                                                                        : "outputs hold video and audio only";
         lines.push_back(path + ": " + stream.description + " is left out: " + why);
     }
     return lines;

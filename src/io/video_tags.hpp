@@ -48,9 +48,9 @@ struct VideoFile {
 // What FFmpeg finds in `path`; empty where it cannot read it.
 VideoFile probeVideoFile(const std::string& path);
 
-// A line for each stream of `file` that an output leaves out; `audio_kept`: the output takes the
-// audio, or it was left out on purpose (--no-audio), so that leaving it out is no news.
-std::vector<std::string> streamsLeftOut(const std::string& path, const VideoFile& file, bool audio_kept);
+// A line for each stream of `file` that an output leaves out; `audio_left_out`: why the audio is
+// left out too ("this output holds no audio"), or empty where it is kept or left out on purpose.
+std::vector<std::string> streamsLeftOut(const std::string& path, const VideoFile& file, const std::string& audio_left_out);
 
 // The pixel shape of frames scaled from `from` to `to`: the picture keeps its
 // shape on screen.

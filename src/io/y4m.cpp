@@ -277,7 +277,7 @@ void Y4mWriter::writeAll(const char* data, size_t bytes) {
             throw BrokenPipeError(name_ + ": the reader closed the stream after " + std::to_string(frames_) + " frames");
         if (put < 0 && (errno == ENOSPC || errno == EFBIG))
             throw DiskFullError(fileError(name_, errno == ENOSPC ? "the disk is full"
-                                                                 : "the file reached the size limit (ulimit -f)").what());
+                                                                 : "the file size limit is reached (ulimit -f)").what());
         if (put < 0) throw fileError(name_, std::string("could not be written: ") + std::strerror(errno));
         data += put;
         bytes -= static_cast<size_t>(put);

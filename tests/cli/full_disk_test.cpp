@@ -62,7 +62,7 @@ protected:
         EXPECT_EQ(r.exit_code, 1) << r.output;
         std::smatch m;
         const std::regex stopped(std::regex_replace(output, std::regex(R"([.^$|()\[\]{}*+?\\%])"), R"(\$&)") +
-                                 ": the disk is full.*; stopped after (\\d+) frames, which the output "
+                                 ": the disk is full.*; stopped after (\\d+) frames?, which the output "
                                  "keeps");
         ASSERT_TRUE(std::regex_search(r.output, m, stopped)) << r.output;
         const int frames = std::stoi(m[1]);
@@ -89,6 +89,14 @@ INSTANTIATE_TEST_SUITE_P(EveryWriter, FullDiskVideo,
                          [](const auto& info) {
                              return info.param.substr(4, 3) == "%04" ? "sequence" : info.param.substr(4);
                          });
+
+TEST_F(FullDisk, LabelsOnADiskFilledByAnotherProcessKeepsItsFrames) {
+    const std::optional<test::Outcome> r = test::runOnRamDisk(
+        path("disk"), "size=4m",
+        fillingScript(std::string(ANALOGIES_EXE) + " labels -i - -o " + path("disk/out.mkv")));
+    if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
+    expectStoppedAndKept(*r, path("disk/out.mkv"), path("out.mkv"));
+}
 
 // A disk that takes not one whole frame leaves no file: a y4m header alone, or an empty
 // sequence, is nothing to play.
@@ -128,9 +136,9 @@ TEST_F(FullDisk, ALiveRecordingOnADiskFilledByAnotherProcessKeepsItsFrames) {
 
 struct Limit {
     std::string output;
-    int kib;  // below what the whole clip takes in that format
+    int blocks;  // of 512 bytes, as dash's ulimit -f counts: below what the whole clip takes in that format
 };
-void PrintTo(const Limit& limit, std::ostream* os) { *os << limit.output << " at " << limit.kib << " KiB"; }
+void PrintTo(const Limit& limit, std::ostream* os) { *os << limit.output << " at " << limit.blocks / 2 << " KiB"; }
 class FileSizeLimit : public FullDisk, public ::testing::WithParamInterface<Limit> {};
 
 // Without SIGXFSZ ignored the process is killed at the limit and leaves only a
@@ -138,13 +146,13 @@ class FileSizeLimit : public FullDisk, public ::testing::WithParamInterface<Limi
 TEST_P(FileSizeLimit, IsTreatedAsAFullDisk) {
     const std::string output = path(GetParam().output);
     const test::Outcome r =
-        test::runShell("ulimit -f " + std::to_string(GetParam().kib) + "; exec " + std::string(ANALOGIES_EXE) +
+        test::runShell("ulimit -f " + std::to_string(GetParam().blocks) + "; exec " + std::string(ANALOGIES_EXE) +
                        " video --style oil -i " + kClip + " --size 160x120 -o " + output);
     EXPECT_EQ(r.exit_code, 1) << r.output;
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.output, m,
-                                  std::regex(": the file reached the size limit \\(ulimit -f.*; stopped "
-                                             "after (\\d+) frames, which the output keeps")))
+                                  std::regex(": the file size limit is reached \\(ulimit -f.*; stopped "
+                                             "after (\\d+) frames?, which the output keeps")))
         << r.output;
     EXPECT_GE(std::stoi(m[1]), 1);
     EXPECT_EQ(test::countFrames(output), std::stoi(m[1]));
@@ -152,7 +160,7 @@ TEST_P(FileSizeLimit, IsTreatedAsAFullDisk) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryContainer, FileSizeLimit,
-                         ::testing::Values(Limit{"out.mkv", 400}, Limit{"out.mp4", 16}, Limit{"out.y4m", 400}),
+                         ::testing::Values(Limit{"out.mkv", 400}, Limit{"out.mp4", 40}, Limit{"out.y4m", 400}),
                          [](const auto& info) { return info.param.output.substr(4); });
 
 }  // namespace

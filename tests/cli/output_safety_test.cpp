@@ -181,6 +181,15 @@ TEST_F(OutputSafety, TheVirtualCameraNeverTruncatesAFileThatIsNotRawVideo) {
     const Outcome raw = runCli(live + path("earlier.yuyv"));
     EXPECT_EQ(raw.exit_code, 0) << raw.output;
     EXPECT_EQ(fs::file_size(path("earlier.yuyv")), 2u * 64 * 48 * 2);
+    // A raw name that is a link to a user's file, or another name of it, is that file.
+    fs::create_symlink(path("mine.mp4"), path("link.yuv"));
+    fs::create_hard_link(path("mine.mp4"), path("hard.yuv"));
+    for (const std::string name : {"link.yuv", "hard.yuv"}) {
+        const Outcome linked = runCli(live + path(name));
+        EXPECT_EQ(linked.exit_code, 2) << linked.output;
+        EXPECT_NE(linked.output.find(path(name) + ": is a file that holds something"), std::string::npos) << linked.output;
+        EXPECT_EQ(contents(path("mine.mp4")), before);
+    }
 }
 
 // --force replaces a style folder's own files, never those of a folder that is not a style.

@@ -125,9 +125,14 @@ TEST_F(StreamCommand, BadStreamsAndTwoStreamsToStdoutAreRefusedInOneLine) {
     EXPECT_NE(junk.output.find("stdin: not a y4m stream"), std::string::npos) << junk.output;
     const test::Outcome empty = runPipeline(kExe + " video --style oil -i - -o out.mkv < /dev/null");
     EXPECT_NE(empty.output.find("stdin: the stream is empty"), std::string::npos) << empty.output;
-    const test::Outcome twice = test::runCli("video --style oil -i in.y4m -o - --save-modes -");
+    const test::Outcome twice = test::runCli("video --style oil -i in.y4m -o - --stats -");
     EXPECT_EQ(twice.exit_code, 2);
-    EXPECT_NE(twice.output.find("--save-modes - is the same file as -o -"), std::string::npos) << twice.output;
+    EXPECT_NE(twice.output.find("--stats - is the same file as -o -"), std::string::npos) << twice.output;
+    // The mode map is exact colours, which y4m's 4:2:0 does not keep: no stdout for it.
+    const test::Outcome modes = test::runCli("video --style oil -i in.y4m -o out.mkv --save-modes -");
+    EXPECT_EQ(modes.exit_code, 2);
+    EXPECT_NE(modes.output.find("--save-modes -: this option takes no standard input or output"), std::string::npos)
+        << modes.output;
     EXPECT_FALSE(fs::exists("out.mkv"));
 }
 

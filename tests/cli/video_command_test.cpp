@@ -54,7 +54,7 @@ TEST_F(VideoCommand, ADiskThatFillsUpStopsTheRunAndTheFileKeepsEveryFrameWritten
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     EXPECT_EQ(r->exit_code, 1) << r->output;
     std::smatch m;
-    const std::regex stopped(path("disk/out.mkv") + ": the disk is full; stopped after (\\d+) frames, which the output keeps");
+    const std::regex stopped(path("disk/out.mkv") + ": the disk is full; stopped after (\\d+) frames?, which the output keeps");
     ASSERT_TRUE(std::regex_search(r->output, m, stopped)) << r->output;
     const int kept = std::stoi(m[1]);
     EXPECT_GT(kept, 0);

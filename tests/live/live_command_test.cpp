@@ -147,7 +147,7 @@ TEST_F(LiveCommand, ARecordingSaysTheAudioItLeavesOut) {
     const test::Outcome r = test::runCli("live --headless --lock-step --no-loop --size 64x48 -i " + path("in.mkv") +
                                          " --record " + path("rec.mkv"));
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_NE(r.output.find(path("in.mkv") + ": audio stream 1 (aac) is left out: this output holds no audio"),
+    EXPECT_NE(r.output.find(path("in.mkv") + ": audio stream 1 (aac) is left out: a live recording holds no audio"),
               std::string::npos)
         << r.output;
     EXPECT_EQ(static_cast<int>(test::decodeVideo(path("rec.mkv")).size()), 5);
