@@ -11,6 +11,7 @@
 #include "io/av_handles.hpp"
 #include "io/image_io.hpp"
 #include "io/partial_file.hpp"
+#include "io/video_tags.hpp"
 
 namespace analogies {
 using av::check;
@@ -48,14 +49,12 @@ bool anyAudio(const AVFormatContext& file) {
 
 constexpr double kAviOffsetNoted_s = 0.02;  // below a frame at 50 fps: not heard as out of sync
 
-// The start of the file's first video stream (the one OpenCV decodes), in seconds.
+// The start of the video stream the frames come from, in seconds.
 double videoStartS(const AVFormatContext& file) {
-    for (unsigned i = 0; i < file.nb_streams; ++i) {
-        const AVStream& stream = *file.streams[i];
-        if (stream.codecpar->codec_type == AVMEDIA_TYPE_VIDEO)
-            return stream.start_time == AV_NOPTS_VALUE ? 0.0 : stream.start_time * av_q2d(stream.time_base);
-    }
-    return 0.0;
+    const int picture = pictureStream(file);
+    if (picture < 0) return 0.0;
+    const AVStream& stream = *file.streams[picture];
+    return stream.start_time == AV_NOPTS_VALUE ? 0.0 : stream.start_time * av_q2d(stream.time_base);
 }
 
 int64_t timestampOf(const AVPacket& packet) { return packet.pts != AV_NOPTS_VALUE ? packet.pts : packet.dts; }

@@ -48,7 +48,7 @@ using Resampler = std::unique_ptr<SwrContext, ResamplerFreer>;
 using Fifo = std::unique_ptr<AVAudioFifo, FifoFreer>;
 
 // FFmpeg's own log lines ("moov atom not found") would follow our one-line errors and say
-// nothing they do not. Process-wide, as OpenCV's FFmpeg backend sets it too.
+// nothing they do not. Process-wide: FFmpeg has no other.
 inline void quietLogs() { av_log_set_level(AV_LOG_PANIC); }
 
 inline std::string errorText(int code) {

@@ -8,11 +8,11 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
 #include "io/partial_file.hpp"
+#include "io/video_decoder.hpp"
 
 namespace analogies {
 namespace fs = std::filesystem;
@@ -77,8 +77,13 @@ cv::Mat readImage(const std::string& path) {
     }
     if (image.empty() && lowerExtension(path) == ".gif") {
         // OpenCV's imread has no GIF decoder; FFmpeg's has: the first frame.
-        cv::VideoCapture gif(path, cv::CAP_FFMPEG);
-        if (!gif.read(image)) throw fileError(path, "a GIF that cannot be decoded (convert it to PNG)");
+        bool decoded = false;
+        try {
+            VideoDecoder gif(path);
+            decoded = gif.read(image);
+        } catch (const IoError&) {
+        }
+        if (!decoded) throw fileError(path, "a GIF that cannot be decoded (convert it to PNG)");
     }
     if (image.empty()) {
         const std::string ext = fs::path(path).extension().string();

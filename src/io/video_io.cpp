@@ -18,23 +18,7 @@
 
 namespace analogies {
 namespace fs = std::filesystem;
-namespace {
-
-
-// FFmpeg's own log lines ("moov atom not found") would follow our one-line errors and say
-// nothing that the error does not: OpenCV's FFmpeg backend logs only panics unless the user
-// sets OPENCV_FFMPEG_LOGLEVEL (read when the backend first opens a file).
-// Once, before the first file: setenv racing getenv on another thread is a data race.
-void quietFfmpeg() {
-    static const bool set = setenv("OPENCV_FFMPEG_LOGLEVEL", "0", 0) == 0;
-    (void)set;
-}
-
-
-}  // namespace
-
 VideoReader::VideoReader(const std::string& path, std::function<bool()> stop) : path_(path) {
-    quietFfmpeg();
     std::error_code ec;
     if (path == "-" || lowerExtension(path) == ".y4m") {
         if (path == "-" && isatty(STDIN_FILENO))
@@ -48,7 +32,7 @@ VideoReader::VideoReader(const std::string& path, std::function<bool()> stop) : 
             y4m_ = std::make_unique<Y4mReader>(path == "-" ? STDIN_FILENO : y4m_fd_, path == "-" ? "stdin" : path,
                                                std::move(stop));
             fps_ = y4m_->header().fps();
-            VideoTags& tags = file_.tags;
+            VideoTags& tags = y4m_file_.tags;
             tags.sar_num = y4m_->header().sar_num;
             tags.sar_den = std::max(1, y4m_->header().sar_den);
             tags.rate_num = y4m_->header().fps_num;
@@ -77,21 +61,12 @@ VideoReader::VideoReader(const std::string& path, std::function<bool()> stop) : 
         size_ = first_.size();
         return;
     }
-    file_ = probeVideoFile(path);
-    // OpenCV would give the cover as a video of one frame.
-    if (file_.cover_art_only) throw fileError(path, "not a video that can be decoded (audio with a cover picture)");
-    try {
-        capture_.open(path, cv::CAP_FFMPEG);
-    } catch (const cv::Exception&) {
-        capture_.release();
-    }
-    if (!capture_.isOpened()) throw fileError(path, "not a video that can be decoded");
-    const double fps = capture_.get(cv::CAP_PROP_FPS);
+    decoder_ = std::make_unique<VideoDecoder>(path);
+    const double fps = decoder_->fps();
     if (fps > 0.0 && fps < 1e5) fps_ = fps;  // 0.25 fps time-lapses and 1200 fps high-speed clips too
-    const double claimed = capture_.get(cv::CAP_PROP_FRAME_COUNT);
-    if (claimed > 0 && claimed < 1e9) claimed_frames_ = static_cast<int>(claimed);
+    claimed_frames_ = decoder_->claimedFrames();
     if (!decode(first_)) throw fileError(path, "holds no decodable frame");
-    first_timestamp_ms_ = decodedTimestampMs();
+    first_timestamp_ms_ = decoder_->timestampMs();
     size_ = first_.size();
 }
 
@@ -118,7 +93,7 @@ bool VideoReader::read(cv::Mat& frame) {
 
 double VideoReader::decodedTimestampMs() {
     // Image sequences and streams without timestamps are regular by definition.
-    const double ms = !sequence_.empty() || y4m_ ? 0.0 : capture_.get(cv::CAP_PROP_POS_MSEC) - first_timestamp_ms_;
+    const double ms = decoder_ ? decoder_->timestampMs() - first_timestamp_ms_ : 0.0;
     return ms > 0.0 || frames_read_ == 0 ? std::max(ms, 0.0) : timestamp_ms_ + 1000.0 / fps_;
 }
 
@@ -156,32 +131,17 @@ bool VideoReader::decode(cv::Mat& frame) {
         }
         return false;
     }
-    // A damaged stretch fails a few reads and then decodes again: go on past it (at the real end
-    // every read fails, and these tries cost nothing).
-    constexpr int kTriesPastDamage = 64;
-    cv::Mat raw;
-    int failed = 0;
-    for (bool ok = false; !ok; ++failed) {
-        if (failed == kTriesPastDamage) return false;
-        try {
-            ok = capture_.read(raw) && !raw.empty();
-        } catch (const cv::Exception&) {
-            ok = false;
-        }
-    }
-    if (failed > 1 && frames_read_ > 0)
+    if (!decoder_->read(frame)) return false;
+    const int undecoded = decoder_->takeUndecodedPackets();
+    if (undecoded > 0 && frames_read_ > 0)
         notes_.push_back(path_ + ": damaged after frame " + std::to_string(frames_read_ - 1) + " (" +
-                         std::to_string(failed - 1) + " unreadable packets): decoding goes on after it");
-    if (raw.type() == CV_8UC1) cv::cvtColor(raw, frame, cv::COLOR_GRAY2BGR);
-    else if (raw.type() == CV_8UC4) cv::cvtColor(raw, frame, cv::COLOR_BGRA2BGR);
-    else frame = raw;
+                         std::to_string(undecoded) + " packets do not decode): decoding goes on after it");
     return true;
 }
 
 VideoWriter::VideoWriter(const std::string& path, cv::Size size, double fps, const VideoTags& tags,
                          std::function<bool()> stop)
     : path_(path), size_(size) {
-    quietFfmpeg();
     checkVideoWritable(path);
     sink_ = openFrameSink(path, size, fps, tags, std::move(stop));
 }

@@ -1,4 +1,4 @@
-// Reading and writing videos: files through OpenCV's FFmpeg backend, image sequences such as
+// Reading and writing videos: files through FFmpeg's libraries, image sequences such as
 // frames/%04d.png, and y4m streams (a .y4m file, or "-": stdin and stdout, for pipes to and from
 // ffmpeg). Errors name the file and the problem in one line.
 #pragma once
@@ -6,7 +6,6 @@
 #include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 #include <string>
 #include <vector>
 
@@ -14,6 +13,7 @@
 
 #include "io/image_io.hpp"
 #include "io/image_sequence.hpp"
+#include "io/video_decoder.hpp"
 #include "io/y4m.hpp"
 
 namespace analogies {
@@ -44,9 +44,9 @@ public:
     // of that (a variable-frame-rate file); 0 while the timing is regular.
     double irregularGapMs() const { return irregular_gap_ms_; }
     // The pixel shape and colour tags of a video file's stream (a y4m stream's pixel shape; none for sequences).
-    const VideoTags& tags() const { return file_.tags; }
+    const VideoTags& tags() const { return file().tags; }
     // What a video file holds beside the frames (its other streams); nothing for y4m and sequences.
-    const VideoFile& file() const { return file_; }
+    const VideoFile& file() const { return decoder_ ? decoder_->file() : y4m_file_; }
     // What was left out since the last call, a line each (a gap in a sequence's numbers, a file
     // that does not decode, a damaged stretch of a video), for the caller to say.
     std::vector<std::string> takeNotes();
@@ -56,10 +56,11 @@ private:
     double decodedTimestampMs();
 
     std::string path_;
-    cv::VideoCapture capture_;
-    std::unique_ptr<Y4mReader> y4m_;  // a y4m stream's frames, instead of capture_
-    int y4m_fd_ = -1;                 // a .y4m file's, closed with the reader (stdin is not)
-    std::vector<SequenceFrame> sequence_;  // an image sequence's files, instead of capture_
+    std::unique_ptr<VideoDecoder> decoder_;  // a video file's frames
+    std::unique_ptr<Y4mReader> y4m_;         // a y4m stream's frames
+    int y4m_fd_ = -1;                        // a .y4m file's, closed with the reader (stdin is not)
+    VideoFile y4m_file_;                     // a y4m stream's pixel shape (a sequence's: none)
+    std::vector<SequenceFrame> sequence_;    // an image sequence's files
     size_t next_in_sequence_ = 0;
     std::vector<std::string> notes_;
     cv::Mat first_;  // read ahead at open, to fail early on a file with no decodable frame
@@ -68,7 +69,6 @@ private:
     double fps_ = 25.0;
     int frames_read_ = 0, claimed_frames_ = 0;
     double timestamp_ms_ = 0.0, irregular_gap_ms_ = 0.0;
-    VideoFile file_;
 };
 
 class VideoWriter {

@@ -53,33 +53,47 @@ std::string describe(unsigned index, const AVStream& stream) {
     return text + ")";
 }
 
+bool attachedPicture(const AVStream& stream) { return stream.disposition & AV_DISPOSITION_ATTACHED_PIC; }
+
 }  // namespace
 
-VideoFile probeVideoFile(const std::string& path) {
-    VideoFile file;
-    av::quietLogs();
-    AVFormatContext* opened = nullptr;
-    if (avformat_open_input(&opened, path.c_str(), nullptr, nullptr) < 0) return file;
-    const av::Input input(opened);
-    if (avformat_find_stream_info(opened, nullptr) < 0) return file;
+int pictureStream(const AVFormatContext& file) {
     int picture = -1;
+    int64_t largest_px = -1;
+    for (unsigned i = 0; i < file.nb_streams; ++i) {
+        const AVStream& stream = *file.streams[i];
+        if (stream.codecpar->codec_type != AVMEDIA_TYPE_VIDEO || attachedPicture(stream)) continue;
+        const int64_t area_px = static_cast<int64_t>(stream.codecpar->width) * stream.codecpar->height;
+        if (area_px > largest_px) picture = static_cast<int>(i), largest_px = area_px;
+    }
+    return picture;
+}
+
+VideoFile describeVideoFile(AVFormatContext& file, int picture) {
+    VideoFile described;
     bool cover_art = false;
-    for (unsigned i = 0; i < opened->nb_streams; ++i) {
-        AVStream& stream = *opened->streams[i];
-        const bool video = stream.codecpar->codec_type == AVMEDIA_TYPE_VIDEO;
-        const bool attached = video && (stream.disposition & AV_DISPOSITION_ATTACHED_PIC);
-        cover_art = cover_art || attached;
-        if (video && !attached && picture < 0) {
-            picture = static_cast<int>(i);
-            file.tags = tagsOf(*opened, stream);
-            file.counted_frames =
+    for (unsigned i = 0; i < file.nb_streams; ++i) {
+        AVStream& stream = *file.streams[i];
+        cover_art = cover_art || (stream.codecpar->codec_type == AVMEDIA_TYPE_VIDEO && attachedPicture(stream));
+        if (static_cast<int>(i) == picture) {
+            described.tags = tagsOf(file, stream);
+            described.counted_frames =
                 stream.nb_frames > 0 && stream.nb_frames < (1 << 30) ? static_cast<int>(stream.nb_frames) : 0;
-        } else if (!attached) {
-            file.others.push_back({typeOf(stream.codecpar->codec_type), describe(i, stream)});
+        } else if (!attachedPicture(stream)) {
+            described.others.push_back({typeOf(stream.codecpar->codec_type), describe(i, stream)});
         }
     }
-    file.cover_art_only = picture < 0 && cover_art;
-    return file;
+    described.cover_art_only = picture < 0 && cover_art;
+    return described;
+}
+
+VideoFile probeVideoFile(const std::string& path) {
+    av::quietLogs();
+    AVFormatContext* opened = nullptr;
+    if (avformat_open_input(&opened, path.c_str(), nullptr, nullptr) < 0) return {};
+    const av::Input input(opened);
+    if (avformat_find_stream_info(opened, nullptr) < 0) return {};
+    return describeVideoFile(*opened, pictureStream(*opened));
 }
 
 std::vector<std::string> streamsLeftOut(const std::string& path, const VideoFile& file, const std::string& audio_left_out) {
@@ -87,7 +101,7 @@ std::vector<std::string> streamsLeftOut(const std::string& path, const VideoFile
     for (const VideoFile::Stream& stream : file.others) {
         if (stream.type == AVMediaTypeCode::Audio && audio_left_out.empty()) continue;
         const std::string why = stream.type == AVMediaTypeCode::Audio   ? audio_left_out
-                                : stream.type == AVMediaTypeCode::Video ? "the frames come from the file's first video stream"
+                                : stream.type == AVMediaTypeCode::Video ? "the frames come from the file's largest video stream"
                                                                         : "outputs hold video and audio only";
         lines.push_back(path + ": " + stream.description + " is left out: " + why);
     }

@@ -9,6 +9,8 @@
 
 #include "io/y4m.hpp"
 
+struct AVFormatContext;
+
 namespace analogies {
 
 // FFmpeg's AVMediaType, without its headers.
@@ -33,7 +35,7 @@ struct VideoTags {
 
 // What a video file holds beside the frames it is read for.
 struct VideoFile {
-    VideoTags tags;  // of the stream the frames come from: the first video stream, which OpenCV decodes
+    VideoTags tags;  // of the stream the frames come from (pictureStream)
     // That stream's frames as the container counts them (MP4, AVI); 0 where it only estimates
     // them from the duration (Matroska, whose duration may be the audio's).
     int counted_frames = 0;
@@ -45,6 +47,11 @@ struct VideoFile {
     std::vector<Stream> others;
 };
 
+// The video stream the frames come from: the one of the largest picture, the first of equal ones;
+// a picture attached to audio (an mp3's cover) is none. -1 where there is none.
+int pictureStream(const AVFormatContext& file);
+// What `file` holds beside the frames of its stream `picture` (pictureStream's).
+VideoFile describeVideoFile(AVFormatContext& file, int picture);
 // What FFmpeg finds in `path`; empty where it cannot read it.
 VideoFile probeVideoFile(const std::string& path);
 

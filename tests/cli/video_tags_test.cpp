@@ -7,6 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include "io/video_io.hpp"
 #include "support/cli_runner.hpp"
 
 namespace analogies {
@@ -113,6 +116,43 @@ TEST_F(VideoTagsTest, AY4mOutputKeepsTheRateAndChromaSitingOfAY4mInput) {
     ASSERT_NE(in_header.find(" F1000000:33367 "), std::string::npos) << in_header;
     EXPECT_NE(out_header.find(" F1000000:33367 "), std::string::npos) << out_header;
     EXPECT_NE(out_header.find(" C420mpeg2"), std::string::npos) << out_header;
+}
+
+// A file may hold a small preview stream beside the main one, in either order: the frames come
+// from the largest picture, and the other stream is said as left out.
+TEST_F(VideoTagsTest, TheLargestVideoStreamIsTheOneStylized) {
+    ASSERT_EQ(test::runShell("ffmpeg -loglevel error -f lavfi -i testsrc=size=64x48:rate=10 -f lavfi -i "
+                             "testsrc2=size=96x54:rate=10 -map 0 -map 1 -frames:v 4 -c:v ffv1 " +
+                             path("two.mkv"))
+                  .exit_code,
+              0);
+    const test::Outcome r = stylize(path("two.mkv"), path("out.mkv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(probe(path("out.mkv"), "width") + "x" + probe(path("out.mkv"), "height"), "96x54");
+    EXPECT_NE(r.output.find(path("two.mkv") +
+                            ": video stream 0 (ffv1, 64x48) is left out: the frames come from the file's largest "
+                            "video stream"),
+              std::string::npos)
+        << r.output;
+}
+
+// A phone's portrait clip is stored landscape, with a display matrix that turns it: its frames
+// are read upright, as ffmpeg and every player show them.
+TEST_F(VideoTagsTest, AClipWithADisplayMatrixIsReadUpright) {
+    make(path("flat.mp4"), "null", "-c:v libx264");
+    ASSERT_EQ(test::runShell("ffmpeg -loglevel error -i " + path("flat.mp4") + " -c copy -metadata:s:v:0 rotate=90 " +
+                             path("turned.mp4") + " && ffmpeg -loglevel error -i " + path("turned.mp4") +
+                             " -frames:v 1 " + path("upright.png"))
+                  .exit_code,
+              0);
+    const cv::Mat upright = cv::imread(path("upright.png"));
+    ASSERT_EQ(upright.size(), cv::Size(64, 96)) << "ffmpeg did not turn the clip";
+    VideoReader reader(path("turned.mp4"));
+    cv::Mat frame;
+    ASSERT_TRUE(reader.read(frame));
+    ASSERT_EQ(frame.size(), upright.size());
+    // Turned the wrong way, the test pattern differs by about 100 grey levels a pixel.
+    EXPECT_LT(cv::norm(frame, upright, cv::NORM_L1) / frame.total(), 3.0);
 }
 
 }  // namespace
