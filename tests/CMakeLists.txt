@@ -54,12 +54,14 @@ analogies_test(quality_tests
   quality/temporal_quality_test.cpp
   quality/styles_test.cpp
   quality/faces_test.cpp
+  quality/keyframes_test.cpp
 )
 target_compile_definitions(quality_tests PRIVATE ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 analogies_test(cli_tests support/cli_runner.cpp support/media_probe.cpp cli/image_command_test.cpp
                cli/video_command_test.cpp cli/video_audio_test.cpp cli/bad_input_test.cpp
                cli/style_command_test.cpp cli/output_safety_test.cpp cli/full_disk_test.cpp cli/video_tags_test.cpp
-               cli/eval_command_test.cpp cli/stream_command_test.cpp cli/bench_command_test.cpp cli/conventions_test.cpp)
+               cli/eval_command_test.cpp cli/stream_command_test.cpp cli/bench_command_test.cpp cli/conventions_test.cpp
+               cli/keyframes_command_test.cpp)
 target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                              ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              ANALOGIES_VERSION="${PROJECT_VERSION}")

@@ -16,6 +16,8 @@ add_executable(analogies
   bench_baseline.cpp
   cmd_style.cpp
   cmd_labels.cpp
+  cmd_keyframes.cpp
+  keyframe_files.cpp
   contact_sheet.cpp
   style_sheet.cpp
   interrupt.cpp

@@ -56,13 +56,19 @@ ArgParser& ArgParser::file(const std::string& name, const std::string& value_nam
     return *this;
 }
 
+ArgParser& ArgParser::repeatable(const std::string& name, const std::string& value_name, const std::string& help) {
+    option(name, value_name, help);
+    specs_[name].repeatable = true;
+    return *this;
+}
+
 bool ArgParser::parse(const std::vector<std::string>& tokens) {
     for (size_t i = 0; i < tokens.size(); ++i) {
         const size_t equals = tokens[i].rfind("--", 0) == 0 ? tokens[i].find('=') : std::string::npos;
         const std::string token = tokens[i].substr(0, equals);
         const auto spec = specs_.find(token);
         if (spec == specs_.end()) throw UsageError("unknown option '" + token + "' (see --help)");
-        if (values_.count(token)) throw UsageError("option " + token + " given twice");
+        if (values_.count(token) && !spec->second.repeatable) throw UsageError("option " + token + " given twice");
         if (spec->second.value_name.empty()) {
             if (equals != std::string::npos) throw UsageError("option " + token + " takes no value, got '" + tokens[i] + "'");
             values_[token] = "";
@@ -75,6 +81,7 @@ bool ArgParser::parse(const std::vector<std::string>& tokens) {
             throw UsageError(token + " -: this option takes no standard input or output, only a file (a file named - "
                                      "is ./-)");
         values_[token] = value;
+        all_values_[token].push_back(value);
     }
     if (!has("--help")) return true;
     std::printf("%s", help().c_str());
@@ -99,6 +106,11 @@ bool ArgParser::has(const std::string& name) const { return values_.count(name) 
 std::string ArgParser::text(const std::string& name, const std::string& fallback) const {
     const auto it = values_.find(name);
     return it == values_.end() ? fallback : it->second;
+}
+
+std::vector<std::string> ArgParser::texts(const std::string& name) const {
+    const auto it = all_values_.find(name);
+    return it == all_values_.end() ? std::vector<std::string>{} : it->second;
 }
 
 std::string ArgParser::required(const std::string& name) const {

@@ -41,8 +41,11 @@ public:
     ArgParser& flag(const std::string& name, const std::string& help) { return option(name, "", help); }
     // An option whose value names a file (or folder, or device), and what `-` is for it.
     ArgParser& file(const std::string& name, const std::string& value_name, const std::string& help, Dash dash);
+    // An option that may be given more than once (texts() has every value, in order).
+    ArgParser& repeatable(const std::string& name, const std::string& value_name, const std::string& help);
 
-    // Throws UsageError on unknown options, missing values, repeated options, and `-` for a file
+    // Throws UsageError on unknown options, missing values, options repeated that are not
+    // repeatable, and `-` for a file
     // option that refuses it. With --help, prints the help and returns false: the command has
     // nothing more to do.
     bool parse(const std::vector<std::string>& tokens);
@@ -50,7 +53,8 @@ public:
     std::string help() const;
     bool has(const std::string& name) const;
     bool declares(const std::string& name) const { return specs_.count(name) > 0; }
-    std::string text(const std::string& name, const std::string& fallback = "") const;
+    std::string text(const std::string& name, const std::string& fallback = "") const;  // the last value
+    std::vector<std::string> texts(const std::string& name) const;
     std::string required(const std::string& name) const;
     double number(const std::string& name, double fallback, double min, double max) const;
     int integer(const std::string& name, int fallback, int min, int max) const;
@@ -60,13 +64,14 @@ public:
 private:
     struct Spec {
         std::string value_name, help;
-        bool file = false;
+        bool file = false, repeatable = false;
         Dash dash = Dash::Refused;
     };
     std::string usage_, summary_;
     std::vector<std::string> order_;
     std::map<std::string, Spec> specs_;
     std::map<std::string, std::string> values_;
+    std::map<std::string, std::vector<std::string>> all_values_;
 };
 
 // "320x240" -> width, height; throws UsageError naming the option.

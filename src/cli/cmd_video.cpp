@@ -9,10 +9,13 @@
 #include "cli/file_roles.hpp"
 #include "cli/contact_sheet.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/keyframe_files.hpp"
 #include "cli/mode_map.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
+#include "engine/keyframes.hpp"
 #include "engine/temporal_synthesizer.hpp"
+#include "io/frame_spool.hpp"
 #include "io/image_io.hpp"
 #include "io/video_io.hpp"
 
@@ -72,12 +75,14 @@ std::string modeNote(const FrameStats& s) {
 }  // namespace
 
 int runVideo(const std::vector<std::string>& args) {
-    ArgParser parser("analogies video (--a A.png --ap Ap.png | --style NAME) -i INPUT -o OUTPUT [options]",
+    ArgParser parser("analogies video (--a A.png --ap Ap.png | --style NAME | --keyframes FOLDER) -i INPUT -o OUTPUT "
+                     "[options]",
                      "Stylizes a video (any file FFmpeg reads, an image sequence such as frames/%04d.png, or y4m\n"
                      "from a pipe) with the seed paper's temporal coherence. OUTPUT: .mp4 (H.264), .mkv/.avi\n"
                      "(lossless FFV1), .y4m, a numbered sequence (out/%05d.png), or - (y4m to stdout; messages\n"
                      "go to stderr). A reader of stdout that goes away ends the run, keeping what was sent (exit 141).");
     addStyleOptions(parser);
+    addKeyframeOptions(parser);
     parser.file("-i", "INPUT", "the video to stylize; - reads y4m from stdin (ffmpeg -f yuv4mpegpipe -)", Dash::Stdio)
         .file("-o", "OUTPUT", "where to write the stylized video: a file, out/%05d.png, or - for y4m to stdout",
               Dash::Stdio);
@@ -96,11 +101,16 @@ int runVideo(const std::vector<std::string>& args) {
     installInterruptHandler();  // from the start: a signal during the set-up ends the run as cleanly
     const std::string input = parser.required("-i"), output = parser.required("-o");
     if (output == "-") stdoutForFrames();
-    const StylePair style = loadStyle(parser);
+    const bool keyed = hasKeyframes(parser);
+    if (keyed && (parser.has("--style") || parser.has("--a") || parser.has("--ap")))
+        throw UsageError("keyframes are the example pairs: give --keyframes/--keyframe, or --style or --a/--ap");
+    const std::vector<KeyframePainting> paintings = keyed ? keyframePaintings(parser) : std::vector<KeyframePainting>{};
+    const StylePair style = keyed ? StylePair{} : loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, style.settings);
     const int max_frames = parser.integer("--frames", INT_MAX, 1, INT_MAX);
-    FileRoles()
-        .input("-i", input)
+    FileRoles roles;
+    for (const KeyframePainting& painting : paintings) roles.input("--keyframe", painting.path);
+    roles.input("-i", input)
         .style(style.dir, style.a_path, style.a_prime_path)
         .output("-o", output, OutputKind::Video)
         .output("--style-cache", styleCacheFolder(parser), OutputKind::Inside)
@@ -125,19 +135,12 @@ int runVideo(const std::vector<std::string>& args) {
          streamsLeftOut(input, reader.file(), audio_said ? "this output holds no audio (.mkv, .mp4 or .avi keep it)" : ""))
         std::fprintf(stderr, "%s\n", line.c_str());
 
-    const std::unique_ptr<StyleCache> style_cache = openStyleCache(parser);
-    TemporalSynthesizer synthesizer(style.a, style.a_prime, params, style_cache.get());
-    VideoWriter writer(output, size, reader.fps(), scaledTags(reader.tags(), reader.frameSize(), size), interrupted);
-    std::optional<VideoWriter> modes_writer;
-    if (parser.has("--save-modes")) modes_writer.emplace(parser.text("--save-modes"), size, reader.fps());
-    std::string csv;
-    ContactSheet sheet(4, max_frames == INT_MAX ? 10 : std::max(1, max_frames / 4));
-    ProgressLine progress("video", max_frames == INT_MAX ? -1 : max_frames, &report);
-    cv::Mat frame;
-    FrameStats last;
-    bool size_change_noted = false, irregular_rate_noted = false, labels_made_noted = false;
-    std::string disk_full, broken_pipe;
-    while (writer.framesWritten() < max_frames && !interrupted() && reader.read(frame)) {
+    std::vector<Keyframe> keyframes = readPaintings(paintings, size);
+
+    bool size_change_noted = false, irregular_rate_noted = false;
+    // The next frame as the synthesis sees it (at the working size), its notes said; false at the end.
+    const auto readFrame = [&](cv::Mat& frame) {
+        if (!reader.read(frame)) return false;
         for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "\n%s\n", note.c_str());
         if (frame.size() != reader.frameSize() && !size_change_noted) {
             std::fprintf(stderr, "\n%s: frame %d is %dx%d, not %dx%d: frames of a new size are scaled to %dx%d\n",
@@ -152,14 +155,70 @@ int runVideo(const std::vector<std::string>& args) {
                          reader.fps());
             irregular_rate_noted = true;
         }
-        FrameResult result;
+        frame = fitFrame(frame, size);
+        return true;
+    };
+
+    const std::unique_ptr<StyleCache> style_cache = openStyleCache(parser);
+    std::unique_ptr<TemporalSynthesizer> synthesizer;
+    // With keyframes the clip is read whole first: the runs backward from a keyframe read it out of order.
+    std::unique_ptr<FrameSpool> clip, scratch;
+    std::unique_ptr<KeyframeSynthesizer> keyed_synthesizer;
+    if (keyed) {
+        clip = std::make_unique<FrameSpool>(size, CV_8UC3, "the clip's frames");
+        ProgressLine reading("reading", reader.claimedFrames(), &report);
+        int frame_count = 0;
+        for (cv::Mat frame; frame_count < max_frames && !interrupted() && readFrame(frame);) {
+            clip->put(frame_count++, frame);
+            reading.update(frame_count, "");
+        }
+        reading.finish(frame_count, "");
+        if (interrupted()) {
+            std::printf("%s: interrupted before the first frame: nothing written\n", output.c_str());
+            return kInterruptedExitCode;
+        }
+        checkKeyframes(keyframes, paintings, *clip, frame_count, input);
+        scratch = std::make_unique<FrameSpool>(size, CV_8UC(5), "the backward runs' frames");
+        keyed_synthesizer = std::make_unique<KeyframeSynthesizer>(keyframes, params, *clip, frame_count, *scratch,
+                                                                  style_cache.get());
+    } else {
+        synthesizer = std::make_unique<TemporalSynthesizer>(style.a, style.a_prime, params, style_cache.get());
+    }
+    VideoWriter writer(output, size, reader.fps(), scaledTags(reader.tags(), reader.frameSize(), size), interrupted);
+    std::optional<VideoWriter> modes_writer;
+    if (parser.has("--save-modes")) modes_writer.emplace(parser.text("--save-modes"), size, reader.fps());
+    std::string csv;
+    ContactSheet sheet(4, max_frames == INT_MAX ? 10 : std::max(1, max_frames / 4));
+    ProgressLine progress("video", max_frames == INT_MAX ? -1 : max_frames, &report);
+    // The next frame in and its result; false at the end.
+    const auto synthesize = [&](cv::Mat& frame, FrameResult& result) {
         try {
-            result = synthesizer.process(fitFrame(frame, size));
+            if (keyed_synthesizer) {
+                const auto on_backward = [&](int done, int of) {
+                    progress.update(writer.framesWritten(), "backward run: " + std::to_string(done) + " of " +
+                                                                std::to_string(of) + " frames");
+                    return !interrupted();
+                };
+                if (!keyed_synthesizer->next(result, on_backward)) return false;
+                frame = clip->get(result.stats.frame);
+                return true;
+            }
+            if (!readFrame(frame)) return false;
+            result = synthesizer->process(frame);
+            return true;
         } catch (const InputError& e) {
             if (e.subject == InputError::Subject::Target && parser.has("--size"))
                 throw UsageError("--size " + parser.text("--size") + ": " + e.what());
-            throw std::runtime_error((e.subject == InputError::Subject::Target ? input : style.a_path) + ": " + e.what());
+            const std::string example = keyed ? "the keyframes" : style.a_path;
+            throw std::runtime_error((e.subject == InputError::Subject::Target ? input : example) + ": " + e.what());
         }
+    };
+    cv::Mat frame;
+    FrameStats last;
+    bool labels_made_noted = false;
+    std::string disk_full, broken_pipe;
+    FrameResult result;
+    while (writer.framesWritten() < max_frames && !interrupted() && synthesize(frame, result)) {
         try {
             writer.write(result.output);
             if (modes_writer) modes_writer->write(modeMapImage(result.modes));
@@ -179,7 +238,7 @@ int runVideo(const std::vector<std::string>& args) {
                          input.c_str(), params.label_classes);
             labels_made_noted = true;
         }
-        sheet.offer(result.stats.frame, fitFrame(frame, size), result.output);
+        sheet.offer(result.stats.frame, frame, result.output);
         if (csv.empty()) csv = csvHeader(static_cast<int>(result.stats.levels.size()));
         csv += csvRow(result.stats);
         last = result.stats;

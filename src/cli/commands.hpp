@@ -14,6 +14,7 @@ int runBench(const std::vector<std::string>& args);
 int runStyles(const std::vector<std::string>& args);
 int runStyle(const std::vector<std::string>& args);
 int runLabels(const std::vector<std::string>& args);
+int runKeyframes(const std::vector<std::string>& args);
 // bench subcommands
 int benchCompare(const std::vector<std::string>& args);
 int benchQuality(const std::vector<std::string>& args);

@@ -35,6 +35,7 @@ const std::map<std::string, std::pair<Command, const char*>>& commands() {
         {"styles", {analogies::cli::runStyles, "list the bundled styles"}},
         {"style", {analogies::cli::runStyle, "make a style folder from a painting or a pair (style make)"}},
         {"labels", {analogies::cli::runLabels, "turn a video into a label video for texture by numbers"}},
+        {"keyframes", {analogies::cli::runKeyframes, "write frames of a clip to paint on (then video --keyframes)"}},
     };
     return table;
 }
@@ -183,6 +184,10 @@ int main(int argc, char** argv) {
     }
     // A closed pipe is an error that the writer reports (exit 141), not a kill.
     signal(SIGPIPE, SIG_IGN);
+    // A write error on stdout (a full disk behind >) then shows at the final flush, with its
+    // reason: one in the middle of a text longer than stdio's own 4 KiB (a --help) leaves no errno.
+    static char stdout_buffer[1 << 16];
+    if (!isatty(STDOUT_FILENO)) std::setvbuf(stdout, stdout_buffer, _IOFBF, sizeof stdout_buffer);
     const FileId stdout_at_start = stdoutId();
     const std::string name = argv[1];
     const int code = run(name, std::vector<std::string>(argv + 2, argv + argc));

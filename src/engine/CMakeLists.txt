@@ -19,6 +19,7 @@ add_library(analogies_engine STATIC
   painting_pair.cpp
   label_map.cpp
   structure.cpp
+  keyframes.cpp
 )
 target_include_directories(analogies_engine PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # No fused multiply-add behind the code's back: the SIMD clones (simd.hpp) and the baseline

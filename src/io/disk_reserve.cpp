@@ -12,28 +12,6 @@
 #include "io/partial_file.hpp"
 
 namespace analogies {
-namespace {
-
-std::string folderOf(const std::string& path) {
-    const std::string parent = std::filesystem::path(path).parent_path().string();
-    return parent.empty() ? "." : parent;
-}
-
-// A file without a name where the file system makes one (O_TMPFILE), else a
-// partial file unlinked at once.
-int openNameless(const std::string& path) {
-    const int fd = open(folderOf(path).c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, 0600);
-    if (fd >= 0 || (errno != EOPNOTSUPP && errno != EISDIR && errno != ENOENT)) return fd;
-    const std::string named = createPartialFile(path);
-    const int named_fd = open(named.c_str(), O_WRONLY | O_CLOEXEC);
-    const int saved = errno;
-    unlink(named.c_str());
-    errno = saved;
-    return named_fd;
-}
-
-}  // namespace
-
 std::uintmax_t fileSizeLimitBytes() {
     rlimit limit{};
     if (getrlimit(RLIMIT_FSIZE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY)
@@ -42,7 +20,7 @@ std::uintmax_t fileSizeLimitBytes() {
 }
 
 DiskReserve::DiskReserve(const std::string& path, std::uintmax_t bytes) {
-    fd_ = openNameless(path);
+    fd_ = openNamelessFile(path);
     if (fd_ < 0) throw fileError(path, std::string("could not be created: ") + std::strerror(errno));
     if (!grow(bytes)) {
         const std::uintmax_t available = availableBytes(path);

@@ -126,4 +126,16 @@ std::vector<Leftover> leftoverPartials(const std::string& path) {
     return found;
 }
 
+int openNamelessFile(const std::string& path) {
+    const std::string parent = std::filesystem::path(path).parent_path().string();
+    const int fd = open(parent.empty() ? "." : parent.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+    if (fd >= 0 || (errno != EOPNOTSUPP && errno != EISDIR && errno != ENOENT)) return fd;
+    const std::string named = createPartialFile(path);
+    const int named_fd = open(named.c_str(), O_RDWR | O_CLOEXEC);
+    const int saved = errno;
+    unlink(named.c_str());
+    errno = saved;
+    return named_fd;
+}
+
 }  // namespace analogies

@@ -20,6 +20,11 @@ std::string createPartialFile(const std::string& path);
 // The same for an image sequence's frames: a folder of that name, created empty. Throws IoError.
 std::string createPartialFolder(const std::string& pattern);
 
+// A file open for reading and writing on the device of `path`'s folder, with no name where the
+// file system can make one (O_TMPFILE), else with a partial name removed at once: it never
+// outlives the process, even one killed with SIGKILL. -1 with errno where it cannot be made.
+int openNamelessFile(const std::string& path);
+
 struct Leftover {
     std::string path;
     bool writer_alive = false;  // the process that made it is still running (another run's work)

@@ -1,0 +1,60 @@
+#include "io/frame_spool.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <unistd.h>
+
+#include "io/disk_reserve.hpp"
+#include "io/partial_file.hpp"
+
+namespace analogies {
+
+FrameSpool::FrameSpool(cv::Size size, int type, std::string what)
+    : what_(std::move(what)), size_(size), type_(type), frame_bytes_(size.area() * CV_ELEM_SIZE(type)) {
+    std::error_code ec;
+    folder_ = std::filesystem::temp_directory_path(ec).string();
+    if (ec) folder_ = "/tmp";
+    fd_ = openNamelessFile((std::filesystem::path(folder_) / "analogies-frames.raw").string());
+    if (fd_ < 0)
+        throw fileError(folder_, "cannot keep " + what_ + " there (" + std::strerror(errno) +
+                                     "): set TMPDIR to a folder that takes files");
+}
+
+FrameSpool::~FrameSpool() {
+    if (fd_ >= 0) close(fd_);
+}
+
+void FrameSpool::put(int index, const cv::Mat& frame) {
+    CV_Assert(frame.size() == size_ && frame.type() == type_ && frame.isContinuous());
+    const off_t at = static_cast<off_t>(index) * static_cast<off_t>(frame_bytes_);
+    for (size_t done = 0; done < frame_bytes_;) {
+        const ssize_t wrote = pwrite(fd_, frame.data + done, frame_bytes_ - done, at + static_cast<off_t>(done));
+        if (wrote < 0 && errno == EINTR) continue;
+        if (wrote < 0 && (errno == ENOSPC || errno == EDQUOT || errno == EFBIG)) {
+            char problem[200];
+            std::snprintf(problem, sizeof problem,
+                          "the disk is full: %s take %.1f MiB a frame there (set TMPDIR to a folder with room)",
+                          what_.c_str(), frame_bytes_ / (1024.0 * 1024.0));
+            throw DiskFullError(fileError(folder_, problem).what());
+        }
+        if (wrote <= 0) throw fileError(folder_, "cannot keep " + what_ + " there: " + std::strerror(errno));
+        done += static_cast<size_t>(wrote);
+    }
+}
+
+cv::Mat FrameSpool::get(int index) {
+    cv::Mat frame(size_, type_);
+    const off_t at = static_cast<off_t>(index) * static_cast<off_t>(frame_bytes_);
+    for (size_t done = 0; done < frame_bytes_;) {
+        const ssize_t read = pread(fd_, frame.data + done, frame_bytes_ - done, at + static_cast<off_t>(done));
+        if (read < 0 && errno == EINTR) continue;
+        if (read <= 0)
+            throw fileError(folder_,
+                            "cannot read back " + what_ + ": " + (read < 0 ? std::strerror(errno) : "cut short"));
+        done += static_cast<size_t>(read);
+    }
+    return frame;
+}
+
+}  // namespace analogies

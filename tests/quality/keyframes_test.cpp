@@ -1,0 +1,100 @@
+// Painted keyframes (issue 24), with paintings made by a known filter: A' = f(A) on the clip's own
+// frames, B' scored against f(B) on the frames between them.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/keyframes.hpp"
+#include "eval/known_filters.hpp"
+#include "eval/metrics.hpp"
+#include "eval/video_metrics.hpp"
+#include "io/frame_spool.hpp"
+#include "io/video_io.hpp"
+
+namespace analogies {
+namespace {
+
+// The bundled demo clip: handheld, 36 frames.
+const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
+const cv::Size kSize(160, 120);
+
+struct Clip {
+    std::vector<cv::Mat> frames;
+    std::unique_ptr<FrameSpool> spool = std::make_unique<FrameSpool>(kSize, CV_8UC3, "the clip's frames");
+};
+
+Clip readDemo() {
+    Clip clip;
+    VideoReader reader(kClip);
+    for (cv::Mat frame; reader.read(frame);) {
+        cv::resize(frame, frame, kSize, 0, 0, cv::INTER_AREA);
+        clip.spool->put(static_cast<int>(clip.frames.size()), frame);
+        clip.frames.push_back(frame);
+    }
+    return clip;
+}
+
+TemporalParams blurParams() {
+    TemporalParams params;
+    params.analogy.kappa = 0.0f;
+    params.analogy.color = ColorMode::Luminance;
+    return params;
+}
+
+std::vector<cv::Mat> stylize(Clip& clip, const std::vector<int>& keyframe_frames) {
+    std::vector<Keyframe> keyframes;
+    for (int k : keyframe_frames) keyframes.push_back({k, gaussianBlur(clip.frames[k])});
+    FrameSpool scratch(kSize, CV_8UC(5), "the backward runs' frames");
+    KeyframeSynthesizer synthesizer(keyframes, blurParams(), *clip.spool, static_cast<int>(clip.frames.size()),
+                                    scratch);
+    std::vector<cv::Mat> out;
+    for (FrameResult result; synthesizer.next(result);) {
+        EXPECT_EQ(result.stats.frame, static_cast<int>(out.size()));
+        out.push_back(result.output.clone());
+    }
+    return out;
+}
+
+double meanPsnr(const std::vector<cv::Mat>& out, const std::vector<cv::Mat>& frames, size_t from, size_t to) {
+    double sum = 0.0;
+    for (size_t t = from; t < to; ++t) sum += psnrLuma(out[t], gaussianBlur(frames[t]));
+    return sum / static_cast<double>(to - from);
+}
+
+TEST(Keyframes, TwoKeyframesBeatOneFarFromTheFirstAndEachReproducesItsPainting) {
+    Clip clip = readDemo();
+    const int last = static_cast<int>(clip.frames.size()) - 1;
+    ASSERT_GE(last, 30);
+    const std::vector<cv::Mat> one = stylize(clip, {0}), two = stylize(clip, {0, last});
+    ASSERT_EQ(one.size(), clip.frames.size());
+    ASSERT_EQ(two.size(), clip.frames.size());
+
+    // The far third of the clip from the first keyframe, its last frame (a keyframe of `two`) left out.
+    const size_t far_from = clip.frames.size() * 2 / 3, far_to = clip.frames.size() - 1;
+    const double psnr_one = meanPsnr(one, clip.frames, far_from, far_to);
+    const double psnr_two = meanPsnr(two, clip.frames, far_from, far_to);
+    const double own_first = psnrLuma(two.front(), gaussianBlur(clip.frames.front()));
+    const double own_last = psnrLuma(two.back(), gaussianBlur(clip.frames.back()));
+
+    const ReferenceFlow flow(clip.frames);
+    const Flicker flicker_one = staticFlicker(clip.frames, one), flicker_two = staticFlicker(clip.frames, two);
+    const double warp_one = flow.warpingError(one), warp_two = flow.warpingError(two);
+    std::printf(
+        "keyframes  far third vs f(B): one %.2f dB, two %.2f dB (%+.2f); own frames %.2f / %.2f dB; "
+        "flicker %.3f / %.3f; warp %.3f / %.3f\n",
+        psnr_one, psnr_two, psnr_two - psnr_one, own_first, own_last, flicker_one.mean_change, flicker_two.mean_change,
+        warp_one, warp_two);
+    EXPECT_GE(psnr_two - psnr_one, 1.0);
+    EXPECT_GE(own_first, 30.0);
+    EXPECT_GE(own_last, 30.0);
+    EXPECT_LE(warp_two, 1.2 * warp_one);
+    if (flicker_one.static_pixels > 0) {
+        EXPECT_LE(flicker_two.mean_change, 1.2 * flicker_one.mean_change);
+    }
+}
+
+}  // namespace
+}  // namespace analogies
