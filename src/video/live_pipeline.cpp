@@ -123,6 +123,7 @@ void LivePipeline::synthesisLoop() {
             std::swap(controls, pending_);
             serial = settings_serial_;
         }
+        if (controls.synthesizer) synthesizer_ = std::move(controls.synthesizer);
         if (controls.style) synthesizer_ = std::make_unique<TemporalSynthesizer>(
                                 controls.style->first, controls.style->second,
                                 controls.params ? *controls.params : synthesizer_->params(), options_.style_store);
@@ -243,6 +244,16 @@ void LivePipeline::setStyle(cv::Mat a, cv::Mat a_prime) {
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.style = std::make_pair(std::move(a), std::move(a_prime));
     pending_.params = params_;
+    ++settings_serial_;
+}
+
+void LivePipeline::useSynthesizer(std::unique_ptr<TemporalSynthesizer> synthesizer) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    params_ = synthesizer->params();
+    pending_.style.reset();
+    pending_.params.reset();
+    pending_.reset = false;  // the synthesizer's own temporal state goes on
+    pending_.synthesizer = std::move(synthesizer);
     ++settings_serial_;
 }
 

@@ -87,6 +87,9 @@ public:
     void setParams(const TemporalParams& params);
     TemporalParams params() const;
     void setStyle(cv::Mat a, cv::Mat a_prime);
+    // A synthesizer made and run on another thread (its style model built there), with its own
+    // parameters: the synthesis thread goes on from it, never waiting for a build.
+    void useSynthesizer(std::unique_ptr<TemporalSynthesizer> synthesizer);
     void setSize(cv::Size size);  // the working size; a new size starts a new shot
     void resetTemporal();
     void setPaused(bool paused);
@@ -113,6 +116,7 @@ private:
     struct Controls {
         std::optional<TemporalParams> params;
         std::optional<std::pair<cv::Mat, cv::Mat>> style;
+        std::unique_ptr<TemporalSynthesizer> synthesizer;
         std::optional<cv::Size> size;
         bool reset = false;
     };

@@ -42,6 +42,15 @@ SourceSpec replay(bool loop) {
     return spec;
 }
 
+// Waits (10 s at most) for an output made with the settings `serial`; `frame` is the newest seen.
+bool waitForSerial(const LivePipeline& pipeline, long serial, LiveFrame& frame) {
+    for (int i = 0; i < 2000; ++i) {
+        if (pipeline.latest(frame, frame.index) && frame.settings_serial == serial) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+}
+
 PipelineOptions lockStep() { return PipelineOptions{kSize, true}; }
 
 class Pipeline : public test::TempFolderTest {};
@@ -151,17 +160,41 @@ TEST_F(Pipeline, ParameterChangesReachTheNextFrames) {
     pipeline.setParams(copy_everything);
     const long serial = pipeline.settingsSerial();
     const long changed_at = frame.index;
-    bool seen = false;
-    for (int i = 0; i < 2000 && !seen; ++i) {
-        if (pipeline.latest(frame, frame.index) && frame.settings_serial == serial) seen = true;
-        else std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    const bool seen = waitForSerial(pipeline, serial, frame);
     pipeline.stop();
     ASSERT_TRUE(seen);
     EXPECT_GT(frame.index, changed_at);
     // eps1 = eps2 = 0: only pixels without a correspondence are searched.
     EXPECT_EQ(frame.stats.modePixels()[static_cast<int>(PixelMode::Shortcut)], 0);
     EXPECT_GT(frame.stats.modeShare(PixelMode::Copy), 0.5);
+}
+
+TEST_F(Pipeline, ASynthesizerMadeElsewhereGoesOnWithNoBuildOnTheSynthesisThread) {
+    const test::StyleImages style = test::bundledStyle();
+    LivePipeline pipeline(replay(true), style.a, style.a_prime, TemporalParams(), lockStep());
+    pipeline.start();
+    LiveFrame frame;
+    for (int i = 0; i < 1000 && !pipeline.latest(frame, 2); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    // A pair of this frame and its inverse, built and run once on that frame here.
+    const cv::Mat a = frame.input.clone(), a_prime = cv::Scalar::all(255) - frame.input;
+    TemporalParams params;
+    params.analogy.kappa = 7.0f;
+    auto made = std::make_unique<TemporalSynthesizer>(a, a_prime, params);
+    auto twin = std::make_unique<TemporalSynthesizer>(a, a_prime, params);
+    made->process(a);
+    twin->process(a);
+    pipeline.setPaused(true);  // one frame, stepped: the twin below makes the same one
+    pipeline.useSynthesizer(std::move(made));
+    pipeline.step();
+    const long serial = pipeline.settingsSerial();
+    EXPECT_EQ(pipeline.params().analogy.kappa, 7.0f);
+    const bool seen = waitForSerial(pipeline, serial, frame);
+    pipeline.stop();
+    ASSERT_TRUE(seen);
+    EXPECT_FALSE(frame.stats.first);  // it went on from the frame it was run on: no model built
+    EXPECT_EQ(frame.stats.build_ms, 0.0);
+    EXPECT_EQ(cv::norm(frame.output, twin->process(frame.input).output, cv::NORM_INF), 0.0);
 }
 
 TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
