@@ -66,8 +66,8 @@ target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analog
 add_dependencies(cli_tests analogies)
 
 analogies_test(pipeline_tests support/cli_runner.cpp live/pipeline_test.cpp live/engine_threads_test.cpp
-               live/live_command_test.cpp live/gui_test.cpp live/virtual_camera_test.cpp)
-target_link_libraries(pipeline_tests PRIVATE analogies_video)
+               live/live_command_test.cpp live/gui_test.cpp live/virtual_camera_test.cpp live/keyframes_test.cpp)
+target_link_libraries(pipeline_tests PRIVATE analogies_video analogies_ui)
 target_compile_definitions(pipeline_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                                   ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pipeline_tests analogies)

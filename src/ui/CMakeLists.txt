@@ -3,6 +3,6 @@ find_package(glfw3 REQUIRED)
 find_package(OpenGL REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(analogies_ui STATIC frame_renderer.cpp thumbnails.cpp panels.cpp style_gallery.cpp painting_style.cpp
-            live_window.cpp)
+            live_keyframes.cpp live_window.cpp)
 target_include_directories(analogies_ui PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(analogies_ui PUBLIC analogies_video PRIVATE PkgConfig::IMGUI glfw OpenGL::GL analogies_io project_warnings)

@@ -4,6 +4,7 @@
 #include "io/video_io.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -23,6 +24,13 @@ std::vector<StyleFolder> painterlyStyles() {
 StyleImages bundledStyle() {
     return {cv::imread(std::string(ANALOGIES_STYLES_DIR) + "/oil/A.png"),
             cv::imread(std::string(ANALOGIES_STYLES_DIR) + "/oil/Ap.png")};
+}
+
+void writePngInPlace(const std::string& path, const cv::Mat& image, double share) {
+    std::vector<uchar> bytes;
+    cv::imencode(".png", image, bytes);
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(share * bytes.size()));
 }
 
 cv::Mat loadPhoto(const std::string& relative, cv::Size size) {

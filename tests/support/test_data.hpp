@@ -27,6 +27,10 @@ std::vector<StyleFolder> painterlyStyles();
 // Uniform random 8-bit texture in [60, 200), reproducible from its seed.
 cv::Mat randomTexture(cv::Size size, int seed);
 
+// `image` encoded as PNG and its first `share` (0-1) written to `path` in place, truncating it: a
+// file as a paint program that saves in steps leaves it partway.
+void writePngInPlace(const std::string& path, const cv::Mat& image, double share = 1.0);
+
 // How many frames a video file decodes to, through the product's own reader.
 int countFrames(const std::string& path);
 
