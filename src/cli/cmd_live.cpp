@@ -2,6 +2,8 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
+#include <filesystem>
 #include <thread>
 
 #include "cli/commands.hpp"
@@ -18,6 +20,8 @@
 
 namespace analogies::cli {
 namespace {
+
+namespace fs = std::filesystem;
 
 constexpr int kMaxCameraIndex = 63;  // V4L2's /dev/video0-63
 
@@ -75,6 +79,16 @@ CameraRequest readCameraRequest(const ArgParser& parser) {
     if (parser.has("--camera-fps")) mode.fps = parser.number("--camera-fps", 0.0, 1.0, 240.0);
     if (parser.has("--camera-format")) mode.format = parser.choice("--camera-format", {"MJPG", "YUYV"});
     return mode;
+}
+
+// analogies-keyframes/20261217-101500: a folder of its own for each run.
+std::string defaultKeyframesDir() {
+    const std::time_t now = std::time(nullptr);
+    std::tm local{};
+    localtime_r(&now, &local);
+    char name[32];
+    std::strftime(name, sizeof name, "%Y%m%d-%H%M%S", &local);
+    return std::string("analogies-keyframes/") + name;
 }
 
 void printNotes(LivePipeline& pipeline) {
@@ -144,7 +158,9 @@ int runLive(const std::vector<std::string>& args) {
         .flag("--lock-step", "replay every frame of the file, none dropped, as fast as it goes (tests)")
         .option("--screenshot-after", "K", "window: save a screenshot once K frames have been shown")
         .file("--screenshot", "shot.png", "where --screenshot-after saves (and shot-output.png, the frame)",
-              Dash::Refused);
+              Dash::Refused)
+        .file("--keyframes-dir", "DIR", "window: where \"keyframe\" (K) writes a frame and its copy to paint "
+                                        "(default analogies-keyframes/DATE-TIME)", Dash::Refused);
     addTemporalOptions(parser);
     addProgressOption(parser);
     if (!parser.parse(args)) return 0;
@@ -189,6 +205,12 @@ int runLive(const std::vector<std::string>& args) {
     const long max_frames = parser.integer("--frames", 1 << 30, 1, 1 << 30);
     if (parser.has("--frames")) options.max_frames = max_frames;
     const double max_seconds = parser.number("--seconds", 1e9, 0.1, 1e9);
+    const std::string keyframes_dir = parser.text("--keyframes-dir", defaultKeyframesDir());
+    if (parser.has("--keyframes-dir") && headless)
+        throw UsageError("--keyframes-dir is for the window's keyframes: leave out --headless");
+    std::error_code ec;
+    if (fs::exists(keyframes_dir, ec) && !fs::is_directory(keyframes_dir, ec))
+        throw UsageError("--keyframes-dir " + keyframes_dir + ": is a file, not a folder");
     const StylePair style = loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, style.settings);
     FileRoles()
@@ -199,6 +221,7 @@ int runLive(const std::vector<std::string>& args) {
         .output("--progress", progressFile(parser), OutputKind::Stream)
         .output("--virtual-camera", virtual_camera, OutputKind::Device)
         .output("--style-cache", styleCacheFolder(parser), OutputKind::Inside)
+        .output("--keyframes-dir", headless ? "" : keyframes_dir, OutputKind::Inside)
         .output("--screenshot", parser.text("--screenshot"), OutputKind::Image)
         .output("--screenshot", parser.has("--screenshot") ? ui::screenshotOutputPath(parser.text("--screenshot")) : "",
                 OutputKind::Image)
@@ -230,6 +253,7 @@ int runLive(const std::vector<std::string>& args) {
     window_options.styles_root = stylesRoot();
     window_options.shaders_dir = shadersDir();
     window_options.style_dir = style.dir;
+    window_options.keyframes_dir = keyframes_dir;
     window_options.working_width = options.size.width;
     if (parser.has("--screenshot-after")) {
         window_options.screenshot_after = parser.integer("--screenshot-after", 1, 1, 1 << 30);

@@ -18,6 +18,7 @@
 
 #include "io/image_io.hpp"
 #include "ui/frame_renderer.hpp"
+#include "ui/live_keyframes.hpp"
 #include "ui/painting_style.hpp"
 #include "ui/panels.hpp"
 #include "ui/style_gallery.hpp"
@@ -44,6 +45,7 @@ struct LiveWindow::Impl {
     GLFWwindow* window = nullptr;
     std::unique_ptr<FrameRenderer> renderer;
     std::unique_ptr<Thumbnails> thumbnails;
+    std::unique_ptr<KeyframeWorker> keyframes;
     UiState state;
     TemporalParams launch_params;  // the command line's, for what style.ini does not set
     LiveFrame shown;
@@ -84,6 +86,10 @@ struct LiveWindow::Impl {
         renderer = std::make_unique<FrameRenderer>(o.shaders_dir);
         thumbnails = std::make_unique<Thumbnails>();
         openGallery(o.styles_root, o.style_dir);
+        // A keyframe is a pair as --a/--ap gives one: the defaults, no style.ini.
+        keyframes = std::make_unique<KeyframeWorker>(std::filesystem::absolute(o.keyframes_dir).string(),
+                                                     styleParams(StyleSettings{}, launch_params));
+        state.keyframes_folder = keyframes->folder();
         pipeline.onPublish([] { glfwPostEmptyEvent(); });  // thread-safe: wakes the wait below
     }
 
@@ -110,6 +116,7 @@ struct LiveWindow::Impl {
             case GLFW_KEY_N: actions.step = true; break;
             case GLFW_KEY_S: actions.screenshot = true; break;
             case GLFW_KEY_R: actions.toggle_record = true; break;
+            case GLFW_KEY_K: actions.add_keyframe = true; break;
             case GLFW_KEY_M: self.state.overlay = self.state.overlay > 0 ? 0.0f : 0.6f; return;
             case GLFW_KEY_O: self.state.side_by_side = !self.state.side_by_side; return;
             case GLFW_KEY_LEFT_BRACKET:
@@ -208,6 +215,7 @@ struct LiveWindow::Impl {
                             std::to_string(state.styles.size());
             return;
         }
+        leaveKeyframe();
         StyleCard& card = state.styles[index];
         card.folder = openStyleFolder(card.folder.dir);
         auto [a, a_prime] = readPair(card.folder.aPath(), card.folder.aPrimePath());
@@ -223,6 +231,42 @@ struct LiveWindow::Impl {
         const StyleSettings& settings = card.folder.settings;
         state.message = "style " + card.folder.name + (settings.description.empty() ? "" : ": " + settings.description);
         if (settings.labels) state.message += " (texture by numbers: the input is made into label maps)";
+    }
+
+    // A gallery style or a pair from now on: a keyframe's style being built is dropped.
+    void leaveKeyframe() {
+        keyframes->stopUsing();
+        state.keyframe_in_use = -1;
+    }
+
+    // What the keyframe worker did since the last frame: its lines said, its thumbnails uploaded,
+    // and a keyframe's style that is ready put to use.
+    void syncKeyframes() {
+        for (const std::string& line : keyframes->takeNotes()) {
+            std::printf("%s\n", line.c_str());
+            state.keyframe_note = line;
+        }
+        std::fflush(stdout);
+        const std::vector<KeyframeRow> rows = keyframes->rows();
+        for (size_t i = 0; i < rows.size(); ++i) {
+            if (i == state.keyframes.size()) state.keyframes.push_back({rows[i].number});
+            KeyframeCard& card = state.keyframes[i];
+            if (card.texture != 0 && card.painting_version == rows[i].painting_version) continue;
+            card.painted = rows[i].painted;
+            card.painting_version = rows[i].painting_version;
+            card.texture = thumbnails->add(rows[i].thumbnail_source);
+            card.aspect = static_cast<float>(rows[i].thumbnail_source.cols) / rows[i].thumbnail_source.rows;
+        }
+        state.keyframe_preparing = keyframes->preparing(state.preparing_s);
+        std::optional<PreparedKeyframe> prepared = keyframes->takePrepared();
+        if (!prepared) return;
+        state.params = prepared->synthesizer->params();
+        pipeline.useSynthesizer(std::move(prepared->synthesizer));
+        state.keyframe_in_use = prepared->index;
+        printSettings();
+        std::printf("keyframe %d in use: %s\n", rows[prepared->index].number, rows[prepared->index].paint_path.c_str());
+        std::fflush(stdout);
+        state.message = "keyframe " + std::to_string(rows[prepared->index].number) + " in use";
     }
 
     void saveSettingsToStyle() {
@@ -241,6 +285,7 @@ struct LiveWindow::Impl {
     void apply(const UiActions& actions) {
         if (actions.params_changed) {
             pipeline.setParams(state.params);
+            if (state.keyframe_in_use >= 0) keyframes->setParams(state.params);
             printSettings();
         }
         if (actions.size_changed)
@@ -262,7 +307,9 @@ struct LiveWindow::Impl {
                     state.message = "recording to " + state.record_path;
                 }
             }
-            if (actions.load_style) {
+            if (actions.back_to_style && state.style_index >= 0) chooseStyle(state.style_index);
+            if (actions.load_style || (actions.back_to_style && state.style_index < 0)) {
+                leaveKeyframe();
                 auto [a, a_prime] = readPair(state.a_path, state.a_prime_path);
                 pipeline.setStyle(std::move(a), std::move(a_prime));
                 state.style_index = -1;
@@ -280,6 +327,15 @@ struct LiveWindow::Impl {
                 pipeline.reopenSource();
                 state.message = "source reopened";
             }
+            if (actions.add_keyframe) {
+                if (shown.input.empty()) {
+                    state.message = "no input frame yet to keep as a keyframe";
+                } else {
+                    keyframes->add(shown.input);
+                    state.message = "keyframe: writing this frame and a copy to paint to " + state.keyframes_folder;
+                }
+            }
+            if (actions.choose_keyframe >= 0) keyframes->use(actions.choose_keyframe);
             if (actions.use_frame_as_a && !shown.input.empty()) {
                 const std::string path = "analogies-frame-A.png";
                 writeImage(path, shown.input);
@@ -343,6 +399,7 @@ struct LiveWindow::Impl {
                     std::fflush(stdout);
                 }
             }
+            syncKeyframes();
             const LiveStats live = pipeline.stats();
             push(state.output_fps, static_cast<float>(live.output_fps));
 
@@ -353,6 +410,7 @@ struct LiveWindow::Impl {
             ShowStatsPanel(state, live, shown.stats, actions);
             ShowControlsPanel(state, live, actions);
             ShowStylesPanel(state, actions);
+            ShowKeyframesPanel(state, actions);
             apply(actions);
             ImGui::Render();
 

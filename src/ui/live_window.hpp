@@ -16,6 +16,7 @@ struct WindowOptions {
     std::string styles_root;      // the gallery: the style folders under it, then under ./analogies-styles
     std::string style_dir;        // the style folder it starts with; empty for --a/--ap
     std::string shaders_dir;      // frame.vert and frame.frag
+    std::string keyframes_dir;    // where "keyframe" writes a frame and its copy to paint
     int working_width = 320;      // the size the working-size control starts at
     std::string screenshot_path;  // with screenshot_after: one screenshot, then go on
     long screenshot_after = -1;   // frames shown

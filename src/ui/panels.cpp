@@ -27,6 +27,17 @@ void cropToBox(float aspect, ImVec2& uv0, ImVec2& uv1) {
     uv1 = aspect > box ? ImVec2((1 + keep) / 2, 1) : ImVec2(1, (1 + keep) / 2);
 }
 
+// A thumbnail of the gallery or the keyframes, framed in orange where it is the one in use; true when clicked.
+bool thumbnailButton(unsigned texture, float aspect, bool in_use) {
+    ImVec2 uv0, uv1;
+    cropToBox(aspect, uv0, uv1);
+    ImGui::PushStyleColor(ImGuiCol_Button, in_use ? ImVec4(1.0f, 0.6f, 0.1f, 1.0f) : ImVec4(0, 0, 0, 0));
+    const bool clicked = ImGui::ImageButton(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture)),
+                                            ImVec2(kThumbWidth, kThumbHeight), uv0, uv1, static_cast<int>(kThumbPadding));
+    ImGui::PopStyleColor();
+    return clicked;
+}
+
 std::string styleLine(int index, const StyleFolder& style) {
     const std::string& about = style.settings.description;
     return std::to_string(index + 1) + ": " + style.name + (about.empty() ? "" : " - " + about);
@@ -119,14 +130,16 @@ void ShowStylesPanel(const UiState& state, UiActions& actions) {
     ImGui::SetNextWindowPos(ImVec2(968, 500), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(302, 210), ImGuiCond_FirstUseEver);
     ImGui::Begin("Styles");
-    const bool from_folder = state.style_index >= 0;
+    const bool from_folder = state.style_index >= 0 && state.keyframe_in_use < 0;
     if (from_folder) {
         const StyleCard& current = state.styles[state.style_index];
         ImGui::Text("%d: %s", state.style_index + 1, current.folder.name.c_str());
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", styleLine(state.style_index, current.folder).c_str());
     } else {
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
-        ImGui::TextWrapped("this pair (--a/--ap, or dropped) is no style folder: nothing to save to");
+        ImGui::TextWrapped(state.keyframe_in_use >= 0
+                               ? "a keyframe is in use: no style folder to save to"
+                               : "this pair (--a/--ap, or dropped) is no style folder: nothing to save to");
         ImGui::PopStyleColor();
     }
     ImGui::BeginDisabled(!from_folder);
@@ -137,14 +150,8 @@ void ShowStylesPanel(const UiState& state, UiActions& actions) {
     const int count = static_cast<int>(state.styles.size());
     for (int i = 0; i < count; ++i) {
         const StyleCard& card = state.styles[i];
-        ImVec2 uv0, uv1;
-        cropToBox(card.aspect, uv0, uv1);
         ImGui::PushID(i);
-        ImGui::PushStyleColor(ImGuiCol_Button, i == state.style_index ? ImVec4(1.0f, 0.6f, 0.1f, 1.0f) : ImVec4(0, 0, 0, 0));
-        if (ImGui::ImageButton(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(card.texture)),
-                               ImVec2(kThumbWidth, kThumbHeight), uv0, uv1, static_cast<int>(kThumbPadding)))
-            actions.choose_style = i;
-        ImGui::PopStyleColor();
+        if (thumbnailButton(card.texture, card.aspect, i == state.style_index)) actions.choose_style = i;
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("%s\n%s", styleLine(i, card.folder).c_str(), card.folder.dir.c_str());
         ImGui::PopID();
@@ -158,6 +165,41 @@ void ShowStylesPanel(const UiState& state, UiActions& actions) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.3f, 0.3f, 1));
     for (const std::string& problem : state.style_problems) ImGui::TextWrapped("%s", problem.c_str());
     ImGui::PopStyleColor();
+    ImGui::End();
+}
+
+void ShowKeyframesPanel(const UiState& state, UiActions& actions) {
+    ImGui::SetNextWindowPos(ImVec2(10, 290), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
+    ImGui::Begin("Keyframes");
+    actions.add_keyframe |= ImGui::Button("keyframe (K)");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("writes this input frame as NNNNN.png and a copy to paint, NNNNN-paint.png: save the\n"
+                          "painted copy from any paint program and the output takes it up");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(state.keyframe_in_use < 0);
+    actions.back_to_style |= ImGui::Button("back to the style");
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("copy path")) ImGui::SetClipboardText(state.keyframes_folder.c_str());
+    ImGui::TextWrapped("%s", state.keyframes_folder.c_str());
+    for (size_t i = 0; i < state.keyframes.size(); ++i) {
+        const KeyframeCard& card = state.keyframes[i];
+        const int index = static_cast<int>(i);
+        ImGui::PushID(index);
+        ImGui::BeginDisabled(!card.painted);
+        if (thumbnailButton(card.texture, card.aspect, index == state.keyframe_in_use)) actions.choose_keyframe = index;
+        ImGui::EndDisabled();
+        ImGui::PopID();
+        ImGui::SameLine();
+        if (index == state.keyframe_preparing)
+            ImGui::Text("%05d: building its style... %.1f s", card.number, state.preparing_s);
+        else if (index == state.keyframe_in_use)
+            ImGui::Text("%05d: in use", card.number);
+        else
+            ImGui::Text("%05d: %s", card.number, card.painted ? "painted: click to use" : "waiting for paint");
+    }
+    if (!state.keyframe_note.empty()) ImGui::TextWrapped("%s", state.keyframe_note.c_str());
     ImGui::End();
 }
 

@@ -18,6 +18,15 @@ struct StyleCard {
     float aspect = 1.0f;  // the thumbnail's width / height
 };
 
+// One keyframe of the Keyframes panel (live_keyframes.hpp): its thumbnail's texture.
+struct KeyframeCard {
+    int number = 0;
+    bool painted = false;
+    int painting_version = 0;  // the painting the texture shows
+    unsigned texture = 0;
+    float aspect = 1.0f;
+};
+
 struct UiState {
     TemporalParams params;           // what the sliders show; sent to the pipeline on change
     int size_index = 1;              // into kWorkingSizes
@@ -28,6 +37,12 @@ struct UiState {
     std::vector<StyleCard> styles;   // the gallery, in the order keys 1-9 pick
     int style_index = -1;            // into styles; -1: a pair that is no style folder
     std::vector<std::string> style_problems;  // folders left out of the gallery, one line each
+    std::string keyframes_folder;    // absolute: the user opens it in a paint program
+    std::vector<KeyframeCard> keyframes;
+    int keyframe_in_use = -1;        // into keyframes; -1: a gallery style or a pair
+    int keyframe_preparing = -1;     // the keyframe whose style is being built
+    double preparing_s = 0.0;        // for how long
+    std::string keyframe_note;       // the keyframes' last line: a file written, a painting refused
     std::deque<float> output_fps, latency_ms;  // short histories for PlotLines
     double display_latency_ms = 0.0;
 };
@@ -39,13 +54,15 @@ extern const int kWorkingSizes[kWorkingSizeCount][2];
 struct UiActions {
     bool params_changed = false, size_changed = false, reset = false, toggle_pause = false, step = false;
     bool toggle_record = false, load_style = false, use_frame_as_a = false, screenshot = false, reopen = false;
-    bool save_style_settings = false;
-    int choose_style = -1;  // into UiState::styles
+    bool save_style_settings = false, add_keyframe = false, back_to_style = false;
+    int choose_style = -1;     // into UiState::styles
+    int choose_keyframe = -1;  // into UiState::keyframes
     std::string painting;   // dropped: make a style of it
 };
 
 void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStats& frame, UiActions& actions);
 void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions);
 void ShowStylesPanel(const UiState& state, UiActions& actions);
+void ShowKeyframesPanel(const UiState& state, UiActions& actions);
 
 }  // namespace analogies::ui

@@ -10,10 +10,12 @@
 #include <opencv2/imgproc.hpp>
 #include <regex>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 #include "eval/metrics.hpp"
 #include "support/cli_runner.hpp"
+#include "support/test_data.hpp"
 
 namespace analogies {
 namespace {
@@ -265,6 +267,88 @@ TEST_F(LiveWindowTest, ADroppedPaintingBecomesAStyleTwoFilesAPairAndSettingsAreS
     EXPECT_NE(out.find(path("notes.txt") + ": "), std::string::npos) << out;
     EXPECT_FALSE(fs::exists(dir_ / "analogies-styles/notes"));
     expectStyleTakesEffect(out, "style 1: \\S+ \\(" + literal(kStyles) + "/\\S+\\)");
+    expectCleanExit(out);
+}
+
+// How many lines of the log hold `text`, as the test reads it while the window runs.
+int countInLog(const std::string& log, const std::string& text) {
+    std::ifstream in(log);
+    int count = 0;
+    for (std::string line; std::getline(in, line);) count += line.find(text) != std::string::npos;
+    return count;
+}
+
+// Waits (a minute at most: the script's own waits end by then) for the log to hold `text` `count` times.
+bool waitInLog(const std::string& log, const std::string& text, int count = 1) {
+    for (int i = 0; i < 600; ++i) {
+        if (countInLog(log, text) >= count) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    return false;
+}
+
+TEST_F(LiveWindowTest, KeyPaintsAKeyframeWhosePaintingsTheOutputTakesUp) {
+    const std::string log = path("log.txt"), kf = path("kf");
+    const std::string paint = kf + "/00001-paint.png", in_use = "keyframe 1 in use: " + paint;
+    auto waitForCount = [&](const std::string& text, int count) {
+        return "for i in $(seq 1 600); do [ $(grep -c \"" + text + "\" " + log + ") -ge " + std::to_string(count) +
+               " ] && break; sleep 0.1; done; ";
+    };
+    // The script: K, then a screenshot of each painting's output; this thread paints.
+    const std::string script =
+        launch("", "--keyframes-dir " + kf + " --screenshot-after 3 --screenshot " + path("shot.png"), log) +
+        waitFor("^screenshot", log) + kFocus + press("k") + waitFor("^keyframe 1 in use", log) +
+        waitForNewestSettings(log) + press("s") + waitForCount("analogies-screenshot.png", 1) +
+        waitForCount("^keyframe 1 in use", 2) + waitForNewestSettings(log) + press("s") +
+        waitForCount("analogies-screenshot.png", 2) + quit(log);
+    std::string out;
+    std::thread window([&] { out = drive(script); });
+
+    cv::Mat frame, first;
+    const bool painted = [&] {
+        if (!waitInLog(log, "keyframe 1: wrote " + kf + "/00001.png and " + paint)) return false;
+        frame = cv::imread(kf + "/00001.png");
+        // Painted the inverse, saved as many programs save: to another name, renamed over the copy.
+        cv::imwrite(kf + "/inverse.tmp.png", cv::Scalar::all(255) - frame);
+        fs::rename(kf + "/inverse.tmp.png", paint);
+        if (!waitInLog(log, "analogies-screenshot.png")) return false;
+        first = cv::imread(path("analogies-screenshot-output.png"));
+        // Painted again, its blue alone, written in place in two steps: half, then the whole file.
+        std::vector<cv::Mat> channels;
+        cv::split(frame, channels);
+        channels[1].setTo(0);
+        channels[2].setTo(0);
+        cv::Mat blue;
+        cv::merge(channels, blue);
+        test::writePngInPlace(paint, blue, 0.5);
+        if (!waitInLog(log, "not taken until it reads whole")) return false;
+        test::writePngInPlace(paint, blue);
+        return waitInLog(log, "analogies-screenshot.png", 2);
+    }();
+    window.join();
+    ASSERT_TRUE(painted) << out;
+
+    EXPECT_EQ(frame.size(), cv::Size(80, 60));  // the working size
+    const cv::Mat oil = cv::imread(path("shot-output.png"));
+    const cv::Mat second = cv::imread(path("analogies-screenshot-output.png"));
+    ASSERT_FALSE(oil.empty());
+    ASSERT_FALSE(first.empty());
+    ASSERT_FALSE(second.empty());
+    const cv::Mat inverse = cv::Scalar::all(255) - frame;
+    std::printf("oil's output vs the inverse keyframe: %.1f dB; the inverse painting's: %.1f dB\n",
+                psnrLuma(oil, inverse), psnrLuma(first, inverse));
+    EXPECT_GT(psnrLuma(first, inverse), psnrLuma(oil, inverse) + 3.0);
+    const cv::Scalar blue_mean = cv::mean(second), first_mean = cv::mean(first);
+    std::printf("mean BGR: the inverse painting's output %.0f %.0f %.0f, the blue one's %.0f %.0f %.0f\n",
+                first_mean[0], first_mean[1], first_mean[2], blue_mean[0], blue_mean[1], blue_mean[2]);
+    EXPECT_LT(blue_mean[1] + blue_mean[2], 20.0);
+    EXPECT_GT(blue_mean[0], 40.0);
+
+    // The half-written file: said once, in one line naming it, and not taken.
+    EXPECT_EQ(countInLog(log, "not taken until it reads whole"), 1) << out;
+    EXPECT_NE(out.find("\n" + paint + ": a truncated PNG"), std::string::npos) << out;
+    EXPECT_EQ(countInLog(log, in_use), 2) << out;
+    expectStyleTakesEffect(out, literal(in_use));
     expectCleanExit(out);
 }
 
