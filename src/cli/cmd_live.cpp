@@ -176,6 +176,12 @@ int runLive(const std::vector<std::string>& args) {
     if (record_path == "-") stdoutForFrames();
     const bool headless = parser.has("--headless");
     if (parser.has("--progress") && !headless) throw UsageError("--progress reports headless runs (--headless); the window shows its figures");
+    const std::string keyframes_dir = parser.text("--keyframes-dir", defaultKeyframesDir());
+    if (parser.has("--keyframes-dir") && headless)
+        throw UsageError("--keyframes-dir is for the window's keyframes: leave out --headless");
+    std::error_code ec;
+    if (fs::exists(keyframes_dir, ec) && !fs::is_directory(keyframes_dir, ec))
+        throw UsageError("--keyframes-dir " + keyframes_dir + ": is a file, not a folder");
     if (!headless && !ui::LiveWindow::displayAvailable())
         throw UsageError("no display found (DISPLAY is not set or cannot be opened); use --headless");
     SourceSpec spec;
@@ -205,12 +211,6 @@ int runLive(const std::vector<std::string>& args) {
     const long max_frames = parser.integer("--frames", 1 << 30, 1, 1 << 30);
     if (parser.has("--frames")) options.max_frames = max_frames;
     const double max_seconds = parser.number("--seconds", 1e9, 0.1, 1e9);
-    const std::string keyframes_dir = parser.text("--keyframes-dir", defaultKeyframesDir());
-    if (parser.has("--keyframes-dir") && headless)
-        throw UsageError("--keyframes-dir is for the window's keyframes: leave out --headless");
-    std::error_code ec;
-    if (fs::exists(keyframes_dir, ec) && !fs::is_directory(keyframes_dir, ec))
-        throw UsageError("--keyframes-dir " + keyframes_dir + ": is a file, not a folder");
     const StylePair style = loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, style.settings);
     FileRoles()

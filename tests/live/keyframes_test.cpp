@@ -81,6 +81,16 @@ TEST_F(Keyframes, APaintingIsTakenOnlyOnceWholeAndOfTheFramesSize) {
     EXPECT_EQ(cv::norm(list.keyframes()[0].painting, painting_, cv::NORM_INF), 0.0);
 }
 
+// The next keyframe style the worker has ready (a minute at most).
+std::optional<ui::PreparedKeyframe> waitForPrepared(KeyframeWorker& worker) {
+    std::optional<ui::PreparedKeyframe> prepared;
+    for (int i = 0; i < 6000 && !prepared; ++i) {
+        prepared = worker.takePrepared();
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return prepared;
+}
+
 TEST_F(Keyframes, TheWorkerBuildsAPaintedKeyframesStyleOffTheCallersThread) {
     KeyframeWorker worker(path("kf"), TemporalParams());
     worker.add(frame_);
@@ -93,11 +103,7 @@ TEST_F(Keyframes, TheWorkerBuildsAPaintedKeyframesStyleOffTheCallersThread) {
     EXPECT_EQ(notes[0], "keyframe 1: wrote " + path("kf/00001.png") + " and " + path("kf/00001-paint.png") +
                             ": paint over the copy and save it");
     writeImage(path("kf/00001-paint.png"), painting_);
-    std::optional<ui::PreparedKeyframe> prepared;
-    for (int i = 0; i < 6000 && !prepared; ++i) {
-        prepared = worker.takePrepared();
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    const std::optional<ui::PreparedKeyframe> prepared = waitForPrepared(worker);
     ASSERT_TRUE(prepared);
     EXPECT_EQ(prepared->index, 0);
     ASSERT_EQ(worker.rows().size(), 1u);
@@ -106,6 +112,29 @@ TEST_F(Keyframes, TheWorkerBuildsAPaintedKeyframesStyleOffTheCallersThread) {
     const FrameResult next = prepared->synthesizer->process(frame_);
     EXPECT_FALSE(next.stats.first);
     EXPECT_LT(cv::norm(next.output, painting_, cv::NORM_L1) / painting_.total() / 3, 10.0);
+}
+
+TEST_F(Keyframes, TheLastPaintedIsUsedAndAnotherPaintedOneCanBeChosen) {
+    KeyframeWorker worker(path("kf"), TemporalParams());
+    worker.add(frame_);
+    worker.add(painting_);
+    for (int i = 0; i < 1000 && worker.rows().size() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    ASSERT_EQ(worker.rows().size(), 2u);
+    writeImage(path("kf/00002-paint.png"), frame_);
+    std::optional<ui::PreparedKeyframe> prepared = waitForPrepared(worker);
+    ASSERT_TRUE(prepared);
+    EXPECT_EQ(prepared->index, 1);
+    writeImage(path("kf/00001-paint.png"), painting_);
+    prepared = waitForPrepared(worker);
+    ASSERT_TRUE(prepared);
+    EXPECT_EQ(prepared->index, 0);
+    worker.use(1);
+    prepared = waitForPrepared(worker);
+    ASSERT_TRUE(prepared);
+    EXPECT_EQ(prepared->index, 1);
+    const std::vector<ui::KeyframeRow> rows = worker.rows();
+    EXPECT_TRUE(rows[0].painted && rows[1].painted);
+    EXPECT_EQ(rows[1].number, 2);
 }
 
 }  // namespace

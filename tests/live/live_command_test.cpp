@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <regex>
 
 #include "io/video_io.hpp"
@@ -66,6 +67,20 @@ TEST_F(LiveCommand, WithoutADisplayItSuggestsHeadless) {
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.output.find("no display found"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("--headless"), std::string::npos) << r.output;
+}
+
+TEST_F(LiveCommand, KeyframesDirMustBeAFolderAndIsTheWindows) {
+    std::ofstream(path("notes.txt")) << "a file\n";
+    const test::Outcome file = test::runCli("live -i " + kClip + " --keyframes-dir " + path("notes.txt"), "env -u DISPLAY");
+    EXPECT_EQ(file.exit_code, 2) << file.output;
+    EXPECT_NE(file.output.find("--keyframes-dir " + path("notes.txt") + ": is a file, not a folder"), std::string::npos)
+        << file.output;
+    const test::Outcome headless = test::runCli("live --headless --frames 1 -i " + kClip + " --keyframes-dir " + path("kf"));
+    EXPECT_EQ(headless.exit_code, 2) << headless.output;
+    EXPECT_NE(headless.output.find("--keyframes-dir is for the window's keyframes: leave out --headless"),
+              std::string::npos)
+        << headless.output;
+    EXPECT_FALSE(std::filesystem::exists(path("kf")));
 }
 
 TEST_F(LiveCommand, AMissingCameraIsNamed) {
