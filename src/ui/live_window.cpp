@@ -266,7 +266,7 @@ struct LiveWindow::Impl {
         printSettings();
         std::printf("keyframe %d in use: %s\n", rows[prepared->index].number, rows[prepared->index].paint_path.c_str());
         std::fflush(stdout);
-        state.message = "keyframe " + std::to_string(rows[prepared->index].number) + " in use";
+        state.message = state.keyframe_note = "keyframe " + std::to_string(rows[prepared->index].number) + " in use";
     }
 
     void saveSettingsToStyle() {

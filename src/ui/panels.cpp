@@ -151,7 +151,8 @@ void ShowStylesPanel(const UiState& state, UiActions& actions) {
     for (int i = 0; i < count; ++i) {
         const StyleCard& card = state.styles[i];
         ImGui::PushID(i);
-        if (thumbnailButton(card.texture, card.aspect, i == state.style_index)) actions.choose_style = i;
+        if (thumbnailButton(card.texture, card.aspect, i == state.style_index && state.keyframe_in_use < 0))
+            actions.choose_style = i;
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("%s\n%s", styleLine(i, card.folder).c_str(), card.folder.dir.c_str());
         ImGui::PopID();
