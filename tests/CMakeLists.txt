@@ -44,6 +44,7 @@ analogies_test(unit_tests
   unit/image_sequence_test.cpp
   unit/virtual_camera_format_test.cpp
   unit/camera_modes_test.cpp
+  unit/shot_cuts_test.cpp
 )
 target_link_libraries(unit_tests PRIVATE analogies_video)
 target_compile_definitions(unit_tests PRIVATE ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -16,6 +16,7 @@ add_library(analogies_engine STATIC
   motion.cpp
   level_synthesis.cpp
   temporal_synthesizer.cpp
+  shot_cuts.cpp
   painting_pair.cpp
   label_map.cpp
   structure.cpp

@@ -43,7 +43,7 @@ double FrameStats::modeShare(PixelMode mode) const {
 
 TemporalSynthesizer::TemporalSynthesizer(cv::Mat a, cv::Mat a_prime, const TemporalParams& params,
                                          StyleModelStore* store)
-    : a_(std::move(a)), a_prime_(std::move(a_prime)), params_(params), store_(store) {
+    : a_(std::move(a)), a_prime_(std::move(a_prime)), params_(params), store_(store), cuts_(params.cuts) {
     if (params.label_classes > 0) labels_.emplace(params.label_classes);
 }
 
@@ -64,6 +64,7 @@ void TemporalSynthesizer::setParams(const TemporalParams& params) {
         if (params.label_classes > 0) labels_.emplace(params.label_classes);
         has_previous_ = false;
     }
+    cuts_.setParams(params.cuts);
     params_ = params;
 }
 
@@ -88,6 +89,12 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
     stats.frame = frame_++;
 
     if (input.size() != shot_size_) reset();
+    if (params_.temporal && params_.cuts.enabled) {
+        stats.cut = cuts_.startsShot(input) && has_previous_;  // after a reset by hand, no cut is said
+        if (stats.cut) reset();
+    } else {
+        cuts_.reset();  // turned on again, it compares with none of the frames before
+    }
     shot_size_ = input.size();
     const cv::Mat frame = labels_ ? labels_->labelled(input) : input;
     stats.labels_made = labels_ && labels_->made();

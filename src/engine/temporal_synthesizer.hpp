@@ -12,6 +12,7 @@
 #include "engine/label_map.hpp"
 #include "engine/level_synthesis.hpp"
 #include "engine/params.hpp"
+#include "engine/shot_cuts.hpp"
 #include "engine/style_model.hpp"
 #include "engine/style_model_store.hpp"
 
@@ -23,6 +24,7 @@ struct TemporalParams {
     float motion_smoothness = 0.16f; // see estimateMotion; 0 is the paper's plain MAD
     MotionSearch motion_search = MotionSearch::CoarseToFine;  // Full: the paper's window at every level
     bool temporal = true;            // false: every frame alone (the --independent baseline)
+    CutParams cuts;                  // shot cuts found in the frames start a new shot (with temporal)
     // Texture by numbers: A is a label map of this many classes, and B is made into one where it
     // is not (label_map.hpp's LabelInput); 0: B as it is.
     int label_classes = 0;
@@ -30,7 +32,8 @@ struct TemporalParams {
 
 struct FrameStats {
     int frame = 0;             // frames since construction, from 0
-    bool first = false;        // synthesised as a first frame (start, reset or new size)
+    bool first = false;        // synthesised as a first frame (start, reset, new size or cut)
+    bool cut = false;          // a shot cut found in the frames starts a new shot here (not a reset by hand)
     double build_ms = 0.0;     // preparing the example pair (or loading it), on a shot's first frame
     bool model_loaded = false; // the style model came from the store, not built
     bool labels_made = false;  // B was no label map and was made into one (texture by numbers)
@@ -59,7 +62,8 @@ public:
     TemporalSynthesizer(cv::Mat a, cv::Mat a_prime, const TemporalParams& params, StyleModelStore* store = nullptr);
     ~TemporalSynthesizer();
 
-    // frame: BGR 8-bit; a frame of a new size starts a new shot. Throws InputError.
+    // frame: BGR 8-bit; a frame of a new size, or one where a shot cut is found, starts a new
+    // shot. Throws InputError.
     FrameResult process(const cv::Mat& frame);
 
     // The next frame is a first frame: the luminance remap is fitted to it again.
@@ -93,6 +97,7 @@ private:
     std::optional<LumaMap> to_model_;  // this shot's luminance onto A's statistics (its first frame's fit)
     std::optional<double> shot_mean_;  // this shot's first frame's mean luminance, for localTone
     std::optional<LabelInput> labels_;  // texture by numbers: B as the label map A is
+    ShotCutDetector cuts_;
 
     // Buffers kept from frame to frame, as a shot keeps its size: B's pyramid, and the levels of
     // this frame and the previous one, swapped after each frame.
