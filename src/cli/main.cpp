@@ -183,6 +183,11 @@ int main(int argc, char** argv) {
     }
     // A closed pipe is an error that the writer reports (exit 141), not a kill.
     signal(SIGPIPE, SIG_IGN);
+    // What a command prints (a --help is 4 KiB) is held to the end, so that a write that fails
+    // fails in finishStdout, which reads its cause; a block the size of the file's (4 KiB on
+    // /dev/full) failed mid-print, its errno long gone by then.
+    static char stdout_buffer[1 << 16];  // glibc takes no size without a buffer
+    if (!isatty(STDOUT_FILENO)) std::setvbuf(stdout, stdout_buffer, _IOFBF, sizeof stdout_buffer);
     const FileId stdout_at_start = stdoutId();
     const std::string name = argv[1];
     const int code = run(name, std::vector<std::string>(argv + 2, argv + argc));
