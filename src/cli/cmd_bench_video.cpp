@@ -24,6 +24,7 @@ struct ClipTiming {
     std::vector<std::vector<double>> level_ms;
     std::array<double, kPixelModes> modes{};
     FrameStats first;
+    std::vector<int> cuts;  // frames where a shot cut was found
     int steady = 0;
     double modeShare(PixelMode m) const { return steady ? modes[static_cast<int>(m)] / steady : 0.0; }
 };
@@ -40,6 +41,7 @@ ClipTiming timeClip(const std::vector<cv::Mat>& frames, const StylePair& style, 
         const FrameStats stats = synthesizer.process(frames[k < static_cast<int>(frames.size()) ? k : period - k]).stats;
         std::fprintf(stderr, "\r%s frame %d/%d", label, t + 1, count);
         if (t == 0) timing.first = stats;
+        if (stats.cut) timing.cuts.push_back(t);
         if (t < kWarmupFrames) continue;
         timing.total.push_back(stats.total_ms);
         timing.motion.push_back(stats.motion_ms);
@@ -155,6 +157,8 @@ int benchVideo(const std::vector<std::string>& args) {
                 1000.0 / frame.median, 100 * timing.modeShare(PixelMode::Copy),
                 100 * timing.modeShare(PixelMode::Shortcut),
                 100 * (timing.modeShare(PixelMode::Full) + timing.modeShare(PixelMode::FirstFrame)), peakRssMiB());
+    std::printf("found %s%s\n", shotCutsNote(timing.cuts).c_str(),
+                timing.cuts.empty() ? "" : " (each synthesised as a first frame, in the figures above)");
 
     BenchBaseline run;
     run.fields = {{"saved", today()},

@@ -41,6 +41,7 @@ void printSummary(const LiveStats& s, double seconds) {
                 s.captured, s.synthesised, s.synthesised / seconds, seconds, s.dropped,
                 s.captured ? 100.0 * s.dropped / s.captured : 0.0, s.latency_median_ms, s.latency_p95_ms, peakRssMiB(),
                 interrupted() ? " (interrupted)" : "");
+    if (s.cuts > 0) std::printf("shot cuts: %ld, the last at frame %ld\n", s.cuts, s.last_cut_frame);
     if (!s.virtual_camera_path.empty())
         std::printf("virtual camera %s: %ld frames, %ld dropped\n", s.virtual_camera_path.c_str(),
                     s.virtual_camera_written, s.virtual_camera_dropped);
@@ -62,7 +63,8 @@ ProgressFields liveFields(const LiveStats& s, const FrameStats& frame) {
             {"latency_p95_ms", number(s.latency_p95_ms)},
             {"copy", number(frame.modeShare(PixelMode::Copy))},
             {"shortcut", number(frame.modeShare(PixelMode::Shortcut))},
-            {"full", number(frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame))}};
+            {"full", number(frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame))},
+            {"cuts", std::to_string(s.cuts)}};
 }
 
 // --camera-size, --camera-fps, --camera-format; only with --camera.

@@ -12,6 +12,7 @@
 #include "cli/mode_map.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
+#include "cli/summary.hpp"
 #include "engine/temporal_synthesizer.hpp"
 #include "io/image_io.hpp"
 #include "io/video_io.hpp"
@@ -20,7 +21,7 @@ namespace analogies::cli {
 namespace {
 
 std::string csvHeader(int levels) {
-    std::string header = "frame,first,total_ms,build_ms,motion_ms,synthesis_ms,copy,shortcut,full,first_frame,"
+    std::string header = "frame,first,cut,total_ms,build_ms,motion_ms,synthesis_ms,copy,shortcut,full,first_frame,"
                          "finest_copy,finest_shortcut,finest_full";
     for (int l = 1; l <= levels; ++l)
         header += ",l" + std::to_string(l) + "_motion_ms,l" + std::to_string(l) + "_synthesis_ms";
@@ -39,8 +40,8 @@ std::string csvRow(const FrameStats& s) {
     auto share = [](long part, long whole) { return whole ? static_cast<double>(part) / whole : 0.0; };
     row.setf(std::ios::fixed);
     row.precision(4);
-    row << s.frame << ',' << (s.first ? 1 : 0) << ',' << s.total_ms << ',' << s.build_ms << ',' << s.motion_ms << ','
-        << s.synthesis_ms;
+    row << s.frame << ',' << (s.first ? 1 : 0) << ',' << (s.cut ? 1 : 0) << ',' << s.total_ms << ',' << s.build_ms
+        << ',' << s.motion_ms << ',' << s.synthesis_ms;
     for (PixelMode m : {PixelMode::Copy, PixelMode::Shortcut, PixelMode::Full, PixelMode::FirstFrame})
         row << ',' << share(all[static_cast<int>(m)], total);
     for (PixelMode m : {PixelMode::Copy, PixelMode::Shortcut, PixelMode::Full})
@@ -135,6 +136,7 @@ int runVideo(const std::vector<std::string>& args) {
     ProgressLine progress("video", max_frames == INT_MAX ? -1 : max_frames, &report);
     cv::Mat frame;
     FrameStats last;
+    std::vector<int> cut_frames;
     bool size_change_noted = false, irregular_rate_noted = false, labels_made_noted = false;
     std::string disk_full, broken_pipe;
     while (writer.framesWritten() < max_frames && !interrupted() && reader.read(frame)) {
@@ -183,7 +185,12 @@ int runVideo(const std::vector<std::string>& args) {
         if (csv.empty()) csv = csvHeader(static_cast<int>(result.stats.levels.size()));
         csv += csvRow(result.stats);
         last = result.stats;
-        progress.update(writer.framesWritten(), modeNote(last), modeFields(last));
+        ProgressFields fields = modeFields(last);
+        if (last.cut) {
+            cut_frames.push_back(last.frame);
+            fields.emplace_back("cut_frame", std::to_string(last.frame));
+        }
+        progress.update(writer.framesWritten(), modeNote(last), fields, last.cut);
     }
     progress.finish(writer.framesWritten(), modeNote(last), modeFields(last));
     if (interrupted() && writer.framesWritten() == 0) {
@@ -218,8 +225,9 @@ int runVideo(const std::vector<std::string>& args) {
     if (keep_audio) writer.keepAudioOf(input);
     writer.close();
     for (const std::string& note : writer.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
-    std::fprintf(stats_on_stdout ? stderr : stdout, "%s: %d frames %dx%d%s\n", output == "-" ? "stdout" : output.c_str(),
-                 writer.framesWritten(), size.width, size.height,
+    std::fprintf(stats_on_stdout ? stderr : stdout, "%s: %d frames %dx%d%s%s\n",
+                 output == "-" ? "stdout" : output.c_str(), writer.framesWritten(), size.width, size.height,
+                 cut_frames.empty() ? "" : (", " + shotCutsNote(cut_frames)).c_str(),
                  interrupted() ? " (interrupted: every finished frame kept)" : "");
     noteOlderSequenceFrames(output, writer.framesWritten());
     return interrupted() ? kInterruptedExitCode : 0;

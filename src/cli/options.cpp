@@ -153,7 +153,12 @@ void addTemporalOptions(ArgParser& parser) {
         .option("--tau", "T", "luminance change still counted as unchanged, 0-255 (default 6)")
         .option("--coh-slack", "PX", "change of a neighbour's position relative to a pixel still counted as kept, "
                                      "0-2 px (default 1; 0: the paper's exact rule)")
-        .option("--motion-n", "N", "motion and coh neighbourhood, odd 1-9 (default 5: a 31x31 search window)");
+        .option("--motion-n", "N", "motion and coh neighbourhood, odd 1-9 (default 5: a 31x31 search window)")
+        .option("--cuts", "off|auto", "auto (the default): a shot cut found in the frames starts a new shot, as a "
+                                      "reset does; off: only a new size does")
+        .option("--cut-threshold", "X", "a cut: a frame this many times as far from the one before as the clip's "
+                                        "recent frames are, 1.5-100 (default " +
+                                            formatNumber(CutParams().threshold) + "; higher finds fewer)");
     addMotionSearchOption(parser);
     addAnalogyOptions(parser);
 }
@@ -190,6 +195,10 @@ TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& 
     c.n = parser.integer("--motion-n", c.n, 1, 9);
     if (c.n % 2 == 0) throw UsageError("--motion-n must be odd, in [1, 9], got " + std::to_string(c.n));
     params.motion_search = readMotionSearch(parser, params.motion_search);
+    params.cuts.enabled = parser.choice("--cuts", {"auto", "off"}) == "auto";
+    if (!params.cuts.enabled && parser.has("--cut-threshold"))
+        throw UsageError("--cut-threshold sets how cuts are found: not with --cuts off");
+    params.cuts.threshold = static_cast<float>(parser.number("--cut-threshold", params.cuts.threshold, 1.5, 100.0));
     return params;
 }
 

@@ -55,7 +55,7 @@ void addAnalogyOptions(ArgParser& parser);
 // OpenCV's pool (output does not depend on it).
 AnalogyParams readAnalogyParams(const ArgParser& parser, const StyleSettings& style = {});
 
-// --independent, --eps1, --eps2, --tau, --motion-n, --motion, and the analogy options
+// --independent, --eps1, --eps2, --tau, --motion-n, --cuts, --cut-threshold, --motion, and the analogy options
 void addTemporalOptions(ArgParser& parser);
 TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& style = {});
 

@@ -11,8 +11,8 @@ ProgressLine::ProgressLine(std::string label, int total, ProgressReport* report)
     : label_(std::move(label)), total_(total), report_(report), terminal_(isatty(fileno(stderr)) == 1), start_(Clock::now()),
       last_draw_(start_) {}
 
-void ProgressLine::update(int done, const std::string& note, const ProgressFields& fields) {
-    report(done, fields, false);
+void ProgressLine::update(int done, const std::string& note, const ProgressFields& fields, bool event) {
+    report(done, fields, false, event);
     const auto now = Clock::now();
     if (now - last_draw_ < (terminal_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(5000))) return;
     last_draw_ = now;
@@ -25,7 +25,7 @@ void ProgressLine::finish(int done, const std::string& note, const ProgressField
     if (terminal_) std::fputc('\n', stderr);
 }
 
-void ProgressLine::report(int done, const ProgressFields& fields, bool end) {
+void ProgressLine::report(int done, const ProgressFields& fields, bool end, bool event) {
     if (!report_) return;
     const double seconds = std::chrono::duration<double>(Clock::now() - start_).count();
     char fps[32], elapsed[32];
@@ -36,7 +36,8 @@ void ProgressLine::report(int done, const ProgressFields& fields, bool end) {
     all.emplace_back("fps", fps);
     all.emplace_back("elapsed_s", elapsed);
     all.insert(all.end(), fields.begin(), fields.end());
-    report_->write(all, end);
+    if (event) report_->writeNow(all);
+    else report_->write(all, end);
 }
 
 void ProgressLine::draw(int done, const std::string& note) {

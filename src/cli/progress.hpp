@@ -14,13 +14,14 @@ class ProgressLine {
 public:
     // total: expected frames, or <= 0 when unknown (a header's count may lie: shown with '~').
     ProgressLine(std::string label, int total, ProgressReport* report = nullptr);
-    // Redraws at most 5 times a second; `fields` go to the report beside frame, fps and time.
-    void update(int done, const std::string& note, const ProgressFields& fields = {});
+    // Redraws at most 5 times a second; `fields` go to the report beside frame, fps and time, at
+    // most every half second, or at once for an `event` (a shot cut), which a script must not miss.
+    void update(int done, const std::string& note, const ProgressFields& fields = {}, bool event = false);
     void finish(int done, const std::string& note, const ProgressFields& fields = {});
 
 private:
     void draw(int done, const std::string& note);
-    void report(int done, const ProgressFields& fields, bool end);
+    void report(int done, const ProgressFields& fields, bool end, bool event = false);
 
     std::string label_;
     int total_;

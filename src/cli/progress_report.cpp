@@ -84,9 +84,14 @@ ProgressReport::~ProgressReport() {
 }
 
 void ProgressReport::write(const ProgressFields& fields, bool end) {
-    const auto now = std::chrono::steady_clock::now();
-    if (fd_ < 0 || (!end && now - last_ < kReportPeriod)) return;
-    last_ = now;
+    if (end || std::chrono::steady_clock::now() - last_ >= kReportPeriod) send(fields, end);
+}
+
+void ProgressReport::writeNow(const ProgressFields& fields) { send(fields, false); }
+
+void ProgressReport::send(const ProgressFields& fields, bool end) {
+    if (fd_ < 0) return;
+    last_ = std::chrono::steady_clock::now();
     std::string block;
     for (const auto& [key, value] : fields) block += key + "=" + value + "\n";
     block += end ? "progress=end\n" : "progress=continue\n";

@@ -33,8 +33,12 @@ public:
 
     // A block, at most every half second; `end` writes the last one whatever the time.
     void write(const ProgressFields& fields, bool end = false);
+    // A block whatever the time: an event a script must not miss (a shot cut).
+    void writeNow(const ProgressFields& fields);
 
 private:
+    void send(const ProgressFields& fields, bool end);
+
     std::string target_;
     int fd_ = -1;
     bool owns_fd_ = false;

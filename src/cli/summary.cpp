@@ -15,6 +15,14 @@ Summary summarize(std::vector<double> samples) {
     return {median, samples.front(), samples.back()};
 }
 
+std::string shotCutsNote(const std::vector<int>& frames) {
+    if (frames.empty()) return "no shot cuts";
+    std::string note =
+        std::to_string(frames.size()) + (frames.size() == 1 ? " shot cut: frame " : " shot cuts: frames ");
+    for (size_t i = 0; i < frames.size(); ++i) note += (i ? ", " : "") + std::to_string(frames[i]);
+    return note;
+}
+
 std::string summaryHeader(const std::string& unit) {
     char line[128];
     std::snprintf(line, sizeof line, "%-28s %10s %10s %10s", "stage", ("median " + unit).c_str(),

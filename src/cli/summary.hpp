@@ -15,6 +15,10 @@ Summary summarize(std::vector<double> samples);
 std::string summaryRow(const std::string& name, const Summary& s);
 std::string summaryHeader(const std::string& unit);
 
+// "2 shot cuts: frames 120, 240", "1 shot cut: frame 120" or "no shot cuts", for the commands
+// that find them.
+std::string shotCutsNote(const std::vector<int>& frames);
+
 // Peak resident set size of this process so far, and the current one, in MiB.
 double peakRssMiB();
 double currentRssMiB();

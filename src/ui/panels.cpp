@@ -46,6 +46,9 @@ void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStat
     ImGui::Text("modes: copy %.0f%%  shortcut %.0f%%  full %.0f%%", 100 * frame.modeShare(PixelMode::Copy),
                 100 * frame.modeShare(PixelMode::Shortcut),
                 100 * (frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame)));
+    ImGui::SameLine();  // a line more would not fit the panel
+    if (live.cuts > 0) ImGui::Text("  cuts %ld, last at %ld", live.cuts, live.last_cut_frame);
+    else ImGui::Text("  cuts 0");
     if (!live.virtual_camera_path.empty())
         ImGui::Text("virtual camera %s: %ld frames, %ld dropped", live.virtual_camera_path.c_str(),
                     live.virtual_camera_written, live.virtual_camera_dropped);

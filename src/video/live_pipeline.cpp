@@ -167,6 +167,10 @@ void LivePipeline::synthesisLoop() {
             std::lock_guard<std::mutex> lock(mutex_);
             out.index = latest_.index + 1;
             out.settings_serial = serial;
+            if (out.stats.cut) {
+                ++cuts_;
+                last_cut_frame_ = out.index;
+            }
             latest_ = out;
             noteRate(output_times_, now);
             latencies_ms_.push_back(std::chrono::duration<double, std::milli>(now - captured.time).count());
@@ -201,6 +205,8 @@ LiveStats LivePipeline::stats() const {
     s.latency_median_ms = percentile(latencies_ms_, 0.5);
     s.latency_p95_ms = percentile(latencies_ms_, 0.95);
     s.source_ended = source_ended_.load();
+    s.cuts = cuts_;
+    s.last_cut_frame = last_cut_frame_;
     s.error = error_;
     s.record_reader_gone = record_reader_gone_;
     s.paused = paused_;

@@ -50,6 +50,8 @@ struct LiveStats {
     double input_fps = 0.0, output_fps = 0.0;  // over the last second or so
     double latency_median_ms = 0.0, latency_p95_ms = 0.0;  // capture to publication, recent frames
     bool source_ended = false;
+    long cuts = 0;            // shot cuts found in the frames (each started a new shot)
+    long last_cut_frame = -1;  // the last one's LiveFrame::index
     std::string error;  // a synthesis, recording or virtual camera failure, shown to the user
     bool record_reader_gone = false;  // the error: the recording's pipe was closed by its reader
     bool recording = false;
@@ -139,6 +141,7 @@ private:
     int steps_ = 0;
     LiveFrame latest_;
     long captured_ = 0;
+    long cuts_ = 0, last_cut_frame_ = -1;
     std::deque<LiveClock::time_point> capture_times_, output_times_;
     std::deque<double> latencies_ms_;
     std::string error_;

@@ -104,7 +104,7 @@ protected:
 TEST_F(Dash, StatsAndProgressGoToStdout) {
     const Outcome stats = stdoutOf("video --style oil -i " + clip_ + " -o out.mkv --size 64x48 --frames 2 --stats -");
     EXPECT_EQ(stats.exit_code, 0) << stats.output;
-    EXPECT_EQ(stats.output.rfind("frame,first,total_ms,", 0), 0u) << stats.output;
+    EXPECT_EQ(stats.output.rfind("frame,first,cut,total_ms,", 0), 0u) << stats.output;
     EXPECT_EQ(std::count(stats.output.begin(), stats.output.end(), '\n'), 3) << stats.output;  // the header, 2 frames
     const Outcome progress = stdoutOf("labels -i " + clip_ + " -o labels.mkv --frames 2 --progress=-");
     EXPECT_EQ(progress.exit_code, 0) << progress.output;

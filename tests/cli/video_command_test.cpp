@@ -1,6 +1,7 @@
 // The `analogies video` command line: a real run end to end, and its error paths.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -144,6 +145,82 @@ TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrameAndItsAudio)
     EXPECT_EQ(test::countFrames(path("cut.mp4")), frames);
     EXPECT_NEAR(test::expectAudioInSync(path("cut.mp4"), {"aac"}), frames / 10.0, 0.1);
     EXPECT_TRUE(partialFiles().empty());
+}
+
+// Three sources joined, 8 frames each: the cuts are at frames 8 and 16.
+class ShotCutsCommand : public VideoCommand {
+protected:
+    void SetUp() override {
+        VideoCommand::SetUp();
+        ASSERT_EQ(test::runShell("ffmpeg -v error -f lavfi -i testsrc=size=96x72:rate=10 -f lavfi -i "
+                                 "testsrc2=size=96x72:rate=10 -f lavfi -i mandelbrot=size=96x72:rate=10 "
+                                 "-filter_complex "
+                                 "\"[0:v]trim=end_frame=8[a];[1:v]trim=end_frame=8,setpts=PTS-STARTPTS[b];"
+                                 "[2:v]trim=end_frame=8,setpts=PTS-STARTPTS[c];[a][b][c]concat=n=3:v=1:a=0[v]\" "
+                                 "-map [v] -frames:v 24 -c:v ffv1 " + path("joined.mkv"))
+                      .exit_code,
+                  0);
+    }
+    std::string read(const std::string& name) const {
+        std::ifstream in(path(name));
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    }
+};
+
+TEST_F(ShotCutsCommand, ProgressStatsAndSummarySayEachCut) {
+    const test::Outcome r = test::runCli("video --style oil -i " + path("joined.mkv") + " -o " + path("out.mkv") +
+                                         " --progress " + path("progress.txt") + " --stats " + path("stats.csv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("out.mkv: 24 frames 96x72, 2 shot cuts: frames 8, 16\n"), std::string::npos) << r.output;
+    const std::string progress = read("progress.txt");
+    std::vector<std::string> cuts;
+    const std::regex cut_line("cut_frame=(\\d+)\n");
+    for (auto it = std::sregex_iterator(progress.begin(), progress.end(), cut_line); it != std::sregex_iterator(); ++it)
+        cuts.push_back((*it)[1]);
+    EXPECT_EQ(cuts, (std::vector<std::string>{"8", "16"})) << progress;
+    std::istringstream csv(read("stats.csv"));
+    std::string line;
+    std::getline(csv, line);
+    EXPECT_EQ(line.rfind("frame,first,cut,", 0), 0u) << line;
+    std::vector<std::string> cut_rows;
+    while (std::getline(csv, line))
+        if (line.find(",1,1,") != std::string::npos) cut_rows.push_back(line.substr(0, line.find(',')));
+    EXPECT_EQ(cut_rows, (std::vector<std::string>{"8", "16"}));
+}
+
+TEST_F(ShotCutsCommand, OffFindsNone) {
+    const test::Outcome r = test::runCli("video --style oil -i " + path("joined.mkv") + " -o " + path("out.mkv") +
+                                         " --cuts off --progress " + path("progress.txt"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(read("progress.txt").find("cut_frame="), std::string::npos);
+    EXPECT_EQ(r.output.find("shot cut"), std::string::npos) << r.output;
+}
+
+TEST_F(ShotCutsCommand, LiveAndBenchVideoSayTheCutsTheyFound) {
+    const test::Outcome live = test::runCli("live --headless --lock-step --no-loop --size 96x72 --style oil -i " +
+                                            path("joined.mkv") + " --progress " + path("progress.txt"));
+    ASSERT_EQ(live.exit_code, 0) << live.output;
+    EXPECT_NE(live.output.find("shot cuts: 2, the last at frame 16\n"), std::string::npos) << live.output;
+    EXPECT_NE(read("progress.txt").find("cuts=2\nprogress=end\n"), std::string::npos) << read("progress.txt");
+    const test::Outcome bench = test::runCli("bench video --style oil -i " + path("joined.mkv") +
+                                             " --size 96x72 --frames 24 --independent-frames 0 --first-frames 0");
+    ASSERT_EQ(bench.exit_code, 0) << bench.output;
+    EXPECT_NE(bench.output.find("found 2 shot cuts: frames 8, 16 ("), std::string::npos) << bench.output;
+}
+
+// video, live and bench video take the temporal options alike, and refuse bad ones in one line.
+TEST_F(ShotCutsCommand, BadCutOptionsAreOneLineAndExitTwo) {
+    const std::string in = " -i " + path("joined.mkv");
+    for (const std::string& command : {"video -o " + path("out.mkv") + in, "live --headless" + in, "bench video" + in})
+        for (const auto& [option, message] :
+             {std::pair<std::string, std::string>{"--cuts maybe", "--cuts must be one of auto|off, got 'maybe'\n"},
+              {"--cut-threshold -1", "--cut-threshold must be a number in [1.5, 100], got '-1'\n"},
+              {"--cuts off --cut-threshold 5", "--cut-threshold sets how cuts are found: not with --cuts off\n"}}) {
+            const test::Outcome r = test::runCli(command + " " + option);
+            EXPECT_EQ(r.exit_code, 2) << command << " " << option;
+            EXPECT_NE(r.output.find(message), std::string::npos) << command << " " << option << ": " << r.output;
+            EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+        }
 }
 
 // Progress redraws in place only on a terminal; a log or a pipe gets plain lines.
