@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "engine/color.hpp"
+#include "engine/shot_cuts.hpp"
 
 namespace analogies {
 namespace {
@@ -89,18 +90,37 @@ KeyframeSynthesizer::KeyframeSynthesizer(std::vector<Keyframe> keyframes, const 
     for (size_t i = 0; i < keyframes_.size(); ++i)
         CV_Assert(keyframes_[i].frame >= 0 && keyframes_[i].frame < frame_count_ &&
                   (i == 0 || keyframes_[i - 1].frame < keyframes_[i].frame));
+    shot_starts_.push_back(0);
+    if (params_.temporal && params_.cuts.enabled) {
+        ShotCutDetector cuts(params_.cuts);
+        for (int t = 0; t < frame_count_; ++t)
+            if (cuts.startsShot(frames_.get(t))) shot_starts_.push_back(t);
+    }
+    params_.cuts.enabled = false;  // each run stays inside its shot
 }
 
 KeyframeSynthesizer::~KeyframeSynthesizer() = default;
 
 KeyframeSynthesizer::Stretch KeyframeSynthesizer::stretchOf(int frame) const {
-    const auto after = std::upper_bound(keyframes_.begin(), keyframes_.end(), frame,
-                                        [](int f, const Keyframe& k) { return f < k.frame; });
+    const auto shot = std::upper_bound(shot_starts_.begin(), shot_starts_.end(), frame) - 1;
+    const int shot_first = *shot, shot_last = shot + 1 == shot_starts_.end() ? frame_count_ - 1 : *(shot + 1) - 1;
+    const auto byFrame = [](int f, const Keyframe& k) { return f < k.frame; };
+    const auto inside = std::upper_bound(keyframes_.begin(), keyframes_.end(), shot_first - 1, byFrame);
+    const auto beyond = std::upper_bound(keyframes_.begin(), keyframes_.end(), shot_last, byFrame);
     Stretch stretch;
-    stretch.after = after == keyframes_.end() ? -1 : static_cast<int>(after - keyframes_.begin());
-    stretch.before = after == keyframes_.begin() ? -1 : static_cast<int>(after - keyframes_.begin()) - 1;
-    stretch.first = stretch.before < 0 ? 0 : keyframes_[stretch.before].frame;
-    stretch.last = stretch.after < 0 ? frame_count_ - 1 : keyframes_[stretch.after].frame - 1;
+    if (inside == beyond) {
+        // No keyframe in this shot: the nearest one's pair, forward from the shot's first frame.
+        const auto nearest =
+            std::min_element(keyframes_.begin(), keyframes_.end(), [&](const Keyframe& x, const Keyframe& y) {
+                return std::abs(x.frame - shot_first) < std::abs(y.frame - shot_first);
+            });
+        return {shot_first, shot_last, static_cast<int>(nearest - keyframes_.begin()), -1};
+    }
+    const auto after = std::upper_bound(inside, beyond, frame, byFrame);
+    stretch.after = after == beyond ? -1 : static_cast<int>(after - keyframes_.begin());
+    stretch.before = after == inside ? -1 : static_cast<int>(after - keyframes_.begin()) - 1;
+    stretch.first = stretch.before < 0 ? shot_first : keyframes_[stretch.before].frame;
+    stretch.last = stretch.after < 0 ? shot_last : keyframes_[stretch.after].frame - 1;
     return stretch;
 }
 
@@ -175,6 +195,7 @@ bool KeyframeSynthesizer::next(FrameResult& result, const BackwardProgress& on_b
         }
     }
     result.stats.frame = t;
+    result.stats.cut = t > 0 && std::binary_search(shot_starts_.begin(), shot_starts_.end(), t);
     return true;
 }
 

@@ -4,7 +4,9 @@
 // backward from the one after it, each with the seed paper's temporal coherence, mixed per pixel
 // by how well each matches there and by how near each keyframe is. Frames before the first
 // keyframe come backward from it, frames after the last forward from it; a keyframe's own frame is
-// a first frame of its pair (docs/DEPARTURES.md, "Keyframes").
+// a first frame of its pair. With shot cuts found (TemporalParams::cuts), each shot uses only the
+// keyframes inside it, and a shot with none the nearest keyframe's pair, forward from its first
+// frame (docs/DEPARTURES.md, "Keyframes").
 #pragma once
 #include <functional>
 #include <memory>
@@ -55,8 +57,8 @@ public:
     bool next(FrameResult& result, const BackwardProgress& on_backward = {});
 
 private:
-    // The stretch [first, last] of frames that the same keyframes make: the one before (or none,
-    // -1) forward, the one after (or none) backward.
+    // The stretch [first, last] of frames, inside one shot, that the same keyframes make: the one
+    // before (or none, -1) forward from `first`, the one after (or none) backward.
     struct Stretch {
         int first = 0, last = 0;
         int before = -1, after = -1;
@@ -70,6 +72,7 @@ private:
     TemporalParams params_;
     FrameStore& frames_;
     int frame_count_;
+    std::vector<int> shot_starts_;  // the first frame of each shot, from 0
     FrameStore& scratch_;
     StyleModelStore* models_;
     int next_ = 0;

@@ -44,7 +44,11 @@ TemporalParams blurParams() {
     return params;
 }
 
+// Each frame's FrameStats::cut, from the last stylize().
+std::vector<bool> cuts;
+
 std::vector<cv::Mat> stylize(Clip& clip, const std::vector<int>& keyframe_frames) {
+    cuts.clear();
     std::vector<Keyframe> keyframes;
     for (int k : keyframe_frames) keyframes.push_back({k, gaussianBlur(clip.frames[k])});
     FrameSpool scratch(kSize, CV_8UC(5), "the backward runs' frames");
@@ -53,6 +57,7 @@ std::vector<cv::Mat> stylize(Clip& clip, const std::vector<int>& keyframe_frames
     std::vector<cv::Mat> out;
     for (FrameResult result; synthesizer.next(result);) {
         EXPECT_EQ(result.stats.frame, static_cast<int>(out.size()));
+        cuts.push_back(result.stats.cut);
         out.push_back(result.output.clone());
     }
     return out;
@@ -94,6 +99,27 @@ TEST(Keyframes, TwoKeyframesBeatOneFarFromTheFirstAndEachReproducesItsPainting) 
     if (flicker_one.static_pixels > 0) {
         EXPECT_LE(flicker_two.mean_change, 1.2 * flicker_one.mean_change);
     }
+}
+
+// A shot cut: each shot uses only the keyframes inside it. The first shot's frames come out bit for
+// bit as they do with its keyframe alone, and the cut is said.
+TEST(Keyframes, EachShotUsesOnlyTheKeyframesInsideIt) {
+    Clip demo = readDemo();
+    Clip clip;
+    const int cut = 12;
+    for (int t = 0; t < 24; ++t) {
+        cv::Mat frame = demo.frames[t].clone();
+        if (t >= cut) cv::flip(cv::Scalar::all(255) - frame, frame, -1);  // another scene: turned and negated
+        clip.spool->put(t, frame);
+        clip.frames.push_back(frame);
+    }
+    const std::vector<cv::Mat> alone = stylize(clip, {0}), both = stylize(clip, {0, cut + 4});
+    for (int t = 0; t < 24; ++t) EXPECT_EQ(cuts[t], t == cut) << "frame " << t;
+    for (int t = 0; t < cut; ++t) EXPECT_EQ(cv::norm(alone[t], both[t], cv::NORM_INF), 0.0) << "frame " << t;
+    // The second shot is made from its own keyframe: backward to the cut, and its own frame as painted.
+    EXPECT_GE(psnrLuma(both[cut + 4], gaussianBlur(clip.frames[cut + 4])), 30.0);
+    EXPECT_GT(psnrLuma(both[cut], gaussianBlur(clip.frames[cut])),
+              psnrLuma(alone[cut], gaussianBlur(clip.frames[cut])));
 }
 
 }  // namespace
