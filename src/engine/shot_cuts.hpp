@@ -1,9 +1,9 @@
 // Shot cuts found in the frames themselves (docs/DEPARTURES.md, "Shot cuts"; the papers have
 // none): each frame is compared with the one before at 64 px wide, after the global shift
-// between them is undone and each frame's luminance is brought to mean 0 and deviation 1, by
-// the structure (ZNCC of the gradients) and the colours (hue histogram) they share. A cut is a
-// distance far above the clip's own recent distances, so fast pans and shaky footage, whose
-// every frame differs, do not count, and a light switched on, undone by the normalising, does not.
+// between them is undone, by the structure (ZNCC of the gradients) and the colours (hue
+// histogram) they share, both blind to a light's gain and offset. A cut is a distance far above
+// the clip's own recent distances, so fast pans and shaky footage, whose every frame differs, do
+// not count, and a light switched on does not.
 #pragma once
 #include <deque>
 #include <opencv2/core.hpp>
