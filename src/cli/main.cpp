@@ -75,8 +75,8 @@ bool enoughOpenFiles(rlim_t& limit) {
 
 void printUsage(std::FILE* to) {
     std::fprintf(to, "usage: analogies COMMAND [options]   (analogies COMMAND --help for its options)\n\ncommands:\n");
-    for (const auto& [name, entry] : commands()) std::fprintf(to, "  %-8s %s\n", name.c_str(), entry.second);
-    std::fprintf(to, "\n  --version  print the version\n");
+    for (const auto& [name, entry] : commands()) std::fprintf(to, "  %-10s %s\n", name.c_str(), entry.second);
+    std::fprintf(to, "\n  --version   print the version\n");
 }
 
 struct FileId {
