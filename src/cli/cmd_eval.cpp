@@ -1,4 +1,4 @@
-// analogies eval: the quality measures of QUALITY.md on files, as a table or JSON.
+// analogies eval: the quality measures of docs/QUALITY.md on files, as a table or JSON.
 #include <cmath>
 #include <filesystem>
 #include <limits>

@@ -1,7 +1,7 @@
 // Approximate nearest neighbour index over one level's PCA-reduced source vectors: FLANN's
-// KDTreeSingleIndex (ALGORITHM.md section 1, "ANN index"), built by FLANN and searched through a
+// KDTreeSingleIndex (docs/ALGORITHM.md section 1, "ANN index"), built by FLANN and searched through a
 // read-only view of its tree: the whole tree exactly as FLANN's findNeighbors would, or one
-// subtree (ALGORITHM.md 2d).
+// subtree (docs/ALGORITHM.md 2d).
 #pragma once
 #include <limits>
 #include <memory>

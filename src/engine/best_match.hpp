@@ -1,4 +1,4 @@
-// BestMatch of Hertzmann et al. 2001 (ALGORITHM.md section 1): the approximate nearest source
+// BestMatch of Hertzmann et al. 2001 (docs/ALGORITHM.md section 1): the approximate nearest source
 // vector, Ashikhmin's coherence candidate, and the kappa rule that chooses between them.
 #pragma once
 #include <limits>
@@ -30,7 +30,7 @@ private:
 
 // p_coh: over the already-synthesised r in q's causal 5x5 neighbourhood, the candidate
 // s(r) + (q - r) inside A_l with the smallest full-vector distance to `feature`, and the extra
-// candidate `temporal` where it is >= 0 (s_t-1(prev(q)) for video, ALGORITHM.md section 3).
+// candidate `temporal` where it is >= 0 (s_t-1(prev(q)) for video, docs/ALGORITHM.md section 3).
 // source_map: CV_32S, the target level's s_l, -1 where nothing is synthesised yet.
 Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::Mat& source_map, int x, int y,
                      int temporal = -1);

@@ -1,4 +1,4 @@
-// Feature vectors F_l(q) of ALGORITHM.md section 1: 5x5 of the unfiltered level, the causal 12 of
+// Feature vectors F_l(q) of docs/ALGORITHM.md section 1: 5x5 of the unfiltered level, the causal 12 of
 // the filtered level, and 3x3 + 3x3 of the coarser level's pair around the parent pixel q/2.
 // Gaussian weights are folded in (each value is scaled by sqrt(w)), so the squared L2 distance
 // between two vectors is the matching distance.

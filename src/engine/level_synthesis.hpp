@@ -29,7 +29,7 @@ struct LevelStats {
     std::array<int, kPixelModes> mode_pixels{};
 };
 
-// Thresholds of the coherence-preserving search (ALGORITHM.md 2c, 2d).
+// Thresholds of the coherence-preserving search (docs/ALGORITHM.md 2c, 2d).
 struct CoherenceThresholds {
     float eps1 = 0.3f;
     float eps2 = 0.8f;
@@ -39,7 +39,7 @@ struct CoherenceThresholds {
     // paper's exact rule; see docs/DEPARTURES.md): a camera that turns or zooms moves
     // neighbouring pixels by whole displacements one apart.
     int slack_px = 1;
-    // Offer s_t-1(prev(p)) as one more coherence candidate to searched pixels (ALGORITHM.md 3).
+    // Offer s_t-1(prev(p)) as one more coherence candidate to searched pixels (docs/ALGORITHM.md 3).
     bool temporal_candidate = true;
 };
 
@@ -52,7 +52,7 @@ struct PreviousLevel {
     CoherenceThresholds thresholds;
 };
 
-// coh(p) of ALGORITHM.md 2c: the share of p's n x n neighbourhood (inside the frame) whose
+// coh(p) of docs/ALGORITHM.md 2c: the share of p's n x n neighbourhood (inside the frame) whose
 // pixels r kept their position relative to p (within slack_px), their input luminance, and, where r is already
 // synthesised in this frame (before p in scan order), their filtered luminance in
 // target.filtered. Pixels with no correspondence score 0.

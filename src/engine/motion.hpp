@@ -1,4 +1,4 @@
-// Motion estimation of the seed paper (section 4.2; ALGORITHM.md 2a, 2b): for each pixel p of the
+// Motion estimation of the seed paper (section 4.2; docs/ALGORITHM.md 2a, 2b): for each pixel p of the
 // current frame, prev(p) is the pixel u of the previous frame inside the (6n+1) x (6n+1) window
 // around p whose n x n neighbourhood has the smallest mean absolute difference from p's.
 #pragma once
@@ -6,7 +6,7 @@
 
 namespace analogies {
 
-// Where each pixel looks for prev(p) (ALGORITHM.md 2a searches the whole window at every level).
+// Where each pixel looks for prev(p) (docs/ALGORITHM.md 2a searches the whole window at every level).
 enum class MotionSearch {
     Full,          // every displacement of the (6n+1) x (6n+1) window
     CoarseToFine,  // the coarsest level searches the window, each finer one only near the coarser level's motion

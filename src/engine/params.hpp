@@ -1,4 +1,4 @@
-// Parameters of Image Analogies synthesis, with the defaults of ALGORITHM.md section 1.
+// Parameters of Image Analogies synthesis, with the defaults of docs/ALGORITHM.md section 1.
 #pragma once
 
 namespace analogies {

@@ -1,4 +1,4 @@
-// The seed paper's method for video (ALGORITHM.md section 2): frames go in one at a time; the
+// The seed paper's method for video (docs/ALGORITHM.md section 2): frames go in one at a time; the
 // first frame (and the first after a reset) is plain Image Analogies, and every later frame
 // estimates motion per level and copies, shortcut-searches or fully searches each pixel by its
 // coherence degree. The batch `video` command and the live app drive this same object.

@@ -1,4 +1,4 @@
-# Quality measures of QUALITY.md and the known filters that make reference pairs, shared by
+# Quality measures of docs/QUALITY.md and the known filters that make reference pairs, shared by
 # `analogies eval`, `analogies bench` and the tests.
 add_library(analogies_eval STATIC metrics.cpp video_metrics.cpp clip_quality.cpp known_filters.cpp style_quality.cpp
   structure_quality.cpp)

@@ -1,5 +1,5 @@
 // The temporal method against its frame-by-frame baseline on one clip and one style: the
-// figures of QUALITY.md (flicker on static pixels, warping error, fidelity to a known filter),
+// figures of docs/QUALITY.md (flicker on static pixels, warping error, fidelity to a known filter),
 // the mode shares and the speed. Shared by `analogies bench quality` and the tests.
 #pragma once
 #include <functional>
@@ -15,7 +15,7 @@ using Filter = std::function<cv::Mat(const cv::Mat&)>;
 // Sees every frame of the temporal run: its index and what the synthesizer made of it.
 using FrameObserver = std::function<void(size_t t, const FrameResult& result)>;
 
-// The temporal bars of QUALITY.md and the issues: `analogies bench quality` prints each figure
+// The temporal bars of docs/QUALITY.md and the issues: `analogies bench quality` prints each figure
 // beside its bar (exit code 3 where any is missed), and the quality tests assert them.
 struct TemporalBars {
     static constexpr double kFlickerMax = 0.2;         // flicker on static pixels, over --independent

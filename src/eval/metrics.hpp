@@ -1,4 +1,4 @@
-// Image quality measures on luminance (QUALITY.md, "Fidelity").
+// Image quality measures on luminance (docs/QUALITY.md, "Fidelity").
 #pragma once
 #include <opencv2/core.hpp>
 

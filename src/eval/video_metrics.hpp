@@ -1,4 +1,4 @@
-// Temporal measures of QUALITY.md: flicker on static pixels, and warping error along a
+// Temporal measures of docs/QUALITY.md: flicker on static pixels, and warping error along a
 // reference optical flow that is not the product's own (OpenCV DIS).
 #pragma once
 #include <opencv2/core.hpp>

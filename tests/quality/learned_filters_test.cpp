@@ -76,7 +76,7 @@ TEST(LearnedFilters, ToneFiltersAreReported) {
             const double zncc = znccLuma(r.b_prime, r.reference);
             std::printf("%-11s %-24s B' vs f(B) %.2f dB, identity %.2f dB, gain %+.2f dB (no bar), ZNCC %.3f\n", name,
                         r.target.c_str(), learned, identity, learned - identity, zncc);
-            // No bar on the tone (QUALITY.md); but B' must be f(B)'s picture, not noise nor a copy of A'.
+            // No bar on the tone (docs/QUALITY.md); but B' must be f(B)'s picture, not noise nor a copy of A'.
             EXPECT_GT(zncc, 0.5) << name << " " << r.target;
         }
 }

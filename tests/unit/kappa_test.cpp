@@ -6,7 +6,7 @@
 namespace analogies {
 namespace {
 
-// ALGORITHM.md 1, BestMatch step 3: d_coh <= d_app (1 + 2^(l - L) kappa).
+// docs/ALGORITHM.md 1, BestMatch step 3: d_coh <= d_app (1 + 2^(l - L) kappa).
 TEST(Kappa, FinestLevelUsesOnePlusKappa) {
     EXPECT_FLOAT_EQ(coherenceFactor(2.0f, 4, 4), 3.0f);
     EXPECT_FLOAT_EQ(coherenceFactor(5.0f, 1, 1), 6.0f);
