@@ -18,7 +18,9 @@ public:
     // False once closed.
     bool put(T value) {
         std::unique_lock<std::mutex> lock(mutex_);
+        ++waiting_puts_;
         read_.wait(lock, [&] { return !lock_step_ || !slot_ || closed_; });
+        --waiting_puts_;
         if (closed_) return false;
         if (slot_) ++dropped_;
         slot_ = std::move(value);
@@ -64,6 +66,12 @@ public:
         return dropped_;
     }
 
+    // Puts that wait for the slot to be read (lock-step).
+    int waitingPuts() const {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return waiting_puts_;
+    }
+
 private:
     bool lock_step_;
     mutable std::mutex mutex_;
@@ -71,6 +79,7 @@ private:
     std::optional<T> slot_;
     bool closed_ = false;
     long dropped_ = 0;
+    int waiting_puts_ = 0;
 };
 
 }  // namespace analogies

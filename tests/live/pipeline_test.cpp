@@ -1,6 +1,7 @@
 // The live pipeline's threads, in process (the tests a ThreadSanitizer build runs).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <thread>
@@ -44,6 +45,11 @@ SourceSpec replay(bool loop) {
 
 PipelineOptions lockStep() { return PipelineOptions{kSize, true}; }
 
+size_t threadCount() {
+    const std::filesystem::directory_iterator tasks("/proc/self/task");
+    return static_cast<size_t>(std::distance(begin(tasks), end(tasks)));
+}
+
 class Pipeline : public test::TempFolderTest {};
 
 TEST(MailboxTest, TheNewestValueWinsAndDropsAreCounted) {
@@ -78,8 +84,13 @@ TEST(MailboxTest, LockStepWaitsInsteadOfDropping) {
 TEST(MailboxTest, StopWaitingReleasesAPutThatWaits) {
     Mailbox<int> box(true);
     box.put(1);
-    std::thread producer([&] { box.put(2); });  // waits: 1 is unread
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::atomic<bool> returned{false};
+    std::thread producer([&] {
+        box.put(2);  // waits: 1 is unread
+        returned = true;
+    });
+    while (box.waitingPuts() == 0 && !returned) std::this_thread::yield();
+    EXPECT_FALSE(returned) << "a lock-step put did not wait for the unread value";
     box.stopWaiting();
     producer.join();
     int v = 0;
@@ -172,17 +183,25 @@ TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
     idle.stop();
     EXPECT_EQ(idle.stats().synthesised, 0);
     EXPECT_EQ(idle.stats().captured, 0);
+    // One engine worker: OpenCV's pool keeps no threads of its own, so the process's threads are
+    // the pipeline's and those it had before.
+    const int workers = cv::getNumThreads();
+    cv::setNumThreads(1);
     LivePipeline running(spec, style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
+    const size_t threads_before = threadCount();
     running.start();
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    for (int i = 0; i < 6000 && running.stats().synthesised == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
     running.stop();
     const LiveStats stopped = running.stats();
+    // Stopped means stopped: its threads have ended, so none captures or synthesises behind the
+    // caller's back.
+    EXPECT_EQ(threadCount(), threads_before);
     running.stop();
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    // Stopped means stopped: no thread captures or synthesises behind the caller's back.
+    EXPECT_EQ(threadCount(), threads_before);
     EXPECT_EQ(running.stats().captured, stopped.captured);
     EXPECT_EQ(running.stats().synthesised, stopped.synthesised);
-    EXPECT_GT(stopped.captured, 0) << "it ran before it stopped";
+    EXPECT_GT(stopped.synthesised, 0) << "it ran before it stopped";
+    cv::setNumThreads(workers);
 }
 
 TEST_F(Pipeline, ASourceThatEndsCanBeReopenedAndTheRecordingGoesOn) {
@@ -203,9 +222,8 @@ TEST_F(Pipeline, ASourceThatEndsCanBeReopenedAndTheRecordingGoesOn) {
 }
 
 // Paced replay of a variable-frame-rate file keeps the file's own timing: frame n of this clip
-// is due at n^2 / 900 s, so the gaps grow from 1 ms to 78 ms. Compared where the gaps are far
-// longer than a decode, even in a sanitizer build (a constant rate would give 10 and 5 frame
-// periods there).
+// is due n^2 / 900 s after the source opens, and none comes sooner (a loaded machine makes frames
+// late, never early). At the clip's own 30 fps, frames 31 to 35 would come 34 to 194 ms early.
 TEST_F(Pipeline, PacedReplayFollowsTheTimestampsOfAVariableFrameRateFile) {
     const std::string clip = path("vfr.mkv");
     ASSERT_EQ(test::runShell("ffmpeg -v error -y -i " + kClip + " -vf \"setpts='N*N/900/TB'\" -fps_mode passthrough -c:v ffv1 " +
@@ -213,16 +231,15 @@ TEST_F(Pipeline, PacedReplayFollowsTheTimestampsOfAVariableFrameRateFile) {
     SourceSpec spec;
     spec.file = clip;
     spec.loop = false;
+    const auto start = std::chrono::steady_clock::now();
     const std::unique_ptr<FrameSource> source = openSource(spec);
     cv::Mat frame;
-    const auto start = std::chrono::steady_clock::now();
     std::vector<double> arrival_ms;
     while (source->read(frame))
         arrival_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     ASSERT_EQ(arrival_ms.size(), 36u);
-    auto due_ms = [](int n) { return 1000.0 * n * n / 900.0; };
-    for (const auto& [from, to] : {std::pair{20, 30}, std::pair{30, 35}})
-        EXPECT_NEAR(arrival_ms[to] - arrival_ms[from], due_ms(to) - due_ms(from), 40.0) << from << " to " << to;
+    const double rounding_ms = 1.0;  // Matroska keeps timestamps in whole milliseconds
+    for (int n = 0; n < 36; ++n) EXPECT_GE(arrival_ms[n], 1000.0 * n * n / 900.0 - rounding_ms) << "frame " << n;
 }
 
 TEST(FrameSourceTest, AMissingCameraIsAClearError) {
