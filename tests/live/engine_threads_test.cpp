@@ -3,6 +3,9 @@
 // with two, every mode of the temporal method included. Synthetic frames: no shared data needed.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -32,9 +35,26 @@ std::vector<cv::Mat> pan(int frames) {
     return out;
 }
 
+// True where parallel_for_ runs two stripes at once: the first waits (10 s at most) for the second.
+bool twoStripesAtOnce() {
+    std::mutex mutex;
+    std::condition_variable both;
+    int entered = 0;
+    cv::parallel_for_(cv::Range(0, 2), [&](const cv::Range&) {
+        std::unique_lock<std::mutex> lock(mutex);
+        ++entered;
+        both.notify_all();
+        both.wait_for(lock, std::chrono::seconds(10), [&] { return entered == 2; });
+    });
+    return entered == 2;
+}
+
 std::vector<FrameResult> run(int threads, const std::vector<cv::Mat>& frames) {
     const int before = cv::getNumThreads();
     cv::setNumThreads(threads);
+    if (threads > 1) {
+        EXPECT_TRUE(twoStripesAtOnce()) << "OpenCV's pool runs one stripe at a time";
+    }
     const cv::Mat a = texture({100, 80}, 1);
     cv::Mat a_prime;
     cv::bitwise_not(texture({100, 80}, 1), a_prime);
@@ -48,7 +68,9 @@ std::vector<FrameResult> run(int threads, const std::vector<cv::Mat>& frames) {
 
 TEST(EngineThreads, TwoWorkersGiveTheBitsOfOne) {
     const std::vector<cv::Mat> frames = pan(5);
-    const std::vector<FrameResult> one = run(1, frames), two = run(2, frames);
+    // Two first: once OpenCV's TBB pool has been held to one worker, it ignores later requests
+    // for more (as in Determinism.ThreadCountDoesNotChangeTheOutput).
+    const std::vector<FrameResult> two = run(2, frames), one = run(1, frames);
     std::array<long, kPixelModes> modes{};
     for (size_t t = 0; t < frames.size(); ++t) {
         EXPECT_EQ(cv::norm(one[t].output, two[t].output, cv::NORM_INF), 0.0) << "frame " << t;
