@@ -51,10 +51,27 @@ TEST_F(BenchCommand, CompareRunsBothBuildsInTurnAndGivesTheRatio) {
                                          " --size 64x48 --frames 4\"");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("bench compare: 2 rounds each, in turn"), std::string::npos) << r.output;
+    // One build against itself: the figure is noise (a loaded machine slows one round, not the
+    // other), so what is checked is that the ratio is the two medians' and lies in its rounds'.
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(r.output, m, std::regex("new / old: ([0-9.]+)x the time"))) << r.output;
-    EXPECT_GT(std::stod(m[1]), 0.2);  // one build against itself: noise only
-    EXPECT_LT(std::stod(m[1]), 5.0);
+    const std::string number = "([0-9.]+)";
+    double median_ms[2];
+    for (int b = 0; b < 2; ++b) {
+        const std::string build = (b == 0 ? "old " : "new ") + std::string(ANALOGIES_EXE);
+        ASSERT_TRUE(std::regex_search(r.output, m, std::regex("\n" + build + " +" + number + " "))) << r.output;
+        median_ms[b] = std::stod(m[1]);
+        EXPECT_GT(median_ms[b], 0.0) << r.output;
+    }
+    ASSERT_TRUE(std::regex_search(r.output, m,
+                                  std::regex("new / old: " + number + "x the time \\(per round: median " + number +
+                                             ", min " + number + ", max " + number + "\\)")))
+        << r.output;
+    const double ratio = std::stod(m[1]), round_min = std::stod(m[3]), round_max = std::stod(m[4]);
+    // The medians are printed to 0.05 ms, the ratio to 0.0005.
+    EXPECT_NEAR(ratio, median_ms[1] / median_ms[0], ratio * (0.05 / median_ms[0] + 0.05 / median_ms[1]) + 0.0005)
+        << r.output;
+    EXPECT_LE(round_min, std::stod(m[2])) << r.output;
+    EXPECT_LE(std::stod(m[2]), round_max) << r.output;
     const test::Outcome missing = test::runCli("bench compare --old /nonexistent/analogies --new " + std::string(ANALOGIES_EXE));
     EXPECT_EQ(missing.exit_code, 2);
     EXPECT_NE(missing.output.find("/nonexistent/analogies: not an executable"), std::string::npos) << missing.output;
