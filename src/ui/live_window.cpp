@@ -236,6 +236,8 @@ struct LiveWindow::Impl {
         saveStyleSettings(card.folder, settings);
         card.folder.settings = settings;
         state.message = "saved these settings to " + card.folder.settingsPath();
+        std::printf("%s\n", state.message.c_str());
+        std::fflush(stdout);
     }
 
     void apply(const UiActions& actions) {
@@ -312,8 +314,11 @@ struct LiveWindow::Impl {
         writeImage(path, bgr);
         const std::string output_path = screenshotOutputPath(path);
         writeImage(output_path, shown.output);
-        std::printf("screenshot %s: output panel at %d,%d %dx%d, frame %ld; its output frame: %s\n", path.c_str(),
-                    output.x, output.y, output.width, output.height, shown.index, output_path.c_str());
+        const PanelRect& button = state.save_settings_button;
+        std::printf("screenshot %s: output panel at %d,%d %dx%d, frame %ld; its output frame: %s; "
+                    "save settings button at %d,%d %dx%d\n",
+                    path.c_str(), output.x, output.y, output.width, output.height, shown.index, output_path.c_str(),
+                    button.x, button.y, button.width, button.height);
         std::fflush(stdout);
         state.message = "screenshot: " + path;
     }

@@ -115,7 +115,7 @@ void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions
     ImGui::End();
 }
 
-void ShowStylesPanel(const UiState& state, UiActions& actions) {
+void ShowStylesPanel(UiState& state, UiActions& actions) {
     ImGui::SetNextWindowPos(ImVec2(968, 500), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(302, 210), ImGuiCond_FirstUseEver);
     ImGui::Begin("Styles");
@@ -131,6 +131,9 @@ void ShowStylesPanel(const UiState& state, UiActions& actions) {
     }
     ImGui::BeginDisabled(!from_folder);
     actions.save_style_settings |= ImGui::Button("save these settings to the style");
+    const ImVec2 button_min = ImGui::GetItemRectMin(), button_size = ImGui::GetItemRectSize();
+    state.save_settings_button = {static_cast<int>(button_min.x), static_cast<int>(button_min.y),
+                                  static_cast<int>(button_size.x), static_cast<int>(button_size.y)};
     ImGui::EndDisabled();
     ImGui::PushStyleVar(ImGuiStyleVar_ItemSpacing, ImVec2(kThumbSpacing, kThumbSpacing));
     const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;

@@ -7,6 +7,7 @@
 
 #include "engine/temporal_synthesizer.hpp"
 #include "io/style_folder.hpp"
+#include "ui/frame_renderer.hpp"
 #include "video/live_pipeline.hpp"
 
 namespace analogies::ui {
@@ -30,6 +31,7 @@ struct UiState {
     std::vector<std::string> style_problems;  // folders left out of the gallery, one line each
     std::deque<float> output_fps, latency_ms;  // short histories for PlotLines
     double display_latency_ms = 0.0;
+    PanelRect save_settings_button{};  // where the Styles panel drew it last (a screenshot says)
 };
 
 constexpr int kWorkingSizeCount = 3;
@@ -46,6 +48,6 @@ struct UiActions {
 
 void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStats& frame, UiActions& actions);
 void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions);
-void ShowStylesPanel(const UiState& state, UiActions& actions);
+void ShowStylesPanel(UiState& state, UiActions& actions);
 
 }  // namespace analogies::ui

@@ -23,8 +23,7 @@ fi
 bash "$(dirname "$0")/check_installed.sh" "$tmp/moved"
 # The live window under Xvfb: its shaders and the default clip, the demo, from the moved tree.
 # (Under AddressSanitizer the GL driver leaks a few bytes at exit: no leak check, as in gui_test.)
-# -n: xvfb-run -a takes the first free display from there on; the GUI tests search from 100 to 400.
-(cd "$tmp" && ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -n 400 -s '-screen 0 1280x800x24' \
+(cd "$tmp" && ASAN_OPTIONS=detect_leaks=0 sh "$(dirname "$0")/../support/xvfb_run.sh" \
    "$exe" live --frames 20 --size 64x48 --screenshot-after 2 --screenshot shot.png >/dev/null)
 [ -s "$tmp/shot.png" ] && [ -s "$tmp/shot-output.png" ] || fail "live: no screenshot from the window"
 

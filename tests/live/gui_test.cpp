@@ -1,6 +1,5 @@
 // The live window under Xvfb, driven the way a user drives it (xdotool keys).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -35,6 +34,11 @@ std::string waitFor(const std::string& pattern, const std::string& log) {
 }
 const std::string kFocus = "wid=$(xdotool search --sync --name 'analogies live' | head -n 1); xdotool windowfocus --sync $wid; ";
 std::string press(const std::string& key) { return "xdotool key --delay 100 " + key + "; "; }
+// Clicks the middle of the Styles panel's save button where the last screenshot line saw it.
+std::string clickSaveSettings(const std::string& log) {
+    return "set -- $(sed -n 's/.*save settings button at \\([0-9]*\\),\\([0-9]*\\) \\([0-9]*\\)x\\([0-9]*\\)$/\\1 \\2 \\3 \\4/p' " +
+           log + " | tail -n 1); xdotool mousemove --sync --window $wid $(($1 + $3 / 2)) $(($2 + $4 / 2)) click 1; ";
+}
 // Waits for a frame made with the settings of the last "settings N:" line.
 std::string waitForNewestSettings(const std::string& log) {
     return "serial=$(sed -n 's/^settings \\([0-9]*\\):.*/\\1/p' " + log + " | tail -n 1); " +
@@ -117,12 +121,8 @@ protected:
     // Runs the script in the test's folder under Xvfb; returns the log (printed).
     std::string drive(const std::string& script) {
         std::ofstream(path("drive.sh")) << "cd " << dir_.string() << "\n" << script << "\n";
-        // xvfb-run -a takes the first free display from -n on, and two started together can take
-        // the same one: each test process starts its search elsewhere (the installed-tree test
-        // from 400 on).
-        const std::string display = std::to_string(100 + ::getpid() % 100 * 3);
-        const test::Outcome r =
-            test::runShell("xvfb-run -a -n " + display + " -s '-screen 0 1280x800x24' sh " + path("drive.sh"));
+        const test::Outcome r = test::runShell("sh " + std::string(ANALOGIES_SOURCE_DIR) + "/tests/support/xvfb_run.sh sh " +
+                                               path("drive.sh"));
         std::ifstream in(path("log.txt"));
         std::stringstream text;
         text << in.rdbuf();
@@ -242,7 +242,8 @@ TEST_F(LiveWindowTest, ADroppedPaintingBecomesAStyleTwoFilesAPairAndSettingsAreS
         dropOn(uri + "wheat.png") + waitFor("^style [0-9]*: wheat ", log) + waitForNewestSettings(log) +
         dropOn(uri + "wheat.png") + waitFor("^style [0-9]*: wheat-2 ", log) + waitForNewestSettings(log) +
         press("bracketright") +
-        waitForNewestSettings(log) + "xdotool mousemove --window $wid 1090 553; sleep 0.5; xdotool click 1; sleep 0.5; " +
+        waitForNewestSettings(log) + press("s") + waitFor("^screenshot analogies-screenshot.png", log) +
+        clickSaveSettings(log) + waitFor("^saved these settings to ", log) +
         dropOn("file://" + kStyles + "/pastel/A.png file://" + kStyles + "/pastel/Ap.png") +
         waitFor("^style: ", log) + dropOn(uri + "notes.txt") + waitFor("notes.txt: ", log) + press("1") +
         waitFor("^style 1: ", log) + waitForNewestSettings(log) + quit(log));
