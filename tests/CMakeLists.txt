@@ -18,7 +18,7 @@ function(analogies_test name)
                         flann::flann_cpp PkgConfig::LZ4 GTest::gtest_main project_warnings)
   string(REPLACE "_tests" "" label ${name})
   # Prepared styles are kept in the build folder, not in the user's cache.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${label}
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120 LABELS ${label}
                        ENVIRONMENT "ANALOGIES_CACHE=${CMAKE_BINARY_DIR}/test-style-cache")
 endfunction()
 

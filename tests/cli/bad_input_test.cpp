@@ -91,10 +91,11 @@ TEST_F(BadInput, InputsOnePixelWideAreRefusedNamingTheFile) {
 }
 
 TEST_F(BadInput, AHugeTargetIsRefusedWithItsSize) {
-    cv::imwrite(path("huge.png"), cv::Mat(20000, 20000, CV_8U, cv::Scalar(90)), {cv::IMWRITE_PNG_COMPRESSION, 1});
+    // One pixel wider than the largest target: as refused as any larger one, and quick to decode.
+    cv::imwrite(path("huge.png"), cv::Mat(16, 4097, CV_8U, cv::Scalar(90)));
     const test::Outcome r = test::runCli("image " + style() + " --b " + path("huge.png") + " -o " + path("out.png"));
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.output.find(path("huge.png") + ": 20000x20000 is larger than the 4096x4096"), std::string::npos)
+    EXPECT_NE(r.output.find(path("huge.png") + ": 4097x16 is larger than the 4096x4096"), std::string::npos)
         << r.output;
     EXPECT_EQ(r.output.find("--size"), std::string::npos) << "image has no --size to suggest: " << r.output;
     EXPECT_FALSE(fs::exists(path("out.png")));

@@ -41,23 +41,28 @@ FaceFigures facesKept(const StyleFolder& style, const std::vector<cv::Mat>& phot
 
 // Where a style carries structure (style.ini: structure = on), its faces meet the bar as it
 // ships; in every style, carrying structure keeps at least as many faces as the paper's method.
-TEST(StyledFaces, PainterlyStylesKeepThePeoplesFaces) {
+// A test per style, so that each fits ctest's time limit and two run at once.
+class StyledFaces : public testing::TestWithParam<std::string> {};
+
+TEST_P(StyledFaces, PainterlyStylesKeepThePeoplesFaces) {
     ASSERT_TRUE(std::filesystem::exists(kDefaultFaceCascade)) << "no face cascade: scripts/setup.sh installs opencv-data";
     const std::vector<cv::Mat> photos = facePhotos();
     ASSERT_GE(photos.size(), 4u);
-    for (const StyleFolder& style : test::painterlyStyles()) {
-        const FaceFigures plain = facesKept(style, photos, false);
-        const FaceFigures carried = facesKept(style, photos, true);
-        std::printf("%-14s faces kept: paper's method %d/%d, structure %d/%d (ships with structure %s)\n",
-                    style.name.c_str(), plain.kept, plain.found, carried.kept, carried.found,
-                    style.settings.structure.value_or(false) ? "on" : "off");
-        ASSERT_GE(carried.found, 5) << style.name;
-        EXPECT_GE(carried.kept, plain.kept) << style.name;
-        if (style.settings.structure.value_or(false)) {
-            EXPECT_GE(*carried.keptShare(), StructureBars::kFacesKeptMin) << style.name;
-        }
+    const StyleFolder style = openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/" + GetParam());
+    const FaceFigures plain = facesKept(style, photos, false);
+    const FaceFigures carried = facesKept(style, photos, true);
+    std::printf("%-14s faces kept: paper's method %d/%d, structure %d/%d (ships with structure %s)\n",
+                style.name.c_str(), plain.kept, plain.found, carried.kept, carried.found,
+                style.settings.structure.value_or(false) ? "on" : "off");
+    ASSERT_GE(carried.found, 5);
+    EXPECT_GE(carried.kept, plain.kept);
+    if (style.settings.structure.value_or(false)) {
+        EXPECT_GE(*carried.keptShare(), StructureBars::kFacesKeptMin);
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryPainterlyStyle, StyledFaces, testing::ValuesIn(test::painterlyStyleNames()),
+                         test::styleTestName);
 
 }  // namespace
 }  // namespace analogies

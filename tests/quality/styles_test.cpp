@@ -38,29 +38,33 @@ TEST(BundledStyles, AtLeastSixPainterlyStylesAndTextureByNumbers) {
     EXPECT_TRUE(openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/texture-by-numbers").settings.labels);
 }
 
-TEST(BundledStyles, KeepTheSceneAndTakeTheStyleOnAStaticCamera) {
+// A test per style, so that each fits ctest's time limit and two run at once.
+class EveryStyle : public testing::TestWithParam<std::string> {
+protected:
+    const StyleFolder style = openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/" + GetParam());
+};
+
+TEST_P(EveryStyle, KeepsTheSceneAndTakesTheStyleOnAStaticCamera) {
     REQUIRE_SHARED_DATA();
-    const std::vector<cv::Mat> frames = test::loadClip("video/vtest.avi", kFrames, kSize);
-    for (const StyleFolder& style : test::painterlyStyles()) {
-        const StyleQuality q = measure(style, frames);
-        EXPECT_GE(q.content, StyleBars::kContentMin) << style.name;
-        EXPECT_GE(q.contrast, StyleBars::kContrastMin) << style.name;
-        EXPECT_LE(q.textureRatio(), StyleBars::kTextureMax) << style.name;
-        EXPECT_LE(q.flicker_ratio, StyleBars::kFlickerMax) << style.name;
-        EXPECT_LE(q.warp_ratio, StyleBars::kWarpMax) << style.name;
-    }
+    const StyleQuality q = measure(style, test::loadClip("video/vtest.avi", kFrames, kSize));
+    EXPECT_GE(q.content, StyleBars::kContentMin);
+    EXPECT_GE(q.contrast, StyleBars::kContrastMin);
+    EXPECT_LE(q.textureRatio(), StyleBars::kTextureMax);
+    EXPECT_LE(q.flicker_ratio, StyleBars::kFlickerMax);
+    EXPECT_LE(q.warp_ratio, StyleBars::kWarpMax);
 }
 
-TEST(BundledStyles, KeepTheSceneAndTakeTheStyleHandheld) {
+TEST_P(EveryStyle, KeepsTheSceneAndTakesTheStyleHandheld) {
     REQUIRE_SHARED_DATA();
-    const std::vector<cv::Mat> frames = test::loadClip("video/realshort.mp4", kFrames, kSize);
-    for (const StyleFolder& style : test::painterlyStyles()) {
-        const StyleQuality q = measure(style, frames, {}, false);  // the temporal bars are a static camera's
-        EXPECT_GE(q.content, StyleBars::kContentMin) << style.name;
-        EXPECT_GE(q.contrast, StyleBars::kContrastMin) << style.name;
-        EXPECT_LE(q.textureRatio(), StyleBars::kTextureMax) << style.name;
-    }
+    // The temporal bars are a static camera's.
+    const StyleQuality q = measure(style, test::loadClip("video/realshort.mp4", kFrames, kSize), {}, false);
+    EXPECT_GE(q.content, StyleBars::kContentMin);
+    EXPECT_GE(q.contrast, StyleBars::kContrastMin);
+    EXPECT_LE(q.textureRatio(), StyleBars::kTextureMax);
 }
+
+INSTANTIATE_TEST_SUITE_P(BundledStyles, EveryStyle, testing::ValuesIn(test::painterlyStyleNames()),
+                         test::styleTestName);
 
 // tests/data/labels_vtest.mkv: vtest.avi's frames 0-29 at 320x240 through
 // `analogies labels --classes 4` (the clip is ours; the footage is OpenCV's, Apache-2.0).

@@ -3,6 +3,7 @@
 #include "cli/options.hpp"
 #include "io/video_io.hpp"
 
+#include <cctype>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -18,6 +19,19 @@ std::vector<StyleFolder> painterlyStyles() {
     for (const StyleFolder& s : listStyleFolders({ANALOGIES_STYLES_DIR}).styles)
         if (!s.settings.labels) styles.push_back(s);
     return styles;
+}
+
+std::vector<std::string> painterlyStyleNames() {
+    std::vector<std::string> names;
+    for (const StyleFolder& s : painterlyStyles()) names.push_back(s.name);
+    return names;
+}
+
+std::string styleTestName(const testing::TestParamInfo<std::string>& info) {
+    std::string name = info.param;
+    for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return name;
 }
 
 StyleImages bundledStyle() {

@@ -23,6 +23,10 @@ struct StyleImages {
 StyleImages bundledStyle();
 // Every bundled style but texture by numbers (styles/*, in name order).
 std::vector<StyleFolder> painterlyStyles();
+// Their folder names (styles/NAME), as the parameters of a test per style, and such a name as a
+// test's name (letters, digits and _: ink-wash is ink_wash).
+std::vector<std::string> painterlyStyleNames();
+std::string styleTestName(const testing::TestParamInfo<std::string>& info);
 
 // Uniform random 8-bit texture in [60, 200), reproducible from its seed.
 cv::Mat randomTexture(cv::Size size, int seed);
