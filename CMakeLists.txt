@@ -8,10 +8,11 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# Sanitizer build types the tests can use: -DCMAKE_BUILD_TYPE=Asan (ASan + UBSan) or Tsan.
-set(CMAKE_CXX_FLAGS_ASAN "-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined")
+# Sanitizer build types the tests can use: -DCMAKE_BUILD_TYPE=Asan (ASan + UBSan) or Tsan. -g1: the
+# line tables that a sanitizer's report names file:line from, without the rest (a fifth of the compile).
+set(CMAKE_CXX_FLAGS_ASAN "-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined")
 set(CMAKE_EXE_LINKER_FLAGS_ASAN "-fsanitize=address,undefined")
-set(CMAKE_CXX_FLAGS_TSAN "-O1 -g -fsanitize=thread")
+set(CMAKE_CXX_FLAGS_TSAN "-O1 -g1 -fsanitize=thread")
 set(CMAKE_EXE_LINKER_FLAGS_TSAN "-fsanitize=thread")
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio video photo objdetect)
@@ -35,6 +36,14 @@ add_subdirectory(src/video)
 add_subdirectory(src/ui)
 add_subdirectory(src/cli)
 add_subdirectory(packaging)
+
+# OpenCV's core headers compiled once per large target instead of once per file (about 1 s of
+# each file's 1.5 to 6 s), where there is no compiler launcher: a ccache would miss on them.
+if(NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  foreach(target analogies_engine analogies_io analogies_video analogies)
+    target_precompile_headers(${target} PRIVATE <opencv2/core.hpp> <opencv2/imgproc.hpp> <string> <vector>)
+  endforeach()
+endif()
 
 # Fuzz targets (libFuzzer): configure with clang++ and -fsanitize=fuzzer-no-link; see scripts/fuzz.sh.
 option(ANALOGIES_FUZZ "build the libFuzzer targets in tests/fuzz" OFF)
