@@ -117,22 +117,26 @@ TEST_F(FullDisk, ADiskThatTakesNoWholeFrameLeavesNoFile) {
     }
 }
 
-TEST_F(FullDisk, ALiveRecordingOnADiskFilledByAnotherProcessKeepsItsFrames) {
-    for (const std::string output : {"out.mkv", "out.mp4"}) {
-        fs::remove(path(output));
-        const std::optional<test::Outcome> r = test::runOnRamDisk(
-            path("disk"), "size=4m",
-            fillingScript(std::string(ANALOGIES_EXE) + " live --headless --lock-step --style oil -i - --record " +
-                          path("disk/" + output)));
-        if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
-        EXPECT_NE(r->output.find(path("disk/" + output) + ": the disk is full"), std::string::npos) << r->output;
-        EXPECT_NE(r->exit_code, 0) << r->output;
-        std::smatch m;
-        ASSERT_TRUE(std::regex_search(r->output, m, std::regex("keeps its (\\d+) frames"))) << r->output;
-        EXPECT_GE(std::stoi(m[1]), 1);
-        EXPECT_EQ(test::countFrames(path(output)), std::stoi(m[1])) << r->output;
-    }
+// A test per container, so that each fits ctest's time limit under AddressSanitizer.
+class FullDiskRecording : public FullDisk, public ::testing::WithParamInterface<std::string> {};
+
+TEST_P(FullDiskRecording, ALiveRecordingOnADiskFilledByAnotherProcessKeepsItsFrames) {
+    const std::string output = GetParam();
+    const std::optional<test::Outcome> r = test::runOnRamDisk(
+        path("disk"), "size=4m",
+        fillingScript(std::string(ANALOGIES_EXE) + " live --headless --lock-step --style oil -i - --record " +
+                      path("disk/" + output)));
+    if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
+    EXPECT_NE(r->output.find(path("disk/" + output) + ": the disk is full"), std::string::npos) << r->output;
+    EXPECT_NE(r->exit_code, 0) << r->output;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r->output, m, std::regex("keeps its (\\d+) frames"))) << r->output;
+    EXPECT_GE(std::stoi(m[1]), 1);
+    EXPECT_EQ(test::countFrames(path(output)), std::stoi(m[1])) << r->output;
 }
+
+INSTANTIATE_TEST_SUITE_P(EveryRecording, FullDiskRecording, ::testing::Values("out.mkv", "out.mp4"),
+                         [](const auto& info) { return info.param.substr(4); });
 
 struct Limit {
     std::string output;
