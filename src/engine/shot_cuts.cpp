@@ -17,6 +17,8 @@ constexpr size_t kRecentFrames = 10;
 constexpr double kGreyChroma = 4.0;
 // Below this root mean square gradient (grey levels a pixel) a frame is flat: black, a fade's end.
 constexpr double kFlatGradient = 0.5;
+// At or above this root mean square gradient a frame is no fade's dim last frame before black.
+constexpr double kSharpGradient = 4.0;
 constexpr double kSobelGain = 8.0;  // the 3x3 Sobel of a unit slope
 // The recent median is raised to this: still footage differs from frame to frame by its noise
 // alone, and a picture's small change there is no cut.
@@ -68,6 +70,19 @@ float structureDistance(const cv::Mat& gx0, const cv::Mat& gy0, const cv::Mat& g
     return static_cast<float>(1.0 - std::max(0.0, ab / std::sqrt(aa * bb)));
 }
 
+// Root mean square gradient (grey levels a pixel) of a frame's Sobel gradients.
+double gradientRms(const cv::Mat& gx, const cv::Mat& gy) {
+    return std::sqrt((gx.dot(gx) + gy.dot(gy)) / static_cast<double>(gx.total())) / kSobelGain;
+}
+
+// The structure distance where one frame or both are flat, which phase correlation cannot align:
+// 0 where both are; else how sharp the other is, 1 for a cut to or from black and less for a
+// fade, whose frames next to black are dim.
+float flatDistance(double rms0, double rms1) {
+    if (rms0 < kFlatGradient && rms1 < kFlatGradient) return 0.0f;
+    return static_cast<float>(std::min(1.0, std::max(rms0, rms1) / kSharpGradient));
+}
+
 float colourDistance(const cv::Mat& h0, const cv::Mat& h1) {
     if (h0.empty() || h1.empty()) return 0.0f;
     return static_cast<float>(0.5 * cv::norm(h0, h1, cv::NORM_L1));
@@ -99,13 +114,17 @@ bool ShotCutDetector::startsShot(const cv::Mat& frame) {
     cv::Sobel(smooth, gx, CV_32F, 1, 0);
     cv::Sobel(smooth, gy, CV_32F, 0, 1);
     const cv::Mat hue = hueHistogram(small);
+    const double rms = gradientRms(gx, gy);
     last_score_ = 0.0f;
     bool cut = false;
     if (!previous_y_.empty() && frame.size() == frame_size_) {
-        // Phase correlation: unmoved by a light's gain or offset, as it whitens the spectra.
-        const cv::Point2d shift = cv::phaseCorrelate(previous_y_, y);
-        const float distance =
-            0.5f * (structureDistance(previous_gx_, previous_gy_, gx, gy, shift) + colourDistance(previous_hue_, hue));
+        float structure = flatDistance(previous_rms_, rms);
+        if (previous_rms_ >= kFlatGradient && rms >= kFlatGradient) {
+            // Phase correlation: unmoved by a light's gain or offset, as it whitens the spectra.
+            const cv::Point2d shift = cv::phaseCorrelate(previous_y_, y);
+            structure = structureDistance(previous_gx_, previous_gy_, gx, gy, shift);
+        }
+        const float distance = 0.5f * (structure + colourDistance(previous_hue_, hue));
         const float reference =
             std::max(kStillDistance, recent_.empty() ? 0.0f : median({recent_.begin(), recent_.end()}));
         last_score_ = distance / reference;
@@ -122,6 +141,7 @@ bool ShotCutDetector::startsShot(const cv::Mat& frame) {
     previous_gx_ = gx;
     previous_gy_ = gy;
     previous_hue_ = hue;
+    previous_rms_ = rms;
     return cut;
 }
 

@@ -36,6 +36,7 @@ private:
     CutParams params_;
     cv::Size frame_size_;
     cv::Mat previous_y_, previous_gx_, previous_gy_, previous_hue_;
+    double previous_rms_ = 0.0;  // its root mean square gradient
     std::deque<float> recent_;  // the last frames' distances
     float last_score_ = 0.0f;
 };

@@ -106,6 +106,40 @@ TEST(ShotCuts, NoneWhereALightIsSwitchedOn) {
     }
 }
 
+// Frames that are one flat colour have no structure to align (phase correlation answers half the
+// frame's size there): a still grey or black clip is no cut at every frame.
+TEST(ShotCuts, NoneInAFlatClip) {
+    for (int grey : {0, 128}) {
+        SCOPED_TRACE(grey);
+        EXPECT_TRUE(cutsIn(std::vector<cv::Mat>(12, cv::Mat(kFrameSize, CV_8UC3, cv::Scalar::all(grey)))).empty());
+    }
+}
+
+// The demo clip faded to black over `fade` frames, black for 5, and faded in again.
+std::vector<cv::Mat> fadeThroughBlack(int fade) {
+    const std::vector<cv::Mat> demo = demoClip(10 + 2 * fade);
+    std::vector<cv::Mat> clip(demo.begin(), demo.begin() + 10);
+    for (int t = 1; t <= fade; ++t) {
+        cv::Mat faded;
+        demo[9 + t].convertTo(faded, CV_8U, 1.0 - double(t) / fade);
+        clip.push_back(faded);
+    }
+    clip.insert(clip.end(), 5, cv::Mat(kFrameSize, CV_8UC3, cv::Scalar::all(0)));
+    for (int t = 1; t <= fade; ++t) {
+        cv::Mat faded;
+        demo[9 + fade + t].convertTo(faded, CV_8U, double(t) / fade);
+        clip.push_back(faded);
+    }
+    return clip;
+}
+
+// A fade is no cut, and an all-black frame is no cut after another; a cut to black and back
+// (a fade of one frame) is two.
+TEST(ShotCuts, NoneInAFadeToBlackButACutToBlackIsOne) {
+    for (int fade : {5, 10}) EXPECT_TRUE(cutsIn(fadeThroughBlack(fade)).empty()) << fade;
+    EXPECT_EQ(cutsIn(fadeThroughBlack(1)), (std::vector<int>{10, 16}));
+}
+
 // A pan over one photo, a cut to another, and the pan after it: the cut frame is a first frame
 // (the luminance remap fitted to the new shot), and the frame after it copies again.
 TEST(TemporalSynthesizer, AShotCutStartsANewShotAndTheNextFrameCopiesAgain) {
