@@ -109,6 +109,11 @@ int runVideo(const std::vector<std::string>& args) {
     const StylePair style = keyed ? StylePair{} : loadStyle(parser);
     const TemporalParams params = readTemporalParams(parser, style.settings);
     const int max_frames = parser.integer("--frames", INT_MAX, 1, INT_MAX);
+    for (const KeyframePainting& painting : paintings)
+        if (painting.frame >= max_frames)
+            throw UsageError(painting.path + ": paints frame " + std::to_string(painting.frame) + ", past --frames " +
+                             std::to_string(max_frames) + " (frames 0 to " + std::to_string(max_frames - 1) +
+                             " are made): give a larger --frames");
     FileRoles roles;
     for (const KeyframePainting& painting : paintings) roles.input("--keyframe", painting.path);
     roles.input("-i", input)
@@ -191,6 +196,7 @@ int runVideo(const std::vector<std::string>& args) {
     std::string csv;
     ContactSheet sheet(4, max_frames == INT_MAX ? 10 : std::max(1, max_frames / 4));
     ProgressLine progress("video", max_frames == INT_MAX ? -1 : max_frames, &report);
+    std::string spool_full;  // TMPDIR filled in a backward run after some frames were written
     // The next frame in and its result; false at the end.
     const auto synthesize = [&](cv::Mat& frame, FrameResult& result) {
         try {
@@ -200,7 +206,13 @@ int runVideo(const std::vector<std::string>& args) {
                                                                 std::to_string(of) + " frames");
                     return !interrupted();
                 };
-                if (!keyed_synthesizer->next(result, on_backward)) return false;
+                try {
+                    if (!keyed_synthesizer->next(result, on_backward)) return false;
+                } catch (const DiskFullError& e) {
+                    if (writer.framesWritten() == 0) throw;
+                    spool_full = e.what();
+                    return false;
+                }
                 frame = clip->get(result.stats.frame);
                 return true;
             }
@@ -284,6 +296,7 @@ int runVideo(const std::vector<std::string>& args) {
     if (keep_audio) writer.keepAudioOf(input);
     writer.close();
     for (const std::string& note : writer.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
+    if (!spool_full.empty()) stopOnFullOutput(writer, spool_full);
     std::fprintf(stats_on_stdout ? stderr : stdout, "%s: %d frames %dx%d%s%s\n",
                  output == "-" ? "stdout" : output.c_str(), writer.framesWritten(), size.width, size.height,
                  cut_frames.empty() ? "" : (", " + shotCutsNote(cut_frames)).c_str(),

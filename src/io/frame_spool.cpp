@@ -34,8 +34,8 @@ void FrameSpool::put(int index, const cv::Mat& frame) {
         if (wrote < 0 && (errno == ENOSPC || errno == EDQUOT || errno == EFBIG)) {
             char problem[200];
             std::snprintf(problem, sizeof problem,
-                          "the disk is full: %s take %.1f MiB a frame there (set TMPDIR to a folder with room)",
-                          what_.c_str(), frame_bytes_ / (1024.0 * 1024.0));
+                          "the disk is full: %s take %.0f KiB a frame there (set TMPDIR to a folder with room)",
+                          what_.c_str(), frame_bytes_ / 1024.0);
             throw DiskFullError(fileError(folder_, problem).what());
         }
         if (wrote <= 0) throw fileError(folder_, "cannot keep " + what_ + " there: " + std::strerror(errno));

@@ -109,6 +109,9 @@ TEST_F(KeyframesCommand, VideoRefusesBadKeyframesBeforeAnyWork) {
     paint(10);
     const std::string painting = path("keys/00010-paint.png");
     expectNoOutput(video("--keyframe 40=" + painting + " -o " + path("out.mkv")), 2);  // past the end
+    const test::Outcome short_run = video("--keyframe 10=" + painting + " --frames 8 -o " + path("out.mkv"));
+    expectNoOutput(short_run, 2);
+    EXPECT_NE(short_run.output.find("paints frame 10, past --frames 8"), std::string::npos) << short_run.output;
     expectNoOutput(video("--keyframe 4=" + painting + " --keyframe 4=" + painting + " -o " + path("out.mkv")), 2);
     expectNoOutput(video("--keyframes " + path("keys") + " --keyframe 10=" + painting + " -o " + path("out.mkv")), 2);
     cv::Mat large;
@@ -126,6 +129,26 @@ TEST_F(KeyframesCommand, VideoRefusesBadKeyframesBeforeAnyWork) {
         test::runCli("video -i " + kClip + kFast + " --keyframe 10=" + painting + " -o " + painting);
     EXPECT_EQ(same.exit_code, 2) << same.output;
     EXPECT_TRUE(fs::exists(painting));
+}
+
+// TMPDIR fills up in the backward run from frame 35 (25 frames of it), after frames 0-9 are out:
+// those are kept, as on a full output.
+TEST_F(KeyframesCommand, ATmpdirThatFillsUpInABackwardRunKeepsTheFramesMade) {
+    ASSERT_EQ(keyframes("--at 0,10,35 --size 96x72 -o " + path("keys")).exit_code, 0);
+    for (int frame : {0, 10, 35}) paint(frame);
+    // The clip takes 746 KiB there, the first backward run 338 KiB more, the second 844.
+    const std::optional<test::Outcome> r =
+        test::runOnRamDisk(path("tmp"), "size=1200k",
+                           "TMPDIR=" + path("tmp") + " " + ANALOGIES_EXE + " video -i " + kClip + kFast +
+                               " --keyframes " + path("keys") + " -o " + path("out.mkv"));
+    if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
+    EXPECT_EQ(r->exit_code, 1) << r->output;
+    EXPECT_NE(r->output.find(path("tmp") + ": the disk is full: the backward runs' frames take 34 KiB a frame"),
+              std::string::npos)
+        << r->output;
+    EXPECT_NE(r->output.find("stopped after 10 frames, which the output keeps"), std::string::npos) << r->output;
+    EXPECT_EQ(test::countFrames(path("out.mkv")), 10);
+    EXPECT_TRUE(partialFiles().empty());
 }
 
 }  // namespace
