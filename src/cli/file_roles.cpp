@@ -108,7 +108,15 @@ void FileRoles::check() const {
                     checkFolderWritable(out.path);
                     checkPartialName(out.path);
                     break;
-                case OutputKind::Folder: checkFolderWritable(out.path); break;
+                case OutputKind::Folder: {
+                    std::error_code ec;
+                    // One that is there takes the files itself, whatever its parent's permissions.
+                    if (!fs::is_directory(out.path, ec))
+                        checkFolderWritable(out.path);
+                    else if (access(out.path.c_str(), W_OK) != 0)
+                        throw IoError(out.path + ": the folder is not writable");
+                    break;
+                }
                 case OutputKind::Inside: break;
                 case OutputKind::Device: checkDeviceThere(out.path); break;
                 case OutputKind::Stream: {

@@ -131,6 +131,22 @@ TEST_F(KeyframesCommand, VideoRefusesBadKeyframesBeforeAnyWork) {
     EXPECT_TRUE(fs::exists(painting));
 }
 
+// A folder that is there is written in whatever its parent's permissions, and one that is not
+// writable is refused before the clip is read.
+TEST_F(KeyframesCommand, TheFolderItselfMustBeWritableNotItsParent) {
+    const std::string disk = path("disk"), keys = path("disk/keys");
+    const std::optional<test::Outcome> r =
+        test::runOnRamDisk(disk, "size=4m",
+                           "mkdir " + keys + " " + disk + "/sealed && mount -t tmpfs -o size=2m tmpfs " + keys +
+                               " && mount -o remount,ro " + disk + " && " + ANALOGIES_EXE + " keyframes -i " + kClip +
+                               " --at 3 --size 96x72 -o " + keys + " && ls " + keys + " && " + ANALOGIES_EXE +
+                               " keyframes -i " + kClip + " --at 3 -o " + disk + "/sealed");
+    if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
+    EXPECT_EQ(r->exit_code, 2) << r->output;
+    EXPECT_NE(r->output.find("00003-paint.png"), std::string::npos) << r->output;
+    EXPECT_NE(r->output.find(disk + "/sealed: the folder is not writable"), std::string::npos) << r->output;
+}
+
 // TMPDIR fills up in the backward run from frame 35 (25 frames of it), after frames 0-9 are out:
 // those are kept, as on a full output.
 TEST_F(KeyframesCommand, ATmpdirThatFillsUpInABackwardRunKeepsTheFramesMade) {
