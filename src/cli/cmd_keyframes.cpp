@@ -38,8 +38,9 @@ void writeKeyframe(const std::string& folder, int frame, const cv::Mat& image) {
     std::error_code ec;
     fs::create_directories(folder, ec);
     if (ec) throw fileError(folder, "cannot be made: " + ec.message());
+    // The copy to paint first, never over another run's: the frame beside it is then its own.
+    writeImage(keyframePaintingPath(folder, frame), image, Existing::Keep);
     writeImage(keyframeFramePath(folder, frame), image);
-    writeImage(keyframePaintingPath(folder, frame), image);
 }
 
 }  // namespace
@@ -68,9 +69,8 @@ int runKeyframes(const std::vector<std::string>& args) {
     std::error_code ec;
     if (fs::exists(folder, ec) && !fs::is_directory(folder, ec)) throw fileError(folder, "is a file, not a folder");
     for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
-        int frame = -1;
-        char rest = 0;
-        if (std::sscanf(entry.path().filename().c_str(), "%d-paint.pn%c", &frame, &rest) == 2 && wanted(frame))
+        const int frame = paintingFrame(entry.path().filename().string());
+        if (frame >= 0 && wanted(frame))
             throw fileError(entry.path().string(),
                             "is there already (a painting?): it is kept; give another folder, "
                             "or remove it first");

@@ -24,12 +24,10 @@ std::vector<KeyframePainting> folderPaintings(const std::string& folder) {
     if (!fs::is_directory(folder, ec))
         throw fileError(folder, fs::exists(folder, ec) ? "is not a folder (--keyframes takes the folder of paintings)"
                                                        : "no such folder");
-    const std::regex painting(R"((\d{1,9})-paint\.(png|jpg|jpeg|tif|tiff|bmp|webp))", std::regex::icase);
     std::vector<KeyframePainting> found;
     for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
-        std::smatch m;
-        const std::string name = entry.path().filename().string();
-        if (std::regex_match(name, m, painting)) found.push_back({std::stoi(m[1]), entry.path().string(), true});
+        const int frame = paintingFrame(entry.path().filename().string());
+        if (frame >= 0) found.push_back({frame, entry.path().string(), true});
     }
     if (ec) throw fileError(folder, "cannot be listed: " + ec.message());
     if (found.empty())
@@ -38,6 +36,12 @@ std::vector<KeyframePainting> folderPaintings(const std::string& folder) {
 }
 
 }  // namespace
+
+int paintingFrame(const std::string& name) {
+    static const std::regex painting(R"((\d{1,9})-paint\.(png|jpg|jpeg|tif|tiff|bmp|webp))", std::regex::icase);
+    std::smatch m;
+    return std::regex_match(name, m, painting) ? std::stoi(m[1]) : -1;
+}
 
 std::string keyframeFramePath(const std::string& folder, int frame) {
     return (fs::path(folder) / numbered(frame, "")).string();

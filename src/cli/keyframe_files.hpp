@@ -12,6 +12,9 @@
 
 namespace analogies::cli {
 
+// The frame that a file of this name in --keyframes' folder paints (NNNNN-paint.png, or .jpg,
+// .tif, .bmp, .webp, any case), -1 for a name that is no painting's.
+int paintingFrame(const std::string& name);
 std::string keyframeFramePath(const std::string& folder, int frame);
 std::string keyframePaintingPath(const std::string& folder, int frame);
 

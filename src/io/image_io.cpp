@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <limits>
 #include <fstream>
@@ -138,7 +139,7 @@ void checkFolderWritable(const std::string& path) {
     if (access(parent.c_str(), W_OK) != 0) throw fileError(path, "folder " + parent.string() + " is not writable");
 }
 
-void writeImage(const std::string& path, const cv::Mat& image) {
+void writeImage(const std::string& path, const cv::Mat& image, Existing existing) {
     checkImageWritable(path);
     const std::string temp = createPartialFile(path);
     bool written = false;
@@ -151,6 +152,17 @@ void writeImage(const std::string& path, const cv::Mat& image) {
     if (!written) {
         fs::remove(temp, ec);
         throw fileError(path, "could not be written (disk full or an image the format cannot hold)");
+    }
+    if (existing == Existing::Keep) {
+        if (renameat2(AT_FDCWD, temp.c_str(), AT_FDCWD, path.c_str(), RENAME_NOREPLACE) == 0) return;
+        // A file system without it (NFS) says EINVAL: there a look, then the rename below.
+        const int error = errno;
+        if (error != EINVAL || fs::exists(path, ec)) {
+            fs::remove(temp, ec);
+            throw fileError(path, error == EINVAL || error == EEXIST
+                                      ? "is there already: it is kept"
+                                      : std::string("could not be written: ") + std::strerror(error));
+        }
     }
     fs::rename(temp, path, ec);
     if (ec) {

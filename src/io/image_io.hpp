@@ -38,8 +38,11 @@ std::string lowerExtension(const std::string& path);
 // that cannot be told).
 std::uintmax_t availableBytes(const std::string& path);
 
+enum class Existing { Replace, Keep };
 // Writes beside the destination first and renames, so a failure never leaves a partial file.
-void writeImage(const std::string& path, const cv::Mat& image);
+// Existing::Keep: a file that is at `path` when the image is ready (another run's) is kept, and
+// IoError says so.
+void writeImage(const std::string& path, const cv::Mat& image, Existing existing = Existing::Replace);
 
 }  // namespace analogies
 

@@ -39,8 +39,8 @@ int KeyframeList::add(const cv::Mat& frame) {
     keyframe.frame_path = folder_ + "/" + stem + ".png";
     keyframe.paint_path = folder_ + "/" + stem + "-paint.png";
     keyframe.frame = frame.clone();
+    writeImage(keyframe.paint_path, keyframe.frame, Existing::Keep);  // never over another window's
     writeImage(keyframe.frame_path, keyframe.frame);
-    writeImage(keyframe.paint_path, keyframe.frame);
     keyframe.seen_time = fs::last_write_time(keyframe.paint_path, ec);
     keyframe.seen_size = fs::file_size(keyframe.paint_path, ec);
     keyframes_.push_back(std::move(keyframe));

@@ -75,6 +75,12 @@ TEST_F(KeyframesCommand, APaintingIsNeverOverwrittenAndAFramePastTheEndWritesNot
     EXPECT_NE(again.output.find("keys/00000-paint.png: is there already"), std::string::npos) << again.output;
     EXPECT_EQ(cv::norm(cv::imread(path("keys/00000-paint.png")), painted, cv::NORM_INF), 0.0);
     EXPECT_FALSE(fs::exists(path("keys/00005.png")));
+    // A painting saved in another format is a painting of its frame too (video reads it as one).
+    fs::rename(path("keys/00000-paint.png"), path("keys/00000-paint.JPG"));
+    const test::Outcome jpeg = keyframes("--at 0 --size 96x72 -o " + path("keys"));
+    EXPECT_EQ(jpeg.exit_code, 1) << jpeg.output;
+    EXPECT_NE(jpeg.output.find("keys/00000-paint.JPG: is there already"), std::string::npos) << jpeg.output;
+    EXPECT_FALSE(fs::exists(path("keys/00000-paint.png")));
 
     const test::Outcome past = keyframes("--at 3,36 -o " + path("late"));
     EXPECT_EQ(past.exit_code, 2) << past.output;

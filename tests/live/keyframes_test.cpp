@@ -49,6 +49,22 @@ TEST_F(Keyframes, AKeyframeIsTheFrameAndACopyToPaintNumberedAfterTheFolders) {
     EXPECT_TRUE(notes.empty());
 }
 
+// Another window or `analogies keyframes` writing into the folder between the look at its
+// numbers and the write: the copy to paint is written only where no file has that name yet.
+TEST_F(Keyframes, ACopyToPaintNeverReplacesAFileOfItsName) {
+    writeImage(path("paint.png"), painting_);
+    try {
+        writeImage(path("paint.png"), frame_, Existing::Keep);
+        ADD_FAILURE() << "written over";
+    } catch (const IoError& e) {
+        EXPECT_EQ(std::string(e.what()), path("paint.png") + ": is there already: it is kept");
+    }
+    EXPECT_EQ(cv::norm(readImage(path("paint.png")), painting_, cv::NORM_INF), 0.0);
+    writeImage(path("new.png"), frame_, Existing::Keep);
+    EXPECT_EQ(cv::norm(readImage(path("new.png")), frame_, cv::NORM_INF), 0.0);
+    EXPECT_TRUE(partialFiles().empty());
+}
+
 TEST_F(Keyframes, APaintingIsTakenOnlyOnceWholeAndOfTheFramesSize) {
     KeyframeList list(path("kf"));
     list.add(frame_);
