@@ -1,6 +1,7 @@
 #include "io/frame_spool.hpp"
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <unistd.h>
@@ -14,7 +15,10 @@ FrameSpool::FrameSpool(cv::Size size, int type, std::string what)
     : what_(std::move(what)), size_(size), type_(type), frame_bytes_(size.area() * CV_ELEM_SIZE(type)) {
     std::error_code ec;
     folder_ = std::filesystem::temp_directory_path(ec).string();
-    if (ec) folder_ = "/tmp";
+    // Not /tmp instead: the folder asked for may be the one with the room.
+    if (ec)
+        throw IoError("TMPDIR " + std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "") +
+                      ": no such folder, where " + what_ + " would be kept (set TMPDIR to a folder with room)");
     fd_ = openNamelessFile((std::filesystem::path(folder_) / "analogies-frames.raw").string());
     if (fd_ < 0)
         throw fileError(folder_, "cannot keep " + what_ + " there (" + std::strerror(errno) +

@@ -153,6 +153,22 @@ TEST_F(KeyframesCommand, TheFolderItselfMustBeWritableNotItsParent) {
     EXPECT_NE(r->output.find(disk + "/sealed: the folder is not writable"), std::string::npos) << r->output;
 }
 
+// The clip's frames go where TMPDIR says, or the run stops: never to /tmp instead.
+TEST_F(KeyframesCommand, ATmpdirThatIsNoFolderIsSaid) {
+    ASSERT_EQ(keyframes("--at 3 --size 96x72 -o " + path("keys")).exit_code, 0);
+    paint(3);
+    test::runShell("touch " + path("file"));
+    for (const std::string& tmpdir : {path("missing"), path("file")}) {
+        const test::Outcome r =
+            test::runCli("video -i " + kClip + kFast + " --keyframes " + path("keys") + " -o " + path("out.mkv"),
+                         "TMPDIR=" + tmpdir);
+        expectNoOutput(r, 1);
+        EXPECT_NE(r.output.find("TMPDIR " + tmpdir + ": no such folder, where the clip's frames would be kept"),
+                  std::string::npos)
+            << r.output;
+    }
+}
+
 // TMPDIR fills up in the backward run from frame 35 (25 frames of it), after frames 0-9 are out:
 // those are kept, as on a full output.
 TEST_F(KeyframesCommand, ATmpdirThatFillsUpInABackwardRunKeepsTheFramesMade) {
