@@ -75,6 +75,12 @@ TEST_F(KeyframesCommand, APaintingIsNeverOverwrittenAndAFramePastTheEndWritesNot
     EXPECT_NE(again.output.find("keys/00000-paint.png: is there already"), std::string::npos) << again.output;
     EXPECT_EQ(cv::norm(cv::imread(path("keys/00000-paint.png")), painted, cv::NORM_INF), 0.0);
     EXPECT_FALSE(fs::exists(path("keys/00005.png")));
+    // A painting saved in another format is a painting of its frame too (video reads it as one).
+    fs::rename(path("keys/00000-paint.png"), path("keys/00000-paint.JPG"));
+    const test::Outcome jpeg = keyframes("--at 0 --size 96x72 -o " + path("keys"));
+    EXPECT_EQ(jpeg.exit_code, 1) << jpeg.output;
+    EXPECT_NE(jpeg.output.find("keys/00000-paint.JPG: is there already"), std::string::npos) << jpeg.output;
+    EXPECT_FALSE(fs::exists(path("keys/00000-paint.png")));
 
     const test::Outcome past = keyframes("--at 3,36 -o " + path("late"));
     EXPECT_EQ(past.exit_code, 2) << past.output;
@@ -109,6 +115,9 @@ TEST_F(KeyframesCommand, VideoRefusesBadKeyframesBeforeAnyWork) {
     paint(10);
     const std::string painting = path("keys/00010-paint.png");
     expectNoOutput(video("--keyframe 40=" + painting + " -o " + path("out.mkv")), 2);  // past the end
+    const test::Outcome short_run = video("--keyframe 10=" + painting + " --frames 8 -o " + path("out.mkv"));
+    expectNoOutput(short_run, 2);
+    EXPECT_NE(short_run.output.find("paints frame 10, past --frames 8"), std::string::npos) << short_run.output;
     expectNoOutput(video("--keyframe 4=" + painting + " --keyframe 4=" + painting + " -o " + path("out.mkv")), 2);
     expectNoOutput(video("--keyframes " + path("keys") + " --keyframe 10=" + painting + " -o " + path("out.mkv")), 2);
     cv::Mat large;
@@ -126,6 +135,58 @@ TEST_F(KeyframesCommand, VideoRefusesBadKeyframesBeforeAnyWork) {
         test::runCli("video -i " + kClip + kFast + " --keyframe 10=" + painting + " -o " + painting);
     EXPECT_EQ(same.exit_code, 2) << same.output;
     EXPECT_TRUE(fs::exists(painting));
+}
+
+// A folder that is there is written in whatever its parent's permissions, and one that is not
+// writable is refused before the clip is read.
+TEST_F(KeyframesCommand, TheFolderItselfMustBeWritableNotItsParent) {
+    const std::string disk = path("disk"), keys = path("disk/keys");
+    const std::optional<test::Outcome> r =
+        test::runOnRamDisk(disk, "size=4m",
+                           "mkdir " + keys + " " + disk + "/sealed && mount -t tmpfs -o size=2m tmpfs " + keys +
+                               " && mount -o remount,ro " + disk + " && " + ANALOGIES_EXE + " keyframes -i " + kClip +
+                               " --at 3 --size 96x72 -o " + keys + " && ls " + keys + " && " + ANALOGIES_EXE +
+                               " keyframes -i " + kClip + " --at 3 -o " + disk + "/sealed");
+    if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
+    EXPECT_EQ(r->exit_code, 2) << r->output;
+    EXPECT_NE(r->output.find("00003-paint.png"), std::string::npos) << r->output;
+    EXPECT_NE(r->output.find(disk + "/sealed: the folder is not writable"), std::string::npos) << r->output;
+}
+
+// The clip's frames go where TMPDIR says, or the run stops: never to /tmp instead.
+TEST_F(KeyframesCommand, ATmpdirThatIsNoFolderIsSaid) {
+    ASSERT_EQ(keyframes("--at 3 --size 96x72 -o " + path("keys")).exit_code, 0);
+    paint(3);
+    test::runShell("touch " + path("file"));
+    for (const std::string& tmpdir : {path("missing"), path("file")}) {
+        const test::Outcome r =
+            test::runCli("video -i " + kClip + kFast + " --keyframes " + path("keys") + " -o " + path("out.mkv"),
+                         "TMPDIR=" + tmpdir);
+        expectNoOutput(r, 1);
+        EXPECT_NE(r.output.find("TMPDIR " + tmpdir + ": no such folder, where the clip's frames would be kept"),
+                  std::string::npos)
+            << r.output;
+    }
+}
+
+// TMPDIR fills up in the backward run from frame 35 (25 frames of it), after frames 0-9 are out:
+// those are kept, as on a full output.
+TEST_F(KeyframesCommand, ATmpdirThatFillsUpInABackwardRunKeepsTheFramesMade) {
+    ASSERT_EQ(keyframes("--at 0,10,35 --size 96x72 -o " + path("keys")).exit_code, 0);
+    for (int frame : {0, 10, 35}) paint(frame);
+    // The clip takes 746 KiB there, the first backward run 338 KiB more, the second 844.
+    const std::optional<test::Outcome> r =
+        test::runOnRamDisk(path("tmp"), "size=1200k",
+                           "TMPDIR=" + path("tmp") + " " + ANALOGIES_EXE + " video -i " + kClip + kFast +
+                               " --keyframes " + path("keys") + " -o " + path("out.mkv"));
+    if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
+    EXPECT_EQ(r->exit_code, 1) << r->output;
+    EXPECT_NE(r->output.find(path("tmp") + ": the disk is full: the backward runs' frames take 34 KiB a frame"),
+              std::string::npos)
+        << r->output;
+    EXPECT_NE(r->output.find("stopped after 10 frames, which the output keeps"), std::string::npos) << r->output;
+    EXPECT_EQ(test::countFrames(path("out.mkv")), 10);
+    EXPECT_TRUE(partialFiles().empty());
 }
 
 }  // namespace
