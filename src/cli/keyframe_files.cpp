@@ -3,19 +3,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <regex>
 
 #include "io/image_io.hpp"
 
 namespace analogies::cli {
 namespace fs = std::filesystem;
 namespace {
-
-std::string numbered(int frame, const char* suffix) {
-    char name[32];
-    std::snprintf(name, sizeof name, "%05d%s.png", frame, suffix);
-    return name;
-}
 
 std::string sizeText(cv::Size size) { return std::to_string(size.width) + "x" + std::to_string(size.height); }
 
@@ -36,20 +29,6 @@ std::vector<KeyframePainting> folderPaintings(const std::string& folder) {
 }
 
 }  // namespace
-
-int paintingFrame(const std::string& name) {
-    static const std::regex painting(R"((\d{1,9})-paint\.(png|jpg|jpeg|tif|tiff|bmp|webp))", std::regex::icase);
-    std::smatch m;
-    return std::regex_match(name, m, painting) ? std::stoi(m[1]) : -1;
-}
-
-std::string keyframeFramePath(const std::string& folder, int frame) {
-    return (fs::path(folder) / numbered(frame, "")).string();
-}
-
-std::string keyframePaintingPath(const std::string& folder, int frame) {
-    return (fs::path(folder) / numbered(frame, "-paint")).string();
-}
 
 void addKeyframeOptions(ArgParser& parser) {
     parser

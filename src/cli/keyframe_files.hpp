@@ -9,14 +9,9 @@
 
 #include "cli/args.hpp"
 #include "engine/keyframes.hpp"
+#include "io/keyframe_names.hpp"
 
 namespace analogies::cli {
-
-// The frame that a file of this name in --keyframes' folder paints (NNNNN-paint.png, or .jpg,
-// .tif, .bmp, .webp, any case), -1 for a name that is no painting's.
-int paintingFrame(const std::string& name);
-std::string keyframeFramePath(const std::string& folder, int frame);
-std::string keyframePaintingPath(const std::string& folder, int frame);
 
 struct KeyframePainting {
     int frame = 0;

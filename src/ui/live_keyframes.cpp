@@ -1,26 +1,15 @@
 #include "ui/live_keyframes.hpp"
 
 #include <algorithm>
-#include <cctype>
-#include <cstdio>
 
 #include "io/image_io.hpp"
+#include "io/keyframe_names.hpp"
 
 namespace analogies::ui {
 namespace fs = std::filesystem;
 namespace {
 
 constexpr auto kPollPeriod = std::chrono::milliseconds(250);
-constexpr int kNumberDigits = 5;
-
-// NNNNN of NNNNN.png or NNNNN-paint.png; 0 for any other name.
-int keyframeNumber(const std::string& name) {
-    const auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
-    if (name.size() < kNumberDigits || !std::all_of(name.begin(), name.begin() + kNumberDigits, digit)) return 0;
-    const std::string rest = name.substr(kNumberDigits);
-    return rest == ".png" || rest == "-paint.png" ? std::stoi(name.substr(0, kNumberDigits)) : 0;
-}
-
 std::string sizeText(const cv::Mat& image) { return std::to_string(image.cols) + "x" + std::to_string(image.rows); }
 
 }  // namespace
@@ -31,13 +20,11 @@ int KeyframeList::add(const cv::Mat& frame) {
         throw IoError(folder_ + ": the keyframes folder could not be made: " + ec.message());
     int number = keyframes_.empty() ? 0 : keyframes_.back().number;
     for (const fs::directory_entry& entry : fs::directory_iterator(folder_, ec))
-        number = std::max(number, keyframeNumber(entry.path().filename().string()));
+        number = std::max(number, keyframeFileFrame(entry.path().filename().string()));
     Keyframe keyframe;
     keyframe.number = number + 1;
-    char stem[16];
-    std::snprintf(stem, sizeof stem, "%0*d", kNumberDigits, keyframe.number);
-    keyframe.frame_path = folder_ + "/" + stem + ".png";
-    keyframe.paint_path = folder_ + "/" + stem + "-paint.png";
+    keyframe.frame_path = keyframeFramePath(folder_, keyframe.number);
+    keyframe.paint_path = keyframePaintingPath(folder_, keyframe.number);
     keyframe.frame = frame.clone();
     writeImage(keyframe.paint_path, keyframe.frame, Existing::Keep);  // never over another window's
     writeImage(keyframe.frame_path, keyframe.frame);
