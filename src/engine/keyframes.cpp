@@ -158,6 +158,7 @@ bool KeyframeSynthesizer::next(FrameResult& result, const BackwardProgress& on_b
             return false;
         }
         forward_ = stretch_.before >= 0 ? synthesizerFor(stretch_.before) : nullptr;
+        if (forward_) forward_a_ = frames_.get(keyframes_[stretch_.before].frame);
     }
     cv::Mat kept;
     std::vector<cv::Mat> backward(kKeptChannels);
@@ -175,8 +176,7 @@ bool KeyframeSynthesizer::next(FrameResult& result, const BackwardProgress& on_b
         const cv::Mat b = frames_.get(t);
         result = forward_->process(b);
         if (has_backward) {
-            const cv::Mat forward_error =
-                matchError(b, frames_.get(keyframes_[stretch_.before].frame), result.source_map);
+            const cv::Mat forward_error = matchError(b, forward_a_, result.source_map);
             cv::Mat backward_error;
             backward[3].convertTo(backward_error, CV_32F);
             backward_error = backward_error.mul(backward_error);

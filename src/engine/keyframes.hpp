@@ -78,6 +78,7 @@ private:
     int next_ = 0;
     Stretch stretch_;
     std::unique_ptr<TemporalSynthesizer> forward_;
+    cv::Mat forward_a_;  // the forward run's A: its keyframe's frame, read once a stretch
     std::vector<FrameStats> backward_stats_;  // of the stretch's frames, from its first
 };
 
