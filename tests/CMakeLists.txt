@@ -53,6 +53,7 @@ analogies_test(unit_tests
   unit/motion_test.cpp
   unit/temporal_test.cpp
   unit/style_settings_test.cpp
+  unit/settings_test.cpp
   unit/label_map_test.cpp
   unit/style_quality_test.cpp
   unit/structure_quality_test.cpp

@@ -7,24 +7,6 @@
 
 namespace analogies::cli {
 
-std::string formatNumber(double v) {
-    std::ostringstream out;
-    out << v;
-    return out.str();
-}
-
-bool parseDecimal(const std::string& text, double& value) {
-    const char* end = text.data() + text.size();
-    const auto [stop, error] = std::from_chars(text.data(), end, value, std::chars_format::general);
-    return error == std::errc() && stop == end && std::isfinite(value);
-}
-
-bool parseWhole(const std::string& text, long& value) {
-    const char* end = text.data() + text.size();
-    const auto [stop, error] = std::from_chars(text.data(), end, value, 10);
-    return error == std::errc() && stop == end;
-}
-
 bool parseWholes(const std::string& text, char separator, size_t count, std::vector<long>& values) {
     values.clear();
     size_t at = 0;

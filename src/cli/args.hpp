@@ -6,16 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "engine/number_text.hpp"
+
 namespace analogies::cli {
 
-// A number as a user would type it: 2, 0.5, 1e+06.
-std::string formatNumber(double v);
-
-// The one syntax of numbers in options: decimal, an optional minus sign, fraction and exponent
-// (2, -0.5, 1e+06); no hex, no spaces before or after, no inf or nan. False for anything else.
-bool parseDecimal(const std::string& text, double& value);
-// A whole number in that syntax (digits, an optional minus sign).
-bool parseWhole(const std::string& text, long& value);
+// formatNumber, parseDecimal, parseWhole: engine/number_text.hpp, the one syntax of numbers.
 // Whole numbers separated by `separator` ("320x240", "0,0,64,48"), `count` of them.
 bool parseWholes(const std::string& text, char separator, size_t count, std::vector<long>& values);
 

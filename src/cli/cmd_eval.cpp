@@ -181,28 +181,23 @@ int epe(const std::vector<std::string>& args) {
     parser.file("--frame0", "A.png", "first frame", Dash::Refused)
         .file("--frame1", "B.png", "second frame", Dash::Refused)
         .file("--flow", "truth.flo", "ground truth flow frame0 -> frame1", Dash::Refused)
-        .option("--motion-n", "N", "neighbourhood, odd 1-9 (default 5)")
-        .option("--levels", "L", "pyramid levels, 1-5, or 0 (the default): as many as the synthesizer makes of frames "
-                                 "this size");
-    addMotionSearchOption(parser);
-    parser.flag("--mask-constant", "leave out pixels whose truth is exactly (1, 0) (Yosemite's sky)")
+        .flag("--mask-constant", "leave out pixels whose truth is exactly (1, 0) (Yosemite's sky)")
         .flag("--json", "print one JSON object instead of a table");
+    const char* const motion_settings[] = {"motion_n", "levels", "motion"};
+    for (const char* key : motion_settings) addSettingOption(parser, setting(key));
     if (!parser.parse(args)) return 0;
-    const int n = parser.integer("--motion-n", 5, 1, 9);
-    if (n % 2 == 0) throw UsageError("--motion-n must be odd, in [1, 9], got " + std::to_string(n));
-    const TemporalParams defaults;
-    const MotionSearch search = readMotionSearch(parser, defaults.motion_search);
+    TemporalParams params;
+    for (const char* key : motion_settings) readSettingOption(parser, setting(key), params);
     cv::Mat f0, f1;
     cv::cvtColor(readImage(parser.required("--frame0")), f0, cv::COLOR_BGR2GRAY);
     cv::cvtColor(readImage(parser.required("--frame1")), f1, cv::COLOR_BGR2GRAY);
     const cv::Mat truth = readFlo(parser.required("--flow"));
     if (f0.size() != f1.size() || f0.size() != truth.size())
         throw IoError(parser.text("--flow") + ": the frames and the flow differ in size");
-    AnalogyParams pyramid = defaults.analogy;
-    pyramid.levels = parser.integer("--levels", 0, 0, kMaxLevels);
     // The levels and the search that the synthesizer's motion of frames this size goes through.
     cv::Mat estimate;
-    estimatePyramidMotion(f0, f1, levelsFor(f0.size(), pyramid), n, defaults.motion_smoothness, search)
+    estimatePyramidMotion(f0, f1, levelsFor(f0.size(), params.analogy), params.coherence.n, params.motion_smoothness,
+                          params.motion_search)
         .displacement.convertTo(estimate, CV_32FC2);
     cv::Mat mask(truth.size(), CV_8U, cv::Scalar(255));
     if (parser.has("--mask-constant"))
@@ -283,8 +278,8 @@ int style(const std::vector<std::string>& args) {
         }
     }
     std::optional<LabelClasses> classes;
-    if (pair.settings.labels) {
-        classes = fitLabelClasses(frames.front(), *pair.settings.labels);
+    if (const auto labels = pair.settings.value("labels")) {
+        classes = fitLabelClasses(frames.front(), static_cast<int>(*labels));
         for (cv::Mat& f : frames) f = labelMap(f, *classes);
     }
     const StyleQuality q = evaluateStyle(frames, pair.a, pair.a_prime, params, classes, !photo, faces ? &*faces : nullptr);

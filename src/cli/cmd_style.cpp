@@ -45,22 +45,20 @@ bool hasEveryClass(const cv::Mat& label_map, int classes) {
     return std::find(seen.begin(), seen.end(), false) == seen.end();
 }
 
-// Settings given on the command line, in the settings file's keys.
+// Settings given on the command line, as style.ini keeps them: every setting a run can choose.
 StyleSettings settingsFromOptions(const ArgParser& parser) {
-    std::ostringstream ini;
-    const std::pair<const char*, const char*> keys[] = {
-        {"--description", "description"}, {"--kappa", "kappa"}, {"--color", "color"},  {"--remap", "remap"},
-        {"--structure", "structure"},     {"--levels", "levels"},           {"--example-scale", "example_scale"},         {"--eps1", "eps1"},
-        {"--eps2", "eps2"},               {"--tau", "tau"},     {"--motion-n", "motion_n"}};
-    for (const auto& [option, key] : keys)
-        if (parser.has(option)) ini << key << " = " << parser.text(option) << "\n";
-    try {
-        return parseStyleSettings(ini.str(), "");
-    } catch (const IoError& e) {
-        // "<path>:<line>: problem" with an empty path: the problem alone.
-        const std::string message = e.what();
-        throw UsageError(message.substr(message.find(' ') + 1));
+    StyleSettings settings;
+    settings.description = parser.text("--description");
+    TemporalParams given;
+    for (const Setting& entry : settingsTable()) {
+        if (entry.scope == SettingScope::StyleFile || !parser.has(entry.option())) continue;
+        readSettingOption(parser, entry, given);
+        settings.set(entry.key, entry.get(given));
     }
+    TemporalParams over_defaults;
+    applyStyleSettings(settings, over_defaults);
+    if (const std::string broken = brokenRule(over_defaults); !broken.empty()) throw UsageError(broken);
+    return settings;
 }
 
 // Every bundled style over the first `frames` frames of a clip (temporal, as `video` makes them);
@@ -127,7 +125,8 @@ int makeStyle(const std::vector<std::string>& args) {
     ArgParser parser("analogies style make (--painting P.jpg | --a A.png --ap Ap.png) -o DIR [options]",
                      "Writes a style folder (A.png, Ap.png, style.ini, thumb.png, NOTICE.md) that --style DIR uses.\n"
                      "From a painting alone, A is the painting smoothed (--smooth); with --labels K it is instead\n"
-                     "the painting's label map in K classes, for texture by numbers on label videos.");
+                     "the painting's label map in K classes, for texture by numbers on label videos. The settings\n"
+                     "options are written to style.ini; from a painting, --structure is on unless --labels is given.");
     parser.file("--painting", "P.jpg", "the painting: A' (A is made from it)", Dash::Refused)
         .file("--a", "A.png", "the unfiltered example, with --ap", Dash::Refused)
         .file("--ap", "Ap.png", "the filtered example, with --a", Dash::Refused)
@@ -140,17 +139,9 @@ int makeStyle(const std::vector<std::string>& args) {
         .option("--radius", "R", "the smoothing's radius in pixels, 1-50 (default " + std::to_string(kStrokeRadius_px) + ")")
         .flag("--stretch", "stretch the painting's tones to black and white first (pale scans)")
         .option("--labels", "K", "A = the painting's label map in K luminance classes, 2-16 (texture by numbers)")
-        .option("--description", "TEXT", "the style's one line in analogies styles")
-        .option("--kappa", "K", "settings written to style.ini (each optional; see analogies video --help)")
-        .option("--color", "style|luminance", "")
-        .option("--remap", "on|off", "")
-        .option("--structure", "on|off", "carry the target's faces and fine lines (default on with --painting but --labels)")
-        .option("--levels", "L", "")
-        .option("--example-scale", "S", "working size: A's long side at most S times the target's")
-        .option("--eps1", "E", "")
-        .option("--eps2", "E", "")
-        .option("--tau", "T", "")
-        .option("--motion-n", "N", "");
+        .option("--description", "TEXT", "the style's one line in analogies styles");
+    for (const Setting& entry : settingsTable())  // written to style.ini
+        if (entry.scope != SettingScope::StyleFile) addSettingOption(parser, entry);
     if (!parser.parse(args)) return 0;
     std::string dir = parser.required("-o");
     while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
@@ -176,10 +167,10 @@ int makeStyle(const std::vector<std::string>& args) {
     }
     StyleSettings settings = settingsFromOptions(parser);
     if (labels) {
-        settings.labels = labels;
-        if (!settings.remap) settings.remap = false;  // label greys are labels, not tones to match
+        settings.set("labels", labels);
+        if (!settings.value("remap")) settings.set("remap", 0);  // label greys are labels, not tones to match
     }
-    if (painting && !labels && !settings.structure) settings.structure = true;
+    if (painting && !labels && !settings.value("structure")) settings.set("structure", 1);
     FileRoles roles;
     roles.input("--painting", parser.text("--painting")).input("--a", parser.text("--a")).input("--ap", parser.text("--ap"));
     roles.output("-o", dir, OutputKind::Folder);

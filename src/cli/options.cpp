@@ -12,6 +12,7 @@
 #include "cli/install_paths.hpp"
 #include "engine/label_map.hpp"
 #include "engine/pyramid.hpp"
+#include "engine/settings.hpp"
 #include "io/image_io.hpp"
 #include "io/style_folder.hpp"
 #include "io/video_io.hpp"
@@ -109,96 +110,68 @@ void noteOlderSequenceFrames(const std::string& output, int frames_written) {
                  older.size() > 1 ? (" to " + older.back().path).c_str() : "");
 }
 
-void addAnalogyOptions(ArgParser& parser) {
-    parser.option("--kappa", "K", "coherence bias, >= 0 (default 2; 0 for filters like blur)")
-        .option("--levels", "L", "pyramid levels, 1-5, or 0 (the default): as many as keep the coarsest short side >= 24 px")
-        .option("--color", "style|luminance", "output colour from A' (style) or Y from A', I/Q from B")
-        .option("--remap", "on|off", "match A's luminance statistics to B's (default on; off for label maps)")
-        .option("--structure", "on|off", "carry B's fine structure (faces, thin lines) into B': local tone, B's shapes "
-                                         "weighted up, kappa falling at B's edges (default off: the paper's method; "
-                                         "most bundled styles turn it on in their style.ini)")
-        .option("--pca", "D", "dimensions the ANN index searches in, 4-55 (default " +
-                                  std::to_string(AnalogyParams().pca_dims) + ")")
-        .option("--ann-eps", "E", "ANN approximation: matches within (1 + E) of the nearest, 0-10 (default " +
-                                      formatNumber(AnalogyParams().ann_eps) + ")")
-        .option("--ann-leaves", "N", "leaves the ANN search reads at most per pixel, 0 = no limit (default " +
-                                         std::to_string(AnalogyParams().ann_leaves) + ")")
-        .option("--example-scale", "S", "working size: A's long side at most S times the target's, 0.25-4 (default " +
-                                            formatNumber(AnalogyParams().example_scale) + ")")
-        .option("--threads", "N", "worker threads, 1-64 (default: all cores); the output does not depend on it");
+void addSettingOption(ArgParser& parser, const Setting& setting) {
+    parser.option(setting.option(), setting.valueName(), setting.helpText());
 }
 
-AnalogyParams readAnalogyParams(const ArgParser& parser, const StyleSettings& style) {
-    TemporalParams styled;
-    applyStyleSettings(style, styled);
-    AnalogyParams params = styled.analogy;
-    params.kappa = static_cast<float>(parser.number("--kappa", params.kappa, 0.0, 100.0));
-    params.levels = parser.integer("--levels", params.levels, 0, kMaxLevels);
-    params.example_scale = static_cast<float>(parser.number("--example-scale", params.example_scale, 0.25, 4.0));
-    if (parser.has("--color"))
-        params.color = parser.choice("--color", {"style", "luminance"}) == "style" ? ColorMode::Style : ColorMode::Luminance;
-    params.pca_dims = parser.integer("--pca", params.pca_dims, 4, 55);
-    if (parser.has("--remap")) params.remap_luminance = parser.choice("--remap", {"on", "off"}) == "on";
-    if (parser.has("--structure")) params.structure = parser.choice("--structure", {"on", "off"}) == "on";
-    params.ann_eps = static_cast<float>(parser.number("--ann-eps", params.ann_eps, 0.0, 10.0));
-    params.ann_leaves = parser.integer("--ann-leaves", params.ann_leaves, 0, 1000000);
-    if (parser.has("--threads")) cv::setNumThreads(parser.integer("--threads", 0, 1, 64));
+void readSettingOption(const ArgParser& parser, const Setting& setting, TemporalParams& params) {
+    const std::string option = setting.option();
+    if (!parser.declares(option) || !parser.has(option)) return;
+    try {
+        setting.set(params, setting.parse(parser.text(option), option));
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+}
+
+void addSettingOptions(ArgParser& parser, SettingScope scope) {
+    for (const Setting& setting : settingsTable())
+        if (setting.scope == SettingScope::Stills || setting.scope == scope) addSettingOption(parser, setting);
+}
+
+TemporalParams readSettingOptions(const ArgParser& parser, const StyleSettings& style) {
+    TemporalParams params;
+    applyStyleSettings(style, params);
+    for (const Setting& setting : settingsTable()) readSettingOption(parser, setting, params);
+    if (const std::string broken = brokenRule(params); !broken.empty()) throw UsageError(broken);
     return params;
 }
 
+namespace {
+
+void addThreadsOption(ArgParser& parser) {
+    parser.option("--threads", "N", "worker threads, 1-64 (default: all cores); the output does not depend on it");
+}
+
+void applyThreadsOption(const ArgParser& parser) {
+    if (parser.has("--threads")) cv::setNumThreads(parser.integer("--threads", 0, 1, 64));
+}
+
+}  // namespace
+
+void addAnalogyOptions(ArgParser& parser) {
+    addSettingOptions(parser, SettingScope::Stills);
+    addThreadsOption(parser);
+}
+
+AnalogyParams readAnalogyParams(const ArgParser& parser, const StyleSettings& style) {
+    applyThreadsOption(parser);
+    return readSettingOptions(parser, style).analogy;
+}
+
 void addTemporalOptions(ArgParser& parser) {
-    parser.flag("--independent", "every frame alone, without temporal coherence (the baseline)")
-        .option("--eps1", "E", "coh below this searches everything, in [0, 1.01] (default 0.3)")
-        .option("--eps2", "E", "coh from this up copies the previous match, in [eps1, 1.01] (default 0.8)")
-        .option("--tau", "T", "luminance change still counted as unchanged, 0-255 (default 6)")
-        .option("--coh-slack", "PX", "change of a neighbour's position relative to a pixel still counted as kept, "
-                                     "0-2 px (default 1; 0: the paper's exact rule)")
-        .option("--motion-n", "N", "motion and coh neighbourhood, odd 1-9 (default 5: a 31x31 search window)")
-        .option("--cuts", "off|auto", "auto (the default): a shot cut found in the frames starts a new shot, as a "
-                                      "reset does; off: only a new size does")
-        .option("--cut-threshold", "X", "a cut: a frame this many times as far from the one before as the clip's "
-                                        "recent frames are, 1.5-100 (default " +
-                                            formatNumber(CutParams().threshold) + "; higher finds fewer)");
-    addMotionSearchOption(parser);
-    addAnalogyOptions(parser);
-}
-
-void addMotionSearchOption(ArgParser& parser) {
-    parser.option("--motion", "full|coarse-to-fine",
-                  "motion search: the whole window at every level (the paper's), or the coarsest level's window and "
-                  "finer levels near the coarser motion (default " +
-                      std::string(TemporalParams().motion_search == MotionSearch::Full ? "full" : "coarse-to-fine") +
-                      ")");
-}
-
-MotionSearch readMotionSearch(const ArgParser& parser, MotionSearch fallback) {
-    if (!parser.has("--motion")) return fallback;
-    return parser.choice("--motion", {"full", "coarse-to-fine"}) == "full" ? MotionSearch::Full
-                                                                          : MotionSearch::CoarseToFine;
+    parser.flag("--independent", "every frame alone, without temporal coherence (the baseline)");
+    addSettingOptions(parser, SettingScope::Video);
+    addThreadsOption(parser);
 }
 
 TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& style) {
-    TemporalParams params;
-    applyStyleSettings(style, params);
-    params.analogy = readAnalogyParams(parser, style);
+    applyThreadsOption(parser);
+    TemporalParams params = readSettingOptions(parser, style);
     params.temporal = !parser.has("--independent");
-    CoherenceThresholds& c = params.coherence;
-    c.eps1 = static_cast<float>(parser.number("--eps1", c.eps1, 0.0, 1.01));
-    c.eps2 = static_cast<float>(parser.number("--eps2", c.eps2, 0.0, 1.01));
-    if (c.eps1 > c.eps2) {
-        std::ostringstream message;
-        message << "--eps1 must not exceed --eps2, got eps1 " << c.eps1 << " > eps2 " << c.eps2;
-        throw UsageError(message.str());
-    }
-    c.tau = static_cast<float>(parser.number("--tau", c.tau, 0.0, 255.0));
-    c.slack_px = parser.integer("--coh-slack", c.slack_px, 0, 2);
-    c.n = parser.integer("--motion-n", c.n, 1, 9);
-    if (c.n % 2 == 0) throw UsageError("--motion-n must be odd, in [1, 9], got " + std::to_string(c.n));
-    params.motion_search = readMotionSearch(parser, params.motion_search);
-    params.cuts.enabled = parser.choice("--cuts", {"auto", "off"}) == "auto";
-    if (!params.cuts.enabled && parser.has("--cut-threshold"))
-        throw UsageError("--cut-threshold sets how cuts are found: not with --cuts off");
-    params.cuts.threshold = static_cast<float>(parser.number("--cut-threshold", params.cuts.threshold, 1.5, 100.0));
+    const std::string threshold = setting("cut_threshold").option();
+    if (!params.cuts.enabled && parser.has(threshold))
+        throw UsageError(threshold + " sets how cuts are found: not with " + setting("cuts").option() + " off");
     return params;
 }
 

@@ -8,6 +8,7 @@
 #include "cli/args.hpp"
 #include "io/video_io.hpp"
 #include "engine/params.hpp"
+#include "engine/settings.hpp"
 #include "engine/pyramid.hpp"
 #include "engine/temporal_synthesizer.hpp"
 #include "io/style_cache.hpp"
@@ -49,19 +50,25 @@ void noteOlderSequenceFrames(const std::string& output, int frames_written);
 // output keeps; `left_out`: what else the output lost with it ("the audio"), or empty.
 [[noreturn]] void stopOnFullOutput(VideoWriter& writer, const std::string& why, const std::string& left_out = "");
 
-// --kappa, --levels, --color, --remap, --pca, --threads
+// The option of one setting (engine/settings.hpp), and its value over `params` where it is given
+// (UsageError for a bad one).
+void addSettingOption(ArgParser& parser, const Setting& setting);
+void readSettingOption(const ArgParser& parser, const Setting& setting, TemporalParams& params);
+// Every setting of `scope`, and of SettingScope::Stills, as an option.
+void addSettingOptions(ArgParser& parser, SettingScope scope);
+// The defaults, the style's settings over them, then every setting option given over those;
+// UsageError where the result breaks a rule between settings.
+TemporalParams readSettingOptions(const ArgParser& parser, const StyleSettings& style);
+
+// The Stills settings and --threads.
 void addAnalogyOptions(ArgParser& parser);
 // Reads them over the style's settings (an option given wins), and applies --threads to
 // OpenCV's pool (output does not depend on it).
 AnalogyParams readAnalogyParams(const ArgParser& parser, const StyleSettings& style = {});
 
-// --independent, --eps1, --eps2, --tau, --motion-n, --cuts, --cut-threshold, --motion, and the analogy options
+// --independent, the Video settings, and the analogy options.
 void addTemporalOptions(ArgParser& parser);
 TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& style = {});
-
-// --motion full|coarse-to-fine: the motion search (`fallback` where it is not given).
-void addMotionSearchOption(ArgParser& parser);
-MotionSearch readMotionSearch(const ArgParser& parser, MotionSearch fallback);
 
 // The largest target this tool synthesises (memory and time grow with it; example pairs are
 // scaled to their working size instead), and the smallest: one pyramid level whose short side

@@ -21,6 +21,8 @@ add_library(analogies_engine STATIC
   label_map.cpp
   structure.cpp
   keyframes.cpp
+  settings.cpp
+  number_text.cpp
 )
 target_include_directories(analogies_engine PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # No fused multiply-add behind the code's back: the SIMD clones (simd.hpp) and the baseline

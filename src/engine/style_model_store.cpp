@@ -1,6 +1,7 @@
 #include "engine/style_model_store.hpp"
 
 #include "engine/content_hash.hpp"
+#include "engine/settings.hpp"
 
 namespace analogies {
 
@@ -8,10 +9,9 @@ uint64_t StyleModelKey::digest() const {
     ContentHash hash;
     hash.add(&kStyleModelFormat, sizeof kStyleModelFormat);
     hash.add(&pair_hash, sizeof pair_hash);
-    const int32_t fields[] = {working_width, working_height, levels, pca_dims, ann_leaves};
-    hash.add(fields, sizeof fields);
-    hash.add(&ann_eps, sizeof ann_eps);
-    hash.add(&structure, sizeof structure);
+    const int32_t size[] = {working_width, working_height};
+    hash.add(size, sizeof size);
+    hash.add(&model_settings, sizeof model_settings);
     return hash.value();
 }
 
@@ -25,8 +25,10 @@ uint64_t pairHash(const cv::Mat& a, const cv::Mat& a_prime) {
 StyleModelKey styleModelKey(uint64_t pair_hash, cv::Size example_size, cv::Size target_size,
                             const AnalogyParams& params) {
     const cv::Size working = workingSizeFor(example_size, target_size, params.example_scale);
-    return {pair_hash, working.width, working.height, levelsFor(target_size, params), params.pca_dims,
-            params.ann_leaves, params.ann_eps, params.structure};
+    TemporalParams resolved;
+    resolved.analogy = params;
+    resolved.analogy.levels = levelsFor(target_size, params);
+    return {pair_hash, working.width, working.height, modelSettingsDigest(resolved)};
 }
 
 }  // namespace analogies

@@ -12,29 +12,26 @@ namespace analogies {
 
 // Bumped with every change to what StyleModel::write writes or to how a model is built: a model
 // kept under another format is built again.
-constexpr uint32_t kStyleModelFormat = 3;
+constexpr uint32_t kStyleModelFormat = 4;
 
 // Everything a StyleModel is built from: the example pair's pixels and the settings that shape
-// its preparation (the working size stands for the pair's size, the target's and example_scale).
+// it (the working size stands for the pair's size, the target's and example_scale; the levels
+// are the ones resolved for the target).
 struct StyleModelKey {
     uint64_t pair_hash = 0;
     int32_t working_width = 0, working_height = 0;
-    int32_t levels = 0, pca_dims = 0, ann_leaves = 0;
-    float ann_eps = 0.0f;
-    int32_t structure = 0;
-    int32_t padding = 0;  // always 0: the key is written to a cache file as it is in memory
+    uint64_t model_settings = 0;  // modelSettingsDigest (engine/settings.hpp)
 
     bool operator==(const StyleModelKey& o) const {
         return pair_hash == o.pair_hash && working_width == o.working_width && working_height == o.working_height &&
-               levels == o.levels && pca_dims == o.pca_dims && ann_leaves == o.ann_leaves && ann_eps == o.ann_eps &&
-               structure == o.structure;
+               model_settings == o.model_settings;
     }
     bool operator!=(const StyleModelKey& o) const { return !(*this == o); }
     // One number for the whole key (a file name), the format included.
     uint64_t digest() const;
 };
-// 8 + 5 x 4 + 4 + 4 + 4: a cache file holds the key as it is in memory, so no byte may be padding.
-static_assert(sizeof(StyleModelKey) == 40, "StyleModelKey has padding bytes");
+// A cache file holds the key as it is in memory, so no byte may be padding.
+static_assert(sizeof(StyleModelKey) == 24, "StyleModelKey has padding bytes");
 
 uint64_t pairHash(const cv::Mat& a, const cv::Mat& a_prime);
 // The key of StyleModel(a, a_prime, target_size, params), with pair_hash = pairHash(a, a_prime).

@@ -4,21 +4,11 @@
 
 #include "engine/output.hpp"
 #include "engine/pyramid.hpp"
+#include "engine/settings.hpp"
 #include "engine/structure.hpp"
 #include "engine/timing.hpp"
 
 namespace analogies {
-namespace {
-
-// Colour and kappa are not here: they change how pixels are chosen and composed, not what the
-// previous frame's planes mean.
-bool samePreparation(const AnalogyParams& a, const AnalogyParams& b) {
-    return a.levels == b.levels && a.pca_dims == b.pca_dims && a.ann_eps == b.ann_eps &&
-           a.ann_leaves == b.ann_leaves && a.remap_luminance == b.remap_luminance &&
-           a.example_scale == b.example_scale && a.structure == b.structure;
-}
-
-}  // namespace
 
 std::array<long, kPixelModes> FrameStats::modePixels() const {
     std::array<long, kPixelModes> total{};
@@ -57,7 +47,7 @@ void TemporalSynthesizer::reset() {
 }
 
 void TemporalSynthesizer::setParams(const TemporalParams& params) {
-    if (!samePreparation(params.analogy, params_.analogy)) reset();
+    if (differAt(params, params_, SettingEffect::NewShot)) reset();
     if (params.temporal != params_.temporal) has_previous_ = false;
     if (params.label_classes != params_.label_classes) {
         labels_.reset();

@@ -32,7 +32,7 @@ struct FileHeader {
     StyleModelKey key;
     uint64_t model_bytes;
 };
-static_assert(sizeof(FileHeader) == 64, "the header is written as it is in memory");
+static_assert(sizeof(FileHeader) == 48, "the header is written as it is in memory");
 
 std::string systemReason() { return std::strerror(errno); }
 

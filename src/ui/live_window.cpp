@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "engine/settings.hpp"
 #include "io/image_io.hpp"
 #include "ui/frame_renderer.hpp"
 #include "ui/live_keyframes.hpp"
@@ -121,9 +122,10 @@ struct LiveWindow::Impl {
             case GLFW_KEY_O: self.state.side_by_side = !self.state.side_by_side; return;
             case GLFW_KEY_LEFT_BRACKET:
             case GLFW_KEY_RIGHT_BRACKET: {
-                CoherenceThresholds& c = self.state.params.coherence;
-                const float delta = (key == GLFW_KEY_RIGHT_BRACKET ? 0.05f : -0.05f) * ((mods & GLFW_MOD_SHIFT) ? 2 : 1);
-                c.eps2 = std::clamp(c.eps2 + delta, c.eps1, 1.01f);
+                const Setting& eps2 = setting("eps2");
+                const double delta = (key == GLFW_KEY_RIGHT_BRACKET ? 0.05 : -0.05) * ((mods & GLFW_MOD_SHIFT) ? 2 : 1);
+                eps2.set(self.state.params, std::clamp(eps2.get(self.state.params) + delta, eps2.min, eps2.max));
+                keepRules(self.state.params, eps2.key);
                 actions.params_changed = true;
                 break;
             }
@@ -192,9 +194,11 @@ struct LiveWindow::Impl {
     }
 
     void printSettings() const {
-        const CoherenceThresholds& c = state.params.coherence;
-        std::printf("settings %ld: eps1 %.2f eps2 %.2f kappa %.1f tau %.0f n %d levels %d\n", pipeline.settingsSerial(),
-                    c.eps1, c.eps2, state.params.analogy.kappa, c.tau, c.n, state.params.analogy.levels);
+        std::string shown;  // every setting the window has a control for
+        for (const Setting& setting : settingsTable())
+            if (setting.control_max > 0)
+                shown += " " + std::string(setting.key) + " " + setting.format(setting.get(state.params));
+        std::printf("settings %ld:%s\n", pipeline.settingsSerial(), shown.c_str());
         std::fflush(stdout);
     }
 
@@ -230,7 +234,7 @@ struct LiveWindow::Impl {
         std::fflush(stdout);
         const StyleSettings& settings = card.folder.settings;
         state.message = "style " + card.folder.name + (settings.description.empty() ? "" : ": " + settings.description);
-        if (settings.labels) state.message += " (texture by numbers: the input is made into label maps)";
+        if (settings.value("labels")) state.message += " (texture by numbers: the input is made into label maps)";
     }
 
     // A gallery style or a pair from now on: a keyframe's style being built is dropped.
@@ -275,8 +279,7 @@ struct LiveWindow::Impl {
             return;
         }
         StyleCard& card = state.styles[state.style_index];
-        StyleSettings settings = settingsFrom(state.params, card.folder.settings.description);
-        settings.labels = card.folder.settings.labels;  // what A is, not a slider
+        const StyleSettings settings = settingsFrom(state.params, card.folder.settings);
         saveStyleSettings(card.folder, settings);
         card.folder.settings = settings;
         state.message = "saved these settings to " + card.folder.settingsPath();

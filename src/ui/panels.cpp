@@ -1,9 +1,12 @@
 #include "ui/panels.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <imgui.h>
 #include <imgui_stdlib.h>  // InputText over std::string: paths of any length
 #include <vector>
+
+#include "engine/settings.hpp"
 
 namespace analogies::ui {
 
@@ -74,34 +77,57 @@ void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStat
     ImGui::End();
 }
 
+namespace {
+
+// The control of one setting of the table (a slider, a checkbox or a list); true where the user
+// changed it, with the rules between settings kept.
+bool SettingControl(const Setting& setting, TemporalParams& params) {
+    std::string label(setting.key);
+    std::replace(label.begin(), label.end(), '_', ' ');
+    double value = setting.get(params);
+    bool changed = false;
+    if (setting.choices == std::vector<std::string_view>{"off", "on"}) {
+        bool on = value != 0.0;
+        changed = ImGui::Checkbox(label.c_str(), &on);
+        value = on;
+    } else if (!setting.choices.empty()) {
+        std::string items;  // ImGui's list: each word ends in '\0'
+        for (std::string_view word : setting.choices) items += std::string(word) + '\0';
+        int index = static_cast<int>(value);
+        changed = ImGui::Combo(label.c_str(), &index, items.c_str());
+        value = index;
+    } else if (setting.step > 0) {  // the slider steps over the values; it shows the value itself
+        int index = static_cast<int>((value - setting.min) / setting.step);
+        const int last = static_cast<int>((setting.control_max - setting.min) / setting.step);
+        changed = ImGui::SliderInt(label.c_str(), &index, 0, last, setting.format(value).c_str());
+        value = setting.min + index * setting.step;
+    } else {
+        float number = static_cast<float>(value);
+        changed = ImGui::SliderFloat(label.c_str(), &number, static_cast<float>(setting.min),
+                                     static_cast<float>(setting.control_max), "%.2f");
+        value = number;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", setting.helpText().c_str());
+    if (!changed) return false;
+    setting.set(params, value);
+    keepRules(params, setting.key);
+    return true;
+}
+
+}  // namespace
+
 void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions) {
     ImGui::SetNextWindowPos(ImVec2(440, 500), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(520, 256), ImGuiCond_FirstUseEver);
     ImGui::Begin("Method");
-    CoherenceThresholds& c = state.params.coherence;
     ImGui::TextDisabled("live from the next frame:");
-    actions.params_changed |= ImGui::SliderFloat("eps1", &c.eps1, 0.0f, 1.01f, "%.2f");
-    actions.params_changed |= ImGui::SliderFloat("eps2", &c.eps2, 0.0f, 1.01f, "%.2f");
-    if (c.eps1 > c.eps2) c.eps2 = c.eps1;
-    actions.params_changed |= ImGui::SliderFloat("kappa", &state.params.analogy.kappa, 0.0f, 15.0f, "%.1f");
-    actions.params_changed |= ImGui::SliderFloat("tau", &c.tau, 0.0f, 40.0f, "%.0f");
-    actions.params_changed |= ImGui::SliderInt("coh slack px", &c.slack_px, 0, 2);
-    int half = c.n / 2;
-    if (ImGui::SliderInt("motion n", &half, 0, 4, "")) {
-        c.n = 2 * half + 1;
-        actions.params_changed = true;
-    }
-    ImGui::SameLine();
-    ImGui::Text("%d (window %d)", c.n, 6 * c.n + 1);
-    int search = state.params.motion_search == MotionSearch::Full ? 0 : 1;
-    const char* searches[] = {"full window", "coarse to fine"};
-    if (ImGui::Combo("motion search", &search, searches, 2)) {
-        state.params.motion_search = search == 0 ? MotionSearch::Full : MotionSearch::CoarseToFine;
-        actions.params_changed = true;
-    }
+    for (const Setting& setting : settingsTable())
+        if (setting.control_max > 0 && setting.effect == SettingEffect::NextFrame)
+            actions.params_changed |= SettingControl(setting, state.params);
     ImGui::TextDisabled("start a new shot:");
-    actions.params_changed |= ImGui::SliderInt("levels", &state.params.analogy.levels, 0, 5, state.params.analogy.levels ? "%d" : "auto");
-    actions.params_changed |= ImGui::Checkbox("carry structure (faces, fine lines)", &state.params.analogy.structure);
+    for (const Setting& setting : settingsTable())
+        if (setting.control_max > 0 && setting.effect != SettingEffect::NextFrame)
+            actions.params_changed |= SettingControl(setting, state.params);
     const char* sizes[] = {"160x120", "320x240", "640x480"};
     actions.size_changed |= ImGui::Combo("working size", &state.size_index, sizes, kWorkingSizeCount);
     actions.reset |= ImGui::Button("reset temporal state");

@@ -7,7 +7,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#include <vector>
 
+#include "engine/settings.hpp"
 #include "support/cli_runner.hpp"
 #include "support/test_data.hpp"
 
@@ -80,6 +82,24 @@ TEST_F(StyleCommand, MakesAFolderFromAPaintingThatStyleUses) {
     EXPECT_TRUE(same("overridden.png", "plain.png"));
 }
 
+// Every setting a run can choose is an option of style make, and lands in style.ini as given.
+TEST_F(StyleCommand, MakeTakesEverySettingOfTheTable) {
+    std::string options;
+    std::vector<std::string> lines;
+    for (const Setting& setting : settingsTable()) {
+        if (setting.scope == SettingScope::StyleFile) continue;
+        const double defaults = setting.get(TemporalParams());
+        const double value = !setting.choices.empty() ? (defaults == 0 ? 1 : 0) : setting.max;
+        options += " " + setting.option() + " " + setting.format(value);
+        lines.push_back(std::string(setting.key) + " = " + setting.format(value) + "\n");
+    }
+    const Outcome made = runCli("style make --painting " + path("painting.png") + options + " -o " + path("all"));
+    ASSERT_EQ(made.exit_code, 0) << made.output;
+    std::ifstream ini(path("all/style.ini"));
+    const std::string settings((std::istreambuf_iterator<char>(ini)), std::istreambuf_iterator<char>());
+    for (const std::string& line : lines) EXPECT_NE(settings.find(line), std::string::npos) << line << settings;
+}
+
 TEST_F(StyleCommand, MakesALabelStyleForTextureByNumbers) {
     const Outcome made = runCli("style make --painting " + path("painting.png") + " --labels 3 -o " + path("tbn"));
     ASSERT_EQ(made.exit_code, 0) << made.output;
@@ -105,7 +125,7 @@ TEST_F(StyleCommand, BadInputGetsOneLine) {
         {"--painting " + path("painting.png") + " --crop 50,50,100,100 -o " + path("s"), "lies outside", 2},
         {"--painting " + path("painting.png") + " --crop 1,2,3 -o " + path("s"), "--crop must be x,y,w,h", 2},
         {"--painting " + path("painting.png") + " --smooth sharpen -o " + path("s"), "unknown smoothing 'sharpen'", 2},
-        {"--painting " + path("painting.png") + " --kappa -3 -o " + path("s"), "kappa must be in [0, 100]", 2},
+        {"--painting " + path("painting.png") + " --kappa -3 -o " + path("s"), "--kappa must be a number in [0, 100]", 2},
         {"--painting " + path("painting.png") + " --a " + path("painting.png") + " -o " + path("s"), "either --painting", 2},
         {"--painting " + path("painting.png") + " -o " + path("no/such/dir/s"), "does not exist", 2},
         {"--painting " + path("painting.png") + " --crop 2147483647,0,100,100 -o " + path("s"), "--crop must be x,y,w,h", 2},
@@ -155,7 +175,7 @@ TEST_F(StyleCommand, AMalformedSettingsFileIsNamedWithItsLine) {
     writeText("s/style.ini", "kappa = 3\neps2 = high\n");
     const Outcome r = runCli("image --style " + path("s") + " --b " + path("b.png") + " -o " + path("out.png"));
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.output.find("style.ini:2: eps2 must be a number, got 'high'"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("style.ini:2: eps2 must be a number in [0, 1.01], got 'high'"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(path("out.png")));
     fs::remove(path("s/style.ini"));
     ASSERT_EQ(test::runShell("mkfifo " + path("s/style.ini")).exit_code, 0);

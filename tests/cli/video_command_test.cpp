@@ -112,13 +112,13 @@ TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
     const std::string base = "video -i " + kClip + " -o " + path("out.mp4");
     const test::Outcome order = test::runCli(base + " --eps1 0.9 --eps2 0.5");
     EXPECT_EQ(order.exit_code, 2);
-    EXPECT_NE(order.output.find("--eps1 must not exceed --eps2"), std::string::npos) << order.output;
+    EXPECT_NE(order.output.find("eps1 must not exceed eps2, got eps1 0.9 > eps2 0.5"), std::string::npos) << order.output;
     const test::Outcome range = test::runCli(base + " --eps2 2");
     EXPECT_EQ(range.exit_code, 2);
     EXPECT_NE(range.output.find("--eps2 must be a number in [0, 1.01]"), std::string::npos) << range.output;
     const test::Outcome even = test::runCli(base + " --motion-n 4");
     EXPECT_EQ(even.exit_code, 2);
-    EXPECT_NE(even.output.find("--motion-n must be odd"), std::string::npos) << even.output;
+    EXPECT_NE(even.output.find("--motion-n must be an odd whole number in [1, 9]"), std::string::npos) << even.output;
     const test::Outcome search = test::runCli(base + " --motion sideways");
     EXPECT_EQ(search.exit_code, 2);
     EXPECT_NE(search.output.find("--motion must be one of full|coarse-to-fine"), std::string::npos) << search.output;
@@ -213,7 +213,7 @@ TEST_F(ShotCutsCommand, BadCutOptionsAreOneLineAndExitTwo) {
     const std::string in = " -i " + path("joined.mkv");
     for (const std::string& command : {"video -o " + path("out.mkv") + in, "live --headless" + in, "bench video" + in})
         for (const auto& [option, message] :
-             {std::pair<std::string, std::string>{"--cuts maybe", "--cuts must be one of auto|off, got 'maybe'\n"},
+             {std::pair<std::string, std::string>{"--cuts maybe", "--cuts must be one of off|auto, got 'maybe'\n"},
               {"--cut-threshold -1", "--cut-threshold must be a number in [1.5, 100], got '-1'\n"},
               {"--cuts off --cut-threshold 5", "--cut-threshold sets how cuts are found: not with --cuts off\n"}}) {
             const test::Outcome r = test::runCli(command + " " + option);

@@ -12,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "engine/settings.hpp"
 #include "eval/metrics.hpp"
 #include "support/cli_runner.hpp"
 #include "support/test_data.hpp"
@@ -172,7 +173,7 @@ TEST_F(LiveWindowTest, RendersScreenshotsTakesAKeyChangeAndExitsOnEscape) {
     std::printf("output panel vs the synthesizer's frame: %.1f dB\n", psnr);
     EXPECT_GT(psnr, 30.0);
 
-    EXPECT_NE(out.find("settings 1: eps1 0.30 eps2 0.75"), std::string::npos) << out;
+    EXPECT_TRUE(std::regex_search(out, std::regex("settings 1:.* eps1 0.3 eps2 0.75 "))) << out;
     ASSERT_TRUE(std::regex_search(out, m, std::regex("frame (\\d+) uses settings 1"))) << out;
     expectCleanExit(out);
 }
@@ -238,10 +239,10 @@ TEST_F(LiveWindowTest, ADroppedPaintingBecomesAStyleTwoFilesAPairAndSettingsAreS
     const std::string uri = "file://" + dir_.string() + "/";
     auto dropOn = [&](const std::string& uris) { return drop + " $wid " + uris + "; "; };
     // A painting twice (wheat, then wheat-2), eps2 raised and saved to wheat-2 with the Styles
-    // panel's button, a pair (A and A' at once), a file that is no image, then key 1.
+    // panel's button (the motion search the window was started with is saved too), a pair (A and A' at once), a file that is no image, then key 1.
     const std::string out = drive(
-        launch("", "--screenshot-after 3 --screenshot " + path("shot.png"), log) + waitFor("^screenshot", log) + kFocus +
-        dropOn(uri + "wheat.png") + waitFor("^style [0-9]*: wheat ", log) + waitForNewestSettings(log) +
+        launch("", "--motion full --screenshot-after 3 --screenshot " + path("shot.png"), log) +
+        waitFor("^screenshot", log) + kFocus + dropOn(uri + "wheat.png") + waitFor("^style [0-9]*: wheat ", log) + waitForNewestSettings(log) +
         dropOn(uri + "wheat.png") + waitFor("^style [0-9]*: wheat-2 ", log) + waitForNewestSettings(log) +
         press("bracketright") +
         waitForNewestSettings(log) + press("s") + waitFor("^screenshot analogies-screenshot.png", log) +
@@ -262,6 +263,12 @@ TEST_F(LiveWindowTest, ADroppedPaintingBecomesAStyleTwoFilesAPairAndSettingsAreS
     std::stringstream ini;
     ini << saved.rdbuf();
     EXPECT_NE(ini.str().find("eps2 = 0.85"), std::string::npos) << ini.str();
+    EXPECT_NE(ini.str().find("motion = full"), std::string::npos) << ini.str();
+    for (const Setting& setting : settingsTable()) {  // every setting the window shows
+        if (setting.control_max > 0) {
+            EXPECT_NE(ini.str().find(std::string(setting.key) + " = "), std::string::npos) << setting.key;
+        }
+    }
     EXPECT_NE(ini.str().find("description = made in the live window from wheat.png"), std::string::npos) << ini.str();
 
     EXPECT_NE(out.find("style: " + kStyles + "/pastel/A.png : " + kStyles + "/pastel/Ap.png"), std::string::npos) << out;

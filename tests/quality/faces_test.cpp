@@ -53,10 +53,10 @@ TEST_P(StyledFaces, PainterlyStylesKeepThePeoplesFaces) {
     const FaceFigures carried = facesKept(style, photos, true);
     std::printf("%-14s faces kept: paper's method %d/%d, structure %d/%d (ships with structure %s)\n",
                 style.name.c_str(), plain.kept, plain.found, carried.kept, carried.found,
-                style.settings.structure.value_or(false) ? "on" : "off");
+                style.settings.value("structure").value_or(0) ? "on" : "off");
     ASSERT_GE(carried.found, 5);
     EXPECT_GE(carried.kept, plain.kept);
-    if (style.settings.structure.value_or(false)) {
+    if (style.settings.value("structure").value_or(0)) {
         EXPECT_GE(*carried.keptShare(), StructureBars::kFacesKeptMin);
     }
 }

@@ -35,7 +35,7 @@ StyleQuality measure(const StyleFolder& style, const std::vector<cv::Mat>& frame
 
 TEST(BundledStyles, AtLeastSixPainterlyStylesAndTextureByNumbers) {
     EXPECT_GE(test::painterlyStyles().size(), 7u);
-    EXPECT_TRUE(openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/texture-by-numbers").settings.labels);
+    EXPECT_TRUE(openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/texture-by-numbers").settings.value("labels"));
 }
 
 // A test per style, so that each fits ctest's time limit and two run at once.
@@ -72,7 +72,7 @@ TEST(BundledStyles, TextureByNumbersKeepsEveryRegionsLabel) {
     const StyleFolder style = openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/texture-by-numbers");
     const std::vector<cv::Mat> frames = test::decodeVideo(ANALOGIES_SOURCE_DIR "/tests/data/labels_vtest.mkv");
     ASSERT_EQ(frames.size(), 30u);
-    const StyleQuality q = measure(style, frames, LabelClasses::readingGreys(*style.settings.labels));
+    const StyleQuality q = measure(style, frames, LabelClasses::readingGreys(static_cast<int>(*style.settings.value("labels"))));
     EXPECT_GE(*q.own_labels, StyleBars::kLabelsMin);
     EXPECT_LE(q.flicker_ratio, StyleBars::kFlickerMax);
 }

@@ -18,7 +18,7 @@ bool haveData() { return std::filesystem::is_directory(ANALOGIES_DATA_DIR); }
 std::vector<StyleFolder> painterlyStyles() {
     std::vector<StyleFolder> styles;
     for (const StyleFolder& s : listStyleFolders({ANALOGIES_STYLES_DIR}).styles)
-        if (!s.settings.labels) styles.push_back(s);
+        if (!s.settings.value("labels")) styles.push_back(s);
     return styles;
 }
 
