@@ -196,8 +196,8 @@ int epe(const std::vector<std::string>& args) {
         throw IoError(parser.text("--flow") + ": the frames and the flow differ in size");
     // The levels and the search that the synthesizer's motion of frames this size goes through.
     cv::Mat estimate;
-    estimatePyramidMotion(f0, f1, levelsFor(f0.size(), params.analogy), params.coherence.n, params.motion_smoothness,
-                          params.motion_search)
+    MotionEstimator(params.coherence.n, params.motion_smoothness, params.motion_search)
+        .estimatePyramid(f0, f1, levelsFor(f0.size(), params.analogy))
         .displacement.convertTo(estimate, CV_32FC2);
     cv::Mat mask(truth.size(), CV_8U, cv::Scalar(255));
     if (parser.has("--mask-constant"))

@@ -38,7 +38,11 @@ template <int N>
 class SadPass {
 public:
     SadPass(const cv::Mat& current_padded, const cv::Mat& previous_padded, cv::Size size, int pad)
-        : cur_(current_padded), prev_(previous_padded), size_(size), pad_(pad), columns_(size.width + N - 1),
+        : cur_(current_padded),
+          prev_(previous_padded),
+          size_(size),
+          pad_(pad),
+          columns_(size.width + N - 1),
           ring_(N, std::vector<uint16_t>(size.width + N - 1)) {}
 
     ANALOGIES_AVX2_CLONE
@@ -104,8 +108,7 @@ void searchAreas(const cv::Mat& cur_padded, const cv::Mat& prev_padded, cv::Size
                  const std::vector<SearchArea>& areas, int first, int last, cv::Mat& best_cost, cv::Mat& best_index) {
     SadPass<N> pass(cur_padded, prev_padded, size, pad);
     for (int a = first; a < last; ++a)
-        for (int16_t k : areas[a].candidates)
-            pass.run(order[k], k, areas[a].area, penalties[k], best_cost, best_index);
+        for (int16_t k : areas[a].candidates) pass.run(order[k], k, areas[a].area, penalties[k], best_cost, best_index);
 }
 
 // The full search: row stripes that try every displacement. A fixed count of stripes keeps the
@@ -174,15 +177,24 @@ std::vector<SearchArea> coarseToFineTiles(cv::Size size, const cv::Mat& coarser,
     return areas;
 }
 
-}  // namespace
+// What one estimate works in, kept between estimates of one size.
+struct MotionBuffers {
+    cv::Mat cur_padded, prev_padded, best_cost, best_index;
+    int radius = -1;
+    float smoothness = -1.0f;
+    std::vector<Displacement> order;  // windowOrder(radius)
+    std::vector<uint16_t> penalties;  // the smoothness term of each displacement of `order`
+    std::vector<uint16_t> nearest;    // oneToOne's
+};
 
-cv::Mat oneToOne(const cv::Mat& displacement) {
+// The one-to-one rule over `displacement`, into `prev`.
+void oneToOneInto(const cv::Mat& displacement, std::vector<uint16_t>& nearest, cv::Mat& prev) {
     CV_Assert(displacement.type() == CV_16SC2);
     const int w = displacement.cols, h = displacement.rows;
     // For each u, the smallest |d|^2 of the pixels that chose it; then, in scan order, the first
     // claimant with that |d|^2 takes u (and marks it taken: no |d|^2 reaches kTaken).
     constexpr uint16_t kTaken = std::numeric_limits<uint16_t>::max();
-    std::vector<uint16_t> nearest(static_cast<size_t>(w) * h, kTaken);
+    nearest.assign(static_cast<size_t>(w) * h, kTaken);
     auto squared = [](const cv::Vec2s& d) { return static_cast<uint16_t>(d[0] * d[0] + d[1] * d[1]); };
     for (int y = 0; y < h; ++y) {
         const cv::Vec2s* d = displacement.ptr<cv::Vec2s>(y);
@@ -191,7 +203,7 @@ cv::Mat oneToOne(const cv::Mat& displacement) {
             n = std::min(n, squared(d[x]));
         }
     }
-    cv::Mat prev(h, w, CV_32S);
+    prev.create(h, w, CV_32S);
     for (int y = 0; y < h; ++y) {
         const cv::Vec2s* d = displacement.ptr<cv::Vec2s>(y);
         int* out = prev.ptr<int>(y);
@@ -202,65 +214,103 @@ cv::Mat oneToOne(const cv::Mat& displacement) {
             if (claims) nearest[u] = kTaken;
         }
     }
+}
+
+void estimateInto(const cv::Mat& current, const cv::Mat& previous, int n, float smoothness, const cv::Mat& coarser,
+                  MotionBuffers& b, MotionField& field) {
+    CV_Assert(current.type() == CV_8U && previous.type() == CV_8U && current.size() == previous.size());
+    CV_Assert(n % 2 == 1 && n >= 1 && n <= 9);
+    const int radius = 3 * n, pad = radius + n / 2;
+    cv::copyMakeBorder(current, b.cur_padded, pad, pad, pad, pad, cv::BORDER_REPLICATE);
+    cv::copyMakeBorder(previous, b.prev_padded, pad, pad, pad, pad, cv::BORDER_REPLICATE);
+    if (b.radius != radius || b.smoothness != smoothness) {
+        b.order = windowOrder(radius);
+        // The smoothness term in sum-of-differences units (the sums run over n * n pixels).
+        b.penalties.clear();
+        for (const Displacement& d : b.order)
+            b.penalties.push_back(
+                static_cast<uint16_t>(std::lround(smoothness * n * n * (std::abs(d.dx) + std::abs(d.dy)))));
+        b.radius = radius;
+        b.smoothness = smoothness;
+    }
+    b.best_cost.create(current.size(), CV_16U);
+    b.best_cost.setTo(std::numeric_limits<uint16_t>::max());
+    b.best_index.create(current.size(), CV_16S);
+    b.best_index.setTo(0);
+    const auto search = n == 1   ? searchAreas<1>
+                        : n == 3 ? searchAreas<3>
+                        : n == 5 ? searchAreas<5>
+                        : n == 7 ? searchAreas<7>
+                                 : searchAreas<9>;
+    // Each area writes only its own pixels: the areas are independent.
+    const std::vector<SearchArea> areas = coarser.empty()
+                                              ? windowStripes(current.size(), static_cast<int>(b.order.size()))
+                                              : coarseToFineTiles(current.size(), coarser, radius, b.order);
+    cv::parallel_for_(cv::Range(0, static_cast<int>(areas.size())), [&](const cv::Range& range) {
+        search(b.cur_padded, b.prev_padded, current.size(), pad, b.order, b.penalties, areas, range.start, range.end,
+               b.best_cost, b.best_index);
+    });
+
+    field.displacement.create(current.size(), CV_16SC2);
+    for (int y = 0; y < current.rows; ++y) {
+        const int16_t* index = b.best_index.ptr<int16_t>(y);
+        cv::Vec2s* out = field.displacement.ptr<cv::Vec2s>(y);
+        for (int x = 0; x < current.cols; ++x) {
+            const Displacement& d = b.order[index[x]];
+            out[x] = {static_cast<short>(d.dx), static_cast<short>(d.dy)};
+        }
+    }
+    oneToOneInto(field.displacement, b.nearest, field.prev);
+}
+
+}  // namespace
+
+cv::Mat oneToOne(const cv::Mat& displacement) {
+    std::vector<uint16_t> nearest;
+    cv::Mat prev;
+    oneToOneInto(displacement, nearest, prev);
     return prev;
 }
 
 MotionField estimateMotion(const cv::Mat& current, const cv::Mat& previous, int n, float smoothness,
                            const cv::Mat& coarser) {
-    CV_Assert(current.type() == CV_8U && previous.type() == CV_8U && current.size() == previous.size());
-    CV_Assert(n % 2 == 1 && n >= 1 && n <= 9);
-    const int radius = 3 * n, pad = radius + n / 2;
-    cv::Mat cur_padded, prev_padded;
-    cv::copyMakeBorder(current, cur_padded, pad, pad, pad, pad, cv::BORDER_REPLICATE);
-    cv::copyMakeBorder(previous, prev_padded, pad, pad, pad, pad, cv::BORDER_REPLICATE);
-
-    const std::vector<Displacement> order = windowOrder(radius);
-    // The smoothness term in sum-of-differences units (the sums run over n * n pixels).
-    std::vector<uint16_t> penalties;
-    for (const Displacement& d : order)
-        penalties.push_back(static_cast<uint16_t>(std::lround(smoothness * n * n * (std::abs(d.dx) + std::abs(d.dy)))));
-    cv::Mat best_cost(current.size(), CV_16U, cv::Scalar(std::numeric_limits<uint16_t>::max()));
-    cv::Mat best_index(current.size(), CV_16S, cv::Scalar(0));
-    const auto search = n == 1 ? searchAreas<1> : n == 3 ? searchAreas<3> : n == 5 ? searchAreas<5>
-                      : n == 7 ? searchAreas<7> : searchAreas<9>;
-    // Each area writes only its own pixels: the areas are independent.
-    const std::vector<SearchArea> areas = coarser.empty() ? windowStripes(current.size(), static_cast<int>(order.size()))
-                                                          : coarseToFineTiles(current.size(), coarser, radius, order);
-    cv::parallel_for_(cv::Range(0, static_cast<int>(areas.size())), [&](const cv::Range& range) {
-        search(cur_padded, prev_padded, current.size(), pad, order, penalties, areas, range.start, range.end,
-               best_cost, best_index);
-    });
-
+    MotionBuffers buffers;
     MotionField field;
-    field.displacement.create(current.size(), CV_16SC2);
-    for (int y = 0; y < current.rows; ++y) {
-        const int16_t* index = best_index.ptr<int16_t>(y);
-        cv::Vec2s* out = field.displacement.ptr<cv::Vec2s>(y);
-        for (int x = 0; x < current.cols; ++x) {
-            const Displacement& d = order[index[x]];
-            out[x] = {static_cast<short>(d.dx), static_cast<short>(d.dy)};
-        }
-    }
-    field.prev = oneToOne(field.displacement);
+    estimateInto(current, previous, n, smoothness, coarser, buffers, field);
     return field;
 }
 
-MotionField estimatePyramidMotion(const cv::Mat& current, const cv::Mat& previous, int levels, int n, float smoothness,
-                                  MotionSearch search) {
+struct MotionEstimator::Buffers : MotionBuffers {};
+
+MotionEstimator::MotionEstimator(int n, float smoothness, MotionSearch search)
+    : n_(n), smoothness_(smoothness), search_(search), buffers_(std::make_unique<Buffers>()) {}
+MotionEstimator::~MotionEstimator() = default;
+MotionEstimator::MotionEstimator(MotionEstimator&&) noexcept = default;
+MotionEstimator& MotionEstimator::operator=(MotionEstimator&&) noexcept = default;
+
+const MotionField& MotionEstimator::estimate(int level, const cv::Mat& current, const cv::Mat& previous) {
+    CV_Assert(level >= 0);
+    if (static_cast<int>(fields_.size()) <= level) fields_.resize(level + 1);
+    const bool from_coarser = search_ == MotionSearch::CoarseToFine && level > 0;
+    estimateInto(current, previous, n_, smoothness_, from_coarser ? fields_[level - 1].displacement : cv::Mat(),
+                 *buffers_, fields_[level]);
+    return fields_[level];
+}
+
+const MotionField& MotionEstimator::estimatePyramid(const cv::Mat& current, const cv::Mat& previous, int levels) {
     CV_Assert((current.type() == CV_8U || current.type() == CV_32F) && previous.type() == current.type());
     cv::Mat current_f, previous_f;
     current.convertTo(current_f, CV_32F);
     previous.convertTo(previous_f, CV_32F);
     const Pyramid current_pyr = gaussianPyramid(current_f, levels), previous_pyr = gaussianPyramid(previous_f, levels);
     // The full search needs no coarser level: only the finest is estimated.
-    MotionField field;
-    for (int i = search == MotionSearch::Full ? levels - 1 : 0; i < levels; ++i) {
+    for (int i = search_ == MotionSearch::Full ? levels - 1 : 0; i < levels; ++i) {
         cv::Mat cur_u8, prev_u8;
         current_pyr[i].convertTo(cur_u8, CV_8U);
         previous_pyr[i].convertTo(prev_u8, CV_8U);
-        field = estimateMotion(cur_u8, prev_u8, n, smoothness, field.displacement);
+        estimate(i, cur_u8, prev_u8);
     }
-    return field;
+    return fields_[levels - 1];
 }
 
 }  // namespace analogies

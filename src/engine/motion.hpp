@@ -2,7 +2,9 @@
 // current frame, prev(p) is the pixel u of the previous frame inside the (6n+1) x (6n+1) window
 // around p whose n x n neighbourhood has the smallest mean absolute difference from p's.
 #pragma once
+#include <memory>
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace analogies {
 
@@ -37,11 +39,33 @@ struct MotionField {
 MotionField estimateMotion(const cv::Mat& current, const cv::Mat& previous, int n, float smoothness,
                            const cv::Mat& coarser = cv::Mat());
 
-// The finest level's motion as the temporal synthesizer finds it: both frames (luminance 0-255,
-// 8-bit or float) in Gaussian pyramids of `levels` levels, each level rounded to 8 bits;
-// `search` says whether each level starts from the coarser one's field.
-MotionField estimatePyramidMotion(const cv::Mat& current, const cv::Mat& previous, int levels, int n, float smoothness,
-                                  MotionSearch search);
+// The motion of a frame's pyramid from the previous frame's, level by level, coarsest first, as
+// the temporal synthesizer runs it; `eval epe`, the tests and the benchmarks run this same object.
+// It keeps its buffers from frame to frame.
+class MotionEstimator {
+public:
+    MotionEstimator(int n, float smoothness, MotionSearch search);
+    ~MotionEstimator();
+    MotionEstimator(MotionEstimator&&) noexcept;
+    MotionEstimator& operator=(MotionEstimator&&) noexcept;
+
+    // Level `level` (0: the coarsest) of the current frame against the same level of the previous
+    // one, 8-bit luminance of one size, as estimateMotion finds it. A coarse-to-fine search starts
+    // from the field this object found last for level - 1, so each frame's levels go coarsest first.
+    const MotionField& estimate(int level, const cv::Mat& current, const cv::Mat& previous);
+
+    // The finest level's motion of two frames (luminance 0-255, 8-bit or float): both in Gaussian
+    // pyramids of `levels` levels, each level rounded to 8 bits, as the synthesizer's are.
+    const MotionField& estimatePyramid(const cv::Mat& current, const cv::Mat& previous, int levels);
+
+private:
+    struct Buffers;
+    int n_;
+    float smoothness_;
+    MotionSearch search_;
+    std::vector<MotionField> fields_;  // the last field of each level
+    std::unique_ptr<Buffers> buffers_;
+};
 
 // The one-to-one rule alone, on a displacement field (exposed for its unit test).
 cv::Mat oneToOne(const cv::Mat& displacement);

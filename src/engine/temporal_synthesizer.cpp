@@ -33,7 +33,12 @@ double FrameStats::modeShare(PixelMode mode) const {
 
 TemporalSynthesizer::TemporalSynthesizer(cv::Mat a, cv::Mat a_prime, const TemporalParams& params,
                                          StyleModelStore* store)
-    : a_(std::move(a)), a_prime_(std::move(a_prime)), params_(params), store_(store), cuts_(params.cuts) {
+    : a_(std::move(a)),
+      a_prime_(std::move(a_prime)),
+      params_(params),
+      store_(store),
+      cuts_(params.cuts),
+      motion_(params.coherence.n, params.motion_smoothness, params.motion_search) {
     if (params.label_classes > 0) labels_.emplace(params.label_classes);
 }
 
@@ -55,6 +60,9 @@ void TemporalSynthesizer::setParams(const TemporalParams& params) {
         has_previous_ = false;
     }
     cuts_.setParams(params.cuts);
+    if (params.coherence.n != params_.coherence.n || params.motion_smoothness != params_.motion_smoothness ||
+        params.motion_search != params_.motion_search)
+        motion_ = MotionEstimator(params.coherence.n, params.motion_smoothness, params.motion_search);
     params_ = params;
 }
 
@@ -113,7 +121,6 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
     CoherenceThresholds thresholds = params_.coherence;
     thresholds.tau = static_cast<float>(thresholds.tau * to_model_->gain * (structure ? StructureGuide::kToneDetailGain : 1.0));
     current_.resize(levels);
-    std::vector<cv::Mat> level_motion(levels);  // each level's displacement, where motion was estimated
     cv::Mat modes;
     auto synthesize = [&](const StyleModel& source, int i) {
         Level& level = current_[i];
@@ -125,17 +132,13 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
             target.coarse_unfiltered = current_[i - 1].unfiltered;
             target.coarse_filtered = current_[i - 1].filtered;
         }
-        std::optional<MotionField> motion;
         std::optional<PreviousLevel> previous;
         if (!first) {
             const auto motion_start = Clock::now();
-            const bool from_coarser = params_.motion_search == MotionSearch::CoarseToFine && i > 0;
-            motion = estimateMotion(level.unfiltered_u8, previous_[i].unfiltered_u8, params_.coherence.n,
-                                    params_.motion_smoothness, from_coarser ? level_motion[i - 1] : cv::Mat());
-            level_motion[i] = motion->displacement;
+            const MotionField& motion = motion_.estimate(i, level.unfiltered_u8, previous_[i].unfiltered_u8);
             stats.levels[i].motion_ms = msSince(motion_start);
             previous.emplace(PreviousLevel{previous_[i].unfiltered, previous_[i].filtered, previous_[i].source_map,
-                                           *motion, thresholds});
+                                           motion, thresholds});
         }
         if (structure) kappaShare(level.unfiltered, level.kappa_share);
         synthesizeLevel(source.level(i), target, level.source_map, modes,

@@ -98,6 +98,7 @@ private:
     std::optional<double> shot_mean_;  // this shot's first frame's mean luminance, for localTone
     std::optional<LabelInput> labels_;  // texture by numbers: B as the label map A is
     ShotCutDetector cuts_;
+    MotionEstimator motion_;
 
     // Buffers kept from frame to frame, as a shot keeps its size: B's pyramid, and the levels of
     // this frame and the previous one, swapped after each frame.

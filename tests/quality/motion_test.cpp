@@ -44,8 +44,8 @@ TEST_P(MotionAccuracy, EndpointErrorIsAtMostSixTenthsOfZeroFlow) {
     // Each search over the pyramid the synthesizer makes of frames this size.
     for (MotionSearch search : {MotionSearch::Full, MotionSearch::CoarseToFine}) {
         // prev(p) of frame 0 in frame 1 is the forward flow of frame 0.
-        const MotionField motion = estimatePyramidMotion(f0, f1, levelsFor(f0.size(), AnalogyParams()), 5,
-                                                         TemporalParams().motion_smoothness, search);
+        MotionEstimator estimator(5, TemporalParams().motion_smoothness, search);
+        const MotionField& motion = estimator.estimatePyramid(f0, f1, levelsFor(f0.size(), AnalogyParams()));
         cv::Mat estimate;
         motion.displacement.convertTo(estimate, CV_32FC2);
         const EndpointError ours = endpointError(estimate, truth, mask);

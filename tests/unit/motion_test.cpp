@@ -29,7 +29,7 @@ cv::Mat moved(const cv::Mat& previous, int dx, int dy) {
 
 // The coarse-to-fine field of a three-level pyramid, through each level as the synthesizer does.
 MotionField coarseToFine(const cv::Mat& current, const cv::Mat& previous, float smoothness) {
-    return estimatePyramidMotion(current, previous, 3, 5, smoothness, MotionSearch::CoarseToFine);
+    return MotionEstimator(5, smoothness, MotionSearch::CoarseToFine).estimatePyramid(current, previous, 3);
 }
 
 TEST(OneToOne, TheSmallestMoveKeepsAContestedPixel) {

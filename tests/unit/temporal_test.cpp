@@ -124,8 +124,8 @@ FrameResult secondFrame(const TwoFrames& f, float eps1, float eps2) {
 // prev(p) of the second frame's finest level, found as the synthesizer finds it.
 cv::Mat correspondences(const TwoFrames& f) {
     const TemporalParams params;
-    return estimatePyramidMotion(lumaOf(f.second), lumaOf(f.first), levelsFor(f.second.size(), params.analogy), 5,
-                                 params.motion_smoothness, params.motion_search)
+    return MotionEstimator(5, params.motion_smoothness, params.motion_search)
+        .estimatePyramid(lumaOf(f.second), lumaOf(f.first), levelsFor(f.second.size(), params.analogy))
         .prev;
 }
 
