@@ -9,12 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "io/frame_reader.hpp"
 #include "io/frame_sink.hpp"
 
 #include "io/image_io.hpp"
 #include "io/image_sequence.hpp"
-#include "io/video_decoder.hpp"
-#include "io/y4m.hpp"
 
 namespace analogies {
 
@@ -44,25 +43,18 @@ public:
     // of that (a variable-frame-rate file); 0 while the timing is regular.
     double irregularGapMs() const { return irregular_gap_ms_; }
     // The pixel shape and colour tags of a video file's stream (a y4m stream's pixel shape; none for sequences).
-    const VideoTags& tags() const { return file().tags; }
+    const VideoTags& tags() const { return frames_->file().tags; }
     // What a video file holds beside the frames (its other streams); nothing for y4m and sequences.
-    const VideoFile& file() const { return decoder_ ? decoder_->file() : y4m_file_; }
+    const VideoFile& file() const { return frames_->file(); }
     // What was left out since the last call, a line each (a gap in a sequence's numbers, a file
     // that does not decode, a damaged stretch of a video), for the caller to say.
     std::vector<std::string> takeNotes();
 
 private:
-    bool decode(cv::Mat& frame);
     double decodedTimestampMs();
 
     std::string path_;
-    std::unique_ptr<VideoDecoder> decoder_;  // a video file's frames
-    std::unique_ptr<Y4mReader> y4m_;         // a y4m stream's frames
-    int y4m_fd_ = -1;                        // a .y4m file's, closed with the reader (stdin is not)
-    VideoFile y4m_file_;                     // a y4m stream's pixel shape (a sequence's: none)
-    std::vector<SequenceFrame> sequence_;    // an image sequence's files
-    size_t next_in_sequence_ = 0;
-    std::vector<std::string> notes_;
+    std::unique_ptr<FrameReader> frames_;
     cv::Mat first_;  // read ahead at open, to fail early on a file with no decodable frame
     double first_timestamp_ms_ = 0.0;
     cv::Size size_;
