@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages the build and the tests need, only those missing.
+# Installs the Debian 12 packages the build and the tests need, only those missing, and fetches
+# the tests' footage and photos (scripts/fetch_test_data.sh).
 set -euo pipefail
 packages=(cmake g++ make pkg-config libopencv-dev libflann-dev liblz4-dev libgtest-dev ffmpeg
           libavformat-dev libavcodec-dev libavutil-dev libswresample-dev libswscale-dev  # video files and their audio
@@ -19,3 +20,4 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
+bash "$(dirname "$0")/fetch_test_data.sh"
