@@ -1,7 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(ANALOGIES_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "real footage, photos and example pairs")
+# Real footage and photos, fetched from Debian packages by scripts/setup.sh (scripts/fetch_test_data.sh):
+# every build reads the same files, and no other folder.
+set(ANALOGIES_TEST_DATA_DIR "${CMAKE_SOURCE_DIR}/tests/data/debian")
 
 # The quality measurements run the engine on larger frames: the sanitizer passes of scripts/test.sh
 # leave them out (-DANALOGIES_QUALITY_TESTS=OFF), and so need not build them.
@@ -12,7 +14,7 @@ target_include_directories(test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests ${CMAKE
 target_link_libraries(test_support PUBLIC GTest::gtest ${OpenCV_LIBS} analogies_io PRIVATE analogies_cli_options
                       project_warnings)
 # On its one file: the precompiled headers below are shared with targets that lack the macro.
-set_source_files_properties(support/test_data.cpp PROPERTIES COMPILE_DEFINITIONS ANALOGIES_DATA_DIR="${ANALOGIES_DATA_DIR}")
+set_source_files_properties(support/test_data.cpp PROPERTIES COMPILE_DEFINITIONS ANALOGIES_TEST_DATA_DIR="${ANALOGIES_TEST_DATA_DIR}")
 target_compile_definitions(test_support PUBLIC ANALOGIES_STYLES_DIR="${CMAKE_SOURCE_DIR}/styles")
 
 # The tests' own code at -O1 in Release (-O3 costs its compile about a third more); the code under

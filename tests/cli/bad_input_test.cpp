@@ -129,7 +129,7 @@ TEST_F(BadInput, ATruncatedVideoIsAnErrorOrItsDecodableFrames) {
 }
 
 TEST_F(BadInput, AHeaderThatLiesAboutItsLengthYieldsEveryDecodableFrame) {
-    REQUIRE_SHARED_DATA();  // tree.avi claims 444 frames and decodes 68
+    // tree.avi claims 444 frames and decodes 68
     const test::Outcome r = test::runCli("video " + style() + " -i " + test::dataPath("video/tree.avi") + " -o " +
                                          path("tree.mkv") + " --size 64x48");
     ASSERT_EQ(r.exit_code, 0) << r.output;

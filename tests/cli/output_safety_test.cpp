@@ -110,7 +110,7 @@ TEST_F(OutputSafety, TwoRunsOntoOneOutputLeaveOneWholeFile) {
 }
 
 TEST_F(OutputSafety, SighupKeepsEveryFinishedFrameAsSigtermDoes) {
-    REQUIRE_SHARED_DATA();  // vtest.avi: far more frames than 4 s make
+    // vtest.avi: far more frames than 4 s make
     const Outcome r = runCli("video -i " + test::dataPath("video/vtest.avi") + " --size 160x120 -o " + path("cut.mkv"),
                              "timeout --preserve-status -s HUP 4");
     EXPECT_EQ(r.exit_code, 130) << r.output;
@@ -124,7 +124,6 @@ TEST_F(OutputSafety, SighupKeepsEveryFinishedFrameAsSigtermDoes) {
 // SIGKILL leaves the partial file (nothing can clean up after it); the next run names it, and
 // still writes its own output whole.
 TEST_F(OutputSafety, APartialLeftBySigkillIsNamedByTheNextRun) {
-    REQUIRE_SHARED_DATA();
     const std::string args = "video -i " + test::dataPath("video/vtest.avi") + " --size 160x120 -o " + path("cut.mkv");
     runCli(args, "timeout -s KILL 3");
     ASSERT_EQ(partialFiles().size(), 1u) << "a killed run keeps its partial file";
@@ -139,7 +138,6 @@ TEST_F(OutputSafety, APartialLeftBySigkillIsNamedByTheNextRun) {
 // A side output that cannot be written at the end (its folder removed mid-run) fails the run,
 // and nothing is left under -o's name.
 TEST_F(OutputSafety, AFailedSideOutputLeavesNothingUnderTheOutputsName) {
-    REQUIRE_SHARED_DATA();
     fs::create_directory(path("side"));
     // The folder goes once the run has made its partial file, long before its 60 frames are done.
     const Outcome r = test::runShell("(" + std::string(ANALOGIES_EXE) + " video -i " + test::dataPath("video/vtest.avi") +

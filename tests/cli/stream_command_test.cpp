@@ -250,7 +250,7 @@ TEST_F(StreamCommand, ASequenceOutHoldsEveryFrameLosslesslyAndNoPartialFolder) {
 }
 
 TEST_F(StreamCommand, AKilledSequenceLeavesAClearlyNamedPartialFolderThatTheNextRunNames) {
-    REQUIRE_SHARED_DATA();  // vtest.avi: far more frames than 3 s make
+    // vtest.avi: far more frames than 3 s make
     fs::create_directory("seq");
     const std::string args = "video -i " + test::dataPath("video/vtest.avi") + " --size 160x120 -o seq/%05d.png";
     test::runCli(args, "timeout -s KILL 3");

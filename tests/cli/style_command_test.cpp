@@ -191,7 +191,6 @@ TEST_F(StyleCommand, TextureByNumbersMakesOrdinaryFootageIntoLabelMaps) {
 // eval style's exit code says whether every bar held: the bundled default holds them on a static
 // camera; a "style" whose A' is one flat grey keeps no contrast and misses.
 TEST_F(StyleCommand, EvalStyleExitsThreeWhereABarIsMissed) {
-    REQUIRE_SHARED_DATA();
     const std::string clip = test::dataPath("video/vtest.avi");
     const Outcome held = runCli("eval style -i " + clip + " --frames 6 --size 160x120");
     EXPECT_EQ(held.exit_code, 0) << held.output;

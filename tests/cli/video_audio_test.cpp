@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 
 class VideoAudio : public test::TempFolderTest {
 protected:
-    // A shared clip through `analogies video` at 64x48.
+    // A clip of tests/data/debian through `analogies video` at 64x48.
     test::Outcome stylize(const std::string& clip, const std::string& output, const std::string& options = "") {
         return test::runCli("video --style oil -i " + test::dataPath("video/" + clip) + " -o " + path(output) +
                             " --size 64x48 " + options);
@@ -32,7 +32,7 @@ protected:
 };
 
 TEST_F(VideoAudio, AacIsCopiedIntoMp4AndMkvAndCutToTheFrames) {
-    REQUIRE_SHARED_DATA();  // realshort.mp4: 36 frames, 1.17 s of AAC
+    // realshort.mp4: 36 frames, 1.17 s of AAC
     for (const std::string out : {"out.mp4", "out.mkv"}) {
         const test::Outcome r = stylize("realshort.mp4", out, "--frames 20");
         ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -45,7 +45,7 @@ TEST_F(VideoAudio, AacIsCopiedIntoMp4AndMkvAndCutToTheFrames) {
 // box.mp4's audio is MPEG-1 Layer II; .mp4's tag for MPEG-1 audio does not say the layer, and
 // ffprobe reads it as mp2 or mp3 from the packets it looks at.
 TEST_F(VideoAudio, MpegAudioOfALongClipIsCutToTheFramesKept) {
-    REQUIRE_SHARED_DATA();  // box.mp4: 15.2 s, its audio from 0.067 s on
+    // box.mp4: 15.2 s, its audio from 0.067 s on
     for (const std::string out : {"out.mp4", "out.mkv"}) {
         const test::Outcome r = stylize("box.mp4", out, "--frames 15");
         ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -55,7 +55,7 @@ TEST_F(VideoAudio, MpegAudioOfALongClipIsCutToTheFramesKept) {
 }
 
 TEST_F(VideoAudio, PcmIsEncodedAsAacForMp4AndKeptForMkvCutAtTheSample) {
-    REQUIRE_SHARED_DATA();  // kphotoalbum_movie.avi: pcm_u8 at 11024 Hz in packets of a second
+    // kphotoalbum_movie.avi: pcm_u8 at 11024 Hz in packets of a second
     for (const auto& [out, codec] : {std::pair<std::string, std::string>{"out.mp4", "aac"}, {"out.mkv", "pcm_u8"}}) {
         const test::Outcome r = stylize("kphotoalbum_movie.avi", out, "--frames 20");
         ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -66,14 +66,12 @@ TEST_F(VideoAudio, PcmIsEncodedAsAacForMp4AndKeptForMkvCutAtTheSample) {
 // At 187 fps a frame (5 ms) is shorter than an MP3 packet (24 ms): a copied stream ends at the
 // packet boundary nearest the last frame's end.
 TEST_F(VideoAudio, Mp3InAnAviIsCopiedAndCutAtTheNearestPacket) {
-    REQUIRE_SHARED_DATA();  // balle1-vp9.avi
     const test::Outcome r = stylize("balle1-vp9.avi", "out.mkv", "--frames 20");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     test::expectAudioInSync(path("out.mkv"), {"mp3"}, 0.0, 0.012);
 }
 
 TEST_F(VideoAudio, NoAudioLeavesItOut) {
-    REQUIRE_SHARED_DATA();
     const test::Outcome r = stylize("realshort.mp4", "out.mp4", "--frames 10 --no-audio");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::vector<test::ProbedStream> streams = test::probeStreams(path("out.mp4"));

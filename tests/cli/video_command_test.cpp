@@ -128,7 +128,7 @@ TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
 }
 
 TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrameAndItsAudio) {
-    REQUIRE_SHARED_DATA();  // vtest.avi: 795 frames, far more than 4 s make at 160x120; here with a sound
+    // vtest.avi: 795 frames, far more than 4 s make at 160x120; here with a sound
     ASSERT_EQ(test::runShell("ffmpeg -v error -y -i " + test::dataPath("video/vtest.avi") +
                              " -f lavfi -i sine=duration=80 -map 0:v -map 1:a -c:v copy -c:a aac -shortest " +
                              path("sound.avi")).exit_code, 0);

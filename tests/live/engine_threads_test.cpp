@@ -1,6 +1,6 @@
 // The engine's worker threads (OpenCV's parallel_for_; two std::threads under ThreadSanitizer,
 // see thread_backend.hpp): the same frames and parameters give the same bits with one worker as
-// with two, every mode of the temporal method included. Synthetic frames: no shared data needed.
+// with two, every mode of the temporal method included. Synthetic frames: no data files needed.
 #include <gtest/gtest.h>
 
 #include <chrono>

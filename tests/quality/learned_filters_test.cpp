@@ -40,7 +40,6 @@ std::vector<Scored> learn(const Filter& filter) {
 }
 
 TEST(LearnedFilters, GaussianBlurBeatsTheIdentity) {
-    REQUIRE_SHARED_DATA();
     double gain_sum = 0.0;
     const std::vector<Scored> results = learn(gaussianBlur);
     for (const Scored& r : results) {
@@ -58,7 +57,6 @@ TEST(LearnedFilters, GaussianBlurBeatsTheIdentity) {
 }
 
 TEST(LearnedFilters, EmbossCorrelatesWithTheTruth) {
-    REQUIRE_SHARED_DATA();
     for (const Scored& r : learn(emboss)) {
         const double zncc = znccLuma(r.b_prime, r.reference), identity = znccLuma(r.b, r.reference);
         std::printf("emboss %-24s ZNCC(B', f(B)) %.3f, identity %.3f\n", r.target.c_str(), zncc, identity);
@@ -67,7 +65,6 @@ TEST(LearnedFilters, EmbossCorrelatesWithTheTruth) {
 }
 
 TEST(LearnedFilters, ToneFiltersAreReported) {
-    REQUIRE_SHARED_DATA();
     const std::vector<std::pair<const char*, Filter>> filters = {{"stylization", stylization},
                                                                   {"posterize", posterize}};
     for (const auto& [name, filter] : filters)

@@ -45,7 +45,6 @@ protected:
 };
 
 TEST_P(EveryStyle, KeepsTheSceneAndTakesTheStyleOnAStaticCamera) {
-    REQUIRE_SHARED_DATA();
     const StyleQuality q = measure(style, test::loadClip("video/vtest.avi", kFrames, kSize));
     EXPECT_GE(q.content, StyleBars::kContentMin);
     EXPECT_GE(q.contrast, StyleBars::kContrastMin);
@@ -55,7 +54,6 @@ TEST_P(EveryStyle, KeepsTheSceneAndTakesTheStyleOnAStaticCamera) {
 }
 
 TEST_P(EveryStyle, KeepsTheSceneAndTakesTheStyleHandheld) {
-    REQUIRE_SHARED_DATA();
     // The temporal bars are a static camera's.
     const StyleQuality q = measure(style, test::loadClip("video/realshort.mp4", kFrames, kSize), {}, false);
     EXPECT_GE(q.content, StyleBars::kContentMin);

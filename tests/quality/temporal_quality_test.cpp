@@ -63,7 +63,6 @@ ClipQuality learnedBlur(const Clip& clip) {
 // by `analogies bench quality`, beside their bars, and not asserted in a looser form.
 
 TEST(TemporalQuality, StaticCameraPaintedStyle) {
-    REQUIRE_SHARED_DATA();
     const ClipQuality q = paintedStyle(kStatic);
     EXPECT_LE(q.flickerRatio(), TemporalBars::kFlickerMax);
     EXPECT_LE(q.warpRatio(), TemporalBars::kWarpMax);
@@ -71,13 +70,11 @@ TEST(TemporalQuality, StaticCameraPaintedStyle) {
 }
 
 TEST(TemporalQuality, HandheldPaintedStyle) {
-    REQUIRE_SHARED_DATA();
     const ClipQuality q = paintedStyle(kHandheld);
     EXPECT_LE(q.warpRatio(), TemporalBars::kWarpMax);
 }
 
 TEST(TemporalQuality, StaticCameraLearnedBlurKeepsFidelity) {
-    REQUIRE_SHARED_DATA();
     const ClipQuality q = learnedBlur(kStatic);
     EXPECT_GE(q.temporal.fidelity_db, q.independent.fidelity_db - TemporalBars::kFidelityLossMax_db);
     EXPECT_LE(q.warpRatio(), TemporalBars::kWarpMax);
@@ -85,7 +82,6 @@ TEST(TemporalQuality, StaticCameraLearnedBlurKeepsFidelity) {
 }
 
 TEST(TemporalQuality, HandheldLearnedBlurKeepsFidelity) {
-    REQUIRE_SHARED_DATA();
     const ClipQuality q = learnedBlur(kHandheld);
     EXPECT_GE(q.temporal.fidelity_db, q.independent.fidelity_db - TemporalBars::kFidelityLossMax_db);
 }

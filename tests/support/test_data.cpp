@@ -11,9 +11,12 @@
 
 namespace analogies::test {
 
-std::string dataPath(const std::string& relative) { return std::string(ANALOGIES_DATA_DIR) + "/" + relative; }
-
-bool haveData() { return std::filesystem::is_directory(ANALOGIES_DATA_DIR); }
+std::string dataPath(const std::string& relative) {
+    const std::string path = std::string(ANALOGIES_TEST_DATA_DIR) + "/" + relative;
+    if (!std::filesystem::exists(path))
+        throw std::runtime_error(path + ": missing; run scripts/setup.sh, which fetches the tests' footage and photos");
+    return path;
+}
 
 std::vector<StyleFolder> painterlyStyles() {
     std::vector<StyleFolder> styles;

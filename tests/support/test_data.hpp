@@ -1,4 +1,4 @@
-// Where the shared real data lives, and small helpers the tests share.
+// Where the tests' real footage and photos are, and small helpers the tests share.
 #pragma once
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -9,11 +9,11 @@
 
 namespace analogies::test {
 
-// Absolute path of a file under ../shared/data.
+// Absolute path of a file under tests/data/debian (scripts/fetch_test_data.sh fetches them). Throws,
+// saying to run scripts/setup.sh, where it is missing: a test without its data fails.
 std::string dataPath(const std::string& relative);
-bool haveData();
 
-// A shared image as BGR 8-bit, centre-cropped to the aspect of `size` and scaled to it.
+// An image of tests/data/debian as BGR 8-bit, centre-cropped to the aspect of `size` and scaled to it.
 cv::Mat loadPhoto(const std::string& relative, cv::Size size);
 
 // The default bundled style's pair (styles/oil).
@@ -41,13 +41,7 @@ int countFrames(const std::string& path);
 // Every frame of a video file, as decoded.
 std::vector<cv::Mat> decodeVideo(const std::string& path);
 
-// Up to `max_frames` frames of a shared clip, scaled to `size`.
+// Up to `max_frames` frames of a clip of tests/data/debian, scaled to `size`.
 std::vector<cv::Mat> loadClip(const std::string& relative, int max_frames, cv::Size size);
 
 }  // namespace analogies::test
-
-// Skips the test, with a message, where ../shared/data is absent.
-#define REQUIRE_SHARED_DATA()                                                                  \
-    do {                                                                                        \
-        if (!::analogies::test::haveData()) GTEST_SKIP() << "../shared/data not found: skipped"; \
-    } while (0)

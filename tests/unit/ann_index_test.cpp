@@ -62,13 +62,11 @@ cv::Mat syntheticScene(int seed) {
     return scene;
 }
 
-// Synthetic always; a real photo pair too where ../shared/data is there.
+// A synthetic pair and a real photo pair.
 std::vector<PointSet> pointSets() {
-    std::vector<PointSet> sets = {pointSet("synthetic", syntheticScene(1), syntheticScene(2))};
-    if (test::haveData())
-        sets.push_back(pointSet("photos", test::loadPhoto("stills/fruits.jpg", {160, 120}),
-                                test::loadPhoto("stills/baboon.jpg", {160, 120})));
-    return sets;
+    return {pointSet("synthetic", syntheticScene(1), syntheticScene(2)),
+            pointSet("photos", test::loadPhoto("stills/fruits.jpg", {160, 120}),
+                     test::loadPhoto("stills/baboon.jpg", {160, 120}))};
 }
 
 TEST(AnnIndex, ExactSearchAgreesWithBruteForce) {
@@ -81,7 +79,8 @@ TEST(AnnIndex, ExactSearchAgreesWithBruteForce) {
             const float* query = queries.ptr<float>(q);
             const Nearest truth = bruteForce(points, query);
             const int got = index.nearest(query);
-            EXPECT_FLOAT_EQ(squaredDistance(query, points.ptr<float>(got), points.cols), truth.distance) << "query " << q;
+            EXPECT_FLOAT_EQ(squaredDistance(query, points.ptr<float>(got), points.cols), truth.distance)
+                << "query " << q;
         }
     }
 }
@@ -156,8 +155,8 @@ TEST(AnnIndex, ALeafLimitTradesRecallForWork) {
         };
         const double one = recall(AnnIndex(points, 0.0f, 1)), eight = recall(AnnIndex(points, 0.0f, 8)),
                      many = recall(AnnIndex(points, 0.0f, 64)), all = recall(AnnIndex(points, 0.0f, points.rows));
-        std::printf("recall@1 at eps 0 reading at most 1 / 8 / 64 / all leaves: %.3f / %.3f / %.3f / %.3f\n", one, eight,
-                    many, all);
+        std::printf("recall@1 at eps 0 reading at most 1 / 8 / 64 / all leaves: %.3f / %.3f / %.3f / %.3f\n", one,
+                    eight, many, all);
         EXPECT_LT(one, eight);
         EXPECT_LT(eight, many);
         EXPECT_EQ(all, 1.0);

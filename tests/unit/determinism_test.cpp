@@ -17,7 +17,7 @@ struct Pair {
     cv::Mat a, b;
 };
 
-// Shapes over blurred grain; and, where ../shared/data is, two photos.
+// Shapes over blurred grain, and two photos.
 std::vector<Pair> pairs() {
     auto scene = [](int seed) {
         cv::Mat m(120, 160, CV_8UC3);
@@ -29,10 +29,9 @@ std::vector<Pair> pairs() {
                           cv::Scalar(rng.uniform(0, 256), rng.uniform(0, 256), rng.uniform(0, 256)), -1);
         return m;
     };
-    std::vector<Pair> all = {{"synthetic", scene(1), scene(2)}};
-    if (test::haveData())
-        all.push_back({"photos", test::loadPhoto("stills/fruits.jpg", {160, 120}), test::loadPhoto("stills/home.jpg", {160, 120})});
-    return all;
+    return {
+        {"synthetic", scene(1), scene(2)},
+        {"photos", test::loadPhoto("stills/fruits.jpg", {160, 120}), test::loadPhoto("stills/home.jpg", {160, 120})}};
 }
 
 AnalogyResult run(int threads, const Pair& pair, bool structure = false) {

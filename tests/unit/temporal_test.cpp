@@ -103,13 +103,11 @@ cv::Mat syntheticScene(cv::Size size, int seed) {
     return scene;
 }
 
-// The riskiest paths run on synthetic frames always, and on photos too where ../shared/data is.
+// The riskiest paths run on synthetic frames and on photos.
 std::vector<TwoFrames> pans() {
-    std::vector<TwoFrames> all = {pan("synthetic", syntheticScene({96, 72}, 1), syntheticScene({100, 74}, 2))};
-    if (test::haveData())
-        all.push_back(pan("photos", test::loadPhoto("stills/fruits.jpg", {96, 72}),
-                          test::loadPhoto("stills/home.jpg", {100, 74})));
-    return all;
+    return {
+        pan("synthetic", syntheticScene({96, 72}, 1), syntheticScene({100, 74}, 2)),
+        pan("photos", test::loadPhoto("stills/fruits.jpg", {96, 72}), test::loadPhoto("stills/home.jpg", {100, 74}))};
 }
 
 FrameResult secondFrame(const TwoFrames& f, float eps1, float eps2) {
