@@ -1,5 +1,5 @@
 // analogies bench quality: the temporal method against its frame-by-frame baseline on the
-// shared clips, every figure of issue 3 beside its bar, saying which hold.
+// tests' clips, every figure of issue 3 beside its bar, saying which hold.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -27,6 +27,16 @@ const ClipSpec kClips[] = {{"vtest", "video/vtest.avi", 60}, {"realshort", "vide
 
 // People, for the structure issue's face bar: a photo and a webcam clip of a talking head.
 const ClipSpec kPeople[] = {{"astronaut", "stills/astronaut.png", 1}, {"webcam", "video/kphotoalbum_movie.avi", 30}};
+// A of the learned blur.
+const char* const kBlurExample = "stills/baboon.jpg";
+
+// Every file it reads, under the data folder.
+std::vector<std::string> dataFiles() {
+    std::vector<std::string> files = {kBlurExample};
+    for (const ClipSpec& clip : kClips) files.push_back(clip.path);
+    for (const ClipSpec& people : kPeople) files.push_back(people.path);
+    return files;
+}
 
 int bars_missed = 0;
 
@@ -74,7 +84,8 @@ int benchQuality(const std::vector<std::string>& args) {
                      "the default style) and a learned Gaussian blur (A = stills/baboon.jpg), and prints every figure beside its bar;\n"
                      "then the style on people (stills/astronaut.png and 30 frames of video/kphotoalbum_movie.avi): the\n"
                      "faces OpenCV's frontal-face cascade finds in B that it still finds in B', and the fine structure kept.");
-    parser.file("--data", "DIR", "the shared data folder (default: ../shared/data beside the checkout)", Dash::Refused)
+    parser.file("--data", "DIR", "the folder of those files (default: the checkout's tests/data/debian, which "
+                                 "scripts/setup.sh fetches)", Dash::Refused)
         .option("--clip", "NAME", "vtest, realshort, people or all (default all)")
         .option("--pair", "NAME", "style, blur or all (default all)")
         .option("--frames", "N", "frames per clip instead of 60 / 36")
@@ -82,7 +93,7 @@ int benchQuality(const std::vector<std::string>& args) {
     addStyleOptions(parser);
     addTemporalOptions(parser);
     if (!parser.parse(args)) return 0;
-    const std::string data = parser.has("--data") ? parser.text("--data") : sharedDataDir("--data DIR");
+    const std::string data = parser.has("--data") ? parser.text("--data") : testDataDir(dataFiles(), "--data DIR");
     const std::string clip_choice = parser.choice("--clip", {"all", "vtest", "realshort", "people"});
     const std::string pair_choice = parser.choice("--pair", {"all", "style", "blur"});
     const StylePair style = loadStyle(parser);
@@ -91,7 +102,7 @@ int benchQuality(const std::vector<std::string>& args) {
     base.coherence.temporal_candidate = blur_base.coherence.temporal_candidate =
         parser.choice("--temporal-candidate", {"on", "off"}) == "on";
     const cv::Size size(320, 240);
-    const cv::Mat photo = fitFrame(readImage(data + "/stills/baboon.jpg"), size);
+    const cv::Mat photo = fitFrame(readImage(data + "/" + kBlurExample), size);
 
     for (const ClipSpec& clip : kClips) {
         if (clip_choice != "all" && clip_choice != clip.name) continue;

@@ -105,7 +105,7 @@ int benchVideo(const std::vector<std::string>& args) {
                      "--independent in this process, and the ratio of the two medians, and with --baseline the\n"
                      "ratio against a run saved by --save-baseline.");
     addStyleOptions(parser);
-    parser.file("-i", "CLIP", "the clip (default: ../shared/data/video/vtest.avi; - reads y4m from stdin)", Dash::Stdio)
+    parser.file("-i", "CLIP", "the clip (default: the bundled demo clip, recordings/demo.mp4; - reads y4m from stdin)", Dash::Stdio)
         .option("--size", "WxH", "frame size (default 320x240)")
         .option("--frames", "N", "frames to time, 4-100000 (default 100)")
         .option("--independent-frames", "N", "frames of the --independent run, 0 (none) or 4-100000 (default 10)")
@@ -117,7 +117,7 @@ int benchVideo(const std::vector<std::string>& args) {
     addTemporalOptions(parser);
     addStyleCacheOption(parser);
     if (!parser.parse(args)) return 0;
-    const std::string clip = parser.has("-i") ? parser.text("-i") : sharedDataDir("-i CLIP") + "/video/vtest.avi";
+    const std::string clip = parser.has("-i") ? parser.text("-i") : demoClip();
     const cv::Size size = readSize(parser, "--size", {320, 240});
     const int count = parser.integer("--frames", 100, 4, 100000);
     const int independent_count = parser.integer("--independent-frames", 10, 0, 100000);

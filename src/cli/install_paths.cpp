@@ -33,8 +33,8 @@ std::string dataRoot() {
     const fs::path above = aboveExecutable(), installed = above / "share/analogies";
     for (const fs::path& dir : {installed, above})
         if (holdsData(dir)) return dir.string();
-    throw IoError("no data folder (with styles/) for " + executable().string() + ": looked in " +
-                  installed.string() + " and " + above.string());
+    throw IoError("no data folder (with styles/) for " + executable().string() + ": looked in " + installed.string() +
+                  " and " + above.string());
 }
 
 std::string stylesRoot() {
@@ -48,11 +48,13 @@ std::string demoClip() { return dataRoot() + "/recordings/demo.mp4"; }
 
 std::string demoStill() { return dataRoot() + "/recordings/demo.png"; }
 
-std::string sharedDataDir(const std::string& option) {
-    const fs::path dir = aboveExecutable().parent_path() / "shared/data";
+std::string testDataDir(const std::vector<std::string>& needed, const std::string& option) {
+    const fs::path dir = aboveExecutable() / "tests/data/debian";
     std::error_code ec;
-    if (!fs::is_directory(dir, ec))
-        throw IoError(dir.string() + ": no shared data folder beside the checkout; give " + option);
+    for (const std::string& file : needed)
+        if (!fs::is_regular_file(dir / file, ec))
+            throw IoError((dir / file).string() + ": missing (scripts/setup.sh in the checkout fetches it); give " +
+                          option);
     return dir.string();
 }
 

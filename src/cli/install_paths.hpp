@@ -3,6 +3,7 @@
 // PREFIX/share/analogies) or a build folder of a checkout (CHECKOUT/build/analogies).
 #pragma once
 #include <string>
+#include <vector>
 
 namespace analogies::cli {
 
@@ -19,9 +20,9 @@ std::string shadersDir();
 std::string demoClip();
 std::string demoStill();
 
-// The developers' footage and photos for the bench commands: ../shared/data beside the checkout
-// the executable was built in. Throws IoError naming it, and `option` to give instead, where it
-// is missing.
-std::string sharedDataDir(const std::string& option);
+// The tests' footage and photos, for bench quality: tests/data/debian of the checkout the
+// executable was built in (scripts/setup.sh fetches them). Throws IoError naming the first of
+// `needed` (paths under it) that is missing there, and `option` to give instead.
+std::string testDataDir(const std::vector<std::string>& needed, const std::string& option);
 
 }  // namespace analogies::cli

@@ -45,6 +45,27 @@ TEST_F(BenchCommand, VideoGivesItsRatioAgainstIndependentAndAgainstASavedBaselin
     EXPECT_NE(bad.output.find(path("bad.txt") + ":2: not a key=value line"), std::string::npos) << bad.output;
 }
 
+// Without -i it times the clip the product ships, found from its own place as the styles are.
+TEST_F(BenchCommand, VideoTimesTheBundledDemoClipByDefault) {
+    const test::Outcome r = test::runCli("bench video --size 64x48 --frames 4 --independent-frames 0 --first-frames 0");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("bench video: " + std::filesystem::canonical(kClip).string() + " at 64x48, 4 frames"),
+              std::string::npos)
+        << r.output;
+}
+
+// bench quality reads the checkout's fetched test data by default: an executable in a checkout
+// that lacks it names the first file it lacks there, and --data.
+TEST_F(BenchCommand, QualityNamesTheFetchedFileItLacks) {
+    std::filesystem::create_directories(path("checkout/build"));
+    std::filesystem::copy_file(ANALOGIES_EXE, path("checkout/build/analogies"));
+    const test::Outcome r = test::runShell(path("checkout/build/analogies") + " bench quality");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.output, "analogies bench: error: " + std::filesystem::canonical(path("checkout")).string() +
+                            "/tests/data/debian/stills/baboon.jpg: missing (scripts/setup.sh in the checkout fetches "
+                            "it); give --data DIR\n");
+}
+
 TEST_F(BenchCommand, CompareRunsBothBuildsInTurnAndGivesTheRatio) {
     const test::Outcome r = test::runCli("bench compare --old " + std::string(ANALOGIES_EXE) + " --new " +
                                          std::string(ANALOGIES_EXE) + " --rounds 2 --bench \"-i " + kClip +
