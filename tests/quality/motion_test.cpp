@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <vector>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "engine/motion.hpp"
@@ -23,6 +22,7 @@ namespace {
 struct WarpCase {
     const char* name;
     const char* photo;          // under tests/data/debian
+    cv::Size size;              // the photo centre-cropped and scaled to it (its own, or Yosemite's)
     double random_px;           // the largest displacement of the smooth random part
     double rotation_deg, zoom;  // about the centre
     int seed;
@@ -57,7 +57,8 @@ class MotionAccuracy : public ::testing::TestWithParam<WarpCase> {};
 
 TEST_P(MotionAccuracy, EndpointErrorIsAtMostSixTenthsOfZeroFlow) {
     const WarpCase& c = GetParam();
-    const cv::Mat f1 = cv::imread(test::dataPath(c.photo), cv::IMREAD_GRAYSCALE);
+    cv::Mat f1;
+    cv::cvtColor(test::loadPhoto(c.photo, c.size), f1, cv::COLOR_BGR2GRAY);
     const cv::Mat truth = knownFlow(f1.size(), c);
     cv::Mat map(truth.size(), CV_32FC2), f0;
     cv::Mat mask(truth.size(), CV_8U, cv::Scalar(255));  // where x + f(x) lies inside frame 1
@@ -91,13 +92,14 @@ TEST_P(MotionAccuracy, EndpointErrorIsAtMostSixTenthsOfZeroFlow) {
 }
 
 // The displacements of Middlebury's RubberWhale (at most 4.6 px): a smooth random field of at most
-// 3 px; a rotation of 0.5 degrees and a zoom of 1 % (4.6 px in the corners); both, on a second photo.
-INSTANTIATE_TEST_SUITE_P(KnownWarp, MotionAccuracy,
-                         ::testing::Values(WarpCase{"RubberWhaleRandom", "stills/rubberwhale1.png", 3.0, 0.0, 1.0, 1},
-                                           WarpCase{"RubberWhaleRotateZoom", "stills/rubberwhale1.png", 0.0, 0.5, 1.01,
-                                                    2},
-                                           WarpCase{"HomeRandomRotateZoom", "stills/home.jpg", 2.0, -0.5, 0.99, 3}),
-                         [](const auto& info) { return std::string(info.param.name); });
+// 3 px; a rotation of 0.5 degrees and a zoom of 1 % (4.6 px in the corners); both, on a second photo
+// at about the size of Yosemite's frames.
+INSTANTIATE_TEST_SUITE_P(
+    KnownWarp, MotionAccuracy,
+    ::testing::Values(WarpCase{"RubberWhaleRandom", "stills/rubberwhale1.png", {584, 388}, 3.0, 0.0, 1.0, 1},
+                      WarpCase{"RubberWhaleRotateZoom", "stills/rubberwhale1.png", {584, 388}, 0.0, 0.5, 1.01, 2},
+                      WarpCase{"HomeRandomRotateZoom", "stills/home.jpg", {320, 240}, 2.0, -0.5, 0.99, 3}),
+    [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace analogies
