@@ -70,8 +70,9 @@ int shortcutSubtreeSize(int points, float coh) {
 }
 
 // Pixels run in scan-line order as a wavefront over the worker threads: pixel (x, y) reads only
-// rows above it up to column x + 2 (the causal 5x5 and its coherence candidates) and, for coh,
-// the previous frame, so row y may proceed once row y - 1 is three pixels ahead. Every pixel
+// rows above it up to column x + reach (the causal 5x5 and its coherence candidates: 2; coh's
+// window: n / 2) and the previous frame, so row y may proceed once row y - 1 is reach + 1 pixels
+// ahead (and so, in turn, every row above it). Every pixel
 // sees exactly what the plain scan would have given it, whatever the number of threads. Workers
 // claim rows in order, so the row a worker waits on is held by a running worker.
 //
@@ -90,6 +91,7 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
     std::optional<CoherenceDegree> coherence;
     if (previous) coherence.emplace(*previous, target);
 
+    const int reach = std::max(2, previous ? previous->thresholds.n / 2 : 0);
     std::vector<std::atomic<int>> done(h);  // pixels finished in each row
     for (auto& d : done) d.store(0, std::memory_order_relaxed);
     std::atomic<int> next_row{0};
@@ -136,7 +138,7 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
             uchar* mode_row = modes.ptr<uchar>(y);
             for (int x = 0; x < w; ++x) {
                 if (y > 0) {
-                    const int needed = std::min(x + 3, w);
+                    const int needed = std::min(x + reach + 1, w);
                     while (done[y - 1].load(std::memory_order_acquire) < needed) std::this_thread::yield();
                 }
                 const Decision d = decide(x, y);

@@ -49,7 +49,7 @@ bool twoStripesAtOnce() {
     return entered == 2;
 }
 
-std::vector<FrameResult> run(int threads, const std::vector<cv::Mat>& frames) {
+std::vector<FrameResult> run(int threads, const std::vector<cv::Mat>& frames, const TemporalParams& params = {}) {
     const int before = cv::getNumThreads();
     cv::setNumThreads(threads);
     if (threads > 1) {
@@ -59,7 +59,7 @@ std::vector<FrameResult> run(int threads, const std::vector<cv::Mat>& frames) {
     cv::Mat a_prime;
     cv::bitwise_not(texture({100, 80}, 1), a_prime);
     a_prime = 0.5 * a_prime + 0.5 * texture({100, 80}, 2);
-    TemporalSynthesizer synthesizer(a, a_prime, TemporalParams());
+    TemporalSynthesizer synthesizer(a, a_prime, params);
     std::vector<FrameResult> results;
     for (const cv::Mat& f : frames) results.push_back(synthesizer.process(f));
     cv::setNumThreads(before);
@@ -80,6 +80,19 @@ TEST(EngineThreads, TwoWorkersGiveTheBitsOfOne) {
     }
     for (PixelMode m : {PixelMode::Copy, PixelMode::Shortcut, PixelMode::Full, PixelMode::FirstFrame})
         EXPECT_GT(modes[static_cast<int>(m)], 0) << "mode " << static_cast<int>(m) << " never ran";
+}
+
+// The widest coh window reads 4 rows up and 4 columns ahead of a pixel, beyond the causal 5x5:
+// the wavefront must wait for those too (ThreadSanitizer sees a read that runs ahead of them).
+TEST(EngineThreads, TheWidestCoherenceWindowGivesTheBitsOfOne) {
+    const std::vector<cv::Mat> frames = pan(4);
+    TemporalParams params;
+    params.coherence.n = 9;
+    const std::vector<FrameResult> two = run(2, frames, params), one = run(1, frames, params);
+    for (size_t t = 0; t < frames.size(); ++t) {
+        EXPECT_EQ(cv::norm(one[t].output, two[t].output, cv::NORM_INF), 0.0) << "frame " << t;
+        EXPECT_EQ(cv::norm(one[t].source_map, two[t].source_map, cv::NORM_INF), 0.0) << "frame " << t;
+    }
 }
 
 }  // namespace
