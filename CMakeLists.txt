@@ -31,6 +31,7 @@ target_compile_options(project_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 add_subdirectory(src/engine)
 add_subdirectory(src/io)
+add_subdirectory(src/style)
 add_subdirectory(src/eval)
 add_subdirectory(src/video)
 add_subdirectory(src/ui)

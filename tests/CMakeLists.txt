@@ -11,7 +11,7 @@ option(ANALOGIES_QUALITY_TESTS "build tests/quality" ON)
 
 add_library(test_support STATIC support/test_data.cpp support/thread_backend.cpp)
 target_include_directories(test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(test_support PUBLIC GTest::gtest ${OpenCV_LIBS} analogies_io PRIVATE analogies_cli_options
+target_link_libraries(test_support PUBLIC GTest::gtest ${OpenCV_LIBS} analogies_io analogies_style PRIVATE analogies_cli_options
                       project_warnings)
 # On its one file: the precompiled headers below are shared with targets that lack the macro.
 set_source_files_properties(support/test_data.cpp PROPERTIES COMPILE_DEFINITIONS ANALOGIES_TEST_DATA_DIR="${ANALOGIES_TEST_DATA_DIR}")

@@ -16,7 +16,7 @@
 #include "engine/label_map.hpp"
 #include "engine/painting_pair.hpp"
 #include "io/image_io.hpp"
-#include "io/style_folder.hpp"
+#include "style/style_folder.hpp"
 
 namespace analogies::cli {
 namespace {

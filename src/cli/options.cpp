@@ -14,7 +14,7 @@
 #include "engine/pyramid.hpp"
 #include "engine/settings.hpp"
 #include "io/image_io.hpp"
-#include "io/style_folder.hpp"
+#include "style/style_folder.hpp"
 #include "io/video_io.hpp"
 
 namespace analogies::cli {

@@ -11,8 +11,8 @@
 #include "engine/settings.hpp"
 #include "engine/pyramid.hpp"
 #include "engine/temporal_synthesizer.hpp"
-#include "io/style_cache.hpp"
-#include "io/style_settings.hpp"
+#include "style/style_cache.hpp"
+#include "style/style_settings.hpp"
 
 namespace analogies::cli {
 

@@ -5,4 +5,4 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(analogies_ui STATIC frame_renderer.cpp thumbnails.cpp panels.cpp style_gallery.cpp painting_style.cpp
             live_keyframes.cpp live_window.cpp)
 target_include_directories(analogies_ui PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(analogies_ui PUBLIC analogies_video PRIVATE PkgConfig::IMGUI glfw OpenGL::GL analogies_io project_warnings)
+target_link_libraries(analogies_ui PUBLIC analogies_video analogies_style PRIVATE PkgConfig::IMGUI glfw OpenGL::GL analogies_io project_warnings)

@@ -4,7 +4,7 @@
 
 #include "engine/painting_pair.hpp"
 #include "io/image_io.hpp"
-#include "io/style_folder.hpp"
+#include "style/style_folder.hpp"
 
 namespace analogies::ui {
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "engine/temporal_synthesizer.hpp"
-#include "io/style_folder.hpp"
+#include "style/style_folder.hpp"
 #include "ui/frame_renderer.hpp"
 #include "video/live_pipeline.hpp"
 

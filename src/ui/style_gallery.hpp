@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "engine/temporal_synthesizer.hpp"
-#include "io/style_folder.hpp"
+#include "style/style_folder.hpp"
 
 namespace analogies::ui {
 

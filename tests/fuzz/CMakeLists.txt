@@ -2,6 +2,6 @@
 # style.ini parsing.
 foreach(target fuzz_args fuzz_style_pair fuzz_style_settings)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE analogies_cli_options analogies_engine analogies_io)
+  target_link_libraries(${target} PRIVATE analogies_cli_options analogies_engine analogies_io analogies_style)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "io/image_io.hpp"
-#include "io/style_settings.hpp"
+#include "style/style_settings.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

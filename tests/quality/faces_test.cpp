@@ -11,8 +11,8 @@
 #include "engine/image_analogy.hpp"
 #include "eval/structure_quality.hpp"
 #include "io/image_io.hpp"
-#include "io/style_folder.hpp"
-#include "io/style_settings.hpp"
+#include "style/style_folder.hpp"
+#include "style/style_settings.hpp"
 #include "support/test_data.hpp"
 
 namespace analogies {

@@ -8,7 +8,7 @@
 
 #include "eval/style_quality.hpp"
 #include "io/image_io.hpp"
-#include "io/style_folder.hpp"
+#include "style/style_folder.hpp"
 #include "support/test_data.hpp"
 
 namespace analogies {

@@ -8,7 +8,7 @@
 #include "eval/clip_quality.hpp"
 #include "eval/known_filters.hpp"
 #include "io/image_io.hpp"
-#include "io/style_folder.hpp"
+#include "style/style_folder.hpp"
 #include "support/test_data.hpp"
 
 namespace analogies {

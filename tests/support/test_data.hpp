@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "io/style_folder.hpp"
+#include "style/style_folder.hpp"
 
 namespace analogies::test {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "engine/temporal_synthesizer.hpp"
-#include "io/style_cache.hpp"
+#include "style/style_cache.hpp"
 #include "support/test_data.hpp"
 
 namespace fs = std::filesystem;

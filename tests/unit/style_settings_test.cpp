@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "io/image_io.hpp"
-#include "io/style_settings.hpp"
+#include "style/style_settings.hpp"
 
 namespace analogies {
 namespace {

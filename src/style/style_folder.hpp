@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io/style_settings.hpp"
+#include "style/style_settings.hpp"
 
 namespace analogies {
 

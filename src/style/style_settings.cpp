@@ -1,4 +1,4 @@
-#include "io/style_settings.hpp"
+#include "style/style_settings.hpp"
 
 #include <cmath>
 #include <filesystem>

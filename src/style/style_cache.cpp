@@ -1,4 +1,4 @@
-#include "io/style_cache.hpp"
+#include "style/style_cache.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,4 +1,4 @@
-#include "io/style_folder.hpp"
+#include "style/style_folder.hpp"
 
 #include <algorithm>
 #include <filesystem>
