@@ -47,6 +47,8 @@ struct LiveWindow::Impl {
     std::unique_ptr<FrameRenderer> renderer;
     std::unique_ptr<Thumbnails> thumbnails;
     std::unique_ptr<KeyframeWorker> keyframes;
+    std::unique_ptr<PaintingStyleJob> painting_job;  // a dropped painting being made into a style
+    long frames_while_painting = 0;
     UiState state;
     TemporalParams launch_params;  // the command line's, for what style.ini does not set
     LiveFrame shown;
@@ -237,6 +239,39 @@ struct LiveWindow::Impl {
         if (settings.value("labels")) state.message += " (texture by numbers: the input is made into label maps)";
     }
 
+    void startPaintingStyle(const std::string& painting) {
+        if (painting_job) {
+            state.message = "still making a style from " + painting_job->painting() + ": drop " + painting + " again after it";
+            return;
+        }
+        painting_job = std::make_unique<PaintingStyleJob>(painting, kMadeStylesRoot);
+        frames_while_painting = 0;
+        state.message = "making a style from " + painting + " ...";
+        std::printf("%s\n", state.message.c_str());
+        std::fflush(stdout);
+    }
+
+    // The dropped painting's style, once it is made, added to the gallery and chosen.
+    void syncPaintingStyle() {
+        if (!painting_job) return;
+        try {
+            const std::optional<std::string> dir = painting_job->take();
+            if (!dir) {
+                ++frames_while_painting;
+                return;
+            }
+            std::printf("style made from %s in %.0f ms, %ld frames drawn meanwhile\n", painting_job->painting().c_str(),
+                        painting_job->elapsedMs(), frames_while_painting);
+            painting_job.reset();
+            const int index = addCard(openStyleFolder(*dir));
+            if (index >= 0) chooseStyle(index);
+        } catch (const std::exception& e) {
+            painting_job.reset();
+            state.message = e.what();
+            std::fprintf(stderr, "%s\n", e.what());
+        }
+    }
+
     // A gallery style or a pair from now on: a keyframe's style being built is dropped.
     void leaveKeyframe() {
         keyframes->stopUsing();
@@ -322,10 +357,7 @@ struct LiveWindow::Impl {
                 std::printf("%s\n", state.message.c_str());
                 std::fflush(stdout);
             }
-            if (!actions.painting.empty()) {
-                const int index = addCard(openStyleFolder(makePaintingStyle(actions.painting, kMadeStylesRoot)));
-                if (index >= 0) chooseStyle(index);
-            }
+            if (!actions.painting.empty()) startPaintingStyle(actions.painting);
             if (actions.choose_style >= 0) chooseStyle(actions.choose_style);
             if (actions.save_style_settings) saveSettingsToStyle();
             if (actions.reopen) {
@@ -408,6 +440,7 @@ struct LiveWindow::Impl {
                 }
             }
             syncKeyframes();
+            syncPaintingStyle();
             const LiveStats live = pipeline.stats();
             push(state.output_fps, static_cast<float>(live.output_fps));
 

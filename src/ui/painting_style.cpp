@@ -37,4 +37,22 @@ std::string makePaintingStyle(const std::string& painting_path, const std::strin
     return dir;
 }
 
+PaintingStyleJob::PaintingStyleJob(const std::string& painting_path, const std::string& parent)
+    : painting_(painting_path),
+      start_(std::chrono::steady_clock::now()),
+      folder_(std::async(std::launch::async, makePaintingStyle, painting_path, parent)) {}
+
+PaintingStyleJob::~PaintingStyleJob() {
+    if (folder_.valid()) folder_.wait();
+}
+
+double PaintingStyleJob::elapsedMs() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start_).count();
+}
+
+std::optional<std::string> PaintingStyleJob::take() {
+    if (!folder_.valid() || folder_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return std::nullopt;
+    return folder_.get();
+}
+
 }  // namespace analogies::ui

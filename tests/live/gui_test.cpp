@@ -252,6 +252,11 @@ TEST_F(LiveWindowTest, ADroppedPaintingBecomesAStyleTwoFilesAPairAndSettingsAreS
         waitFor("^style 1: ", log) + waitForNewestSettings(log) + quit(log));
 
     expectStyleTakesEffect(out, "style \\d+: wheat \\(analogies-styles/wheat\\)");
+    // The painting is made into a style off the window's thread: the window drew frames meanwhile.
+    std::smatch job;
+    ASSERT_TRUE(std::regex_search(out, job, std::regex("style made from \\S*wheat.png in \\d+ ms, (\\d+) frames drawn")))
+        << out;
+    EXPECT_GT(std::stol(job[1]), 0) << out;
     expectStyleTakesEffect(out, "style \\d+: wheat-2 \\(analogies-styles/wheat-2\\)");
     const fs::path made = dir_ / "analogies-styles/wheat";
     for (const char* file : {"A.png", "Ap.png", "thumb.png", "style.ini", "NOTICE.md"})
