@@ -60,6 +60,7 @@ analogies_test(unit_tests
   unit/style_quality_test.cpp
   unit/structure_quality_test.cpp
   unit/structure_test.cpp
+  unit/latency_histogram_test.cpp
   unit/y4m_test.cpp
   unit/image_sequence_test.cpp
   unit/virtual_camera_format_test.cpp

@@ -24,6 +24,7 @@
 #include "ui/panels.hpp"
 #include "ui/style_gallery.hpp"
 #include "ui/thumbnails.hpp"
+#include "video/latency_histogram.hpp"
 
 namespace analogies::ui {
 namespace {
@@ -55,7 +56,7 @@ struct LiveWindow::Impl {
     long frames_shown = 0;
     long announced_serial = 0;
     bool screenshot_requested = false, paused = false;
-    std::vector<double> display_latencies_ms;
+    LatencyHistogram display_latency;  // capture to display, over the whole run
 
     Impl(LivePipeline& p, const WindowOptions& o) : pipeline(p), options(o) {
         launch_params = pipeline.params();
@@ -431,7 +432,7 @@ struct LiveWindow::Impl {
                 ++frames_shown;
                 state.display_latency_ms = std::chrono::duration<double, std::milli>(Clock::now() - shown.captured).count();
                 push(state.latency_ms, static_cast<float>(state.display_latency_ms));
-                display_latencies_ms.push_back(state.display_latency_ms);
+                display_latency.add(state.display_latency_ms);
                 if (shown.settings_serial != announced_serial) {
                     announced_serial = shown.settings_serial;
                     std::printf("frame %ld uses settings %ld (eps2 %.2f)\n", shown.index, shown.settings_serial,
@@ -490,13 +491,9 @@ struct LiveWindow::Impl {
         const double cpu_s = usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
                              (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e6;
         const double wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-        std::sort(display_latencies_ms.begin(), display_latencies_ms.end());
-        auto at = [&](double p) {
-            return display_latencies_ms.empty() ? 0.0 : display_latencies_ms[static_cast<size_t>(p * (display_latencies_ms.size() - 1))];
-        };
         std::printf("window: %ld frames shown in %.1f s; capture to display %.0f ms median, %.0f ms p95; "
                     "UI thread %.2f s of CPU (%.0f %% of one core)\n",
-                    frames_shown, wall_s, at(0.5), at(0.95), cpu_s, 100 * cpu_s / wall_s);
+                    frames_shown, wall_s, display_latency.percentile(0.5), display_latency.percentile(0.95), cpu_s, 100 * cpu_s / wall_s);
         return !interrupted();
     }
 };
