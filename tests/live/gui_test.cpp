@@ -50,7 +50,10 @@ std::string waitForNewestSettings(const std::string& log) {
 // Presses Escape and notes the exit code and how long the exit took.
 std::string quit(const std::string& log) {
     return "start=$(date +%s%N); xdotool key --delay 100 Escape; "
-           "( sleep 20; kill -9 $pid 2>/dev/null ) & watchdog=$!; wait $pid; code=$?; kill $watchdog 2>/dev/null; "
+           // The watchdog holds none of the script's output, and its sleep goes with it: the test's
+           // pipe closes as soon as the window has.
+           "( sleep 20; kill -9 $pid ) >/dev/null 2>&1 & watchdog=$!; wait $pid; code=$?; "
+           "pkill -P $watchdog; kill $watchdog 2>/dev/null; "
            "echo \"exit $code after $(( ($(date +%s%N) - start) / 1000000 )) ms\" >> " + log;
 }
 

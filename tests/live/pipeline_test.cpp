@@ -191,6 +191,9 @@ TEST_F(Pipeline, ASynthesizerMadeElsewhereGoesOnWithNoBuildOnTheSynthesisThread)
     const cv::Mat a = frame.input.clone(), a_prime = cv::Scalar::all(255) - frame.input;
     TemporalParams params;
     params.analogy.kappa = 7.0f;
+    // The frame stepped is whichever the source reached meanwhile, many frames on in a handheld
+    // clip: a cut found there would start a new shot, which is not what this test is about.
+    params.cuts.enabled = false;
     auto made = std::make_unique<TemporalSynthesizer>(a, a_prime, params);
     auto twin = std::make_unique<TemporalSynthesizer>(a, a_prime, params);
     made->process(a);
