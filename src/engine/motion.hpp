@@ -2,6 +2,7 @@
 // current frame, prev(p) is the pixel u of the previous frame inside the (6n+1) x (6n+1) window
 // around p whose n x n neighbourhood has the smallest mean absolute difference from p's.
 #pragma once
+#include <deque>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -63,7 +64,9 @@ private:
     int n_;
     float smoothness_;
     MotionSearch search_;
-    std::vector<MotionField> fields_;  // the last field of each level
+    // The last field of each level; a deque, as a level's field is held by reference (the
+    // synthesizer's PreviousLevel) while a finer one is added.
+    std::deque<MotionField> fields_;
     std::unique_ptr<Buffers> buffers_;
 };
 
