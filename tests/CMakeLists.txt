@@ -100,8 +100,9 @@ add_dependencies(pipeline_tests analogies)
 
 # The live pipeline's and the engine's threads in process, without the executable: what the
 # ThreadSanitizer pass builds and runs (its runCli is not called).
-analogies_test(threads_tests support/cli_runner.cpp live/pipeline_test.cpp live/engine_threads_test.cpp)
-target_link_libraries(threads_tests PRIVATE analogies_video)
+analogies_test(threads_tests support/cli_runner.cpp live/pipeline_test.cpp live/engine_threads_test.cpp
+               live/live_controller_test.cpp)
+target_link_libraries(threads_tests PRIVATE analogies_video analogies_controller)
 target_compile_definitions(threads_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                                  ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 

@@ -250,13 +250,13 @@ int runLive(const std::vector<std::string>& args) {
     ui::WindowOptions window_options;
     window_options.max_frames = max_frames;
     window_options.max_seconds = max_seconds;
-    window_options.a_path = style.a_path;
-    window_options.a_prime_path = style.a_prime_path;
-    window_options.styles_root = stylesRoot();
+    window_options.controller.a_path = style.a_path;
+    window_options.controller.a_prime_path = style.a_prime_path;
+    window_options.controller.styles_root = stylesRoot();
+    window_options.controller.style_dir = style.dir;
+    window_options.controller.keyframes_dir = keyframes_dir;
+    window_options.controller.working_width = options.size.width;
     window_options.shaders_dir = shadersDir();
-    window_options.style_dir = style.dir;
-    window_options.keyframes_dir = keyframes_dir;
-    window_options.working_width = options.size.width;
     if (parser.has("--screenshot-after")) {
         window_options.screenshot_after = parser.integer("--screenshot-after", 1, 1, 1 << 30);
         window_options.screenshot_path = parser.text("--screenshot", "analogies-screenshot.png");
@@ -265,6 +265,7 @@ int runLive(const std::vector<std::string>& args) {
     pipeline.start();
     const auto start = std::chrono::steady_clock::now();
     const bool completed = window.run(interrupted);
+    pipeline.stop();
     printNotes(pipeline);
     printSummary(pipeline.stats(), std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     return completed ? 0 : kInterruptedExitCode;

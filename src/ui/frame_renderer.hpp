@@ -4,11 +4,9 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-namespace analogies::ui {
+#include "ui/ui_state.hpp"
 
-struct PanelRect {
-    int x, y, width, height;  // window pixels, origin top left
-};
+namespace analogies::ui {
 
 class FrameRenderer {
 public:

@@ -10,8 +10,6 @@
 
 namespace analogies::ui {
 
-const int kWorkingSizes[kWorkingSizeCount][2] = {{160, 120}, {320, 240}, {640, 480}};
-
 namespace {
 
 void plot(const char* label, const std::deque<float>& history, const char* overlay) {

@@ -1,66 +1,10 @@
 // The ImGui panels of the live window: one free function per panel over a plain state struct,
 // called from the main thread only (Dear ImGui's immediate-mode style).
 #pragma once
-#include <deque>
-#include <string>
-#include <vector>
-
-#include "engine/temporal_synthesizer.hpp"
-#include "style/style_folder.hpp"
-#include "ui/frame_renderer.hpp"
+#include "ui/ui_state.hpp"
 #include "video/live_pipeline.hpp"
 
 namespace analogies::ui {
-
-// One style of the gallery: its folder and its thumbnail's texture (Thumbnails).
-struct StyleCard {
-    StyleFolder folder;
-    unsigned texture = 0;
-    float aspect = 1.0f;  // the thumbnail's width / height
-};
-
-// One keyframe of the Keyframes panel (live_keyframes.hpp): its thumbnail's texture.
-struct KeyframeCard {
-    int number = 0;
-    bool painted = false;
-    int painting_version = 0;  // the painting the texture shows
-    unsigned texture = 0;
-    float aspect = 1.0f;
-};
-
-struct UiState {
-    TemporalParams params;           // what the sliders show; sent to the pipeline on change
-    int size_index = 1;              // into kWorkingSizes
-    bool side_by_side = true;        // input beside output, or output alone
-    float overlay = 0.0f;            // mode colours over the output, 0-1
-    std::string a_path, a_prime_path, record_path = "recordings/live.mkv";
-    std::string message;             // the last action's outcome, shown in the controls
-    std::vector<StyleCard> styles;   // the gallery, in the order keys 1-9 pick
-    int style_index = -1;            // into styles; -1: a pair that is no style folder
-    std::vector<std::string> style_problems;  // folders left out of the gallery, one line each
-    std::string keyframes_folder;    // absolute: the user opens it in a paint program
-    std::vector<KeyframeCard> keyframes;
-    int keyframe_in_use = -1;        // into keyframes; -1: a gallery style or a pair
-    int keyframe_preparing = -1;     // the keyframe whose style is being built
-    double preparing_s = 0.0;        // for how long
-    std::string keyframe_note;       // the keyframes' last line: a file written, a painting refused
-    std::deque<float> output_fps, latency_ms;  // short histories for PlotLines
-    double display_latency_ms = 0.0;
-    PanelRect save_settings_button{};  // where the Styles panel drew it last (a screenshot says)
-};
-
-constexpr int kWorkingSizeCount = 3;
-extern const int kWorkingSizes[kWorkingSizeCount][2];
-
-// What the user asked for this frame.
-struct UiActions {
-    bool params_changed = false, size_changed = false, reset = false, toggle_pause = false, step = false;
-    bool toggle_record = false, load_style = false, use_frame_as_a = false, screenshot = false, reopen = false;
-    bool save_style_settings = false, add_keyframe = false, back_to_style = false;
-    int choose_style = -1;     // into UiState::styles
-    int choose_keyframe = -1;  // into UiState::keyframes
-    std::string painting;   // dropped: make a style of it
-};
 
 void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStats& frame, UiActions& actions);
 void ShowControlsPanel(UiState& state, const LiveStats& live, UiActions& actions);

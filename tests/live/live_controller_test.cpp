@@ -1,0 +1,201 @@
+// The live window's controller without a window: what its controls, keys and drops do to the
+// pipeline, the gallery and the style folders.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "engine/settings.hpp"
+#include "io/image_io.hpp"
+#include "support/cli_runner.hpp"
+#include "support/test_data.hpp"
+#include "ui/live_controller.hpp"
+
+namespace analogies {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kStyles = std::string(ANALOGIES_SOURCE_DIR) + "/styles";
+
+class Controller : public test::TempFolderTest {
+protected:
+    void SetUp() override {
+        TempFolderTest::SetUp();
+        // A gallery of two bundled styles, copied: saving settings writes into them.
+        fs::create_directories(path("styles"));
+        for (const char* name : {"oil", "watercolour"})
+            fs::copy(kStyles + "/" + name, path("styles/") + name, fs::copy_options::recursive);
+        SourceSpec source;
+        source.file = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
+        source.paced = false;
+        const test::StyleImages style = test::bundledStyle();
+        pipeline = std::make_unique<LivePipeline>(source, style.a, style.a_prime, TemporalParams{},
+                                                  PipelineOptions{{64, 48}, true});
+        options.styles_root = path("styles");
+        options.made_styles_root = path("made");
+        options.keyframes_dir = path("keyframes");
+        options.a_path = kStyles + "/oil/A.png";
+        options.a_prime_path = kStyles + "/oil/Ap.png";
+    }
+
+    // sync() until `done` holds (asked once after each), 60 s at most (a style made from a painting takes about a
+    // second).
+    template <typename Done>
+    bool syncUntil(ui::LiveController& controller, Done done) {
+        for (int i = 0; i < 6000; ++i) {
+            controller.sync();
+            if (done()) return true;
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        return false;
+    }
+
+    std::unique_ptr<LivePipeline> pipeline;
+    ui::ControllerOptions options;
+};
+
+std::string readText(const std::string& file) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+TEST_F(Controller, TheGalleryHoldsTheStylesUnderTheRootWithTheirThumbnails) {
+    ui::LiveController controller(*pipeline, options);
+    const ui::UiState& state = controller.state();
+    ASSERT_EQ(state.styles.size(), 2u);
+    EXPECT_EQ(state.styles[0].folder.name, "oil");
+    EXPECT_EQ(state.styles[1].folder.name, "watercolour");
+    for (const ui::StyleCard& card : state.styles) {
+        EXPECT_FALSE(card.thumbnail.empty());
+        EXPECT_EQ(card.texture, 0u) << "a texture is the window's to make";
+    }
+    EXPECT_EQ(state.style_index, -1) << "started with a pair, not a style folder";
+}
+
+TEST_F(Controller, ChoosingAStyleSendsItsSettingsAndSavingWritesEveryOneTheWindowShows) {
+    ui::LiveController controller(*pipeline, options);
+    ui::UiActions choose;
+    choose.choose_style = 1;
+    controller.apply(choose);
+    ui::UiState& state = controller.state();
+    ASSERT_EQ(state.style_index, 1);
+    const StyleSettings watercolour = openStyleFolder(path("styles/watercolour")).settings;
+    TemporalParams expected;
+    applyStyleSettings(watercolour, expected);
+    EXPECT_EQ(pipeline->params().coherence.eps2, expected.coherence.eps2);
+    EXPECT_EQ(pipeline->params().analogy.kappa, expected.analogy.kappa);
+
+    setting("motion").set(state.params, 0);  // full
+    setting("tau").set(state.params, 33);
+    ui::UiActions save;
+    save.params_changed = save.save_style_settings = true;
+    controller.apply(save);
+    EXPECT_EQ(pipeline->params().coherence.tau, 33);
+    const std::string ini = readText(path("styles/watercolour/style.ini"));
+    EXPECT_NE(ini.find("motion = full"), std::string::npos) << ini;
+    EXPECT_NE(ini.find("tau = 33"), std::string::npos) << ini;
+    for (const Setting& s : settingsTable()) {
+        if (s.control_max > 0) {
+            EXPECT_NE(ini.find(std::string(s.key) + " = "), std::string::npos) << s.key;
+        }
+    }
+    EXPECT_EQ(readText(path("styles/oil/style.ini")), readText(kStyles + "/oil/style.ini")) << "the other style kept";
+}
+
+TEST_F(Controller, Eps2StepsReachThePipelineAndKeepEps1BelowThem) {
+    ui::LiveController controller(*pipeline, options);
+    TemporalParams low = controller.state().params;
+    low.coherence.eps1 = low.coherence.eps2 = 0.5f;
+    controller.state().params = low;
+    ui::UiActions down;
+    down.eps2_steps = -2;
+    controller.apply(down);
+    EXPECT_NEAR(pipeline->params().coherence.eps2, 0.4, 1e-6);
+    EXPECT_NEAR(pipeline->params().coherence.eps1, 0.4, 1e-6) << "eps1 <= eps2 kept";
+    ui::UiActions up;
+    up.eps2_steps = 100;
+    controller.apply(up);
+    EXPECT_NEAR(pipeline->params().coherence.eps2, setting("eps2").max, 1e-6) << "held at the range's end";
+}
+
+TEST_F(Controller, APaintingDroppedBecomesAStyleOffTheCallersThreadAndIsChosen) {
+    ui::LiveController controller(*pipeline, options);
+    const std::string painting = path("my painting.png");
+    writeImage(painting, readImage(kStyles + "/watercolour/Ap.png"));
+    controller.drop({painting});
+    EXPECT_NE(controller.state().message.find("making a style from"), std::string::npos) << controller.state().message;
+    EXPECT_EQ(controller.state().styles.size(), 2u) << "drop() returned before the style was made";
+    ASSERT_TRUE(syncUntil(controller, [&] { return controller.state().styles.size() == 3; }));
+    const ui::StyleCard& made = controller.state().styles[2];
+    EXPECT_EQ(made.folder.name, "my painting");
+    EXPECT_TRUE(isStyleFolder(path("made/my painting")));
+    EXPECT_EQ(controller.state().style_index, 2);
+    EXPECT_FALSE(made.thumbnail.empty());
+}
+
+TEST_F(Controller, TwoFilesDroppedAreAPairAndThreeAreRefused) {
+    ui::LiveController controller(*pipeline, options);
+    ui::UiActions choose;
+    choose.choose_style = 0;
+    controller.apply(choose);
+    const long serial = pipeline->settingsSerial();
+    controller.drop({kStyles + "/watercolour/A.png", kStyles + "/watercolour/Ap.png"});
+    EXPECT_EQ(controller.state().style_index, -1);
+    EXPECT_GT(pipeline->settingsSerial(), serial) << "the pair was sent";
+    controller.drop({"a.png", "b.png", "c.png"});
+    EXPECT_EQ(controller.state().message, "3 files dropped: drop one painting, or A and A' together");
+    controller.drop({kStyles + "/oil/A.png", path("missing.png")});
+    EXPECT_NE(controller.state().message.find("missing.png"), std::string::npos) << controller.state().message;
+}
+
+TEST_F(Controller, AStyleNumberPastTheGalleryIsSaidAndNothingChanges) {
+    ui::LiveController controller(*pipeline, options);
+    const long serial = pipeline->settingsSerial();
+    ui::UiActions choose;
+    choose.choose_style = 8;
+    controller.apply(choose);
+    EXPECT_EQ(controller.state().message, "no style 9: the gallery has 2");
+    EXPECT_EQ(pipeline->settingsSerial(), serial);
+}
+
+TEST_F(Controller, RecordingStartsAndStopsAndHoldsTheFramesBetween) {
+    ui::LiveController controller(*pipeline, options);
+    controller.state().record_path = path("live.mkv");
+    pipeline->start();
+    ui::UiActions record;
+    record.toggle_record = true;
+    controller.apply(record);
+    EXPECT_TRUE(pipeline->stats().recording);
+    ASSERT_TRUE(syncUntil(controller, [&] { return controller.takeFrame() && controller.shown().index >= 4; }));
+    controller.apply(record);
+    EXPECT_FALSE(pipeline->stats().recording);
+    EXPECT_EQ(controller.state().message, "recording closed: " + path("live.mkv"));
+    pipeline->stop();
+    EXPECT_GE(test::countFrames(path("live.mkv")), 1);
+    EXPECT_GE(controller.framesShown(), 1);
+}
+
+TEST_F(Controller, AKeyframeIsTheShownFrameWrittenToPaint) {
+    ui::LiveController controller(*pipeline, options);
+    ui::UiActions keyframe;
+    keyframe.add_keyframe = true;
+    controller.apply(keyframe);
+    EXPECT_EQ(controller.state().message, "no input frame yet to keep as a keyframe");
+    pipeline->start();
+    ASSERT_TRUE(syncUntil(controller, [&] { return controller.takeFrame(); }));
+    controller.apply(keyframe);
+    ASSERT_TRUE(syncUntil(controller, [&] { return controller.state().keyframes.size() == 1; }));
+    const ui::KeyframeCard& card = controller.state().keyframes[0];
+    EXPECT_FALSE(card.painted);
+    EXPECT_EQ(card.thumbnail.size(), cv::Size(64, 48)) << "the frame, while it waits for its painting";
+    EXPECT_EQ(card.texture, 0u);
+    pipeline->stop();
+}
+
+}  // namespace
+}  // namespace analogies
