@@ -27,11 +27,19 @@ enum class SettingScope {
     StyleFile,  // style.ini only: what the style's A is, not a choice made per run
 };
 
+// What the setting is a choice of.
+enum class SettingRole {
+    Look,    // what the output looks like: the style's to set
+    Run,     // the run's: how hard the search works, how the footage's shots are found; a switch
+             // of style keeps the command line's value where the new style's style.ini does not set it
+};
+
 struct Setting {
     std::string_view key;   // style.ini's key; the option is --key with '-' for '_'
     std::string_view help;  // without the range and the default, which are added from the entry
     SettingScope scope;
     SettingEffect effect;
+    SettingRole role;
     // A number in [min, max], whole where `step` is 1 and odd where it is 2 (0: any number);
     // or, where `choices` is not empty, one of its words, its value the word's index.
     double min, max, step;

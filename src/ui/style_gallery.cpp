@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "engine/settings.hpp"
 #include "io/image_io.hpp"
 
 namespace analogies::ui {
@@ -15,12 +16,9 @@ cv::Mat readThumbnail(const StyleFolder& style) {
 
 TemporalParams styleParams(const StyleSettings& settings, const TemporalParams& launch) {
     TemporalParams params;
-    params.analogy.pca_dims = launch.analogy.pca_dims;
-    params.analogy.ann_eps = launch.analogy.ann_eps;
-    params.analogy.ann_leaves = launch.analogy.ann_leaves;
-    params.motion_smoothness = launch.motion_smoothness;
-    params.motion_search = launch.motion_search;
-    params.temporal = launch.temporal;
+    for (const Setting& setting : settingsTable())
+        if (setting.role == SettingRole::Run) setting.set(params, setting.get(launch));
+    params.temporal = launch.temporal;  // --independent: the baseline, a choice of the run
     applyStyleSettings(settings, params);
     return params;
 }

@@ -12,9 +12,8 @@ namespace analogies::ui {
 // thumb.png, or a thumbnail made from Ap.png where the folder has none. Throws IoError.
 cv::Mat readThumbnail(const StyleFolder& style);
 
-// What switching to a style runs with: its settings over the defaults, keeping the engine options
-// that style.ini has no keys for (ANN search, motion smoothness and search, --independent) from
-// `launch`.
+// What switching to a style runs with: its settings over the defaults, keeping `launch`'s value
+// of each setting of the run's (SettingRole::Run) that the style does not set, and --independent.
 TemporalParams styleParams(const StyleSettings& settings, const TemporalParams& launch);
 
 }  // namespace analogies::ui

@@ -107,6 +107,30 @@ TEST_F(Controller, ChoosingAStyleSendsItsSettingsAndSavingWritesEveryOneTheWindo
     EXPECT_EQ(readText(path("styles/oil/style.ini")), readText(kStyles + "/oil/style.ini")) << "the other style kept";
 }
 
+TEST_F(Controller, ASwitchOfStyleKeepsTheRunsSettingsWhereTheStyleSetsNone) {
+    TemporalParams launch;
+    launch.analogy.kappa = 3;       // the look: the style's
+    launch.coherence.eps2 = 0.99f;  // a look the style leaves out: the default's
+    launch.analogy.ann_eps = 0.5f;  // the run's, which watercolour's style.ini does not set
+    launch.analogy.pca_dims = 20;   // the run's, which it sets (12)
+    launch.motion_search = MotionSearch::Full;
+    launch.cuts.enabled = false;
+    launch.temporal = false;
+    pipeline->setParams(launch);
+    ui::LiveController controller(*pipeline, options);
+    ui::UiActions choose;
+    choose.choose_style = 1;
+    controller.apply(choose);
+    const TemporalParams params = pipeline->params();
+    EXPECT_EQ(params.analogy.kappa, 5);
+    EXPECT_EQ(params.analogy.pca_dims, 12);
+    EXPECT_EQ(params.analogy.ann_eps, 0.5f);
+    EXPECT_EQ(params.motion_search, MotionSearch::Full);
+    EXPECT_FALSE(params.cuts.enabled);
+    EXPECT_FALSE(params.temporal);
+    EXPECT_EQ(params.coherence.eps2, TemporalParams().coherence.eps2) << "a look the style leaves out is the default";
+}
+
 TEST_F(Controller, Eps2StepsReachThePipelineAndKeepEps1BelowThem) {
     ui::LiveController controller(*pipeline, options);
     TemporalParams low = controller.state().params;
