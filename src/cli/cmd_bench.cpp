@@ -54,7 +54,7 @@ int benchImage(const std::vector<std::string>& args) {
     }
     std::fprintf(stderr, "\n");
     std::printf("bench image: target %dx%d, example pair %dx%d, %zu levels, %d runs, %d threads, kappa %.1f\n",
-                width, height, ex_width, ex_height, per_level.size(), runs, cv::getNumThreads(), params.kappa);
+                width, height, ex_width, ex_height, per_level.size(), runs, workerCount(params.threads), params.kappa);
     std::printf("%s\n", summaryHeader("ms").c_str());
     std::printf("%s\n", summaryRow("example pair (features, PCA, index)", summarize(build)).c_str());
     std::printf("(the example pair came from the style cache in %d of %d runs)\n", loaded, runs);

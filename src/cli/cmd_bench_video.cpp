@@ -138,7 +138,7 @@ int benchVideo(const std::vector<std::string>& args) {
     const ClipTiming timing =
         timeClip(frames, style, params, count, params.temporal ? "temporal" : "independent", style_cache.get());
     std::printf("bench video: %s at %dx%d, %d frames (%d steady), %d threads, %s\n", clip.c_str(), size.width,
-                size.height, count, timing.steady, cv::getNumThreads(), params.temporal ? "temporal" : "independent");
+                size.height, count, timing.steady, workerCount(params.analogy.threads), params.temporal ? "temporal" : "independent");
     std::printf("%s\n", summaryHeader("ms").c_str());
     std::printf("%s\n", summaryRow("motion (all levels)", summarize(timing.motion)).c_str());
     for (size_t l = 0; l < timing.level_ms.size(); ++l)

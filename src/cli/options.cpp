@@ -143,9 +143,7 @@ void addThreadsOption(ArgParser& parser) {
     parser.option("--threads", "N", "worker threads, 1-64 (default: all cores); the output does not depend on it");
 }
 
-void applyThreadsOption(const ArgParser& parser) {
-    if (parser.has("--threads")) cv::setNumThreads(parser.integer("--threads", 0, 1, 64));
-}
+int readThreadsOption(const ArgParser& parser) { return parser.integer("--threads", 0, 1, 64); }
 
 }  // namespace
 
@@ -155,8 +153,9 @@ void addAnalogyOptions(ArgParser& parser) {
 }
 
 AnalogyParams readAnalogyParams(const ArgParser& parser, const StyleSettings& style) {
-    applyThreadsOption(parser);
-    return readSettingOptions(parser, style).analogy;
+    AnalogyParams params = readSettingOptions(parser, style).analogy;
+    params.threads = readThreadsOption(parser);
+    return params;
 }
 
 void addTemporalOptions(ArgParser& parser) {
@@ -166,8 +165,8 @@ void addTemporalOptions(ArgParser& parser) {
 }
 
 TemporalParams readTemporalParams(const ArgParser& parser, const StyleSettings& style) {
-    applyThreadsOption(parser);
     TemporalParams params = readSettingOptions(parser, style);
+    params.analogy.threads = readThreadsOption(parser);
     params.temporal = !parser.has("--independent");
     const std::string threshold = setting("cut_threshold").option();
     if (!params.cuts.enabled && parser.has(threshold))

@@ -62,8 +62,8 @@ TemporalParams readSettingOptions(const ArgParser& parser, const StyleSettings& 
 
 // The Stills settings and --threads.
 void addAnalogyOptions(ArgParser& parser);
-// Reads them over the style's settings (an option given wins), and applies --threads to
-// OpenCV's pool (output does not depend on it).
+// Reads them over the style's settings (an option given wins), with --threads as the
+// synthesizer's worker count (the output does not depend on it).
 AnalogyParams readAnalogyParams(const ArgParser& parser, const StyleSettings& style = {});
 
 // --independent, the Video settings, and the analogy options.

@@ -1,5 +1,7 @@
-# The engine: images in, images and statistics out. No windows, threads of its own or files.
+# The engine: images in, images and statistics out. No windows, files or pipeline threads: its
+# parallel loops run on workers whose count the caller gives (workers.hpp).
 add_library(analogies_engine STATIC
+  workers.cpp
   color.cpp
   pyramid.cpp
   huge_pages.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/huge_pages.hpp"
+#include "engine/workers.hpp"
 
 namespace analogies {
 namespace {
@@ -68,8 +69,8 @@ void FeatureLayout::gather(const LevelPlanes& planes, int x, int y, float* out) 
 cv::Mat FeatureLayout::gatherAll(const LevelPlanes& planes, int step) const {
     const int w = planes.unfiltered.cols, pixels = w * planes.unfiltered.rows;
     cv::Mat vectors = hugePageMat((pixels + step - 1) / step, dims(), CV_32F);
-    cv::parallel_for_(cv::Range(0, vectors.rows), [&](const cv::Range& range) {
-        for (int i = range.start; i < range.end; ++i) gather(planes, i * step % w, i * step / w, vectors.ptr<float>(i));
+    parallelForRanges(vectors.rows, [&](int begin, int end) {
+        for (int i = begin; i < end; ++i) gather(planes, i * step % w, i * step / w, vectors.ptr<float>(i));
     });
     return vectors;
 }

@@ -9,6 +9,7 @@
 
 #include "engine/best_match.hpp"
 #include "engine/timing.hpp"
+#include "engine/workers.hpp"
 
 namespace analogies {
 namespace {
@@ -95,11 +96,11 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
     std::vector<std::atomic<int>> done(h);  // pixels finished in each row
     for (auto& d : done) d.store(0, std::memory_order_relaxed);
     std::atomic<int> next_row{0};
-    const int workers = std::max(1, cv::getNumThreads());
+    const int workers = currentWorkers().count();
     std::vector<LevelStats> partial(workers);
 
-    cv::parallel_for_(cv::Range(0, workers), [&](const cv::Range& range) {
-        LevelStats& mine = partial[range.start];
+    parallelFor(workers, [&](int worker) {
+        LevelStats& mine = partial[worker];
         std::vector<float> feature(source.layout.dims());
         ApproximateSearch approximate(source);
 
@@ -150,7 +151,7 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
                 done[y].store(x + 1, std::memory_order_release);
             }
         }
-    }, workers);
+    });
 
     stats.size = {w, h};
     stats.pixels = w * h;

@@ -9,6 +9,7 @@
 
 #include "engine/pyramid.hpp"
 #include "engine/simd.hpp"
+#include "engine/workers.hpp"
 
 namespace analogies {
 namespace {
@@ -246,8 +247,8 @@ void estimateInto(const cv::Mat& current, const cv::Mat& previous, int n, float 
     const std::vector<SearchArea> areas = coarser.empty()
                                               ? windowStripes(current.size(), static_cast<int>(b.order.size()))
                                               : coarseToFineTiles(current.size(), coarser, radius, b.order);
-    cv::parallel_for_(cv::Range(0, static_cast<int>(areas.size())), [&](const cv::Range& range) {
-        search(b.cur_padded, b.prev_padded, current.size(), pad, b.order, b.penalties, areas, range.start, range.end,
+    parallelForRanges(static_cast<int>(areas.size()), [&](int begin, int end) {
+        search(b.cur_padded, b.prev_padded, current.size(), pad, b.order, b.penalties, areas, begin, end,
                b.best_cost, b.best_index);
     });
 

@@ -18,6 +18,7 @@ struct AnalogyParams {
     bool remap_luminance = true;     // match A's luminance statistics to B's before building features
     float example_scale = 1.5f;      // example pair's working size: long side at most this times B's
     bool structure = false;          // carry B's fine structure into B' (engine/structure.hpp); off: the paper's method
+    int threads = 0;                 // the synthesizer's workers (engine/workers.hpp); 0: every core. The output does not depend on it
 };
 
 // Levels run from 1 (coarsest) to L (finest); the kappa term halves at each coarser level.

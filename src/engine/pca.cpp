@@ -4,6 +4,7 @@
 
 #include "engine/huge_pages.hpp"
 #include "engine/simd.hpp"
+#include "engine/workers.hpp"
 
 namespace analogies {
 
@@ -60,8 +61,8 @@ void PcaProjection::project(const float* in, float* out) const {
 
 cv::Mat PcaProjection::projectRows(const cv::Mat& rows) const {
     cv::Mat out = hugePageMat(rows.rows, outputDims(), CV_32F);
-    cv::parallel_for_(cv::Range(0, rows.rows), [&](const cv::Range& range) {
-        for (int i = range.start; i < range.end; ++i) project(rows.ptr<float>(i), out.ptr<float>(i));
+    parallelForRanges(rows.rows, [&](int begin, int end) {
+        for (int i = begin; i < end; ++i) project(rows.ptr<float>(i), out.ptr<float>(i));
     });
     return out;
 }

@@ -7,6 +7,7 @@
 
 #include "engine/huge_pages.hpp"
 #include "engine/structure.hpp"
+#include "engine/workers.hpp"
 
 namespace analogies {
 namespace {
@@ -27,9 +28,9 @@ void requireFits(InputError::Subject subject, cv::Size size, int levels) {
 cv::Mat projectedSourceVectors(const SourceLevel& level) {
     const int w = level.width(), h = level.height();
     cv::Mat projected = hugePageMat(w * h, level.pca.outputDims(), CV_32F);
-    cv::parallel_for_(cv::Range(0, h), [&](const cv::Range& range) {
+    parallelForRanges(h, [&](int begin, int end) {
         float vector[FeatureLayout::kFineDims + FeatureLayout::kCoarseDims];
-        for (int y = range.start; y < range.end; ++y)
+        for (int y = begin; y < end; ++y)
             for (int x = 0; x < w; ++x) {
                 level.layout.gather(level.planes, x, y, vector);
                 level.pca.project(vector, projected.ptr<float>(y * w + x));
@@ -101,9 +102,7 @@ void StyleModel::indexLevel(int index) {
 }
 
 void StyleModel::indexAllLevels() {
-    cv::parallel_for_(cv::Range(0, levels()), [&](const cv::Range& range) {
-        for (int k = range.start; k < range.end; ++k) indexLevel(levels() - 1 - k);
-    }, levels());
+    parallelFor(levels(), [&](int k) { indexLevel(levels() - 1 - k); });
 }
 
 // The planes of every level (the coarser pair of a level is the level before it), then each

@@ -7,6 +7,7 @@
 #include "engine/settings.hpp"
 #include "engine/structure.hpp"
 #include "engine/timing.hpp"
+#include "engine/workers.hpp"
 
 namespace analogies {
 
@@ -38,7 +39,8 @@ TemporalSynthesizer::TemporalSynthesizer(cv::Mat a, cv::Mat a_prime, const Tempo
       params_(params),
       store_(store),
       cuts_(params.cuts),
-      motion_(params.coherence.n, params.motion_smoothness, params.motion_search) {
+      motion_(params.coherence.n, params.motion_smoothness, params.motion_search),
+      workers_(std::make_unique<Workers>(params.analogy.threads)) {
     if (params.label_classes > 0) labels_.emplace(params.label_classes);
 }
 
@@ -63,6 +65,7 @@ void TemporalSynthesizer::setParams(const TemporalParams& params) {
     if (params.coherence.n != params_.coherence.n || params.motion_smoothness != params_.motion_smoothness ||
         params.motion_search != params_.motion_search)
         motion_ = MotionEstimator(params.coherence.n, params.motion_smoothness, params.motion_search);
+    if (params.analogy.threads != params_.analogy.threads) workers_ = std::make_unique<Workers>(params.analogy.threads);
     params_ = params;
 }
 
@@ -81,6 +84,7 @@ std::unique_ptr<StyleModel> TemporalSynthesizer::findModel(cv::Size frame_size, 
 
 FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
     CV_Assert(input.type() == CV_8UC3);
+    const WorkersInUse use(*workers_);
     const auto start = Clock::now();
     FrameResult result;
     FrameStats& stats = result.stats;
@@ -150,16 +154,14 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
         // A new model: the finest level's index (three quarters of the work) is built beside the
         // coarse levels', and the coarse levels of this frame are synthesised meanwhile.
         const auto build_start = Clock::now();
-        cv::parallel_for_(cv::Range(0, 2), [&](const cv::Range& range) {
-            for (int task = range.start; task < range.end; ++task) {
-                if (task == 0) {
-                    building->indexLevel(levels - 1);
-                    continue;
-                }
-                for (int i = 0; i < levels - 1; ++i) building->indexLevel(i);
-                for (; synthesised < levels - 1; ++synthesised) synthesize(*building, synthesised);
+        parallelFor(2, [&](int task) {
+            if (task == 0) {
+                building->indexLevel(levels - 1);
+                return;
             }
-        }, 2);
+            for (int i = 0; i < levels - 1; ++i) building->indexLevel(i);
+            for (; synthesised < levels - 1; ++synthesised) synthesize(*building, synthesised);
+        });
         stats.build_ms += msSince(build_start);
     }
     for (; synthesised < levels; ++synthesised) synthesize(model, synthesised);

@@ -15,6 +15,7 @@
 #include "engine/shot_cuts.hpp"
 #include "engine/style_model.hpp"
 #include "engine/style_model_store.hpp"
+#include "engine/workers.hpp"
 
 namespace analogies {
 
@@ -99,6 +100,7 @@ private:
     std::optional<LabelInput> labels_;  // texture by numbers: B as the label map A is
     ShotCutDetector cuts_;
     MotionEstimator motion_;
+    std::unique_ptr<Workers> workers_;  // params_.analogy.threads of them: what process() runs on
 
     // Buffers kept from frame to frame, as a shot keeps its size: B's pyramid, and the levels of
     // this frame and the previous one, swapped after each frame.

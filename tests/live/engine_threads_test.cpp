@@ -1,15 +1,19 @@
-// The engine's worker threads (OpenCV's parallel_for_; two std::threads under ThreadSanitizer,
-// see thread_backend.hpp): the same frames and parameters give the same bits with one worker as
+// The engine's worker threads (engine/workers.hpp): they run every task, nested loops and
+// exceptions included, and the same frames and parameters give the same bits with one worker as
 // with two, every mode of the temporal method included. Synthetic frames: no data files needed.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <thread>
 
 #include "engine/temporal_synthesizer.hpp"
+#include "engine/workers.hpp"
 
 namespace analogies {
 namespace {
@@ -35,12 +39,12 @@ std::vector<cv::Mat> pan(int frames) {
     return out;
 }
 
-// True where parallel_for_ runs two stripes at once: the first waits (10 s at most) for the second.
-bool twoStripesAtOnce() {
+// True where `workers` run two tasks at once: the first waits (10 s at most) for the second.
+bool twoTasksAtOnce(Workers& workers) {
     std::mutex mutex;
     std::condition_variable both;
     int entered = 0;
-    cv::parallel_for_(cv::Range(0, 2), [&](const cv::Range&) {
+    workers.run(2, [&](int) {
         std::unique_lock<std::mutex> lock(mutex);
         ++entered;
         both.notify_all();
@@ -49,12 +53,54 @@ bool twoStripesAtOnce() {
     return entered == 2;
 }
 
-std::vector<FrameResult> run(int threads, const std::vector<cv::Mat>& frames, const TemporalParams& params = {}) {
-    const int before = cv::getNumThreads();
-    cv::setNumThreads(threads);
-    if (threads > 1) {
-        EXPECT_TRUE(twoStripesAtOnce()) << "OpenCV's pool runs one stripe at a time";
-    }
+TEST(Workers, TwoRunTwoTasksAtOnceAndEveryTaskOnce) {
+    Workers workers(2);
+    EXPECT_EQ(workers.count(), 2);
+    EXPECT_TRUE(twoTasksAtOnce(workers));
+    std::vector<std::atomic<int>> runs(1000);
+    workers.run(1000, [&](int task) { ++runs[task]; });
+    for (int task = 0; task < 1000; ++task) ASSERT_EQ(runs[task].load(), 1) << "task " << task;
+}
+
+TEST(Workers, ALoopStartedInATaskRunsOnTheSameWorkers) {
+    Workers workers(2);
+    const WorkersInUse use(workers);
+    std::atomic<int> inner{0};
+    std::atomic<bool> nested_on_workers{true};
+    // The outer tasks each start a loop: with two workers both outer tasks hold a thread, so the
+    // inner ones can only end if they run on those same threads.
+    parallelFor(2, [&](int) {
+        if (&currentWorkers() != &workers) nested_on_workers = false;
+        parallelFor(50, [&](int) { ++inner; });
+    });
+    EXPECT_EQ(inner.load(), 100);
+    EXPECT_TRUE(nested_on_workers.load());
+}
+
+TEST(Workers, ATasksExceptionReachesTheCallerAndTheWorkersGoOn) {
+    Workers workers(2);
+    EXPECT_THROW(workers.run(100,
+                             [&](int task) {
+                                 if (task == 3) throw std::runtime_error("task 3 failed");
+                             }),
+                 std::runtime_error);
+    std::atomic<int> after{0};
+    workers.run(10, [&](int) { ++after; });
+    EXPECT_EQ(after.load(), 10);
+}
+
+TEST(Workers, TwoOfDifferentCountsRunSideBySide) {
+    Workers one(1), two(2);
+    EXPECT_EQ(one.count(), 1);
+    std::thread beside([&] { EXPECT_TRUE(twoTasksAtOnce(two)); });
+    std::atomic<int> serial{0};
+    one.run(20, [&](int) { ++serial; });
+    beside.join();
+    EXPECT_EQ(serial.load(), 20);
+}
+
+std::vector<FrameResult> run(int threads, const std::vector<cv::Mat>& frames, TemporalParams params = {}) {
+    params.analogy.threads = threads;
     const cv::Mat a = texture({100, 80}, 1);
     cv::Mat a_prime;
     cv::bitwise_not(texture({100, 80}, 1), a_prime);
@@ -62,15 +108,12 @@ std::vector<FrameResult> run(int threads, const std::vector<cv::Mat>& frames, co
     TemporalSynthesizer synthesizer(a, a_prime, params);
     std::vector<FrameResult> results;
     for (const cv::Mat& f : frames) results.push_back(synthesizer.process(f));
-    cv::setNumThreads(before);
     return results;
 }
 
 TEST(EngineThreads, TwoWorkersGiveTheBitsOfOne) {
     const std::vector<cv::Mat> frames = pan(5);
-    // Two first: once OpenCV's TBB pool has been held to one worker, it ignores later requests
-    // for more (as in Determinism.ThreadCountDoesNotChangeTheOutput).
-    const std::vector<FrameResult> two = run(2, frames), one = run(1, frames);
+    const std::vector<FrameResult> one = run(1, frames), two = run(2, frames);
     std::array<long, kPixelModes> modes{};
     for (size_t t = 0; t < frames.size(); ++t) {
         EXPECT_EQ(cv::norm(one[t].output, two[t].output, cv::NORM_INF), 0.0) << "frame " << t;

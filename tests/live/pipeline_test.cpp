@@ -219,11 +219,13 @@ TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
     idle.stop();
     EXPECT_EQ(idle.stats().synthesised, 0);
     EXPECT_EQ(idle.stats().captured, 0);
-    // One engine worker: OpenCV's pool keeps no threads of its own, so the process's threads are
-    // the pipeline's and those it had before.
+    // One engine worker, and OpenCV's pool (its scaling) held to one: neither keeps threads of its
+    // own, so the process's threads are the pipeline's and those it had before.
     const int workers = cv::getNumThreads();
     cv::setNumThreads(1);
-    LivePipeline running(spec, style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
+    TemporalParams one_worker;
+    one_worker.analogy.threads = 1;
+    LivePipeline running(spec, style.a, style.a_prime, one_worker, PipelineOptions{kSize, false});
     const size_t threads_before = threadCount();
     running.start();
     for (int i = 0; i < 6000 && running.stats().synthesised == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));

@@ -35,13 +35,10 @@ std::vector<Pair> pairs() {
 }
 
 AnalogyResult run(int threads, const Pair& pair, bool structure = false) {
-    const int before = cv::getNumThreads();
-    cv::setNumThreads(threads);
     AnalogyParams params;
     params.structure = structure;
-    AnalogyResult result = synthesizeImage(pair.a, emboss(pair.a), pair.b, params);
-    cv::setNumThreads(before);
-    return result;
+    params.threads = threads;
+    return synthesizeImage(pair.a, emboss(pair.a), pair.b, params);
 }
 
 bool identical(const cv::Mat& x, const cv::Mat& y) {

@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "engine/motion.hpp"
+#include "engine/workers.hpp"
 #include "support/test_data.hpp"
 
 namespace analogies {
@@ -144,12 +145,11 @@ TEST(CoarseToFine, IdenticalAcrossThreadCounts) {
     const cv::Mat previous = grain({200, 150}, 6);
     const cv::Mat current = moved(previous, 5, 2);
     MotionField fields[3];
-    const int before = cv::getNumThreads();
-    for (int threads : {3, 2, 1}) {  // one thread last: TBB would keep its limit for the others
-        cv::setNumThreads(threads);
+    for (int threads : {1, 2, 3}) {
+        Workers workers(threads);
+        const WorkersInUse use(workers);
         fields[threads - 1] = coarseToFine(current, previous, 0.16f);
     }
-    cv::setNumThreads(before);
     for (int t = 1; t < 3; ++t) {
         EXPECT_EQ(cv::norm(fields[0].displacement, fields[t].displacement, cv::NORM_INF), 0.0) << t + 1 << " threads";
         EXPECT_EQ(cv::norm(fields[0].prev, fields[t].prev, cv::NORM_INF), 0.0) << t + 1 << " threads";

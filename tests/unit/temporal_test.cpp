@@ -188,14 +188,13 @@ TEST(TemporalSynthesizer, IdenticalAcrossThreadCounts) {
     for (const TwoFrames& f : pans()) {
         SCOPED_TRACE(f.name);
         std::vector<cv::Mat> outputs[2];
-        const int before = cv::getNumThreads();
-        for (int threads : {2, 1}) {  // more first: a pool held to one worker stays so
-            cv::setNumThreads(threads);
-            TemporalSynthesizer synthesizer(f.a, f.a_prime, TemporalParams());
+        for (int threads : {1, 2}) {
+            TemporalParams params;
+            params.analogy.threads = threads;
+            TemporalSynthesizer synthesizer(f.a, f.a_prime, params);
             for (const cv::Mat* frame : {&f.first, &f.second, &f.first})
                 outputs[threads - 1].push_back(synthesizer.process(*frame).output);
         }
-        cv::setNumThreads(before);
         for (size_t i = 0; i < outputs[0].size(); ++i)
             EXPECT_EQ(cv::norm(outputs[0][i], outputs[1][i], cv::NORM_INF), 0.0) << "frame " << i;
     }
