@@ -1,5 +1,5 @@
 # Argument parsing and the options the subcommands share (a library of its own for the fuzz targets).
-add_library(analogies_cli_options STATIC args.cpp options.cpp file_roles.cpp install_paths.cpp)
+add_library(analogies_cli_options STATIC args.cpp options.cpp install_paths.cpp)
 target_include_directories(analogies_cli_options PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(analogies_cli_options PUBLIC analogies_engine analogies_io analogies_style PRIVATE project_warnings)
 

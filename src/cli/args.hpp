@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/number_text.hpp"
+#include "io/usage_error.hpp"
 
 namespace analogies::cli {
 
@@ -18,12 +19,6 @@ bool parseWholes(const std::string& text, char separator, size_t count, std::vec
 enum class Dash {
     Refused,  // no stream here: refused in one line (a file named - is ./-)
     Stdio,    // standard input for a file read, standard output for a file written
-};
-
-// Bad usage: printed as one line, exit code 2.
-class UsageError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
 };
 
 class ArgParser {

@@ -3,11 +3,11 @@
 #include <string>
 
 #include "cli/commands.hpp"
-#include "cli/file_roles.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/options.hpp"
 #include "cli/summary.hpp"
 #include "engine/image_analogy.hpp"
+#include "io/file_roles.hpp"
 #include "io/image_io.hpp"
 
 namespace analogies::cli {

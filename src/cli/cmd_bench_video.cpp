@@ -8,11 +8,11 @@
 
 #include "cli/bench_baseline.hpp"
 #include "cli/commands.hpp"
-#include "cli/file_roles.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/options.hpp"
 #include "cli/summary.hpp"
 #include "engine/temporal_synthesizer.hpp"
+#include "io/file_roles.hpp"
 
 namespace analogies::cli {
 namespace {

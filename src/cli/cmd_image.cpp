@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include "cli/commands.hpp"
-#include "cli/file_roles.hpp"
 #include "cli/options.hpp"
 #include "engine/image_analogy.hpp"
+#include "io/file_roles.hpp"
 #include "io/image_io.hpp"
 
 namespace analogies::cli {

@@ -5,11 +5,11 @@
 #include <map>
 
 #include "cli/commands.hpp"
-#include "cli/file_roles.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/keyframe_files.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
+#include "io/file_roles.hpp"
 #include "io/image_io.hpp"
 #include "io/video_io.hpp"
 

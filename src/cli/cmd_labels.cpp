@@ -4,11 +4,11 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "cli/commands.hpp"
-#include "cli/file_roles.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "engine/label_map.hpp"
+#include "io/file_roles.hpp"
 #include "io/image_io.hpp"
 #include "io/image_sequence.hpp"
 #include "io/video_io.hpp"

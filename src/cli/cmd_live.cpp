@@ -7,12 +7,12 @@
 #include <thread>
 
 #include "cli/commands.hpp"
-#include "cli/file_roles.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/options.hpp"
 #include "cli/progress_report.hpp"
 #include "cli/summary.hpp"
+#include "io/file_roles.hpp"
 #include "io/image_io.hpp"
 #include "io/video_io.hpp"
 #include "ui/live_window.hpp"
@@ -250,6 +250,7 @@ int runLive(const std::vector<std::string>& args) {
     ui::WindowOptions window_options;
     window_options.max_frames = max_frames;
     window_options.max_seconds = max_seconds;
+    window_options.controller.source_path = spec.camera.empty() ? spec.file : camera_path;
     window_options.controller.a_path = style.a_path;
     window_options.controller.a_prime_path = style.a_prime_path;
     window_options.controller.styles_root = stylesRoot();

@@ -8,13 +8,13 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
-#include "cli/file_roles.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "cli/style_sheet.hpp"
 #include "engine/label_map.hpp"
 #include "engine/painting_pair.hpp"
+#include "io/file_roles.hpp"
 #include "io/image_io.hpp"
 #include "style/style_folder.hpp"
 

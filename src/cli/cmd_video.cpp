@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
-#include "cli/file_roles.hpp"
 #include "cli/contact_sheet.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/keyframe_files.hpp"
@@ -16,6 +15,7 @@
 #include "cli/summary.hpp"
 #include "engine/keyframes.hpp"
 #include "engine/temporal_synthesizer.hpp"
+#include "io/file_roles.hpp"
 #include "io/frame_spool.hpp"
 #include "io/image_io.hpp"
 #include "io/video_io.hpp"

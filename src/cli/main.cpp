@@ -151,7 +151,7 @@ int run(const std::string& name, const std::vector<std::string>& args) {
     };
     try {
         return command->second.first(args);
-    } catch (const analogies::cli::UsageError& e) {
+    } catch (const analogies::UsageError& e) {
         std::fprintf(stderr, "analogies %s: %s\n", name.c_str(), printable(e.what()).c_str());
         return 2;
     } catch (const std::bad_alloc&) {

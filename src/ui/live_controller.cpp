@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "engine/settings.hpp"
+#include "io/file_roles.hpp"
 #include "io/image_io.hpp"
 #include "ui/live_keyframes.hpp"
 #include "ui/painting_style.hpp"
@@ -260,6 +261,13 @@ void LiveController::toggleRecording() {
         pipeline_.stopRecording();
         state_.message = "recording closed: " + state_.record_path;
     } else {
+        // As the command line checks its outputs: a recording never replaces what the run reads.
+        const std::string style_dir = state_.style_index >= 0 ? state_.styles[state_.style_index].folder.dir : "";
+        FileRoles()
+            .input("input", options_.source_path)
+            .style(style_dir, state_.a_path, state_.a_prime_path)
+            .output("recording", state_.record_path, OutputKind::Video)
+            .check();
         pipeline_.startRecording(state_.record_path);
         state_.message = "recording to " + state_.record_path;
     }

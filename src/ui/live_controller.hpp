@@ -17,6 +17,7 @@ namespace analogies::ui {
 class KeyframeWorker;
 
 struct ControllerOptions {
+    std::string source_path;           // the file or device the pipeline reads ("-": a pipe)
     std::string a_path, a_prime_path;  // the pair it starts with
     std::string styles_root;           // the gallery: the style folders under it, then under made_styles_root
     std::string style_dir;             // the style folder it starts with; empty for --a/--ap

@@ -204,6 +204,37 @@ TEST_F(Controller, RecordingStartsAndStopsAndHoldsTheFramesBetween) {
     EXPECT_GE(controller.framesShown(), 1);
 }
 
+TEST_F(Controller, ARecordingNeverReplacesTheClipItReadsNorTheStylesFiles) {
+    const std::string clip = path("clip.mp4");
+    fs::copy_file(std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4", clip);
+    const auto clip_size = fs::file_size(clip);
+    SourceSpec source;
+    source.file = clip;
+    source.paced = false;
+    const test::StyleImages style = test::bundledStyle();
+    LivePipeline reading(source, style.a, style.a_prime, TemporalParams{}, PipelineOptions{{64, 48}, true});
+    options.source_path = clip;
+    ui::LiveController controller(reading, options);
+    reading.start();
+    ui::UiActions record;
+    record.toggle_record = true;
+    controller.state().record_path = clip;
+    controller.apply(record);
+    EXPECT_EQ(controller.state().message,
+              "recording " + clip + " is the same file as input " + clip + ": an output must not overwrite an input");
+    EXPECT_FALSE(reading.stats().recording);
+    const std::string a = path("A.png");  // the pair's A: refused (a still is no recording either)
+    fs::copy_file(kStyles + "/oil/A.png", a);
+    controller.state().a_path = a;
+    controller.state().record_path = a;
+    controller.apply(record);
+    EXPECT_FALSE(reading.stats().recording) << controller.state().message;
+    EXPECT_EQ(readText(a), readText(kStyles + "/oil/A.png"));
+    reading.stop();
+    EXPECT_EQ(fs::file_size(clip), clip_size);
+    EXPECT_EQ(test::countFrames(clip), test::countFrames(std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4"));
+}
+
 TEST_F(Controller, AKeyframeIsTheShownFrameWrittenToPaint) {
     ui::LiveController controller(*pipeline, options);
     ui::UiActions keyframe;

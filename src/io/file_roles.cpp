@@ -1,4 +1,4 @@
-#include "cli/file_roles.hpp"
+#include "io/file_roles.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,13 +6,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "cli/args.hpp"
 #include "io/image_io.hpp"
 #include "io/image_sequence.hpp"
 #include "io/partial_file.hpp"
 #include "io/video_io.hpp"
 
-namespace analogies::cli {
+namespace analogies {
 namespace fs = std::filesystem;
 namespace {
 
@@ -33,7 +32,8 @@ bool patternCovers(const fs::path& a, const std::string& b_path, const fs::path&
 
 bool sameFile(const std::string& a, const std::string& b) {
     if (a == "-" || b == "-") return a == b;  // stdout: one stream
-    struct stat sa {}, sb {};
+    struct stat sa {
+    }, sb{};
     if (stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
     const fs::path ra = resolved(a), rb = resolved(b);
     if (ra == rb) return true;
@@ -69,11 +69,13 @@ void checkDeviceThere(const std::string& path) {
     const std::string ext = lowerExtension(fs::canonical(path, ec).string());
     struct stat file {};
     const bool other_names = stat(path.c_str(), &file) == 0 && S_ISREG(file.st_mode) && file.st_nlink > 1;
-    if (fs::is_regular_file(status) && fs::file_size(path, ec) > 0 && (other_names || (ext != ".yuyv" && ext != ".yuv")))
+    if (fs::is_regular_file(status) && fs::file_size(path, ec) > 0 &&
+        (other_names || (ext != ".yuyv" && ext != ".yuv")))
         throw IoError(path + ": is a file that holds something (" + std::to_string(fs::file_size(path, ec)) +
                       " bytes) and the frames would replace it; give a V4L2 device, a FIFO, an empty file, or a raw "
                       "video file named .yuyv or .yuv");
-    struct stat target {}, out {};
+    struct stat target {
+    }, out{};
     if (stat(path.c_str(), &target) == 0 && fstat(STDOUT_FILENO, &out) == 0 && target.st_dev == out.st_dev &&
         target.st_ino == out.st_ino)
         throw IoError(path + ": is this run's stdout, which its messages share; for frames on stdout, -o - (y4m)");
@@ -93,7 +95,8 @@ FileRoles& FileRoles::output(const std::string& option, const std::string& path,
 
 FileRoles& FileRoles::style(const std::string& dir, const std::string& a_path, const std::string& a_prime_path) {
     if (dir.empty()) return input("--a", a_path).input("--ap", a_prime_path);
-    for (const char* file : {"A.png", "Ap.png", "style.ini", "thumb.png", "NOTICE.md"}) input("--style", dir + "/" + file);
+    for (const char* file : {"A.png", "Ap.png", "style.ini", "thumb.png", "NOTICE.md"})
+        input("--style", dir + "/" + file);
     return *this;
 }
 
@@ -102,8 +105,12 @@ void FileRoles::check() const {
         if (out.path == "-") continue;  // stdout: no folder to write in
         try {
             switch (out.kind) {
-                case OutputKind::Image: checkImageWritable(out.path); break;
-                case OutputKind::Video: checkVideoWritable(out.path); break;
+                case OutputKind::Image:
+                    checkImageWritable(out.path);
+                    break;
+                case OutputKind::Video:
+                    checkVideoWritable(out.path);
+                    break;
                 case OutputKind::Text:
                     checkFolderWritable(out.path);
                     checkPartialName(out.path);
@@ -117,12 +124,17 @@ void FileRoles::check() const {
                         throw IoError(out.path + ": the folder is not writable");
                     break;
                 }
-                case OutputKind::Inside: break;
-                case OutputKind::Device: checkDeviceThere(out.path); break;
+                case OutputKind::Inside:
+                    break;
+                case OutputKind::Device:
+                    checkDeviceThere(out.path);
+                    break;
                 case OutputKind::Stream: {
                     std::error_code ec;
-                    if (!fs::exists(out.path, ec)) checkFolderWritable(out.path);
-                    else if (fs::is_directory(out.path, ec)) throw IoError(out.path + ": is a folder, not a file name");
+                    if (!fs::exists(out.path, ec))
+                        checkFolderWritable(out.path);
+                    else if (fs::is_directory(out.path, ec))
+                        throw IoError(out.path + ": is a folder, not a file name");
                     break;
                 }
             }
@@ -146,10 +158,11 @@ void FileRoles::check() const {
             requireReplaceable(out.option, out.path);
     for (const Role& out : outputs_)
         for (const Leftover& left : out.path == "-" ? std::vector<Leftover>() : leftoverPartials(out.path))
-            std::fprintf(stderr, left.writer_alive ? "%s: %s is another run's, still writing it; whichever finishes last "
-                                                     "gives the file its content\n"
-                                                   : "%s: %s was left by a run that was killed; it may hold frames: look "
-                                                     "at it, then remove it\n",
+            std::fprintf(stderr,
+                         left.writer_alive ? "%s: %s is another run's, still writing it; whichever finishes last "
+                                             "gives the file its content\n"
+                                           : "%s: %s was left by a run that was killed; it may hold frames: look "
+                                             "at it, then remove it\n",
                          out.path.c_str(), left.path.c_str());
 }
 
@@ -160,13 +173,17 @@ void requireExactFormat(const std::string& option, const std::string& path, cons
     if (video) exact = {".mkv", ".avi"};
     const std::string ext = lowerExtension(path);
     if (path != "-" && std::find(exact.begin(), exact.end(), ext) != exact.end()) return;
-    const bool lossy = path == "-" || ext == ".jpg" || ext == ".jpeg" || ext == ".jpe" || ext == ".mp4" || ext == ".y4m";
+    const bool lossy =
+        path == "-" || ext == ".jpg" || ext == ".jpeg" || ext == ".jpe" || ext == ".mp4" || ext == ".y4m";
     std::string why = "a format that does not keep every value exactly";
-    if (lossy) why = "a lossy format: the values come back changed";
-    else if (video) why = "not a lossless video format";
-    else if (map.max_value > 255) why = "at most 8 bits a channel, and the values reach " + std::to_string(map.max_value);
+    if (lossy)
+        why = "a lossy format: the values come back changed";
+    else if (video)
+        why = "not a lossless video format";
+    else if (map.max_value > 255)
+        why = "at most 8 bits a channel, and the values reach " + std::to_string(map.max_value);
     throw UsageError(option + " " + path + ": " + why + " for " + map.what + "; use " +
                      (video ? ".mkv or .avi (lossless FFV1), or a .png sequence" : ".png or .tif"));
 }
 
-}  // namespace analogies::cli
+}  // namespace analogies

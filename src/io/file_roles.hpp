@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace analogies::cli {
+#include "io/usage_error.hpp"
+
+namespace analogies {
 
 enum class OutputKind {
     Image,   // a format OpenCV writes (.png, .jpg, ...)
@@ -44,9 +46,9 @@ private:
 
 // What a map written by --save-source-map or --save-modes holds, for the format check below.
 struct MapValues {
-    std::string what;       // "the source map's coordinates"
-    int max_value = 255;    // the largest value a channel takes
-    bool video = false;     // written by a VideoWriter (else one still image)
+    std::string what;     // "the source map's coordinates"
+    int max_value = 255;  // the largest value a channel takes
+    bool video = false;   // written by a VideoWriter (else one still image)
 };
 
 // Throws UsageError naming `option` where `path`'s format cannot hold the map exactly: a lossy
@@ -54,4 +56,4 @@ struct MapValues {
 // before the work.
 void requireExactFormat(const std::string& option, const std::string& path, const MapValues& map);
 
-}  // namespace analogies::cli
+}  // namespace analogies
