@@ -98,9 +98,10 @@ target_compile_definitions(pipeline_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:a
                                                   ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pipeline_tests analogies)
 
-# The live pipeline's and the engine's threads in process, without the executable: what the
+# The live pipeline's, the engine's and analogies video's threads in process, without the executable: what the
 # ThreadSanitizer pass builds and runs (its runCli is not called).
-analogies_test(threads_tests support/cli_runner.cpp live/pipeline_test.cpp live/engine_threads_test.cpp)
+analogies_test(threads_tests support/cli_runner.cpp live/pipeline_test.cpp live/engine_threads_test.cpp
+               live/frame_queues_test.cpp)
 target_link_libraries(threads_tests PRIVATE analogies_video)
 target_compile_definitions(threads_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                                  ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

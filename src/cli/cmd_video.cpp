@@ -1,5 +1,6 @@
 // analogies video: a whole clip through the temporal synthesizer, frame by frame.
 #include <algorithm>
+#include <atomic>
 #include <climits>
 #include <cstdio>
 #include <optional>
@@ -19,6 +20,7 @@
 #include "io/frame_spool.hpp"
 #include "io/image_io.hpp"
 #include "io/video_io.hpp"
+#include "video/frame_queues.hpp"
 
 namespace analogies::cli {
 namespace {
@@ -72,6 +74,22 @@ std::string modeNote(const FrameStats& s) {
                   100 * (s.modeShare(PixelMode::Full) + s.modeShare(PixelMode::FirstFrame)));
     return note;
 }
+
+// A frame at the working size, with the lines to say before it is used.
+struct ReadFrame {
+    cv::Mat frame;
+    std::vector<std::string> notes;
+};
+
+void sayNotes(const std::vector<std::string>& notes) {
+    for (const std::string& note : notes) std::fprintf(stderr, "\n%s\n", note.c_str());
+}
+
+// A frame in and its result, said (progress, statistics, contact sheet) once it is written.
+struct MadeFrame {
+    cv::Mat input;
+    FrameResult result;
+};
 
 }  // namespace
 
@@ -131,7 +149,8 @@ int runVideo(const std::vector<std::string>& args) {
     if (stats_on_stdout && progressOnStdout(parser))
         throw UsageError("--stats - and --progress " + parser.text("--progress") + " are both stdout: give one a file");
     ProgressReport report(parser);
-    VideoReader reader(input, interrupted);
+    std::atomic<bool> reading_stopped{false}, writing_abandoned{false};  // set by the read-ahead and write-behind
+    VideoReader reader(input, [&] { return interrupted() || reading_stopped; });
     requireTargetSize(parser, input, readSize(parser, "--size", reader.frameSize()));  // before its sides are made even
     const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
 
@@ -144,21 +163,25 @@ int runVideo(const std::vector<std::string>& args) {
     std::vector<Keyframe> keyframes = readPaintings(paintings, size);
 
     bool size_change_noted = false, irregular_rate_noted = false;
-    // The next frame as the synthesis sees it (at the working size), its notes said; false at the end.
-    const auto readFrame = [&](cv::Mat& frame) {
+    // The next frame as the synthesis sees it (at the working size), with its notes; false at the end.
+    const auto readFrame = [&](ReadFrame& next) {
+        cv::Mat& frame = next.frame;
         if (!reader.read(frame)) return false;
-        for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "\n%s\n", note.c_str());
+        next.notes = reader.takeNotes();
+        char note[256];
         if (frame.size() != reader.frameSize() && !size_change_noted) {
-            std::fprintf(stderr, "\n%s: frame %d is %dx%d, not %dx%d: frames of a new size are scaled to %dx%d\n",
-                         input.c_str(), reader.framesRead() - 1, frame.cols, frame.rows, reader.frameSize().width,
-                         reader.frameSize().height, size.width, size.height);
+            std::snprintf(note, sizeof note, ": frame %d is %dx%d, not %dx%d: frames of a new size are scaled to %dx%d",
+                          reader.framesRead() - 1, frame.cols, frame.rows, reader.frameSize().width,
+                          reader.frameSize().height, size.width, size.height);
+            next.notes.push_back(input + note);
             size_change_noted = true;
         }
         if (reader.irregularGapMs() > 0 && !irregular_rate_noted) {
-            std::fprintf(stderr, "\n%s: variable frame rate (frame %d comes %.0f ms after the one before, not %.0f): "
-                                 "every frame is kept once, in order, and the output plays at a constant %.2f fps\n",
-                         input.c_str(), reader.framesRead() - 1, reader.irregularGapMs(), 1000.0 / reader.fps(),
-                         reader.fps());
+            std::snprintf(note, sizeof note, ": variable frame rate (frame %d comes %.0f ms after the one before, not "
+                                             "%.0f): every frame is kept once, in order, and the output plays at a "
+                                             "constant %.2f fps",
+                          reader.framesRead() - 1, reader.irregularGapMs(), 1000.0 / reader.fps(), reader.fps());
+            next.notes.push_back(input + note);
             irregular_rate_noted = true;
         }
         frame = fitFrame(frame, size);
@@ -174,8 +197,9 @@ int runVideo(const std::vector<std::string>& args) {
         clip = std::make_unique<FrameSpool>(size, CV_8UC3, "the clip's frames");
         ProgressLine reading("reading", reader.claimedFrames(), &report);
         int frame_count = 0;
-        for (cv::Mat frame; frame_count < max_frames && !interrupted() && readFrame(frame);) {
-            clip->put(frame_count++, frame);
+        for (ReadFrame next; frame_count < max_frames && !interrupted() && readFrame(next);) {
+            sayNotes(next.notes);
+            clip->put(frame_count++, next.frame);
             reading.update(frame_count, "");
         }
         reading.finish(frame_count, "");
@@ -190,33 +214,73 @@ int runVideo(const std::vector<std::string>& args) {
     } else {
         synthesizer = std::make_unique<TemporalSynthesizer>(style.a, style.a_prime, params, style_cache.get());
     }
-    VideoWriter writer(output, size, reader.fps(), scaledTags(reader.tags(), reader.frameSize(), size), interrupted);
+    VideoWriter writer(output, size, reader.fps(), scaledTags(reader.tags(), reader.frameSize(), size),
+                       [&] { return interrupted() || writing_abandoned; });
     std::optional<VideoWriter> modes_writer;
     if (parser.has("--save-modes")) modes_writer.emplace(parser.text("--save-modes"), size, reader.fps());
     std::string csv;
     ContactSheet sheet(4, max_frames == INT_MAX ? 10 : std::max(1, max_frames / 4));
     ProgressLine progress("video", max_frames == INT_MAX ? -1 : max_frames, &report);
     std::string spool_full;  // TMPDIR filled in a backward run after some frames were written
+    // Decoding and encoding beside the synthesis: frames are read a few ahead and written a few behind.
+    std::optional<ReadAhead<ReadFrame>> read_ahead;
+    if (!keyed) read_ahead.emplace(readFrame, max_frames, reading_stopped);
+    WriteBehind<MadeFrame> write_behind(
+        [&](MadeFrame& made) {
+            writer.write(made.result.output);
+            if (modes_writer) modes_writer->write(modeMapImage(made.result.modes));
+        },
+        writing_abandoned);
+    int frames_made = 0, frames_said = 0;
+    FrameStats last;
+    std::vector<int> cut_frames;
+    bool labels_made_noted = false;
+    // Says the frames written since the last call, as each was said when it was written in turn.
+    const auto sayWritten = [&] {
+        for (const MadeFrame& made : write_behind.takeWritten()) {
+            const FrameStats& stats = made.result.stats;
+            if (stats.labels_made && !labels_made_noted) {
+                std::fprintf(stderr, "\n%s: no label map: each shot is made into one of %d classes, fitted on its "
+                                     "first frame (analogies labels makes one to look at)\n",
+                             input.c_str(), params.label_classes);
+                labels_made_noted = true;
+            }
+            sheet.offer(stats.frame, made.input, made.result.output);
+            if (csv.empty()) csv = csvHeader(static_cast<int>(stats.levels.size()));
+            csv += csvRow(stats);
+            last = stats;
+            ProgressFields fields = modeFields(last);
+            if (last.cut) {
+                cut_frames.push_back(last.frame);
+                fields.emplace_back("cut_frame", std::to_string(last.frame));
+            }
+            progress.update(++frames_said, modeNote(last), fields, last.cut);
+        }
+    };
     // The next frame in and its result; false at the end.
     const auto synthesize = [&](cv::Mat& frame, FrameResult& result) {
         try {
             if (keyed_synthesizer) {
                 const auto on_backward = [&](int done, int of) {
-                    progress.update(writer.framesWritten(), "backward run: " + std::to_string(done) + " of " +
-                                                                std::to_string(of) + " frames");
+                    sayWritten();
+                    progress.update(frames_said,
+                                    "backward run: " + std::to_string(done) + " of " + std::to_string(of) + " frames");
                     return !interrupted();
                 };
                 try {
                     if (!keyed_synthesizer->next(result, on_backward)) return false;
                 } catch (const DiskFullError& e) {
-                    if (writer.framesWritten() == 0) throw;
+                    if (frames_made == 0) throw;
                     spool_full = e.what();
                     return false;
                 }
                 frame = clip->get(result.stats.frame);
                 return true;
             }
-            if (!readFrame(frame)) return false;
+            ReadFrame next;
+            if (!read_ahead->next(next)) return false;
+            sayNotes(next.notes);
+            frame = std::move(next.frame);
             result = synthesizer->process(frame);
             return true;
         } catch (const InputError& e) {
@@ -226,43 +290,35 @@ int runVideo(const std::vector<std::string>& args) {
             throw std::runtime_error((e.subject == InputError::Subject::Target ? input : example) + ": " + e.what());
         }
     };
-    cv::Mat frame;
-    FrameStats last;
-    std::vector<int> cut_frames;
-    bool labels_made_noted = false;
-    std::string disk_full, broken_pipe;
-    FrameResult result;
-    while (writer.framesWritten() < max_frames && !interrupted() && synthesize(frame, result)) {
-        try {
-            writer.write(result.output);
-            if (modes_writer) modes_writer->write(modeMapImage(result.modes));
-        } catch (const DiskFullError& e) {
-            disk_full = e.what();
-            break;
-        } catch (const BrokenPipeError& e) {
-            broken_pipe = e.what();
-            break;
-        } catch (const StreamStopped& e) {
-            std::fprintf(stderr, "\n%s\n", e.what());
-            break;  // interrupted(): the run ends as any interrupted run does
+    // An error here comes after the writes of the frames before it: where one of those fails, that is the error.
+    std::exception_ptr synthesis_error;
+    try {
+        for (;;) {
+            MadeFrame made;  // a new one each frame: the writer still holds the last one's images
+            if (frames_made >= max_frames || interrupted() || !synthesize(made.input, made.result)) break;
+            ++frames_made;
+            if (!write_behind.push(std::move(made))) break;  // a write failed: finish() says how
+            sayWritten();
         }
-        if (result.stats.labels_made && !labels_made_noted) {
-            std::fprintf(stderr, "\n%s: no label map: each shot is made into one of %d classes, fitted on its first "
-                                 "frame (analogies labels makes one to look at)\n",
-                         input.c_str(), params.label_classes);
-            labels_made_noted = true;
-        }
-        sheet.offer(result.stats.frame, frame, result.output);
-        if (csv.empty()) csv = csvHeader(static_cast<int>(result.stats.levels.size()));
-        csv += csvRow(result.stats);
-        last = result.stats;
-        ProgressFields fields = modeFields(last);
-        if (last.cut) {
-            cut_frames.push_back(last.frame);
-            fields.emplace_back("cut_frame", std::to_string(last.frame));
-        }
-        progress.update(writer.framesWritten(), modeNote(last), fields, last.cut);
+    } catch (...) {
+        synthesis_error = std::current_exception();
     }
+    if (read_ahead) read_ahead->stop();
+    std::string disk_full, broken_pipe;
+    bool stream_stopped = false;
+    try {
+        write_behind.finish();
+    } catch (const DiskFullError& e) {
+        disk_full = e.what();
+    } catch (const BrokenPipeError& e) {
+        broken_pipe = e.what();
+    } catch (const StreamStopped& e) {
+        std::fprintf(stderr, "\n%s\n", e.what());
+        stream_stopped = true;  // interrupted(): the run ends as any interrupted run does
+    }
+    sayWritten();
+    if (synthesis_error && disk_full.empty() && broken_pipe.empty() && !stream_stopped)
+        std::rethrow_exception(synthesis_error);
     progress.finish(writer.framesWritten(), modeNote(last), modeFields(last));
     if (interrupted() && writer.framesWritten() == 0) {
         std::printf("%s: interrupted before the first frame: nothing written\n", output.c_str());

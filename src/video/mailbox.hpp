@@ -1,29 +1,35 @@
-// A one-slot mailbox between two threads: the newest value wins. A producer that overwrites an
-// unread value counts a drop, so a slow consumer drops frames instead of piling up latency.
-// In lock-step mode the producer waits for the slot to be read instead (no drops), for replays
-// that must process every frame. close() wakes every waiter; after it, put() fails and take()
-// returns the value still in the slot, then false.
+// A mailbox between two threads, of one slot by default: the newest value wins. A producer that
+// overwrites an unread value (drops the oldest, with more slots) counts a drop, so a slow consumer
+// drops frames instead of piling up latency. In lock-step mode the producer waits for a slot to
+// be read instead (no drops): with more slots, a bounded queue such as ffplay's frame queues, for
+// runs that must process every frame. close() wakes every waiter; after it, put() fails and
+// take() returns the values still in the slots, oldest first, then false.
 #pragma once
 #include <condition_variable>
+#include <cstddef>
+#include <deque>
 #include <mutex>
-#include <optional>
 
 namespace analogies {
 
 template <typename T>
 class Mailbox {
 public:
-    explicit Mailbox(bool lock_step = false) : lock_step_(lock_step) {}
+    explicit Mailbox(bool lock_step = false, int slots = 1)
+        : lock_step_(lock_step), capacity_(static_cast<size_t>(slots)) {}
 
     // False once closed.
     bool put(T value) {
         std::unique_lock<std::mutex> lock(mutex_);
         ++waiting_puts_;
-        read_.wait(lock, [&] { return !lock_step_ || !slot_ || closed_; });
+        read_.wait(lock, [&] { return !lock_step_ || slots_.size() < capacity_ || closed_; });
         --waiting_puts_;
         if (closed_) return false;
-        if (slot_) ++dropped_;
-        slot_ = std::move(value);
+        if (slots_.size() == capacity_) {
+            slots_.pop_front();
+            ++dropped_;
+        }
+        slots_.push_back(std::move(value));
         written_.notify_one();
         return true;
     }
@@ -31,10 +37,10 @@ public:
     // Waits for a value; false once closed and empty.
     bool take(T& value) {
         std::unique_lock<std::mutex> lock(mutex_);
-        written_.wait(lock, [&] { return slot_ || closed_; });
-        if (!slot_) return false;
-        value = std::move(*slot_);
-        slot_.reset();
+        written_.wait(lock, [&] { return !slots_.empty() || closed_; });
+        if (slots_.empty()) return false;
+        value = std::move(slots_.front());
+        slots_.pop_front();
         read_.notify_one();
         return true;
     }
@@ -58,7 +64,7 @@ public:
     void reopen() {
         std::lock_guard<std::mutex> lock(mutex_);
         closed_ = false;
-        slot_.reset();
+        slots_.clear();
     }
 
     long dropped() const {
@@ -66,7 +72,7 @@ public:
         return dropped_;
     }
 
-    // Puts that wait for the slot to be read (lock-step).
+    // Puts that wait for a slot to be read (lock-step).
     int waitingPuts() const {
         std::lock_guard<std::mutex> lock(mutex_);
         return waiting_puts_;
@@ -74,9 +80,10 @@ public:
 
 private:
     bool lock_step_;
+    const size_t capacity_;
     mutable std::mutex mutex_;
     std::condition_variable written_, read_;
-    std::optional<T> slot_;
+    std::deque<T> slots_;
     bool closed_ = false;
     long dropped_ = 0;
     int waiting_puts_ = 0;

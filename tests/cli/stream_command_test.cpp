@@ -109,6 +109,31 @@ TEST_F(StreamCommand, AReaderThatStopsEndsTheRunWith141) {
     }
 }
 
+TEST_F(StreamCommand, AReaderThatIsGoneEndsTheRunWhileStdinIsSilent) {
+    // Two frames in, then stdin held open: the frames read ahead wait on it when the first write
+    // finds stdout's reader gone. The run must end then, not when stdin does.
+    std::ofstream("silent.py") << "import os, subprocess, sys\n"
+                                  "r, w = os.pipe()\n"
+                                  "os.close(r)\n"
+                                  "p = subprocess.Popen(sys.argv[1:], stdin=subprocess.PIPE, stdout=w, "
+                                  "stderr=open('err.log', 'w'))\n"
+                                  "os.close(w)\n"
+                                  "data = open('in.y4m', 'rb').read()\n"
+                                  "p.stdin.write(data[:data.index(b'\\n') + 1 + 2 * (6 + "
+                               << kFrameBytes
+                               << ")])\n"
+                                  "p.stdin.flush()\n"
+                                  "try:\n"
+                                  "    print('rc=%d' % p.wait(timeout=30))\n"
+                                  "except subprocess.TimeoutExpired:\n"
+                                  "    p.kill()\n"
+                                  "    print('rc=hung')\n";
+    const test::Outcome r = test::runShell("python3 silent.py " + kExe + " video --style oil -i - -o -");
+    EXPECT_NE(r.output.find("rc=141"), std::string::npos) << r.output << contents("err.log");
+    EXPECT_NE(contents("err.log").find("stdout: the reader closed the stream after 0 frames"), std::string::npos)
+        << contents("err.log");
+}
+
 TEST_F(StreamCommand, AnUpstreamThatEndsInsideAFrameEndsTheStreamThereKeepingWholeFrames) {
     const size_t header = contents("in.y4m").find('\n') + 1, frame = 6 + kFrameBytes;
     const test::Outcome r = runPipeline("head -c " + std::to_string(header + 5 * frame + 100) + " in.y4m | " + kExe +
