@@ -217,16 +217,6 @@ int epe(const std::vector<std::string>& args) {
     return 0;
 }
 
-struct StyleBar {
-    const char* what;
-    double value;  // NaN: could not be measured, neither held nor missed
-    bool at_least;  // the bar is a minimum (else a maximum)
-    double limit;
-    std::string why_undefined;
-    bool measured() const { return !std::isnan(value); }
-    bool holds() const { return at_least ? value >= limit : value <= limit; }
-};
-
 int style(const std::vector<std::string>& args) {
     ArgParser parser("analogies eval style [--style NAME|DIR | --a A --ap Ap] -i CLIP|PHOTO [--size WxH] [--frames N] [options]",
                      "Runs a style over a clip (temporal and --independent) and prints the style bars: content and\n"
@@ -283,26 +273,8 @@ int style(const std::vector<std::string>& args) {
         for (cv::Mat& f : frames) f = labelMap(f, *classes);
     }
     const StyleQuality q = evaluateStyle(frames, pair.a, pair.a_prime, params, classes, !photo, faces ? &*faces : nullptr);
-    const std::string flat = "B is flat: it has no scene to keep";
-    std::vector<StyleBar> bars;
-    if (q.own_labels) {
-        bars.push_back({"own_labels", *q.own_labels, true, StyleBars::kLabelsMin,
-                        "no pixel's 5x5 neighbourhood has one label"});
-    } else {
-        bars.push_back({"content", q.content, true, StyleBars::kContentMin, flat});
-        bars.push_back({"contrast", q.contrast, true, StyleBars::kContrastMin, flat});
-        bars.push_back({"texture_ratio", q.textureRatio(), false, StyleBars::kTextureMax,
-                        "B's texture is A''s already: chi2(B, A') is 0"});
-    }
-    if (!photo) {
-        bars.push_back({"flicker_ratio", q.flicker_ratio, false, StyleBars::kFlickerMax,
-                        "--independent does not flicker on static pixels (or none is static): nothing to compare with"});
-        if (!q.own_labels)
-            bars.push_back({"warp_ratio", q.warp_ratio, false, StyleBars::kWarpMax,
-                            "--independent has no warping error (or the flow is valid nowhere): nothing to compare with"});
-    }
+    const std::vector<StyleBar> bars = styleBars(q, !photo);
     const std::optional<double> kept = q.faces.keptShare();
-    if (kept) bars.push_back({"faces_kept", *kept, true, StructureBars::kFacesKeptMin, ""});
     int missed = 0, unmeasured = 0;
     for (const StyleBar& bar : bars) {
         unmeasured += !bar.measured();

@@ -138,4 +138,30 @@ StyleQuality evaluateStyle(const std::vector<cv::Mat>& frames, const cv::Mat& a,
     return q;
 }
 
+std::vector<StyleBar> styleBars(const StyleQuality& q, bool temporal_figures) {
+    const std::string flat = "B is flat: it has no scene to keep";
+    std::vector<StyleBar> bars;
+    if (q.own_labels) {
+        bars.push_back(
+            {"own_labels", *q.own_labels, true, StyleBars::kLabelsMin, "no pixel's 5x5 neighbourhood has one label"});
+    } else {
+        bars.push_back({"content", q.content, true, StyleBars::kContentMin, flat});
+        bars.push_back({"contrast", q.contrast, true, StyleBars::kContrastMin, flat});
+        bars.push_back({"texture_ratio", q.textureRatio(), false, StyleBars::kTextureMax,
+                        "B's texture is A''s already: chi2(B, A') is 0"});
+    }
+    if (temporal_figures) {
+        bars.push_back(
+            {"flicker_ratio", q.flicker_ratio, false, StyleBars::kFlickerMax,
+             "--independent does not flicker on static pixels (or none is static): nothing to compare with"});
+        if (!q.own_labels)
+            bars.push_back(
+                {"warp_ratio", q.warp_ratio, false, StyleBars::kWarpMax,
+                 "--independent has no warping error (or the flow is valid nowhere): nothing to compare with"});
+    }
+    if (const std::optional<double> kept = q.faces.keptShare())
+        bars.push_back({"faces_kept", *kept, true, StructureBars::kFacesKeptMin, ""});
+    return bars;
+}
+
 }  // namespace analogies

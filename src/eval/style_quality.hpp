@@ -5,9 +5,11 @@
 // and the quality tests.
 #pragma once
 #include <array>
+#include <cmath>
 #include <limits>
 #include <opencv2/core.hpp>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "engine/label_map.hpp"
@@ -19,12 +21,12 @@ namespace analogies {
 
 // The bars (each figure's limit); the tests and eval style share them.
 struct StyleBars {
-    static constexpr double kContentMin = 0.80;   // ZNCC of blurred luminance, B' vs B
-    static constexpr double kContrastMin = 0.6;   // std of blurred luminance, B' over B
-    static constexpr double kTextureMax = 0.5;    // chi2(B', A') over chi2(B, A')
+    static constexpr double kContentMin = 0.80;  // ZNCC of blurred luminance, B' vs B
+    static constexpr double kContrastMin = 0.6;  // std of blurred luminance, B' over B
+    static constexpr double kTextureMax = 0.5;   // chi2(B', A') over chi2(B, A')
     static constexpr double kFlickerMax = TemporalBars::kFlickerMax;
     static constexpr double kWarpMax = TemporalBars::kWarpMax;
-    static constexpr double kLabelsMin = 0.90;    // texture by numbers: own-label share
+    static constexpr double kLabelsMin = 0.90;                               // texture by numbers: own-label share
     static constexpr double kBlurSigma_px = StructureBars::kCoarseSigma_px;  // for content and contrast
 };
 
@@ -43,8 +45,8 @@ TextureHistogram textureHistogram(const cv::Mat& bgr);
 double chiSquare(const TextureHistogram& p, const TextureHistogram& q);
 
 // Share of the pixels whose whole 5x5 neighbourhood has one label (the unambiguous ones) that
-// copied a pixel of A' whose label in A is their own (NaN where no pixel is unambiguous). b_labels: the target's label map;
-// a_labels: A's label map at the working size the source map points into; source_map: CV_32SC2.
+// copied a pixel of A' whose label in A is their own (NaN where no pixel is unambiguous). b_labels: the target's label
+// map; a_labels: A's label map at the working size the source map points into; source_map: CV_32SC2.
 double ownLabelShare(const cv::Mat& b_labels, const cv::Mat& a_labels, const cv::Mat& source_map,
                      const LabelClasses& classes);
 
@@ -55,8 +57,8 @@ struct StyleQuality {
     // or warp gives no ratio.
     double content = 0.0, contrast = 0.0;
     double texture_output = 0.0, texture_input = 0.0;  // chi2(B', A') and chi2(B, A'), means
-    double structure = 0.0;  // fineStructure(B, B'), mean over frames
-    FaceFigures faces;       // over every frame, where a detector was given
+    double structure = 0.0;                            // fineStructure(B, B'), mean over frames
+    FaceFigures faces;                                 // over every frame, where a detector was given
     double flicker_ratio = 0.0, warp_ratio = 0.0;
     std::optional<double> own_labels;  // texture by numbers only
     double median_frame_ms = 0.0;
@@ -66,6 +68,22 @@ struct StyleQuality {
         return texture_input > 0 ? texture_output / texture_input : std::numeric_limits<double>::quiet_NaN();
     }
 };
+
+// One figure of a StyleQuality against its bar.
+struct StyleBar {
+    const char* what;  // the figure's name in eval style's output
+    double value;      // NaN: could not be measured, neither held nor missed
+    bool at_least;     // the bar is a minimum (else a maximum)
+    double limit;
+    std::string why_undefined;  // what this input lacks where the value is NaN
+    bool measured() const { return !std::isnan(value); }
+    bool holds() const { return at_least ? value >= limit : value <= limit; }
+};
+
+// The bars that `q` is held to: a texture-by-numbers style's own labels, or content, contrast
+// and texture; flicker and warping error where the temporal figures were run (warping error not
+// for label maps); and the faces kept where faces were found.
+std::vector<StyleBar> styleBars(const StyleQuality& q, bool temporal_figures);
 
 // Runs the temporal method and the --independent baseline over `frames` (BGR 8-bit, one size).
 // labels: the example pair is a label map (A) and its painting (A'), and `frames` are label maps
