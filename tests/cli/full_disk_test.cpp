@@ -27,8 +27,11 @@ class FullDisk : public test::TempFolderTest {
 protected:
     // The demo clip, twice over, as a y4m stream, fed to the command's stdin in
     // two parts: the disk is filled by another process (dd) between them, so it
-    // fills while the run goes on whatever the machine's speed.
-    std::string fillingScript(const std::string& command) {
+    // fills while the run goes on whatever the machine's speed. Before the fill
+    // the script waits (60 s at most) until the files under disk/ hold
+    // `written_bytes`, a frame written where the output writes each frame as it
+    // comes (y4m, a sequence; a container's muxer holds its first frames back).
+    std::string fillingScript(const std::string& command, long written_bytes = 0) {
         const std::string stream = path("in.y4m");
         {
             VideoWriter writer(stream, kSize, VideoReader(kClip).fps());
@@ -49,11 +52,19 @@ protected:
         const size_t first_part = header.size() + 1 + kFramesBeforeTheFill * (6 + kSize.area() * 3 / 2);
         const std::string script = path("fill.sh");
         std::ofstream(script) << "mkdir -p " << path("disk/out") << "\n{ head -c " << first_part << " " << stream
-                              << "; sleep 1; dd if=/dev/zero of=" << path("disk/fill")
+                              << "; sleep 1; " << waitForBytes(path("disk"), written_bytes)
+                              << "dd if=/dev/zero of=" << path("disk/fill")
                               << " bs=64k 2>/dev/null; tail -c +" << first_part + 1 << " " << stream << "; } | "
                               << command << "\ncode=$?; ls -A " << path("disk") << "; cp -r " << path("disk")
                               << "/out* " << path(".") << " 2>/dev/null; exit $code\n";
         return "sh " + script;
+    }
+
+    // Shell that waits until the files under `disk` hold `bytes` in all, 60 s at most.
+    static std::string waitForBytes(const std::string& disk, long bytes) {
+        const std::string held = "$(find " + disk + " -type f -printf '%s\\n' | awk '{s += $1} END {print s + 0}')";
+        return "i=0; until [ " + held + " -ge " + std::to_string(bytes) +
+               " ] || [ $i -ge 600 ]; do sleep 0.1; i=$((i + 1)); done; ";
     }
 
     // The run stopped on the full disk with one line, and the output holds the
@@ -79,7 +90,8 @@ TEST_P(FullDiskVideo, ADiskFilledByAnotherProcessKeepsEveryFrameFinished) {
     const std::string output = GetParam();
     const std::optional<test::Outcome> r = test::runOnRamDisk(
         path("disk"), "size=4m",
-        fillingScript(std::string(ANALOGIES_EXE) + " video --style oil -i - -o " + path("disk/" + output)));
+        fillingScript(std::string(ANALOGIES_EXE) + " video --style oil -i - -o " + path("disk/" + output),
+                      output == "out.y4m" ? kSize.area() * 3 / 2 : output == "out/%04d.png" ? 1 : 0));
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     expectStoppedAndKept(*r, path("disk/" + output), path(output));
 }
@@ -125,7 +137,7 @@ TEST_P(FullDiskRecording, ALiveRecordingOnADiskFilledByAnotherProcessKeepsItsFra
     const std::optional<test::Outcome> r = test::runOnRamDisk(
         path("disk"), "size=4m",
         fillingScript(std::string(ANALOGIES_EXE) + " live --headless --lock-step --style oil -i - --record " +
-                      path("disk/" + output)));
+                          path("disk/" + output)));
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     EXPECT_NE(r->output.find(path("disk/" + output) + ": the disk is full"), std::string::npos) << r->output;
     EXPECT_NE(r->exit_code, 0) << r->output;

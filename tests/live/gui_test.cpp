@@ -362,7 +362,10 @@ TEST_F(LiveWindowTest, KeyPaintsAKeyframeWhosePaintingsTheOutputTakesUp) {
 
     // The half-written file: said once, in one line naming it, and not taken.
     EXPECT_EQ(countInLog(log, "not taken until it reads whole"), 1) << out;
-    EXPECT_NE(out.find("\n" + paint + ": a truncated PNG"), std::string::npos) << out;
+    // The poll may see the file truncated, before its first half is written.
+    EXPECT_TRUE(out.find("\n" + paint + ": a truncated PNG") != std::string::npos ||
+                out.find("\n" + paint + ": the file is empty") != std::string::npos)
+        << out;
     EXPECT_EQ(countInLog(log, in_use), 2) << out;
     expectStyleTakesEffect(out, literal(in_use));
     expectCleanExit(out);
