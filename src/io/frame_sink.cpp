@@ -6,7 +6,6 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <numeric>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <unistd.h>
 #include <vector>
@@ -220,13 +219,7 @@ public:
     void write(const cv::Mat& bgr) override {
         const std::string name = sequenceFileName(fs::path(pattern_).filename().string(), ++number_);
         const std::string staged = (fs::path(staging_) / name).string();
-        bool written = false;
-        try {
-            written = cv::imwrite(staged, bgr);
-        } catch (const cv::Exception&) {
-            written = false;
-        }
-        if (!written) {
+        if (!writeEncodedImage(staged, bgr)) {
             std::error_code ec;
             fs::remove(staged, ec);
             // The frames before stay: finish() puts them in place.

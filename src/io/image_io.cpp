@@ -139,17 +139,24 @@ void checkFolderWritable(const std::string& path) {
     if (access(parent.c_str(), W_OK) != 0) throw fileError(path, "folder " + parent.string() + " is not writable");
 }
 
+bool writeEncodedImage(const std::string& path, const cv::Mat& image) {
+    std::vector<uchar> bytes;
+    try {
+        if (!cv::imencode(lowerExtension(path), image, bytes)) return false;
+    } catch (const cv::Exception&) {
+        return false;
+    }
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    return !out.fail();
+}
+
 void writeImage(const std::string& path, const cv::Mat& image, Existing existing) {
     checkImageWritable(path);
     const std::string temp = createPartialFile(path);
-    bool written = false;
-    try {
-        written = cv::imwrite(temp, image);
-    } catch (const cv::Exception&) {
-        written = false;
-    }
     std::error_code ec;
-    if (!written) {
+    if (!writeEncodedImage(temp, image)) {
         fs::remove(temp, ec);
         throw fileError(path, "could not be written (disk full or an image the format cannot hold)");
     }

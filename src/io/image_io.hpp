@@ -38,6 +38,11 @@ std::string lowerExtension(const std::string& path);
 // that cannot be told).
 std::uintmax_t availableBytes(const std::string& path);
 
+// Encodes `image` in the format `path`'s extension names and writes it there; false where the
+// encoder or the disk refused it. Nothing is printed: cv::imwrite lets libpng say "Write Error"
+// on stderr when the disk is full.
+bool writeEncodedImage(const std::string& path, const cv::Mat& image);
+
 enum class Existing { Replace, Keep };
 // Writes beside the destination first and renames, so a failure never leaves a partial file.
 // Existing::Keep: a file that is at `path` when the image is ready (another run's) is kept, and

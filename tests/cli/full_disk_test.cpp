@@ -70,6 +70,7 @@ protected:
         EXPECT_LT(frames, kFedFrames);
         EXPECT_EQ(test::countFrames(kept), frames);
         EXPECT_EQ(r.output.find(".partial"), std::string::npos) << "no partial file left: " << r.output;
+        EXPECT_EQ(r.output.find("libpng"), std::string::npos) << "the one line is ours: " << r.output;
     }
 };
 
