@@ -30,11 +30,20 @@ bool patternCovers(const fs::path& a, const std::string& b_path, const fs::path&
     return false;
 }
 
-bool sameFile(const std::string& a, const std::string& b) {
-    if (a == "-" || b == "-") return a == b;  // stdout: one stream
+// The file at `path`, or where path is "-", the file that the stream `stdio` is redirected from
+// or to (`-i - < clip.y4m`, `-o - >> clip.y4m`); false where there is none.
+bool fileAt(const std::string& path, int stdio, struct stat& st) {
+    if (path == "-") return fstat(stdio, &st) == 0 && S_ISREG(st.st_mode);
+    return stat(path.c_str(), &st) == 0;
+}
+
+// `a_stdio`, `b_stdio`: the stream that "-" means for each (stdin for an input, stdout for an output).
+bool sameFile(const std::string& a, int a_stdio, const std::string& b, int b_stdio) {
     struct stat sa {
     }, sb{};
-    if (stat(a.c_str(), &sa) == 0 && stat(b.c_str(), &sb) == 0) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    if (fileAt(a, a_stdio, sa) && fileAt(b, b_stdio, sb)) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    // Two streams: stdin, and stdout (whichever descriptor holds it now).
+    if (a == "-" || b == "-") return a == b && (a_stdio == STDIN_FILENO) == (b_stdio == STDIN_FILENO);
     const fs::path ra = resolved(a), rb = resolved(b);
     if (ra == rb) return true;
     if (isSequencePattern(a)) return patternCovers(ra, b, rb);
@@ -82,6 +91,15 @@ void checkDeviceThere(const std::string& path) {
 }
 
 }  // namespace
+
+// Frames on stdout go to the descriptor stdoutForFrames() moved them to; fd 1 is stderr by then.
+int FileRoles::stream(const Role& output) {
+    return output.path == "-" && output.kind == OutputKind::Video ? stdoutForFrames() : STDOUT_FILENO;
+}
+
+std::string FileRoles::named(const Role& role, const char* stream) {
+    return role.option + " " + role.path + (role.path == "-" ? std::string(" (") + stream + ")" : "");
+}
 
 FileRoles& FileRoles::input(const std::string& option, const std::string& path) {
     if (!path.empty()) inputs_.push_back({option, path});
@@ -145,11 +163,11 @@ void FileRoles::check() const {
     for (size_t i = 0; i < outputs_.size(); ++i) {
         const Role& out = outputs_[i];
         for (const Role& in : inputs_)
-            if (in.path != "-" && sameFile(in.path, out.path))  // stdin and stdout are two streams
-                throw UsageError(out.option + " " + out.path + " is the same file as " + in.option + " " + in.path +
+            if (sameFile(in.path, STDIN_FILENO, out.path, stream(out)))
+                throw UsageError(named(out, "stdout") + " is the same file as " + named(in, "stdin") +
                                  ": an output must not overwrite an input");
         for (size_t j = 0; j < i; ++j)
-            if (sameFile(outputs_[j].path, out.path))
+            if (sameFile(outputs_[j].path, stream(outputs_[j]), out.path, stream(out)))
                 throw UsageError(out.option + " " + out.path + " is the same file as " + outputs_[j].option + " " +
                                  outputs_[j].path + ": give each output its own name");
     }

@@ -41,6 +41,10 @@ private:
         std::string option, path;
         OutputKind kind = OutputKind::Inside;
     };
+    // The descriptor that "-" names as this output.
+    static int stream(const Role& output);
+    // "-o out.mkv", "-i - (stdin)".
+    static std::string named(const Role& role, const char* stream);
     std::vector<Role> inputs_, outputs_;
 };
 

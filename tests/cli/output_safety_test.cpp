@@ -63,6 +63,9 @@ TEST_F(OutputSafety, AnOutputIsNeverAnInputNorAnotherOutput) {
          "--stats " + path("style/style.ini") + " is the same file as --style"},
         {"video -i " + clip + " -o ''", "-o needs a OUTPUT, got an empty one"},
         {"live --headless -i " + clip + " --record " + clip, "--record " + clip + " is the same file as -i"},
+        // A stream that is a file redirected: the output would replace it, or grow it while it is read.
+        {"video -i - -o " + clip + " < " + clip, "-o " + clip + " is the same file as -i - (stdin)"},
+        {"live --headless -i - --record " + clip + " < " + clip, "--record " + clip + " is the same file as -i - (stdin)"},
         {"labels -i " + clip + " -o " + path("hard.mkv"), "is the same file as -i"},
         // The style cache is a folder the run may create: never where an output goes, nor an input.
         {"image --b " + b + " -o " + path("new.png") + " --style-cache " + path("new.png"), "give each output its own name"},
@@ -80,6 +83,12 @@ TEST_F(OutputSafety, AnOutputIsNeverAnInputNorAnotherOutput) {
         EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
         EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
     }
+    // Frames on a stdout that appends to the clip read: the run would read its own frames back.
+    const Outcome appended =
+        test::runShell("{ " + std::string(ANALOGIES_EXE) + " video -i " + clip + " -o - >> " + clip + "; }");
+    EXPECT_EQ(appended.exit_code, 2) << appended.output.substr(0, 200);
+    EXPECT_NE(appended.output.find("-o - (stdout) is the same file as -i " + clip), std::string::npos)
+        << appended.output.substr(0, 200);
     // A style sheet onto one of the styles it reads.
     const Outcome sheet = runCli("styles --sheet " + path("style/A.png") + " -i " + clip + " --frames 1",
                                  "ANALOGIES_STYLES=" + dir_.string());
