@@ -7,6 +7,7 @@
 #include "engine/settings.hpp"
 #include "io/file_roles.hpp"
 #include "io/image_io.hpp"
+#include "io/keyframe_names.hpp"
 #include "ui/live_keyframes.hpp"
 #include "ui/painting_style.hpp"
 #include "ui/style_gallery.hpp"
@@ -261,13 +262,19 @@ void LiveController::toggleRecording() {
         pipeline_.stopRecording();
         state_.message = "recording closed: " + state_.record_path;
     } else {
-        // As the command line checks its outputs: a recording never replaces what the run reads.
+        if (state_.record_path.empty()) {
+            state_.message = "recording: no file name given (a .mkv, .mp4, .avi, .y4m or out/%05d.png)";
+            return;
+        }
+        // As the command line checks its outputs: a recording never replaces what the run reads, nor
+        // the keyframes it wrote.
         const std::string style_dir = state_.style_index >= 0 ? state_.styles[state_.style_index].folder.dir : "";
-        FileRoles()
-            .input("input", options_.source_path)
-            .style(style_dir, state_.a_path, state_.a_prime_path)
-            .output("recording", state_.record_path, OutputKind::Video)
-            .check();
+        FileRoles roles;
+        roles.input("input", options_.source_path).style(style_dir, state_.a_path, state_.a_prime_path);
+        for (const KeyframeRow& row : keyframes_->rows())
+            roles.input("keyframe", keyframeFramePath(keyframes_->folder(), row.number))
+                .input("keyframe", row.paint_path);
+        roles.output("recording", state_.record_path, OutputKind::Video).check();
         pipeline_.startRecording(state_.record_path);
         state_.message = "recording to " + state_.record_path;
     }

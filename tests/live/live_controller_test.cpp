@@ -235,6 +235,35 @@ TEST_F(Controller, ARecordingNeverReplacesTheClipItReadsNorTheStylesFiles) {
     EXPECT_EQ(test::countFrames(clip), test::countFrames(std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4"));
 }
 
+// The keyframes are the window's files too: a recording as a sequence named as they are (NNNNN.png) would
+// replace them once it closed.
+TEST_F(Controller, ARecordingNeverReplacesAKeyframesFilesAndANamelessOneIsSaid) {
+    ui::LiveController controller(*pipeline, options);
+    pipeline->start();
+    ASSERT_TRUE(syncUntil(controller, [&] { return controller.takeFrame(); }));
+    ui::UiActions keyframe;
+    keyframe.add_keyframe = true;
+    controller.apply(keyframe);
+    ASSERT_TRUE(syncUntil(controller, [&] { return controller.state().keyframes.size() == 1; }));
+    const std::string frame = path("keyframes/00001.png"), painting = path("keyframes/00001-paint.png");
+    ASSERT_TRUE(fs::exists(frame) && fs::exists(painting));
+    ui::UiActions record;
+    record.toggle_record = true;
+    for (const std::string& sequence : {path("keyframes/%05d.png"), path("keyframes/%05d-paint.png")}) {
+        controller.state().record_path = sequence;
+        controller.apply(record);
+        EXPECT_FALSE(pipeline->stats().recording) << sequence;
+        EXPECT_NE(controller.state().message.find("recording " + sequence + " is the same file as keyframe "),
+                  std::string::npos)
+            << controller.state().message;
+    }
+    controller.state().record_path = "";
+    controller.apply(record);
+    EXPECT_FALSE(pipeline->stats().recording);
+    EXPECT_EQ(controller.state().message.rfind("recording: no file name", 0), 0u) << controller.state().message;
+    pipeline->stop();
+}
+
 TEST_F(Controller, AKeyframeIsTheShownFrameWrittenToPaint) {
     ui::LiveController controller(*pipeline, options);
     ui::UiActions keyframe;
