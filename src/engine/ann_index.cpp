@@ -38,39 +38,6 @@ private:
     int index_ = -1;
 };
 
-// The k nearest points, nearest first; ties keep the smaller row. Rows the caller excludes are
-// never taken. The walk reads at most `leaves` leaves.
-class KNearestResult {
-public:
-    KNearestResult(int k, int leaves, const std::function<bool(int)>& excluded)
-        : k_(k), leaves_left_(leaves), excluded_(excluded), dist_(k), index_(k, -1) {}
-    float worstDist() const { return count_ < k_ ? std::numeric_limits<float>::max() : dist_[k_ - 1]; }
-    bool leavesLeft() const { return leaves_left_ > 0; }
-    void readLeaf() { --leaves_left_; }
-    void addPoint(float dist, int index) {
-        if (count_ == k_ && !before(dist, index, k_ - 1)) return;
-        if (excluded_(index)) return;
-        int i = count_ < k_ ? count_++ : k_ - 1;
-        for (; i > 0 && before(dist, index, i - 1); --i) {
-            dist_[i] = dist_[i - 1];
-            index_[i] = index_[i - 1];
-        }
-        dist_[i] = dist;
-        index_[i] = index;
-    }
-    const std::vector<int>& indices() const { return index_; }
-
-private:
-    bool before(float dist, int index, int i) const { return dist < dist_[i] || (dist == dist_[i] && index < index_[i]); }
-
-    int k_;
-    int leaves_left_;
-    const std::function<bool(int)>& excluded_;
-    int count_ = 0;
-    std::vector<float> dist_;
-    std::vector<int> index_;
-};
-
 // The squared distances from `query` to the eight points of a leaf's `block` (`dims` Lanes; lane
 // i holds its point 8b + i), in the order of operations of FLANN's L2<float> (four dimensions a
 // group, then one at a time), so that every distance, and so every answer, is FLANN's own. FLANN
@@ -178,7 +145,6 @@ struct AnnIndex::Impl {
     std::vector<int> permutation;  // position -> row
     std::vector<int> position;     // row -> position
     cv::Mat blocks;                // each leaf's points: a row of dims Lanes per eight points
-    std::vector<int> offset;       // row -> its first coordinate in blocks (the next ones kLanes apart)
 
     Impl() = default;
     Impl(const cv::Mat& source, float eps, int leaves)
@@ -213,14 +179,6 @@ struct AnnIndex::Impl {
                 float* block = blocks.ptr<float>(n.block + k / kLanes);
                 for (int i = 0; i < dims; ++i) block[i * kLanes + k % kLanes] = point[i];
             }
-        fillOffsets();
-    }
-
-    void fillOffsets() {
-        offset.assign(size, 0);
-        for (const TreeNode& n : nodes)
-            for (int k = 0; n.child1 < 0 && k < n.end - n.begin; ++k)
-                offset[permutation[n.begin + k]] = (n.block + k / kLanes) * dims * kLanes + k % kLanes;
     }
 
     // position from permutation; false where permutation is not one.
@@ -284,8 +242,7 @@ struct AnnIndex::Impl {
     // (1 + eps), cannot beat the best so far. Without a leaf limit, from the root this answers
     // as FLANN's findNeighbors does, point for point. The limit ends the walk's backtracking;
     // the first leaf, the query's own cell, is always read.
-    template <typename Result>
-    void searchNode(int node, const float* query, float distance, float* axis, Result& result) const {
+    void searchNode(int node, const float* query, float distance, float* axis, NearestResult& result) const {
         const TreeNode& n = nodes[node];
         if (n.child1 < 0) {
             result.readLeaf();
@@ -346,25 +303,6 @@ int AnnIndex::nearest(const float* query, float bound) const {
     return result.index();
 }
 
-void AnnIndex::nearestK(const float* query, int k, const std::function<bool(int)>& excluded, int max_leaves,
-                        int* out) const {
-    float axis[kMaxDims];
-    const float distance = impl_->rootDistance(query, axis);
-    KNearestResult result(k, max_leaves > 0 ? max_leaves : std::numeric_limits<int>::max(), excluded);
-    impl_->searchNode(0, query, distance, axis, result);
-    std::copy(result.indices().begin(), result.indices().end(), out);
-}
-
-float AnnIndex::distanceTo(const float* query, int row) const {
-    const float* point = impl_->blocks.ptr<float>() + impl_->offset[row];
-    float sum = 0.0f;
-    for (int i = 0; i < impl_->dims; ++i) {
-        const float d = point[i * kLanes] - query[i];
-        sum += d * d;
-    }
-    return sum;
-}
-
 int AnnIndex::nearestInSubtree(const float* query, int point, int min_size, float bound) const {
     float axis[kMaxDims];
     float distance = impl_->rootDistance(query, axis);
@@ -404,7 +342,6 @@ AnnIndex AnnIndex::read(ModelSource& source) {
                            static_cast<int>(i->permutation.size()) == i->size && i->blocks.type() == CV_32F &&
                            i->blocks.cols == i->dims * kLanes;
     if (!header_ok || !i->fillPositions() || !i->wellFormed()) throw ModelFormatError("not a well-formed ANN index");
-    i->fillOffsets();
     AnnIndex index;
     index.impl_ = std::move(i);
     return index;

@@ -3,7 +3,6 @@
 // read-only view of its tree: the whole tree exactly as FLANN's findNeighbors would, or one
 // subtree (docs/ALGORITHM.md 2d).
 #pragma once
-#include <functional>
 #include <limits>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -37,14 +36,6 @@ public:
     // Returns -1 where no point of it lies closer than `bound`.
     int nearestInSubtree(const float* query, int point, int min_size,
                          float bound = std::numeric_limits<float>::max()) const;
-    // The k points nearest to `query`, nearest first (ties: the smaller row), leaving out every
-    // row where excluded(row) holds; with the same eps as nearest, reading at most max_leaves
-    // leaves (0: no limit). Writes k rows into `out`, -1 where fewer were found.
-    void nearestK(const float* query, int k, const std::function<bool(int)>& excluded, int max_leaves,
-                  int* out) const;
-    // The squared distance from `query` to the point of `row`.
-    float distanceTo(const float* query, int row) const;
-
     // The rows of the points in that subtree (for tests and statistics).
     std::vector<int> subtreeMembers(int point, int min_size) const;
 

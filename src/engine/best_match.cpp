@@ -17,34 +17,13 @@ Match ApproximateSearch::operator()(const float* feature, float bound, int aroun
     return {source, level_.distanceTo(feature, source)};
 }
 
-Match ApproximateSearch::amongSimilar(const float* feature, float bound, const int* candidates, int count) {
-    level_.pca.project(feature, projected_.data());
-    const int k = level_.similar.cols;
-    int best = -1;
-    for (int c = 0; c < count; ++c) {
-        const int* similar = level_.similar.ptr<int>(candidates[c]);
-        for (int j = 0; j < k && similar[j] >= 0; ++j) {
-            const float d = level_.index->distanceTo(projected_.data(), similar[j]);
-            if (d < bound) {
-                bound = d;
-                best = similar[j];
-            }
-        }
-    }
-    if (best < 0) return {};
-    return {best, level_.distanceTo(feature, best)};
-}
-
 Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::Mat& source_map, int x, int y,
-                     int temporal, CoherenceCandidates* kept) {
+                     int temporal) {
     Match best{-1, std::numeric_limits<float>::max()};
     // Where the neighbourhood is coherent its pixels propose one candidate many times: each is
     // measured once (a repeat could not win, as only a strictly nearer candidate replaces the best).
-    CoherenceCandidates local;
-    CoherenceCandidates& candidates = kept ? *kept : local;
-    auto& measured = candidates.rows;
-    int& count = candidates.count;
-    count = 0;
+    std::array<int, kCausalOffsets.size() + 1> measured;
+    int count = 0;
     if (temporal >= 0) {
         best = {temporal, level.distanceTo(feature, temporal)};
         measured[count++] = temporal;
@@ -71,13 +50,9 @@ namespace analogies {
 
 BestMatchResult bestMatch(const SourceLevel& level, ApproximateSearch& approximate, const float* feature,
                           const cv::Mat& source_map, int x, int y, float coherence_factor, const SearchScope& scope) {
-    CoherenceCandidates candidates;
-    const Match coh = coherenceMatch(level, feature, source_map, x, y, scope.temporal, &candidates);
+    const Match coh = coherenceMatch(level, feature, source_map, x, y, scope.temporal);
     const float bound = coh.source >= 0 ? coh.distance / coherence_factor : std::numeric_limits<float>::max();
-    const Match app = scope.upsampled >= 0 ? Match{scope.upsampled, level.distanceTo(feature, scope.upsampled)}
-                      : scope.similar && candidates.count > 0
-                          ? approximate.amongSimilar(feature, bound, candidates.rows.data(), candidates.count)
-                          : approximate(feature, bound, scope.around, scope.subtree_size);
+    const Match app = approximate(feature, bound, scope.around, scope.subtree_size);
     const bool coherent = preferCoherent(coh, app, coherence_factor);
     return {coherent ? coh : app, coherent};
 }

@@ -1,7 +1,6 @@
 // BestMatch of Hertzmann et al. 2001 (docs/ALGORITHM.md section 1): the approximate nearest source
 // vector, Ashikhmin's coherence candidate, and the kappa rule that chooses between them.
 #pragma once
-#include <array>
 #include <limits>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -23,9 +22,6 @@ public:
     // With around >= 0, only the subtree of at least subtree_size points holding `around` is
     // searched (the shortcut search).
     Match operator()(const float* feature, float bound, int around, int subtree_size);
-    // p_app among the similar pixels (SourceLevel::similar) of `candidates` (k-coherence), by
-    // the distance in the PCA space; no match where none lies within `bound` there.
-    Match amongSimilar(const float* feature, float bound, const int* candidates, int count);
 
 private:
     const SourceLevel& level_;
@@ -36,13 +32,8 @@ private:
 // s(r) + (q - r) inside A_l with the smallest full-vector distance to `feature`, and the extra
 // candidate `temporal` where it is >= 0 (s_t-1(prev(q)) for video, docs/ALGORITHM.md section 3).
 // source_map: CV_32S, the target level's s_l, -1 where nothing is synthesised yet.
-// The distinct candidates it measured are kept in `measured` where it is given.
-struct CoherenceCandidates {
-    std::array<int, kCausalOffsets.size() + 1> rows;
-    int count = 0;
-};
 Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::Mat& source_map, int x, int y,
-                     int temporal = -1, CoherenceCandidates* measured = nullptr);
+                     int temporal = -1);
 
 // The kappa rule: the coherence candidate wins if d_coh <= d_app * coherence_factor.
 inline bool preferCoherent(const Match& coh, const Match& app, float coherence_factor) {
@@ -57,14 +48,11 @@ struct BestMatchResult {
     bool coherent;
 };
 // around, subtree_size: as for ApproximateSearch (around < 0: the whole index); temporal: as
-// for coherenceMatch. similar: p_app from the similar pixels of the coherence candidates instead
-// of the ANN walk (the walk still runs where there is no coherence candidate).
+// for coherenceMatch.
 struct SearchScope {
     int around = -1;
     int subtree_size = 0;
     int temporal = -1;
-    bool similar = false;
-    int upsampled = -1;  // EXPERIMENT
 };
 BestMatchResult bestMatch(const SourceLevel& level, ApproximateSearch& approximate, const float* feature,
                           const cv::Mat& source_map, int x, int y, float coherence_factor, const SearchScope& scope);

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <string>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -83,7 +81,7 @@ int shortcutSubtreeSize(int points, float coh) {
 // synthesised (top rows) sees B_l's value there.
 void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& source_map, cv::Mat& modes,
                      float coherence_factor, const cv::Mat& kappa_share, const PreviousLevel* previous,
-                     LevelStats& stats, const cv::Mat& coarse_source_map, bool is_finest) {
+                     LevelStats& stats) {
     const auto start = Clock::now();
     const int w = target.unfiltered.cols, h = target.unfiltered.rows;
     source_map.create(h, w, CV_32S);
@@ -110,26 +108,11 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
             return kappa_share.empty() ? coherence_factor
                                        : 1.0f + (coherence_factor - 1.0f) * kappa_share.ptr<float>(y)[x];
         };
-        static const char* kcoh_scope_env = std::getenv("ANALOGIES_KCOH_SCOPE");  // EXPERIMENT
-        const std::string kcoh_scope = kcoh_scope_env ? kcoh_scope_env : "all";
-        const bool similar = !source.similar.empty();
-        static const bool upsample_env = std::getenv("ANALOGIES_UPSAMPLED") != nullptr;  // EXPERIMENT
-        const bool upsample = upsample_env && is_finest && !coarse_source_map.empty();
-        auto upsampledAt = [&](int x, int y) {
-            const int parent = coarse_source_map.ptr<int>(y / 2)[x / 2];
-            const int wc = source.planes.coarse_unfiltered.cols;
-            const int cx = std::min(source.width() - 1, 2 * (parent % wc) + (x & 1));
-            const int cy = std::min(source.height() - 1, 2 * (parent / wc) + (y & 1));
-            return cy * source.width() + cx;
-        };
         auto decide = [&](int x, int y) -> Decision {
             if (!previous) {
                 source.layout.gather(target, x, y, feature.data());
-                SearchScope first_scope;
-                first_scope.similar = similar && kcoh_scope == "all";
-                if (upsample) first_scope.upsampled = upsampledAt(x, y);
                 const BestMatchResult best =
-                    bestMatch(source, approximate, feature.data(), source_map, x, y, factorAt(x, y), first_scope);
+                    bestMatch(source, approximate, feature.data(), source_map, x, y, factorAt(x, y), {});
                 return {best.match.source, PixelMode::FirstFrame, best.coherent};
             }
             const CoherenceThresholds& t = previous->thresholds;
@@ -145,8 +128,6 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
                 scope.around = previous_match;
                 scope.subtree_size = shortcutSubtreeSize(source.index->size(), coh);
             }
-            scope.similar = similar && (kcoh_scope != "shortcut" || shortcut);
-            if (upsample) scope.upsampled = upsampledAt(x, y);
             const BestMatchResult best =
                 bestMatch(source, approximate, feature.data(), source_map, x, y, factorAt(x, y), scope);
             return {best.match.source, shortcut ? PixelMode::Shortcut : PixelMode::Full, best.coherent};

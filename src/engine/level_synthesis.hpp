@@ -80,6 +80,6 @@ int shortcutSubtreeSize(int points, float coh);
 // PixelMode into modes.
 void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& source_map, cv::Mat& modes,
                      float coherence_factor, const cv::Mat& kappa_share, const PreviousLevel* previous,
-                     LevelStats& stats, const cv::Mat& coarse_source_map, bool is_finest);
+                     LevelStats& stats);
 
 }  // namespace analogies

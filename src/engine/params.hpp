@@ -15,9 +15,6 @@ struct AnalogyParams {
     int pca_dims = 16;               // dimensions the ANN index searches in
     float ann_eps = 4.0f;            // FLANN's approximation: a match within (1 + eps) of the true distance
     int ann_leaves = 32;             // leaves the ANN walk reads at most per query; 0: no limit
-    // k-coherence (Tong et al. 2002): at the finest level, a searched pixel's p_app is the nearest of
-    // the k pixels most similar to each coherence candidate, in place of the ANN walk; 0: the walk
-    int k_coherence = 0;
     bool remap_luminance = true;     // match A's luminance statistics to B's before building features
     float example_scale = 1.5f;      // example pair's working size: long side at most this times B's
     bool structure = false;          // carry B's fine structure into B' (engine/structure.hpp); off: the paper's method

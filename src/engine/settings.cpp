@@ -86,10 +86,6 @@ const std::vector<Setting> kTable = {
     {"ann_leaves", "leaves the ANN search reads at most per pixel; 0: no limit",
      S::Stills, E::NewModel, R::Run, 0, 1000000, 1, {}, 0,
      getPart<kAnalogy, &AnalogyParams::ann_leaves>, setPart<kAnalogy, &AnalogyParams::ann_leaves>},
-    {"k_coherence", "at the finest level a searched pixel takes its global candidate from the N pixels of A most "
-                    "similar to each coherence candidate (k-coherence), not from the ANN walk; 0: the walk",
-     S::Stills, E::NewModel, R::Run, 0, 16, 1, {}, 0,
-     getPart<kAnalogy, &AnalogyParams::k_coherence>, setPart<kAnalogy, &AnalogyParams::k_coherence>},
     {"eps1", "coh below this searches everything",
      S::Video, E::NextFrame, R::Look, 0, 1.01, 0, {}, 1.01,
      getPart<kCoherence, &CoherenceThresholds::eps1>, setPart<kCoherence, &CoherenceThresholds::eps1>},

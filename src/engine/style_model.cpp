@@ -1,7 +1,6 @@
 #include "engine/style_model.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
@@ -38,21 +37,6 @@ cv::Mat projectedSourceVectors(const SourceLevel& level) {
             }
     });
     return projected;
-}
-
-// SourceLevel::similar. Built once per model, so its search reads more leaves than a pixel's.
-cv::Mat similarSets(const SourceLevel& level, const cv::Mat& projected, int k) {
-    constexpr int kLeaves = 32;
-    const int w = level.width();
-    cv::Mat sets(projected.rows, k, CV_32S);
-    parallelForRanges(projected.rows, [&](int begin, int end) {
-        for (int row = begin; row < end; ++row) {
-            const int x = row % w, y = row / w;
-            const auto nearby = [&](int other) { return std::abs(other % w - x) <= 2 && std::abs(other / w - y) <= 2; };
-            level.index->nearestK(projected.ptr<float>(row), k, nearby, kLeaves, sets.ptr<int>(row));
-        }
-    });
-    return sets;
 }
 
 }  // namespace
@@ -106,7 +90,7 @@ void StyleModel::addLevels(const Pyramid& a_pyramid, const Pyramid& ap_pyramid) 
             planes.coarse_filtered = ap_pyramid[i - 1];
         }
         const float unfiltered_weight = params_.structure ? StructureGuide::kUnfilteredWeight : 1.0f;
-        levels_.push_back({planes, FeatureLayout(i > 0, unfiltered_weight), {}, {}, {}});
+        levels_.push_back({planes, FeatureLayout(i > 0, unfiltered_weight), {}, {}});
     }
 }
 
@@ -114,9 +98,7 @@ void StyleModel::indexLevel(int index) {
     SourceLevel& level = levels_[index];
     const int pixels = level.width() * level.height();
     level.pca = PcaProjection(level.layout.gatherAll(level.planes, PcaProjection::fitStep(pixels)), params_.pca_dims);
-    const cv::Mat projected = projectedSourceVectors(level);
-    level.index = std::make_unique<AnnIndex>(projected, params_.ann_eps, params_.ann_leaves);
-    if (params_.k_coherence > 0 && index == levels() - 1) level.similar = similarSets(level, projected, params_.k_coherence);
+    level.index = std::make_unique<AnnIndex>(projectedSourceVectors(level), params_.ann_eps, params_.ann_leaves);
 }
 
 void StyleModel::indexAllLevels() {
@@ -136,8 +118,6 @@ void StyleModel::write(ModelSink& sink) const {
     for (const SourceLevel& level : levels_) {
         level.pca.write(sink);
         level.index->write(sink);
-        writeValue<int32_t>(sink, level.similar.cols);
-        if (!level.similar.empty()) writeMat(sink, level.similar);
     }
     writeMat(sink, a_prime_bgr_);
     writeValue(sink, example_luma_);
@@ -146,7 +126,6 @@ void StyleModel::write(ModelSink& sink) const {
     writeValue<int32_t>(sink, params_.pca_dims);
     writeValue(sink, params_.ann_eps);
     writeValue<int32_t>(sink, params_.ann_leaves);
-    writeValue<int32_t>(sink, params_.k_coherence);
 }
 
 StyleModel StyleModel::read(ModelSource& source) {
@@ -172,20 +151,12 @@ StyleModel StyleModel::read(ModelSource& source) {
         if (level.pca.inputDims() != level.layout.dims() || level.index->dims() != level.pca.outputDims() ||
             level.index->size() != level.width() * level.height())
             throw ModelFormatError("a level whose PCA or index does not fit its planes");
-        if (readValue<int32_t>(source) > 0) {
-            level.similar = readMat(source);
-            const int pixels = level.width() * level.height();
-            if (level.similar.type() != CV_32S || level.similar.rows != pixels ||
-                !std::all_of(level.similar.begin<int>(), level.similar.end<int>(), [&](int s) { return s >= -1 && s < pixels; }))
-                throw ModelFormatError("similar pixels that do not fit their level");
-        }
     }
     model.a_prime_bgr_ = readMat(source);
     model.example_luma_ = readValue<LumaStats>(source);
     model.params_.pca_dims = readValue<int32_t>(source);
     model.params_.ann_eps = readValue<float>(source);
     model.params_.ann_leaves = readValue<int32_t>(source);
-    model.params_.k_coherence = readValue<int32_t>(source);
     if (model.a_prime_bgr_.type() != CV_8UC3 || model.a_prime_bgr_.size() != model.finest().planes.unfiltered.size())
         throw ModelFormatError("A' in colour does not fit the finest level");
     return model;

@@ -30,10 +30,6 @@ struct SourceLevel {
     FeatureLayout layout;
     PcaProjection pca;
     std::unique_ptr<AnnIndex> index;  // over F_l(q) for every q of A_l, projected by pca
-    // Row q: the k pixels of A_l most similar to q by the projected F_l, nearest first, q's own 5x5
-    // left out; -1 where fewer were found. CV_32S, one row per pixel; empty where not kept
-    // (k_coherence 0, or a level other than the finest).
-    cv::Mat similar;
 
     int width() const { return planes.unfiltered.cols; }
     int height() const { return planes.unfiltered.rows; }

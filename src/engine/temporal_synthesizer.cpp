@@ -147,8 +147,7 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
         if (structure) kappaShare(level.unfiltered, level.kappa_share);
         synthesizeLevel(source.level(i), target, level.source_map, modes,
                         coherenceFactor(params_.analogy.kappa, i + 1, levels), structure ? level.kappa_share : cv::Mat(),
-                        previous ? &*previous : nullptr, stats.levels[i], i > 0 ? current_[i - 1].source_map : cv::Mat(),
-                        i == levels - 1);
+                        previous ? &*previous : nullptr, stats.levels[i]);
     };
     int synthesised = 0;
     if (building) {

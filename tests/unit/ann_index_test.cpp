@@ -5,7 +5,6 @@
 #include <flann/flann.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "engine/ann_index.hpp"
@@ -161,33 +160,6 @@ TEST(AnnIndex, ALeafLimitTradesRecallForWork) {
         EXPECT_LT(one, eight);
         EXPECT_LT(eight, many);
         EXPECT_EQ(all, 1.0);
-    }
-}
-
-// Without eps or leaf limit, nearestK holds the k nearest points by distance, nearest first, none
-// of them excluded; and distanceTo measures the point the index holds.
-TEST(AnnIndex, KNearestAreTheKNearestThatAreNotExcluded) {
-    constexpr int k = 6;
-    for (const PointSet& set : pointSets()) {
-        SCOPED_TRACE(set.name);
-        const cv::Mat &points = set.points, &queries = set.queries;
-        const AnnIndex index(points, 0.0f);
-        const auto excluded = [](int row) { return row % 3 == 0; };
-        for (int q = 0; q < queries.rows; q += 389) {
-            const float* query = queries.ptr<float>(q);
-            std::vector<std::pair<float, int>> truth;
-            for (int i = 0; i < points.rows; ++i)
-                if (!excluded(i)) truth.push_back({squaredDistance(query, points.ptr<float>(i), points.cols), i});
-            std::partial_sort(truth.begin(), truth.begin() + k, truth.end());
-            int got[k];
-            index.nearestK(query, k, excluded, 0, got);
-            for (int j = 0; j < k; ++j) {
-                ASSERT_GE(got[j], 0);
-                EXPECT_FALSE(excluded(got[j]));
-                EXPECT_FLOAT_EQ(index.distanceTo(query, got[j]), squaredDistance(query, points.ptr<float>(got[j]), points.cols));
-                EXPECT_FLOAT_EQ(index.distanceTo(query, got[j]), truth[j].first) << "query " << q << ", neighbour " << j;
-            }
-        }
     }
 }
 

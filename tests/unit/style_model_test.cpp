@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <cstring>
 #include <new>
 #include <opencv2/imgproc.hpp>
@@ -124,41 +123,6 @@ TEST(StyleModel, ReadBackIsTheSameModel) {
             }
         EXPECT_EQ(differences, 0) << "level " << i;
     }
-}
-
-// k-coherence: the finest level keeps each pixel's k similar pixels, nearest first by the projected
-// vector, none in its own 5x5; the coarser levels keep none; the sets come back with the model's bytes.
-TEST(StyleModel, FinestLevelKeepsEachPixelsSimilarPixels) {
-    const cv::Mat a = colourTexture({200, 150}, 9);
-    AnalogyParams params;
-    params.k_coherence = 4;
-    EXPECT_NE(styleModelKey(1, a.size(), {160, 120}, params), styleModelKey(1, a.size(), {160, 120}, AnalogyParams{}));
-    StyleModel model(a, gaussianBlur(a), {160, 120}, params);
-    model.indexAllLevels();
-    for (int i = 0; i + 1 < model.levels(); ++i) EXPECT_TRUE(model.level(i).similar.empty()) << "level " << i;
-    const SourceLevel& finest = model.finest();
-    const int w = finest.width(), pixels = w * finest.height();
-    ASSERT_EQ(finest.similar.rows, pixels);
-    ASSERT_EQ(finest.similar.cols, 4);
-    std::vector<float> feature(finest.layout.dims()), projected(finest.pca.outputDims());
-    for (int q = 0; q < pixels; q += 37) {
-        finest.layout.gather(finest.planes, q % w, q / w, feature.data());
-        finest.pca.project(feature.data(), projected.data());
-        float before = 0.0f;
-        for (int j = 0; j < 4; ++j) {
-            const int s = finest.similar.ptr<int>(q)[j];
-            ASSERT_GE(s, 0);
-            EXPECT_TRUE(std::abs(s % w - q % w) > 2 || std::abs(s / w - q / w) > 2) << "pixel " << q;
-            const float d = finest.index->distanceTo(projected.data(), s);
-            EXPECT_GE(d, before);
-            before = d;
-        }
-    }
-    MemorySink sink;
-    model.write(sink);
-    MemorySource source(sink.bytes_);
-    const StyleModel back = StyleModel::read(source);
-    EXPECT_EQ(cv::norm(back.finest().similar, finest.similar, cv::NORM_INF), 0.0);
 }
 
 // The same model written twice, and a model built twice, are the same bytes (a cache file is an
