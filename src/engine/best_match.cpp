@@ -44,6 +44,13 @@ Match coherenceMatch(const SourceLevel& level, const float* feature, const cv::M
     return best;
 }
 
+int upsampledMatch(const SourceLevel& level, int coarser_source, int x, int y) {
+    const int coarser_width = level.planes.coarse_unfiltered.cols;
+    const int cx = std::min(level.width() - 1, 2 * (coarser_source % coarser_width) + x % 2);
+    const int cy = std::min(level.height() - 1, 2 * (coarser_source / coarser_width) + y % 2);
+    return cy * level.width() + cx;
+}
+
 }  // namespace analogies
 
 namespace analogies {
@@ -52,7 +59,8 @@ BestMatchResult bestMatch(const SourceLevel& level, ApproximateSearch& approxima
                           const cv::Mat& source_map, int x, int y, float coherence_factor, const SearchScope& scope) {
     const Match coh = coherenceMatch(level, feature, source_map, x, y, scope.temporal);
     const float bound = coh.source >= 0 ? coh.distance / coherence_factor : std::numeric_limits<float>::max();
-    const Match app = approximate(feature, bound, scope.around, scope.subtree_size);
+    const Match app = scope.coarser >= 0 ? Match{scope.coarser, level.distanceTo(feature, scope.coarser)}
+                                         : approximate(feature, bound, scope.around, scope.subtree_size);
     const bool coherent = preferCoherent(coh, app, coherence_factor);
     return {coherent ? coh : app, coherent};
 }

@@ -48,12 +48,18 @@ struct BestMatchResult {
     bool coherent;
 };
 // around, subtree_size: as for ApproximateSearch (around < 0: the whole index); temporal: as
-// for coherenceMatch.
+// for coherenceMatch. coarser >= 0: p_app is that source pixel (upsampledMatch), and the ANN
+// search does not run.
 struct SearchScope {
     int around = -1;
     int subtree_size = 0;
     int temporal = -1;
+    int coarser = -1;
 };
+
+// The pixel of A_l under q = (x, y) when the coarser level matched q's parent (x/2, y/2) to
+// `coarser_source` in A_l-1: that match's child in the same place of its 2x2 block, clamped to A_l.
+int upsampledMatch(const SourceLevel& level, int coarser_source, int x, int y);
 BestMatchResult bestMatch(const SourceLevel& level, ApproximateSearch& approximate, const float* feature,
                           const cv::Mat& source_map, int x, int y, float coherence_factor, const SearchScope& scope);
 

@@ -81,7 +81,7 @@ int shortcutSubtreeSize(int points, float coh) {
 // synthesised (top rows) sees B_l's value there.
 void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& source_map, cv::Mat& modes,
                      float coherence_factor, const cv::Mat& kappa_share, const PreviousLevel* previous,
-                     LevelStats& stats) {
+                     LevelStats& stats, const cv::Mat* coarser_source_map) {
     const auto start = Clock::now();
     const int w = target.unfiltered.cols, h = target.unfiltered.rows;
     source_map.create(h, w, CV_32S);
@@ -108,11 +108,16 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
             return kappa_share.empty() ? coherence_factor
                                        : 1.0f + (coherence_factor - 1.0f) * kappa_share.ptr<float>(y)[x];
         };
+        auto coarserAt = [&](int x, int y) {
+            return coarser_source_map ? upsampledMatch(source, coarser_source_map->ptr<int>(y / 2)[x / 2], x, y) : -1;
+        };
         auto decide = [&](int x, int y) -> Decision {
             if (!previous) {
                 source.layout.gather(target, x, y, feature.data());
+                SearchScope scope;
+                scope.coarser = coarserAt(x, y);
                 const BestMatchResult best =
-                    bestMatch(source, approximate, feature.data(), source_map, x, y, factorAt(x, y), {});
+                    bestMatch(source, approximate, feature.data(), source_map, x, y, factorAt(x, y), scope);
                 return {best.match.source, PixelMode::FirstFrame, best.coherent};
             }
             const CoherenceThresholds& t = previous->thresholds;
@@ -122,6 +127,7 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
             if (prev_p >= 0 && coh >= t.eps2) return {previous_match, PixelMode::Copy, false};
             source.layout.gather(target, x, y, feature.data());
             SearchScope scope;
+            scope.coarser = coarserAt(x, y);
             if (t.temporal_candidate) scope.temporal = previous_match;
             const bool shortcut = prev_p >= 0 && coh >= t.eps1;
             if (shortcut) {

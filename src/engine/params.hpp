@@ -8,6 +8,12 @@ enum class ColorMode {
     Luminance,  // B'(q) takes Y from A'(s(q)) and I, Q from B(q): learned filters (blur, emboss)
 };
 
+// Where the global candidate p_app of BestMatch comes from at the finest level.
+enum class FinestCandidate {
+    Ann,      // the ANN walk (docs/ALGORITHM.md section 1)
+    Coarser,  // the coarser level's match, upsampled: no walk (docs/DEPARTURES.md)
+};
+
 struct AnalogyParams {
     float kappa = 2.0f;              // coherence bias; 0 for filters, 2-15 for textures and styles
     int levels = 0;                  // pyramid levels; 0 = as many as keep the coarsest short side >= 24 px, at most 5
@@ -15,6 +21,7 @@ struct AnalogyParams {
     int pca_dims = 16;               // dimensions the ANN index searches in
     float ann_eps = 4.0f;            // FLANN's approximation: a match within (1 + eps) of the true distance
     int ann_leaves = 32;             // leaves the ANN walk reads at most per query; 0: no limit
+    FinestCandidate finest_candidate = FinestCandidate::Ann;
     bool remap_luminance = true;     // match A's luminance statistics to B's before building features
     float example_scale = 1.5f;      // example pair's working size: long side at most this times B's
     bool structure = false;          // carry B's fine structure into B' (engine/structure.hpp); off: the paper's method

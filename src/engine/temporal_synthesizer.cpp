@@ -125,6 +125,7 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
     CoherenceThresholds thresholds = params_.coherence;
     thresholds.tau = static_cast<float>(thresholds.tau * to_model_->gain * (structure ? StructureGuide::kToneDetailGain : 1.0));
     current_.resize(levels);
+    const bool coarser_candidates = params_.analogy.finest_candidate == FinestCandidate::Coarser && levels > 1;
     cv::Mat modes;
     auto synthesize = [&](const StyleModel& source, int i) {
         Level& level = current_[i];
@@ -147,7 +148,8 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
         if (structure) kappaShare(level.unfiltered, level.kappa_share);
         synthesizeLevel(source.level(i), target, level.source_map, modes,
                         coherenceFactor(params_.analogy.kappa, i + 1, levels), structure ? level.kappa_share : cv::Mat(),
-                        previous ? &*previous : nullptr, stats.levels[i]);
+                        previous ? &*previous : nullptr, stats.levels[i],
+                        coarser_candidates && i == levels - 1 ? &current_[i - 1].source_map : nullptr);
     };
     int synthesised = 0;
     if (building) {

@@ -185,18 +185,52 @@ TEST(TemporalSynthesizer, ResetAndANewSizeStartAShot) {
 }
 
 TEST(TemporalSynthesizer, IdenticalAcrossThreadCounts) {
+    for (const TwoFrames& f : pans())
+        for (FinestCandidate candidate : {FinestCandidate::Ann, FinestCandidate::Coarser}) {
+            SCOPED_TRACE(f.name + (candidate == FinestCandidate::Ann ? ", ANN" : ", coarser"));
+            std::vector<cv::Mat> outputs[2];
+            for (int threads : {1, 2}) {
+                TemporalParams params;
+                params.analogy.threads = threads;
+                params.analogy.finest_candidate = candidate;
+                TemporalSynthesizer synthesizer(f.a, f.a_prime, params);
+                for (const cv::Mat* frame : {&f.first, &f.second, &f.first})
+                    outputs[threads - 1].push_back(synthesizer.process(*frame).output);
+            }
+            for (size_t i = 0; i < outputs[0].size(); ++i)
+                EXPECT_EQ(cv::norm(outputs[0][i], outputs[1][i], cv::NORM_INF), 0.0) << "frame " << i;
+        }
+}
+
+// FinestCandidate::Coarser: a finest pixel's match is a coherence candidate s(r) + (q - r), or the
+// coarser level's match upsampled, which sits in q's own place of its 2x2 block (A here is
+// 96x72: no clamping). The ANN walk's matches sit anywhere.
+TEST(TemporalSynthesizer, CoarserCandidateTakesTheUpsampledMatchWhereCoherenceLoses) {
     for (const TwoFrames& f : pans()) {
         SCOPED_TRACE(f.name);
-        std::vector<cv::Mat> outputs[2];
-        for (int threads : {1, 2}) {
+        ASSERT_EQ(f.a.size(), cv::Size(96, 72));
+        auto offParity = [&](FinestCandidate candidate) {
             TemporalParams params;
-            params.analogy.threads = threads;
+            params.analogy.kappa = 0.0f;
+            params.analogy.finest_candidate = candidate;
             TemporalSynthesizer synthesizer(f.a, f.a_prime, params);
-            for (const cv::Mat* frame : {&f.first, &f.second, &f.first})
-                outputs[threads - 1].push_back(synthesizer.process(*frame).output);
-        }
-        for (size_t i = 0; i < outputs[0].size(); ++i)
-            EXPECT_EQ(cv::norm(outputs[0][i], outputs[1][i], cv::NORM_INF), 0.0) << "frame " << i;
+            const cv::Mat s = synthesizer.process(f.first).source_map;
+            int off = 0;
+            for (int y = 0; y < s.rows; ++y)
+                for (int x = 0; x < s.cols; ++x) {
+                    const cv::Vec2i m = s.at<cv::Vec2i>(y, x);
+                    bool coherent = false;
+                    for (const Offset& o : kCausalOffsets) {
+                        const int rx = x + o.dx, ry = y + o.dy;
+                        if (rx >= 0 && ry >= 0 && rx < s.cols)
+                            coherent |= s.at<cv::Vec2i>(ry, rx) - cv::Vec2i(o.dx, o.dy) == m;
+                    }
+                    off += !coherent && (m[0] % 2 != x % 2 || m[1] % 2 != y % 2);
+                }
+            return off;
+        };
+        EXPECT_EQ(offParity(FinestCandidate::Coarser), 0);
+        EXPECT_GT(offParity(FinestCandidate::Ann), 50);
     }
 }
 
