@@ -114,10 +114,8 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
         auto decide = [&](int x, int y) -> Decision {
             if (!previous) {
                 source.layout.gather(target, x, y, feature.data());
-                SearchScope scope;
-                scope.coarser = coarserAt(x, y);
                 const BestMatchResult best =
-                    bestMatch(source, approximate, feature.data(), source_map, x, y, factorAt(x, y), scope);
+                    bestMatch(source, approximate, feature.data(), source_map, x, y, factorAt(x, y), {});
                 return {best.match.source, PixelMode::FirstFrame, best.coherent};
             }
             const CoherenceThresholds& t = previous->thresholds;

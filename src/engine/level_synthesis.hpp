@@ -77,9 +77,9 @@ int shortcutSubtreeSize(int points, float coh);
 // target.filtered must start as a copy of target.unfiltered (see the .cpp). kappa_share: empty,
 // or the share of the kappa term of coherence_factor that holds at each pixel (CV_32F; see
 // structure.hpp). previous: null for a first frame. coarser_source_map: null, or s_l-1 of this
-// frame, whose matches upsampled are then the searched pixels' global candidates in place of the
-// ANN search (FinestCandidate::Coarser). Writes s_l into source_map and each pixel's PixelMode
-// into modes.
+// frame, whose matches upsampled are then the global candidates of the full and shortcut
+// searches in place of the ANN search (FinestCandidate::Coarser; a first frame keeps the search).
+// Writes s_l into source_map and each pixel's PixelMode into modes.
 void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& source_map, cv::Mat& modes,
                      float coherence_factor, const cv::Mat& kappa_share, const PreviousLevel* previous,
                      LevelStats& stats, const cv::Mat* coarser_source_map = nullptr);

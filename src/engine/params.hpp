@@ -8,7 +8,8 @@ enum class ColorMode {
     Luminance,  // B'(q) takes Y from A'(s(q)) and I, Q from B(q): learned filters (blur, emboss)
 };
 
-// Where the global candidate p_app of BestMatch comes from at the finest level.
+// Where the global candidate p_app of BestMatch comes from at the finest level of a video frame
+// after a shot's first (its full and shortcut searches); first frames and stills use the walk.
 enum class FinestCandidate {
     Ann,      // the ANN walk (docs/ALGORITHM.md section 1)
     Coarser,  // the coarser level's match, upsampled: no walk (docs/DEPARTURES.md)

@@ -86,9 +86,9 @@ const std::vector<Setting> kTable = {
     {"ann_leaves", "leaves the ANN search reads at most per pixel; 0: no limit",
      S::Stills, E::NewModel, R::Run, 0, 1000000, 1, {}, 0,
      getPart<kAnalogy, &AnalogyParams::ann_leaves>, setPart<kAnalogy, &AnalogyParams::ann_leaves>},
-    {"finest_candidate", "the finest level's global candidate: the ANN walk, or the coarser level's match upsampled "
-                         "(no walk)",
-     S::Stills, E::NextFrame, R::Run, 0, 0, 0, {"ann", "coarser"}, 0,
+    {"finest_candidate", "the global candidate of the finest level's full and shortcut searches: the ANN walk, or the "
+                         "coarser level's match upsampled (no walk; a shot's first frame keeps the walk)",
+     S::Video, E::NextFrame, R::Run, 0, 0, 0, {"ann", "coarser"}, 0,
      getPart<kAnalogy, &AnalogyParams::finest_candidate>, setPart<kAnalogy, &AnalogyParams::finest_candidate>},
     {"eps1", "coh below this searches everything",
      S::Video, E::NextFrame, R::Look, 0, 1.01, 0, {}, 1.01,

@@ -202,19 +202,23 @@ TEST(TemporalSynthesizer, IdenticalAcrossThreadCounts) {
         }
 }
 
-// FinestCandidate::Coarser: a finest pixel's match is a coherence candidate s(r) + (q - r), or the
-// coarser level's match upsampled, which sits in q's own place of its 2x2 block (A here is
-// 96x72: no clamping). The ANN walk's matches sit anywhere.
+// FinestCandidate::Coarser, every pixel of the second frame searched in full: a finest pixel's
+// match is a coherence candidate s(r) + (q - r), or the coarser level's match upsampled, which
+// sits in q's own place of its 2x2 block (A here is 96x72: no clamping). The ANN walk's matches
+// sit anywhere, and so do the first frame's, which keeps the walk.
 TEST(TemporalSynthesizer, CoarserCandidateTakesTheUpsampledMatchWhereCoherenceLoses) {
     for (const TwoFrames& f : pans()) {
         SCOPED_TRACE(f.name);
         ASSERT_EQ(f.a.size(), cv::Size(96, 72));
-        auto offParity = [&](FinestCandidate candidate) {
+        auto offParity = [&](FinestCandidate candidate, bool first) {
             TemporalParams params;
             params.analogy.kappa = 0.0f;
             params.analogy.finest_candidate = candidate;
+            params.coherence.eps1 = params.coherence.eps2 = 1.01f;
+            params.coherence.temporal_candidate = false;
             TemporalSynthesizer synthesizer(f.a, f.a_prime, params);
-            const cv::Mat s = synthesizer.process(f.first).source_map;
+            const FrameResult one = synthesizer.process(f.first);
+            const cv::Mat s = first ? one.source_map : synthesizer.process(f.second).source_map;
             int off = 0;
             for (int y = 0; y < s.rows; ++y)
                 for (int x = 0; x < s.cols; ++x) {
@@ -229,8 +233,9 @@ TEST(TemporalSynthesizer, CoarserCandidateTakesTheUpsampledMatchWhereCoherenceLo
                 }
             return off;
         };
-        EXPECT_EQ(offParity(FinestCandidate::Coarser), 0);
-        EXPECT_GT(offParity(FinestCandidate::Ann), 50);
+        EXPECT_EQ(offParity(FinestCandidate::Coarser, false), 0);
+        EXPECT_GT(offParity(FinestCandidate::Ann, false), 50);
+        EXPECT_GT(offParity(FinestCandidate::Coarser, true), 50);
     }
 }
 
