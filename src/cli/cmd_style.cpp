@@ -170,7 +170,7 @@ int makeStyle(const std::vector<std::string>& args) {
         settings.set("labels", labels);
         if (!settings.value("remap")) settings.set("remap", 0);  // label greys are labels, not tones to match
     }
-    if (painting && !labels && !settings.value("structure")) settings.set("structure", 1);
+    if (painting && !labels) addPaintingDefaults(settings);
     FileRoles roles;
     roles.input("--painting", parser.text("--painting")).input("--a", parser.text("--a")).input("--ap", parser.text("--ap"));
     roles.output("-o", dir, OutputKind::Folder);

@@ -105,4 +105,10 @@ StyleSettings settingsFrom(const TemporalParams& params, const StyleSettings& se
     return s;
 }
 
+void addPaintingDefaults(StyleSettings& settings) {
+    if (!settings.value("structure")) settings.set("structure", 1);
+    if (!settings.value("finest_candidate"))
+        settings.set("finest_candidate", static_cast<double>(FinestCandidate::Coarser));
+}
+
 }  // namespace analogies

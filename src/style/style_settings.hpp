@@ -27,6 +27,10 @@ StyleSettings parseStyleSettings(const std::string& text, const std::string& pat
 StyleSettings readStyleSettings(const std::string& path);
 std::string formatStyleSettings(const StyleSettings& settings);
 
+// What a style made from a painting sets where its maker did not: the scene's fine structure
+// carried (faces, thin lines) and the finest level's coarser candidate, as the bundled styles do.
+void addPaintingDefaults(StyleSettings& settings);
+
 // The settings' values over `params` (keys that are absent leave them as they are).
 void applyStyleSettings(const StyleSettings& settings, TemporalParams& params);
 // What "save these settings" writes: every key a run can choose, from `params`, and the

@@ -30,7 +30,7 @@ std::string makePaintingStyle(const std::string& painting_path, const std::strin
     const std::string stem = fs::path(painting_path).stem().string();
     const std::string dir = freeFolder(parent, stem);
     style.settings.description = "made in the live window from " + fs::path(painting_path).filename().string();
-    style.settings.set("structure", 1);  // as analogies style make --painting: the scene's faces and fine lines carried
+    addPaintingDefaults(style.settings);  // as analogies style make --painting
     style.notice = noticeTemplate(fs::path(dir).filename().string(), painting_path + " (dropped on the live window)",
                                   "the painting smoothed: median, radius " + std::to_string(kStrokeRadius_px) + " px");
     writeStyleFolder(dir, style, false);

@@ -66,6 +66,7 @@ TEST_F(StyleCommand, MakesAFolderFromAPaintingThatStyleUses) {
     EXPECT_NE(settings.find("color = luminance"), std::string::npos) << settings;
     EXPECT_NE(settings.find("description = a test style"), std::string::npos) << settings;
     EXPECT_NE(settings.find("structure = on"), std::string::npos) << "a painting's style carries structure\n" << settings;
+    EXPECT_NE(settings.find("finest_candidate = coarser"), std::string::npos) << settings;
 
     const Outcome used = runCli("image --style " + path("mine") + " --b " + path("b.png") + " -o " + path("out.png"));
     EXPECT_EQ(used.exit_code, 0) << used.output;

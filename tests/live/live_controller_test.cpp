@@ -160,6 +160,9 @@ TEST_F(Controller, APaintingDroppedBecomesAStyleOffTheCallersThreadAndIsChosen) 
     EXPECT_TRUE(isStyleFolder(path("made/my painting")));
     EXPECT_EQ(controller.state().style_index, 2);
     EXPECT_FALSE(made.thumbnail.empty());
+    const std::string ini = readText(path("made/my painting/style.ini"));
+    EXPECT_NE(ini.find("structure = on"), std::string::npos) << ini;
+    EXPECT_NE(ini.find("finest_candidate = coarser"), std::string::npos) << "as the bundled styles\n" << ini;
 }
 
 TEST_F(Controller, TwoFilesDroppedAreAPairAndThreeAreRefused) {
