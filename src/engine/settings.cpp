@@ -68,8 +68,9 @@ const std::vector<Setting> kTable = {
      S::Stills, E::NewShot, R::Look, 0, 0, 0, kOnOff, 0,
      getPart<kAnalogy, &AnalogyParams::remap_luminance>, setPart<kAnalogy, &AnalogyParams::remap_luminance>},
     {"structure", "carry B's fine structure (faces, thin lines) into B': local tone, B's shapes weighted up, kappa "
-                  "falling at B's edges (off: the paper's method; most bundled styles turn it on)",
-     S::Stills, E::NewModel, R::Look, 0, 0, 0, kOnOff, 1,
+                  "falling at B's edges; flat: B's faint texture (grain, grass) smoothed away first, for paintings "
+                  "of flat tones (off: the paper's method; most bundled styles turn it on)",
+     S::Stills, E::NewModel, R::Look, 0, 0, 0, {"off", "on", "flat"}, 1,
      getPart<kAnalogy, &AnalogyParams::structure>, setPart<kAnalogy, &AnalogyParams::structure>},
     {"levels", "pyramid levels; 0: as many as keep the coarsest short side >= 24 px",
      S::Stills, E::NewModel, R::Look, 0, kMaxLevels, 1, {}, kMaxLevels,

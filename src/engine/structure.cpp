@@ -5,13 +5,18 @@
 
 namespace analogies {
 
-LocalTone::LocalTone(const cv::Mat& y, double mean) {
+LocalTone::LocalTone(const cv::Mat& y, double mean, bool flat) {
     CV_Assert(y.type() == CV_32F);
     using G = StructureGuide;
-    cv::Mat base;
-    cv::GaussianBlur(y, base, cv::Size(), G::kToneBaseScale * std::max(y.cols, y.rows));
+    const int long_side = std::max(y.cols, y.rows);
+    cv::Mat base, detailed = y;
+    cv::GaussianBlur(y, base, cv::Size(), G::kToneBaseScale * long_side);
+    if (flat) {
+        detailed = cv::Mat();
+        cv::bilateralFilter(y, detailed, -1, G::kFlatRange, G::kFlatSpaceScale * long_side, cv::BORDER_REPLICATE);
+    }
     offset_ = (G::kToneBaseKept - G::kToneDetailGain) * base + (1.0 - G::kToneBaseKept) * mean;
-    toned_ = G::kToneDetailGain * y + offset_;
+    toned_ = G::kToneDetailGain * detailed + offset_;
 }
 
 cv::Mat LocalTone::invert(const cv::Mat& toned) const {

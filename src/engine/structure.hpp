@@ -13,20 +13,25 @@
 namespace analogies {
 
 struct StructureGuide {
-    static constexpr double kToneBaseScale = 0.05;  // large-scale tone: Gaussian, sigma this share of the long side
-    static constexpr double kToneBaseKept = 0.3;    // share of the large-scale tone's contrast kept
-    static constexpr double kToneDetailGain = 2.0;  // gain on the detail above it
+    static constexpr double kToneBaseScale = 0.05;    // large-scale tone: Gaussian, sigma this share of the long side
+    static constexpr double kToneBaseKept = 0.3;      // share of the large-scale tone's contrast kept
+    static constexpr double kToneDetailGain = 2.0;    // gain on the detail above it
     static constexpr float kUnfilteredWeight = 3.0f;  // on the 5x5 of A_l / B_l in F_l(q): 9x in the squared distance
-    static constexpr float kEdgeScale = 4.0f;  // gradient (grey levels a pixel) at which kappa halves
+    static constexpr float kEdgeScale = 4.0f;         // gradient (grey levels a pixel) at which kappa halves
+    // StructureMode::Flat: a bilateral filter of B's luminance before its detail is raised, so
+    // that differences below about this many grey levels (grain, grass) are smoothed and edges kept.
+    static constexpr double kFlatRange = 15.0;
+    static constexpr double kFlatSpaceScale = 0.008;  // its spatial sigma, this share of the long side (2.6 px at 320)
 };
 
 // B's luminance in local tone: y' = mean + kToneBaseKept (base - mean) + kToneDetailGain (y - base),
 // base = y blurred at kToneBaseScale, mean the shot's mean luminance (fixed over a shot, as the
-// luminance remap is). And back: in luminance colour mode B''s luminance is A''s, matched in
-// that tone, so it is mapped back to B's before it is shown.
+// luminance remap is); `flat`: y there is B's luminance smoothed by the kFlat bilateral filter.
+// And back: in luminance colour mode B''s luminance is A''s, matched in that tone, so it is
+// mapped back to B's before it is shown.
 class LocalTone {
 public:
-    LocalTone(const cv::Mat& y, double mean);  // y: CV_32F
+    LocalTone(const cv::Mat& y, double mean, bool flat);  // y: CV_32F
     const cv::Mat& toned() const { return toned_; }
     cv::Mat invert(const cv::Mat& toned) const;
 

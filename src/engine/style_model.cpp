@@ -18,9 +18,9 @@ void requireFits(InputError::Subject subject, cv::Size size, int levels) {
     if (fitsLevels(size, levels)) return;
     const char* what = subject == InputError::Subject::Target ? "the target" : "the example pair";
     throw InputError(subject, std::string(what) + " is too small for " + std::to_string(levels) +
-                                " pyramid levels: " + sizeText(size) + " gives a coarsest level of " +
-                                sizeText(levelSize(size, levels, 1)) + ", and at least " +
-                                std::to_string(kMinCoarsestSide_px) + " px are needed on its short side");
+                                  " pyramid levels: " + sizeText(size) + " gives a coarsest level of " +
+                                  sizeText(levelSize(size, levels, 1)) + ", and at least " +
+                                  std::to_string(kMinCoarsestSide_px) + " px are needed on its short side");
 }
 
 // F_l(q) of every q, projected by the level's PCA, a row each in scan-line order. The vectors
@@ -62,8 +62,9 @@ StyleModel::StyleModel(const cv::Mat& a, const cv::Mat& a_prime, cv::Size target
     : params_(params) {
     CV_Assert(a.type() == CV_8UC3 && a_prime.type() == CV_8UC3);
     if (a.size() != a_prime.size())
-        throw InputError(InputError::Subject::Example, "A is " + sizeText(a.size()) + " but A' is " + sizeText(a_prime.size()) +
-                                    ": the example pair must have one size");
+        throw InputError(InputError::Subject::Example, "A is " + sizeText(a.size()) + " but A' is " +
+                                                           sizeText(a_prime.size()) +
+                                                           ": the example pair must have one size");
     const int levels = levelsFor(target_size, params);
 
     const cv::Size working = workingSizeFor(a.size(), target_size, params.example_scale);
@@ -89,7 +90,8 @@ void StyleModel::addLevels(const Pyramid& a_pyramid, const Pyramid& ap_pyramid) 
             planes.coarse_unfiltered = a_pyramid[i - 1];
             planes.coarse_filtered = ap_pyramid[i - 1];
         }
-        const float unfiltered_weight = params_.structure ? StructureGuide::kUnfilteredWeight : 1.0f;
+        const float unfiltered_weight =
+            params_.structure != StructureMode::Off ? StructureGuide::kUnfilteredWeight : 1.0f;
         levels_.push_back({planes, FeatureLayout(i > 0, unfiltered_weight), {}, {}});
     }
 }
@@ -108,7 +110,8 @@ void StyleModel::indexAllLevels() {
 // The planes of every level (the coarser pair of a level is the level before it), then each
 // level's PCA and index.
 void StyleModel::write(ModelSink& sink) const {
-    writeValue<int32_t>(sink, params_.structure);  // first: the feature layout of every level depends on it
+    // First: the feature layout of every level depends on it.
+    writeValue<int32_t>(sink, static_cast<int32_t>(params_.structure));
     writeValue<int32_t>(sink, levels());
     for (const SourceLevel& level : levels_) {
         CV_Assert(level.index);
@@ -131,8 +134,9 @@ void StyleModel::write(ModelSink& sink) const {
 StyleModel StyleModel::read(ModelSource& source) {
     StyleModel model;
     const auto structure = readValue<int32_t>(source);
-    if (structure != 0 && structure != 1) throw ModelFormatError("a structure setting of " + std::to_string(structure));
-    model.params_.structure = structure == 1;
+    if (structure < 0 || structure > static_cast<int32_t>(StructureMode::Flat))
+        throw ModelFormatError("a structure setting of " + std::to_string(structure));
+    model.params_.structure = static_cast<StructureMode>(structure);
     const auto levels = readValue<int32_t>(source);
     if (levels < 1 || levels > kMaxLevels) throw ModelFormatError("a model of " + std::to_string(levels) + " levels");
     Pyramid a_pyramid, ap_pyramid;
@@ -140,8 +144,8 @@ StyleModel StyleModel::read(ModelSource& source) {
         a_pyramid.push_back(readMat(source));
         ap_pyramid.push_back(readMat(source));
         const cv::Mat& a = a_pyramid.back();
-        if (a.type() != CV_32F || a.empty() || ap_pyramid.back().size() != a.size() || ap_pyramid.back().type() != CV_32F ||
-            (i > 0 && levelSize(a.size(), 2, 1) != a_pyramid[i - 1].size()))
+        if (a.type() != CV_32F || a.empty() || ap_pyramid.back().size() != a.size() ||
+            ap_pyramid.back().type() != CV_32F || (i > 0 && levelSize(a.size(), 2, 1) != a_pyramid[i - 1].size()))
             throw ModelFormatError("not a pyramid of luminance planes");
     }
     model.addLevels(a_pyramid, ap_pyramid);

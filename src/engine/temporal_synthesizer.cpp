@@ -104,15 +104,15 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
     const StyleModel& model = building ? *building : *model_;
     const int levels = model.levels();
     const cv::Mat b_y = luminance(frame);
-    const bool structure = params_.analogy.structure;
+    const bool structure = params_.analogy.structure != StructureMode::Off;
     if (structure && !shot_mean_) shot_mean_ = cv::mean(b_y)[0];
     // What is matched: B's luminance, in local tone where structure is carried (motion reads B's own).
     std::optional<LocalTone> tone;
-    if (structure) tone.emplace(b_y, *shot_mean_);
+    if (structure) tone.emplace(b_y, *shot_mean_, params_.analogy.structure == StructureMode::Flat);
     const cv::Mat& b_matched = tone ? tone->toned() : b_y;
     if (!to_model_)
-        to_model_ = params_.analogy.remap_luminance ? LumaMap::between(measureLuma(b_matched), model.exampleLuma())
-                                                    : LumaMap{};
+        to_model_ =
+            params_.analogy.remap_luminance ? LumaMap::between(measureLuma(b_matched), model.exampleLuma()) : LumaMap{};
     const bool first = !params_.temporal || !has_previous_;
     stats.first = first;
     stats.levels.resize(levels);
@@ -123,7 +123,8 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
     if (structure) gaussianPyramid(b_matched, levels, matched_pyramid_);
     const Pyramid& matched = structure ? matched_pyramid_ : b_pyramid_;
     CoherenceThresholds thresholds = params_.coherence;
-    thresholds.tau = static_cast<float>(thresholds.tau * to_model_->gain * (structure ? StructureGuide::kToneDetailGain : 1.0));
+    thresholds.tau =
+        static_cast<float>(thresholds.tau * to_model_->gain * (structure ? StructureGuide::kToneDetailGain : 1.0));
     current_.resize(levels);
     const bool coarser_candidates = params_.analogy.finest_candidate == FinestCandidate::Coarser && levels > 1;
     cv::Mat modes;
@@ -147,8 +148,8 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
         }
         if (structure) kappaShare(level.unfiltered, level.kappa_share);
         synthesizeLevel(source.level(i), target, level.source_map, modes,
-                        coherenceFactor(params_.analogy.kappa, i + 1, levels), structure ? level.kappa_share : cv::Mat(),
-                        previous ? &*previous : nullptr, stats.levels[i],
+                        coherenceFactor(params_.analogy.kappa, i + 1, levels),
+                        structure ? level.kappa_share : cv::Mat(), previous ? &*previous : nullptr, stats.levels[i],
                         coarser_candidates && i == levels - 1 ? &current_[i - 1].source_map : nullptr);
     };
     int synthesised = 0;

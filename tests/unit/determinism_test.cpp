@@ -34,7 +34,7 @@ std::vector<Pair> pairs() {
         {"photos", test::loadPhoto("stills/fruits.jpg", {160, 120}), test::loadPhoto("stills/home.jpg", {160, 120})}};
 }
 
-AnalogyResult run(int threads, const Pair& pair, bool structure = false) {
+AnalogyResult run(int threads, const Pair& pair, StructureMode structure = StructureMode::Off) {
     AnalogyParams params;
     params.structure = structure;
     params.threads = threads;
@@ -56,12 +56,13 @@ TEST(Determinism, TwoRunsGiveTheSameBits) {
 
 TEST(Determinism, ThreadCountDoesNotChangeTheOutput) {
     // Most threads first: once OpenCV's TBB pool has been held to one worker, it ignores later
-    // requests for more (TBB says so once on stderr). Both methods: the paper's, and with B's
-    // structure carried (its local tone, gradients and weights).
-    std::vector<AnalogyResult> by_threads[2];
+    // requests for more (TBB says so once on stderr). Every method: the paper's, and with B's
+    // structure carried (its local tone, gradients and weights), flat (a bilateral filter) too.
+    const StructureMode modes[] = {StructureMode::Off, StructureMode::On, StructureMode::Flat};
+    std::vector<AnalogyResult> by_threads[3];
     for (int threads : {4, 2, 1})
         for (const Pair& pair : pairs())
-            for (bool structure : {false, true}) by_threads[structure].push_back(run(threads, pair, structure));
+            for (int m = 0; m < 3; ++m) by_threads[m].push_back(run(threads, pair, modes[m]));
     for (const auto& results : by_threads) {
         const size_t n = results.size() / 3;  // per thread count: one result per pair
         for (size_t i = 0; i < n; ++i) {
@@ -72,6 +73,8 @@ TEST(Determinism, ThreadCountDoesNotChangeTheOutput) {
     }
     EXPECT_FALSE(identical(by_threads[0].front().output, by_threads[1].front().output))
         << "carrying structure must change the result";
+    EXPECT_FALSE(identical(by_threads[1].back().output, by_threads[2].back().output))
+        << "flat must smooth the photo's faint texture";
 }
 
 }  // namespace

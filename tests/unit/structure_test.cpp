@@ -18,7 +18,7 @@ cv::Mat ramp(cv::Size size) {
 
 TEST(LocalTone, DoublesTheDetailCompressesTheLayoutAndInvertsExactly) {
     const cv::Mat y = ramp({160, 120});
-    const LocalTone tone(y, cv::mean(y)[0]);
+    const LocalTone tone(y, cv::mean(y)[0], false);
     cv::Mat back = tone.invert(tone.toned());
     EXPECT_LT(cv::norm(back, y, cv::NORM_INF), 1e-3);
     // The checker (detail) gains, the ramp (layout) shrinks.
@@ -30,6 +30,25 @@ TEST(LocalTone, DoublesTheDetailCompressesTheLayoutAndInvertsExactly) {
     const double layout_in = y.at<float>(60, 150) - y.at<float>(60, 10);
     const double layout_out = detail_out.at<float>(60, 150) - detail_out.at<float>(60, 10);
     EXPECT_LT(std::abs(layout_out), 0.6 * std::abs(layout_in));
+}
+
+TEST(LocalTone, FlatSmoothsFaintGrainAndKeepsEdges) {
+    // A step of 80 grey levels under grain of +-4: flat keeps the step's full gain and loses most
+    // of the grain's; on raises both.
+    cv::Mat y(120, 160, CV_32F), grain(y.size(), CV_32F);
+    cv::randu(grain, -4.0f, 4.0f);
+    for (int c = 0; c < y.cols; ++c) y.col(c).setTo(c < 80 ? 80.0f : 160.0f);
+    y += grain;
+    const double mean = cv::mean(y)[0];
+    const LocalTone on(y, mean, false), flat(y, mean, true);
+    auto grainOf = [](const cv::Mat& toned) {  // spread inside the left half, away from the step
+        cv::Scalar m, sd;
+        cv::meanStdDev(toned(cv::Rect(10, 10, 50, 100)), m, sd);
+        return sd[0];
+    };
+    auto stepOf = [](const cv::Mat& toned) { return toned.at<float>(60, 85) - toned.at<float>(60, 74); };
+    EXPECT_LT(grainOf(flat.toned()), 0.5 * grainOf(on.toned()));
+    EXPECT_GT(stepOf(flat.toned()), 0.9 * stepOf(on.toned()));
 }
 
 TEST(KappaShare, IsWholeOnFlatGroundAndHalfAtTheEdgeScale) {

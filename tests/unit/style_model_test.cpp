@@ -73,7 +73,7 @@ TEST(StyleModel, ExampleLumaIsTheExamplesOwn) {
 TEST(StyleModel, StructureIsAnotherModelAndComesBackWithItsBytes) {
     const cv::Mat a = colourTexture({200, 150}, 9);
     AnalogyParams plain, carried;
-    carried.structure = true;
+    carried.structure = StructureMode::On;
     const cv::Size target(160, 120);
     EXPECT_NE(styleModelKey(1, a.size(), target, plain), styleModelKey(1, a.size(), target, carried));
     StyleModel model(a, gaussianBlur(a), target, carried);

@@ -27,7 +27,7 @@ TEST(StyleSettings, ReadsEveryKeyAndIgnoresComments) {
     EXPECT_FLOAT_EQ(p.coherence.tau, 8.0f);
     EXPECT_EQ(p.coherence.n, 3);
     EXPECT_EQ(p.label_classes, 5);
-    EXPECT_TRUE(p.analogy.structure);
+    EXPECT_EQ(p.analogy.structure, StructureMode::On);
     EXPECT_EQ(p.motion_search, MotionSearch::Full);
     EXPECT_FLOAT_EQ(p.analogy.ann_eps, 1.5f);
     EXPECT_FALSE(p.cuts.enabled);
@@ -52,7 +52,7 @@ TEST(StyleSettings, SavedSettingsReadBackAsTheyWere) {
     params.analogy.color = ColorMode::Luminance;
     params.coherence.eps1 = 0.15f;
     params.coherence.n = 7;
-    params.analogy.structure = true;
+    params.analogy.structure = StructureMode::Flat;
     params.motion_search = MotionSearch::Full;
     params.analogy.ann_eps = 0.5f;
     StyleSettings style;
@@ -65,7 +65,7 @@ TEST(StyleSettings, SavedSettingsReadBackAsTheyWere) {
     EXPECT_EQ(read.analogy.color, ColorMode::Luminance);
     EXPECT_FLOAT_EQ(read.coherence.eps1, 0.15f);
     EXPECT_EQ(read.coherence.n, 7);
-    EXPECT_TRUE(read.analogy.structure);
+    EXPECT_EQ(read.analogy.structure, StructureMode::Flat);
     EXPECT_EQ(read.motion_search, MotionSearch::Full);
     EXPECT_FLOAT_EQ(read.analogy.ann_eps, 0.5f);
     EXPECT_EQ(read.label_classes, 4);  // what A is, from the style
