@@ -63,6 +63,7 @@ analogies_test(unit_tests
   unit/latency_histogram_test.cpp
   unit/y4m_test.cpp
   unit/image_sequence_test.cpp
+  unit/still_image_test.cpp
   unit/virtual_camera_format_test.cpp
   unit/camera_modes_test.cpp
   unit/shot_cuts_test.cpp

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <map>
 #include <optional>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
@@ -58,14 +57,16 @@ void report(const std::string& title, const Figures& figures, bool json) {
     }
     std::printf("%s\n", title.c_str());
     for (const Figure& f : figures)
-        if (std::isfinite(f.value)) std::printf("  %-28s %12.4f\n", f.name.c_str(), f.value);
-        else std::printf("  %-28s %s\n", f.name.c_str(), notANumber(f).c_str());
+        if (std::isfinite(f.value))
+            std::printf("  %-28s %12.4f\n", f.name.c_str(), f.value);
+        else
+            std::printf("  %-28s %s\n", f.name.c_str(), notANumber(f).c_str());
 }
 
 // A still image (as one frame) or every frame of a video, scaled to `size` where it is given.
 std::vector<cv::Mat> loadFrames(const std::string& path, cv::Size size, int max_frames) {
     if (!isSequencePattern(path)) requireRegularFile(path, "an image or a video");
-    if (isSequencePattern(path) || !cv::haveImageReader(path)) return readClip(path, max_frames, size);
+    if (!isStillImage(path)) return readClip(path, max_frames, size);
     const cv::Mat image = readImage(path);
     return {size.area() > 0 ? fitFrame(image, size) : image};
 }
@@ -75,7 +76,8 @@ struct Pair {
 };
 
 ArgParser pairParser(const std::string& name, const std::string& summary) {
-    ArgParser parser("analogies eval " + name + " -i INPUT --result STYLIZED [--size WxH] [--frames N] [--json]", summary);
+    ArgParser parser("analogies eval " + name + " -i INPUT --result STYLIZED [--size WxH] [--frames N] [--json]",
+                     summary);
     parser.file("-i", "INPUT", "the unfiltered video", Dash::Refused)
         .file("--result", "STYLIZED", "its stylization, frame for frame", Dash::Refused)
         .option("--size", "WxH", "compare at this size (default: the result's)")
@@ -101,12 +103,15 @@ Pair loadPair(const ArgParser& parser) {
 }
 
 int flicker(const std::vector<std::string>& args) {
-    ArgParser parser = pairParser("flicker", "Mean change of the result's luminance on pixels where the input is still.");
+    ArgParser parser =
+        pairParser("flicker", "Mean change of the result's luminance on pixels where the input is still.");
     if (!parser.parse(args)) return 0;
     const Pair p = loadPair(parser);
     const Flicker f = staticFlicker(p.input, p.result);
-    report("flicker", {{"frames", static_cast<double>(p.input.size())}, {"static_pixel_change", f.mean_change, "no pixel of the input is static"},
-                       {"static_pixels", static_cast<double>(f.static_pixels)}},
+    report("flicker",
+           {{"frames", static_cast<double>(p.input.size())},
+            {"static_pixel_change", f.mean_change, "no pixel of the input is static"},
+            {"static_pixels", static_cast<double>(f.static_pixels)}},
            parser.has("--json"));
     return 0;
 }
@@ -115,13 +120,17 @@ constexpr const char* kFlowNeeds = "the reference flow (OpenCV's DIS)";
 constexpr const char* kNoValidFlow = "the input's flow passes its forward-backward check nowhere";
 
 int warp(const std::vector<std::string>& args) {
-    ArgParser parser = pairParser("warp", "Warping error of the result along DIS flow of the input (forward-backward checked).");
+    ArgParser parser =
+        pairParser("warp", "Warping error of the result along DIS flow of the input (forward-backward checked).");
     if (!parser.parse(args)) return 0;
     const Pair p = loadPair(parser);
     requireTargetSize(parser, parser.text("--result"), p.result.front().size(), kMinFlowSide_px, kFlowNeeds);
     const ReferenceFlow flow(p.input);
-    report("warp", {{"frames", static_cast<double>(p.input.size())}, {"warping_error", flow.warpingError(p.result), kNoValidFlow},
-                    {"input_warping_error", flow.warpingError(p.input), kNoValidFlow}, {"valid_share", flow.validShare()}},
+    report("warp",
+           {{"frames", static_cast<double>(p.input.size())},
+            {"warping_error", flow.warpingError(p.result), kNoValidFlow},
+            {"input_warping_error", flow.warpingError(p.input), kNoValidFlow},
+            {"valid_share", flow.validShare()}},
            parser.has("--json"));
     return 0;
 }
@@ -132,8 +141,10 @@ class FrameStream {
 public:
     explicit FrameStream(const std::string& path) {
         if (!isSequencePattern(path)) requireRegularFile(path, "an image or a video");
-        if (isSequencePattern(path) || !cv::haveImageReader(path)) reader_.emplace(path);
-        else still_ = readImage(path);
+        if (!isStillImage(path))
+            reader_.emplace(path);
+        else
+            still_ = readImage(path);
     }
     bool next(cv::Mat& frame) {
         if (reader_) return reader_->read(frame);
@@ -149,7 +160,8 @@ private:
 };
 
 int psnr(const std::vector<std::string>& args) {
-    ArgParser parser("analogies eval psnr --a X --b Y [--json]", "Luminance PSNR and SSIM of two images or two videos.");
+    ArgParser parser("analogies eval psnr --a X --b Y [--json]",
+                     "Luminance PSNR and SSIM of two images or two videos.");
     parser.file("--a", "X", "image or video", Dash::Refused)
         .file("--b", "Y", "image or video of the same size and length", Dash::Refused)
         .flag("--json", "print one JSON object instead of a table");
@@ -169,7 +181,10 @@ int psnr(const std::vector<std::string>& args) {
     if (more_a || more_b)
         std::fprintf(stderr, "%s is longer than %s: compared over the first %ld frames\n",
                      (more_a ? a_path : b_path).c_str(), (more_a ? b_path : a_path).c_str(), n);
-    report("psnr", {{"frames", static_cast<double>(n)}, {"psnr_db", psnr_sum / n, "no frame to compare"}, {"ssim", ssim_sum / n, "no frame to compare"}},
+    report("psnr",
+           {{"frames", static_cast<double>(n)},
+            {"psnr_db", psnr_sum / n, "no frame to compare"},
+            {"ssim", ssim_sum / n, "no frame to compare"}},
            parser.has("--json"));
     return 0;
 }
@@ -209,32 +224,38 @@ int epe(const std::vector<std::string>& args) {
     const double nothing = std::numeric_limits<double>::quiet_NaN();  // no pixel has a known truth
     const double ours_px = ours.pixels ? ours.mean : nothing, zero_px = zero.pixels ? zero.mean : nothing;
     const std::string no_truth = "no pixel has a known (and unmasked) truth";
-    report("epe", {{"endpoint_error_px", ours_px, no_truth}, {"zero_flow_error_px", zero_px, no_truth},
-                   {"ratio", zero_px > 0 ? ours_px / zero_px : (ours_px == 0 ? nothing : ours_px / 0.0),
-                    ours.pixels ? "the truth is zero motion and so is the estimate" : no_truth},
-                   {"pixels", static_cast<double>(ours.pixels)}},
+    report("epe",
+           {{"endpoint_error_px", ours_px, no_truth},
+            {"zero_flow_error_px", zero_px, no_truth},
+            {"ratio", zero_px > 0 ? ours_px / zero_px : (ours_px == 0 ? nothing : ours_px / 0.0),
+             ours.pixels ? "the truth is zero motion and so is the estimate" : no_truth},
+            {"pixels", static_cast<double>(ours.pixels)}},
            parser.has("--json"));
     return 0;
 }
 
 int style(const std::vector<std::string>& args) {
-    ArgParser parser("analogies eval style [--style NAME|DIR | --a A --ap Ap] -i CLIP|PHOTO [--size WxH] [--frames N] [options]",
-                     "Runs a style over a clip (temporal and --independent) and prints the style bars: content and\n"
-                     "contrast kept (blurred luminance of B' against B), texture taken (residual histogram of B'\n"
-                     "against A', over that of B), flicker and warping error against --independent (bars meant\n"
-                     "for a static camera) and speed; then the fine structure kept (the agreement 2 cov / (var +\n"
-                     "var') of B's and B''s detail between 1 and 3 px) and the faces kept: the share of the faces OpenCV's frontal-face cascade\n"
-                     "finds in B that it still finds in B' at the same place (\"no faces found\" where B has none).\n"
-                     "A photo is a one-frame clip, without the temporal figures. A texture-by-numbers style\n"
-                     "(style.ini: labels = K) turns the clip into label maps first and measures the share of\n"
-                     "pixels that keep their label. A figure this input cannot give (a flat clip has no content to\n"
-                     "keep) is undefined: null in --json. Exit code 0 with every bar held, 3 with any missed or\n"
-                     "not measured.");
+    ArgParser parser(
+        "analogies eval style [--style NAME|DIR | --a A --ap Ap] -i CLIP|PHOTO [--size WxH] [--frames N] [options]",
+        "Runs a style over a clip (temporal and --independent) and prints the style bars: content and\n"
+        "contrast kept (blurred luminance of B' against B), texture taken (residual histogram of B'\n"
+        "against A', over that of B), flicker and warping error against --independent (bars meant\n"
+        "for a static camera) and speed; then the fine structure kept (the agreement 2 cov / (var +\n"
+        "var') of B's and B''s detail between 1 and 3 px) and the faces kept: the share of the faces OpenCV's "
+        "frontal-face cascade\n"
+        "finds in B that it still finds in B' at the same place (\"no faces found\" where B has none).\n"
+        "A photo is a one-frame clip, without the temporal figures. A texture-by-numbers style\n"
+        "(style.ini: labels = K) turns the clip into label maps first and measures the share of\n"
+        "pixels that keep their label. A figure this input cannot give (a flat clip has no content to\n"
+        "keep) is undefined: null in --json. Exit code 0 with every bar held, 3 with any missed or\n"
+        "not measured.");
     addStyleOptions(parser);
     parser.file("-i", "CLIP|PHOTO", "real footage or a photo the style was not tuned on", Dash::Refused)
-        .option("--size", "WxH", "working size (default 320x240; a photo is scaled down to fit inside it, keeping its aspect ratio)")
+        .option("--size", "WxH",
+                "working size (default 320x240; a photo is scaled down to fit inside it, keeping its aspect ratio)")
         .option("--frames", "N", "frames, 2-10000 (default 30)")
-        .file("--faces", "CASCADE", std::string("the face cascade, or off (default ") + kDefaultFaceCascade + ", Debian's opencv-data)",
+        .file("--faces", "CASCADE",
+              std::string("the face cascade, or off (default ") + kDefaultFaceCascade + ", Debian's opencv-data)",
               Dash::Refused)
         .flag("--json", "print one JSON object instead of a table");
     addTemporalOptions(parser);
@@ -244,14 +265,16 @@ int style(const std::vector<std::string>& args) {
     const TemporalParams params = readTemporalParams(parser, pair.settings);
     const cv::Size size = readSize(parser, "--size", {320, 240});
     const std::string input = parser.required("-i");
-    const bool photo = !isSequencePattern(input) && cv::haveImageReader(input);
+    const bool photo = isStillImage(input);
     if (photo && parser.has("--frames")) throw UsageError("--frames: " + input + " is a photo, one frame");
-    std::vector<cv::Mat> frames =
-        photo ? std::vector<cv::Mat>{fitInside(readImage(input), size)}
-              : readClip(input, parser.integer("--frames", 30, 2, 10000), size);
+    std::vector<cv::Mat> frames = photo ? std::vector<cv::Mat>{fitInside(readImage(input), size)}
+                                        : readClip(input, parser.integer("--frames", 30, 2, 10000), size);
     if (!photo && frames.size() < 2) throw IoError(input + ": needs at least two frames");
-    if (photo) requireTargetSize(parser, input, frames.front().size());
-    else requireTargetSize(parser, input, frames.front().size(), kMinFlowSide_px, std::string("the synthesis and ") + kFlowNeeds);
+    if (photo)
+        requireTargetSize(parser, input, frames.front().size());
+    else
+        requireTargetSize(parser, input, frames.front().size(), kMinFlowSide_px,
+                          std::string("the synthesis and ") + kFlowNeeds);
     const std::string cascade = parser.has("--faces") ? parser.text("--faces") : kDefaultFaceCascade;
     std::optional<FaceDetector> faces;
     if (cascade != "off") {
@@ -272,7 +295,8 @@ int style(const std::vector<std::string>& args) {
         classes = fitLabelClasses(frames.front(), static_cast<int>(*labels));
         for (cv::Mat& f : frames) f = labelMap(f, *classes);
     }
-    const StyleQuality q = evaluateStyle(frames, pair.a, pair.a_prime, params, classes, !photo, faces ? &*faces : nullptr);
+    const StyleQuality q =
+        evaluateStyle(frames, pair.a, pair.a_prime, params, classes, !photo, faces ? &*faces : nullptr);
     const std::vector<StyleBar> bars = styleBars(q, !photo);
     const std::optional<double> kept = q.faces.keptShare();
     int missed = 0, unmeasured = 0;
@@ -298,20 +322,24 @@ int style(const std::vector<std::string>& args) {
         report("style", figures, true);
         return exit_code;
     }
-    std::printf("style %s on %s, %d frame(s) at %dx%d\n", pair.dir.empty() ? pair.a_prime_path.c_str() : pair.dir.c_str(),
-                input.c_str(), q.frames, frames.front().cols, frames.front().rows);
+    std::printf("style %s on %s, %d frame(s) at %dx%d\n",
+                pair.dir.empty() ? pair.a_prime_path.c_str() : pair.dir.c_str(), input.c_str(), q.frames,
+                frames.front().cols, frames.front().rows);
     for (const StyleBar& bar : bars)
         if (bar.measured())
-            std::printf("  %-16s %8.3f   bar %s %-5.3g %s\n", bar.what, bar.value, bar.at_least ? ">=" : "<=", bar.limit,
-                        bar.holds() ? "holds" : "MISSED");
+            std::printf("  %-16s %8.3f   bar %s %-5.3g %s\n", bar.what, bar.value,
+                        bar.at_least ? ">=" : "<=", bar.limit, bar.holds() ? "holds" : "MISSED");
         else
             std::printf("  %-16s undefined (%s)   bar %s %-5.3g not measured\n", bar.what, bar.why_undefined.c_str(),
                         bar.at_least ? ">=" : "<=", bar.limit);
-    if (std::isnan(q.structure)) std::printf("  %-16s undefined (%s)\n", "structure", no_detail.c_str());
-    else std::printf("  %-16s %8.3f   (agreement of the detail between 1 and 3 px, B against B')\n", "structure", q.structure);
+    if (std::isnan(q.structure))
+        std::printf("  %-16s undefined (%s)\n", "structure", no_detail.c_str());
+    else
+        std::printf("  %-16s %8.3f   (agreement of the detail between 1 and 3 px, B against B')\n", "structure",
+                    q.structure);
     if (faces && kept)
-        std::printf("  faces: %d of %d kept; ZNCC of sigma-1 px luminance inside them %.3f\n", q.faces.kept, q.faces.found,
-                    *q.faces.fineZncc());
+        std::printf("  faces: %d of %d kept; ZNCC of sigma-1 px luminance inside them %.3f\n", q.faces.kept,
+                    q.faces.found, *q.faces.fineZncc());
     else if (faces)
         std::printf("  faces: no faces found in B (nothing to measure)\n");
     if (!photo)
@@ -319,8 +347,10 @@ int style(const std::vector<std::string>& args) {
                     q.median_frame_ms > 0 ? 1000.0 / q.median_frame_ms : 0.0, 100 * q.copy_share);
     std::printf("%d bar(s) missed", missed);
     if (unmeasured)
-        std::printf(", %d not measured (undefined on this input: it says nothing of the style; use footage with "
-                    "texture and motion)", unmeasured);
+        std::printf(
+            ", %d not measured (undefined on this input: it says nothing of the style; use footage with "
+            "texture and motion)",
+            unmeasured);
     std::printf("\n");
     return exit_code;
 }
@@ -335,7 +365,8 @@ int runEval(const std::vector<std::string>& args) {
         return args.empty() ? 2 : 0;
     }
     const auto m = measures.find(args[0]);
-    if (m == measures.end()) throw UsageError("unknown measure '" + args[0] + "' (known: flicker, warp, psnr, epe, style)");
+    if (m == measures.end())
+        throw UsageError("unknown measure '" + args[0] + "' (known: flicker, warp, psnr, epe, style)");
     return m->second({args.begin() + 1, args.end()});
 }
 

@@ -10,7 +10,6 @@
 #include "engine/label_map.hpp"
 #include "io/file_roles.hpp"
 #include "io/image_io.hpp"
-#include "io/image_sequence.hpp"
 #include "io/video_io.hpp"
 
 namespace analogies::cli {
@@ -31,7 +30,7 @@ int runLabels(const std::vector<std::string>& args) {
     const std::string input = parser.required("-i"), output = parser.required("-o");
     const int classes = parser.integer("--classes", 4, 2, 16);
     const int max_frames = parser.integer("--frames", INT_MAX, 1, INT_MAX);
-    const bool still = cv::haveImageWriter(output) && !isSequencePattern(input) && cv::haveImageReader(input);
+    const bool still = cv::haveImageWriter(output) && isStillImage(input);
     FileRoles()
         .input("-i", input)
         .output("-o", output, still ? OutputKind::Image : OutputKind::Video)
@@ -52,7 +51,8 @@ int runLabels(const std::vector<std::string>& args) {
     VideoWriter writer(output, size, reader.fps(), scaledTags(reader.tags(), reader.frameSize(), size), interrupted);
     ProgressReport report(parser);
     ProgressLine progress("labels", max_frames == INT_MAX ? -1 : max_frames, &report);
-    for (const std::string& line : streamsLeftOut(input, reader.file(), "a label video holds no audio")) std::fprintf(stderr, "%s\n", line.c_str());
+    for (const std::string& line : streamsLeftOut(input, reader.file(), "a label video holds no audio"))
+        std::fprintf(stderr, "%s\n", line.c_str());
     LabelClasses fitted;
     cv::Mat frame;
     std::string disk_full;

@@ -129,6 +129,10 @@ std::vector<std::string> FrameReader::takeNotes() {
     return notes;
 }
 
+bool isStillImage(const std::string& path) {
+    return !isSequencePattern(path) && lowerExtension(path) != ".gif" && cv::haveImageReader(path);
+}
+
 std::unique_ptr<FrameReader> openFrameReader(const std::string& path, std::function<bool()> stop) {
     if (path == "-" || lowerExtension(path) == ".y4m") return std::make_unique<Y4mFrames>(path, std::move(stop));
     if (isSequencePattern(path)) return std::make_unique<SequenceFrames>(path);
@@ -136,7 +140,7 @@ std::unique_ptr<FrameReader> openFrameReader(const std::string& path, std::funct
     std::error_code ec;
     if (std::filesystem::file_size(path, ec) == 0) throw fileError(path, "the file is empty");
     if (access(path.c_str(), R_OK) != 0) throw fileError(path, "cannot be read (permission denied)");
-    if (cv::haveImageReader(path) && lowerExtension(path) != ".gif")
+    if (isStillImage(path))
         throw fileError(path, "is a still image, not a video (use analogies image, or a pattern like frames/%04d.png)");
     return std::make_unique<DecodedFrames>(path);
 }

@@ -37,6 +37,10 @@ private:
     VideoFile no_file_;
 };
 
+// Whether `path` names one still image, what readImage reads: not an image sequence's pattern and
+// not a video. A GIF counts as a video, whose frames openFrameReader reads.
+bool isStillImage(const std::string& path);
+
 // The reader `path` names (see VideoReader). Throws IoError naming the file for one that is
 // missing, empty, or of no kind it reads. `stop` is asked while a pipe is silent.
 std::unique_ptr<FrameReader> openFrameReader(const std::string& path, std::function<bool()> stop);
