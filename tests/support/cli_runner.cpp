@@ -1,5 +1,6 @@
 #include "support/cli_runner.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <sys/wait.h>
@@ -43,9 +44,11 @@ std::optional<Outcome> runOnRamDisk(const std::string& folder, const std::string
 }
 
 void TempFolderTest::SetUp() {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("analogies-cli-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    // A parameterised test's name has a '/' ("Test/mkv"): as a path it would make a folder in a
+    // folder, and TearDown would leave the outer one behind in /tmp.
+    std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::replace(name.begin(), name.end(), '/', '_');
+    dir_ = std::filesystem::temp_directory_path() / ("analogies-cli-" + std::to_string(::getpid()) + "-" + name);
     std::filesystem::create_directories(dir_);
 }
 
