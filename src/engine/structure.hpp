@@ -7,6 +7,8 @@
 // - the fine 5x5 of the unfiltered image weighs more than the filtered neighbourhood in F_l(q),
 //   so B's shapes steer the match more than the continuation of A''s strokes;
 // - the coherence bias kappa falls where B has edges, so a stroke is not continued across them.
+// StructureMode::Flat smooths B's faint texture (grain, grass) before the local tone raises its
+// detail, for paintings of flat tones, where that texture would be painted with the strokes.
 #pragma once
 #include <opencv2/core.hpp>
 
