@@ -6,6 +6,7 @@ set(data_dir ${CMAKE_INSTALL_DATADIR}/analogies)
 install(TARGETS analogies RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/styles ${PROJECT_SOURCE_DIR}/shaders DESTINATION ${data_dir})
 install(FILES ${PROJECT_SOURCE_DIR}/recordings/demo.mp4 ${PROJECT_SOURCE_DIR}/recordings/demo.png
+              ${PROJECT_SOURCE_DIR}/recordings/person.mp4
               ${PROJECT_SOURCE_DIR}/recordings/NOTICE.md DESTINATION ${data_dir}/recordings)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
 

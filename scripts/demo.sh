@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and starts the live preview on the bundled demo clip with the
-# default style. Where there is no display it runs the same pipeline headless for ten seconds
-# and writes the recording to out/demo.mkv (and out/demo.png, the bundled still stylized).
+# Installs what is missing, builds, and starts the live preview on the bundled clip of a person
+# (recordings/person.mp4) with the default style; options given are passed to `live` instead.
+# Where there is no display it runs the same pipeline headless for ten seconds and writes the
+# recording to out/demo.mkv (and out/demo.png, the bundled still stylized).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j2 --target analogies
 mkdir -p out
+[ $# -gt 0 ] || set -- -i recordings/person.mp4
 if [ -n "${DISPLAY:-}" ]; then
   ./build/analogies live "$@"
 else
