@@ -22,6 +22,7 @@ enum class StructureMode {
     Flat,  // as On, with B's faint texture (grain, grass) smoothed away first and its edges kept:
            // for paintings of flat tones, where B's grain would read as the painting's texture
 };
+inline bool carriesStructure(StructureMode mode) { return mode != StructureMode::Off; }
 
 struct AnalogyParams {
     float kappa = 2.0f;  // coherence bias; 0 for filters, 2-15 for textures and styles

@@ -28,7 +28,8 @@ struct StructureGuide {
 
 // B's luminance in local tone: y' = mean + kToneBaseKept (base - mean) + kToneDetailGain (y - base),
 // base = y blurred at kToneBaseScale, mean the shot's mean luminance (fixed over a shot, as the
-// luminance remap is); `flat`: y there is B's luminance smoothed by the kFlat bilateral filter.
+// luminance remap is); `flat`: the y of the detail term is B's luminance smoothed by the kFlat
+// bilateral filter (the base is blurred from B's own).
 // And back: in luminance colour mode B''s luminance is A''s, matched in that tone, so it is
 // mapped back to B's before it is shown.
 class LocalTone {

@@ -90,8 +90,7 @@ void StyleModel::addLevels(const Pyramid& a_pyramid, const Pyramid& ap_pyramid) 
             planes.coarse_unfiltered = a_pyramid[i - 1];
             planes.coarse_filtered = ap_pyramid[i - 1];
         }
-        const float unfiltered_weight =
-            params_.structure != StructureMode::Off ? StructureGuide::kUnfilteredWeight : 1.0f;
+        const float unfiltered_weight = carriesStructure(params_.structure) ? StructureGuide::kUnfilteredWeight : 1.0f;
         levels_.push_back({planes, FeatureLayout(i > 0, unfiltered_weight), {}, {}});
     }
 }

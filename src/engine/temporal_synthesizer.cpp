@@ -104,7 +104,7 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
     const StyleModel& model = building ? *building : *model_;
     const int levels = model.levels();
     const cv::Mat b_y = luminance(frame);
-    const bool structure = params_.analogy.structure != StructureMode::Off;
+    const bool structure = carriesStructure(params_.analogy.structure);
     if (structure && !shot_mean_) shot_mean_ = cv::mean(b_y)[0];
     // What is matched: B's luminance, in local tone where structure is carried (motion reads B's own).
     std::optional<LocalTone> tone;

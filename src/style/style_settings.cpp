@@ -106,7 +106,7 @@ StyleSettings settingsFrom(const TemporalParams& params, const StyleSettings& se
 }
 
 void addPaintingDefaults(StyleSettings& settings) {
-    if (!settings.value("structure")) settings.set("structure", 1);
+    if (!settings.value("structure")) settings.set("structure", static_cast<int>(StructureMode::On));
     if (!settings.value("finest_candidate"))
         settings.set("finest_candidate", static_cast<double>(FinestCandidate::Coarser));
 }

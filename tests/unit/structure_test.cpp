@@ -46,9 +46,14 @@ TEST(LocalTone, FlatSmoothsFaintGrainAndKeepsEdges) {
         cv::meanStdDev(toned(cv::Rect(10, 10, 50, 100)), m, sd);
         return sd[0];
     };
-    auto stepOf = [](const cv::Mat& toned) { return toned.at<float>(60, 85) - toned.at<float>(60, 74); };
+    // Across the step's two pixels: a blur of the same reach as the filter would halve it.
+    auto stepOf = [](const cv::Mat& toned) { return toned.at<float>(60, 80) - toned.at<float>(60, 79); };
     EXPECT_LT(grainOf(flat.toned()), 0.5 * grainOf(on.toned()));
     EXPECT_GT(stepOf(flat.toned()), 0.9 * stepOf(on.toned()));
+    // Its inverse gives the smoothed luminance back (luminance colour mode shows it).
+    const cv::Mat back = flat.invert(flat.toned());
+    EXPECT_LT(grainOf(back), 0.5 * grainOf(y));
+    EXPECT_NEAR(back.at<float>(60, 40), 80.0f, 4.0f);
 }
 
 TEST(KappaShare, IsWholeOnFlatGroundAndHalfAtTheEdgeScale) {

@@ -94,6 +94,27 @@ TEST(StyleModel, StructureIsAnotherModelAndComesBackWithItsBytes) {
     EXPECT_NE(written, paper_vector) << "structure weighs the unfiltered 5x5 more";
 }
 
+TEST(StyleModel, EveryStructureModeComesBackAndNoOtherIsRead) {
+    const cv::Mat a = colourTexture({96, 72}, 11);
+    for (StructureMode mode : {StructureMode::Off, StructureMode::On, StructureMode::Flat}) {
+        AnalogyParams params;
+        params.levels = 2;
+        params.structure = mode;
+        StyleModel model(a, gaussianBlur(a), a.size(), params);
+        model.indexAllLevels();
+        MemorySink sink, again;
+        model.write(sink);
+        MemorySource source(sink.bytes_);
+        StyleModel::read(source).write(again);
+        EXPECT_EQ(sink.bytes_[0], static_cast<uint8_t>(mode)) << "the mode is the stream's first field";
+        EXPECT_EQ(sink.bytes_, again.bytes_) << "mode " << static_cast<int>(mode);
+        std::vector<uint8_t> bytes = sink.bytes_;
+        bytes[0] = 3;  // the structure mode, first in the stream: one past Flat
+        MemorySource damaged(bytes);
+        EXPECT_THROW(StyleModel::read(damaged), ModelFormatError);
+    }
+}
+
 TEST(StyleModel, ReadBackIsTheSameModel) {
     const cv::Mat a = colourTexture({200, 150}, 9);
     StyleModel model(a, gaussianBlur(a), {160, 120}, AnalogyParams{});
@@ -119,7 +140,8 @@ TEST(StyleModel, ReadBackIsTheSameModel) {
                 was.layout.gather(target, (x * 7) % was.width(), y, feature.data());
                 was.pca.project(feature.data(), projected.data());
                 is.pca.project(feature.data(), again.data());
-                differences += projected != again || was.index->nearest(projected.data()) != is.index->nearest(again.data());
+                differences +=
+                    projected != again || was.index->nearest(projected.data()) != is.index->nearest(again.data());
             }
         EXPECT_EQ(differences, 0) << "level " << i;
     }
@@ -159,7 +181,7 @@ TEST(StyleModel, DamagedBytesAreRefusedNotTrusted) {
         MemorySource source(bytes);
         EXPECT_THROW(StyleModel::read(source), ModelFormatError) << "cut at " << cut;
     }
-    // A level count, a matrix size and a tree index out of range.
+    // The structure mode, a level count and a matrix size out of range.
     for (size_t at : {size_t{0}, size_t{4}, size_t{8}}) {
         std::vector<uint8_t> bytes = good;
         bytes[at + 3] = 0x7f;
