@@ -13,7 +13,10 @@ LocalTone::LocalTone(const cv::Mat& y, double mean, bool flat) {
     cv::GaussianBlur(y, base, cv::Size(), G::kToneBaseScale * long_side);
     if (flat) {
         detailed = cv::Mat();
-        cv::bilateralFilter(y, detailed, -1, G::kFlatRange, G::kFlatSpaceScale * long_side, cv::BORDER_REPLICATE);
+        // A window of one sigma each side, not OpenCV's 1.5: it costs 40 % as much (5.5 -> 3.2 ms at
+        // 320x240) and woodblock's faces and texture hold (docs/DEPARTURES.md, "Flat").
+        const double sigma_px = G::kFlatSpaceScale * long_side;
+        cv::bilateralFilter(y, detailed, 2 * cvRound(sigma_px) + 1, G::kFlatRange, sigma_px, cv::BORDER_REPLICATE);
     }
     offset_ = (G::kToneBaseKept - G::kToneDetailGain) * base + (1.0 - G::kToneBaseKept) * mean;
     toned_ = G::kToneDetailGain * detailed + offset_;
