@@ -26,6 +26,14 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libavut
 # carries no source path, and finds its data at run time (src/cli/install_paths.hpp).
 add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
 
+# Where there is no compiler launcher, files are compiled eight to a batch (a unity build): a
+# batch parses OpenCV's and the standard library's headers once for its eight files. From
+# scratch on 2 cores that takes a third off: ASan 276 -> 182 s. A ccache keeps file-by-file
+# builds, whose hits a batch would lose; -DCMAKE_UNITY_BUILD=OFF asks for them anyway.
+if(NOT CMAKE_CXX_COMPILER_LAUNCHER AND NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+
 add_library(project_warnings INTERFACE)
 target_compile_options(project_warnings INTERFACE -Wall -Wextra -Wpedantic)
 

@@ -14,7 +14,8 @@ target_include_directories(test_support PUBLIC ${CMAKE_SOURCE_DIR}/tests ${CMAKE
 target_link_libraries(test_support PUBLIC GTest::gtest ${OpenCV_LIBS} analogies_io analogies_style PRIVATE analogies_cli_options
                       project_warnings)
 # On its one file: the precompiled headers below are shared with targets that lack the macro.
-set_source_files_properties(support/test_data.cpp PROPERTIES COMPILE_DEFINITIONS ANALOGIES_TEST_DATA_DIR="${ANALOGIES_TEST_DATA_DIR}")
+set_source_files_properties(support/test_data.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "ANALOGIES_TEST_DATA_DIR=\"${ANALOGIES_TEST_DATA_DIR}\";ANALOGIES_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")
 target_compile_definitions(test_support PUBLIC ANALOGIES_STYLES_DIR="${CMAKE_SOURCE_DIR}/styles")
 
 # The tests' own code at -O1 in Release (-O3 costs its compile about a third more); the code under
@@ -64,6 +65,7 @@ analogies_test(unit_tests
   unit/y4m_test.cpp
   unit/image_sequence_test.cpp
   unit/still_image_test.cpp
+  unit/picture_grid_test.cpp
   unit/virtual_camera_format_test.cpp
   unit/camera_modes_test.cpp
   unit/shot_cuts_test.cpp

@@ -18,10 +18,7 @@ add_executable(analogies
   cmd_labels.cpp
   cmd_keyframes.cpp
   keyframe_files.cpp
-  contact_sheet.cpp
-  style_sheet.cpp
   interrupt.cpp
-  mode_map.cpp
   progress.cpp
   progress_report.cpp
   summary.cpp

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <sstream>
 
@@ -11,11 +10,11 @@
 #include "cli/install_paths.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
-#include "cli/style_sheet.hpp"
 #include "engine/label_map.hpp"
 #include "engine/painting_pair.hpp"
 #include "io/file_roles.hpp"
 #include "io/image_io.hpp"
+#include "io/picture_grid.hpp"
 #include "style/style_folder.hpp"
 
 namespace analogies::cli {
@@ -64,9 +63,8 @@ StyleSettings settingsFromOptions(const ArgParser& parser) {
 // Every bundled style over the first `frames` frames of a clip (temporal, as `video` makes them);
 // the sheet keeps the first and the last of them.
 cv::Mat styleSheet(const std::vector<StyleFolder>& styles, const std::vector<cv::Mat>& frames) {
-    StyleSheet sheet;
     const auto pick = [&](const std::vector<cv::Mat>& all) { return std::vector<cv::Mat>{all.front(), all.back()}; };
-    sheet.addColumn("input", pick(frames));
+    std::vector<PictureColumn> columns{{"input", pick(frames)}};
     ProgressLine progress("styles", static_cast<int>(styles.size()));
     for (size_t i = 0; i < styles.size(); ++i) {
         const StyleFolder& style = styles[i];
@@ -75,11 +73,11 @@ cv::Mat styleSheet(const std::vector<StyleFolder>& styles, const std::vector<cv:
         TemporalSynthesizer synthesizer(readImage(style.aPath()), readImage(style.aPrimePath()), params);
         std::vector<cv::Mat> outputs;
         for (const cv::Mat& frame : frames) outputs.push_back(synthesizer.process(frame).output);
-        sheet.addColumn(style.name, pick(outputs));
+        columns.push_back({style.name, pick(outputs)});
         progress.update(static_cast<int>(i + 1), style.name);
     }
     progress.finish(static_cast<int>(styles.size()), "");
-    return sheet.image();
+    return pictureGrid(columns, {"frame 0", "frame " + std::to_string(frames.size() - 1)});
 }
 
 int listStyles(const std::vector<std::string>& args) {
@@ -88,7 +86,8 @@ int listStyles(const std::vector<std::string>& args) {
                      "--sheet, runs each over a clip and writes the first and last frame through every style as\n"
                      "one image (a texture-by-numbers style gets the clip's label maps).");
     parser.file("--sheet", "OUT.png", "write the style sheet here", Dash::Refused)
-        .file("-i", "CLIP", "the clip for --sheet (default: the bundled demo clip; - reads y4m from stdin)", Dash::Stdio)
+        .file("-i", "CLIP", "the clip for --sheet (default: the bundled demo clip; - reads y4m from stdin)",
+              Dash::Stdio)
         .option("--frames", "N", "frames each style runs over, 1-1000 (default 30)")
         .option("--size", "WxH", "working size (default 320x240)");
     if (!parser.parse(args)) return 0;
@@ -133,10 +132,11 @@ int makeStyle(const std::vector<std::string>& args) {
         .file("-o", "DIR", "the style folder to write", Dash::Refused)
         .flag("--force", "replace the style files of a folder that exists")
         .option("--crop", "x,y,w,h", "use this part of the painting (or of both A and A')")
-        .option("--max-side", "N", "scale down to this long side, 64-4096 (default " +
-                                       std::to_string(kPaintingMaxSide_px) + ")")
+        .option("--max-side", "N",
+                "scale down to this long side, 64-4096 (default " + std::to_string(kPaintingMaxSide_px) + ")")
         .option("--smooth", "KIND", "how A is made from the painting: median (default), gaussian, bilateral, meanshift")
-        .option("--radius", "R", "the smoothing's radius in pixels, 1-50 (default " + std::to_string(kStrokeRadius_px) + ")")
+        .option("--radius", "R",
+                "the smoothing's radius in pixels, 1-50 (default " + std::to_string(kStrokeRadius_px) + ")")
         .flag("--stretch", "stretch the painting's tones to black and white first (pale scans)")
         .option("--labels", "K", "A = the painting's label map in K luminance classes, 2-16 (texture by numbers)")
         .option("--description", "TEXT", "the style's one line in analogies styles");
@@ -147,13 +147,16 @@ int makeStyle(const std::vector<std::string>& args) {
     while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
     const std::string description = parser.text("--description");
     if (description.find_first_of("\n\r#") != std::string::npos)
-        throw UsageError("--description must be one line without '#' (style.ini's comments), got '" + description + "'");
+        throw UsageError("--description must be one line without '#' (style.ini's comments), got '" + description +
+                         "'");
     const bool painting = parser.has("--painting");
     if (painting == (parser.has("--a") || parser.has("--ap")))
         throw UsageError("give either --painting P or --a A --ap Ap");
     if (!painting && !(parser.has("--a") && parser.has("--ap"))) throw UsageError("--a and --ap go together");
-    if (!painting && (parser.has("--smooth") || parser.has("--radius") || parser.has("--labels") || parser.has("--stretch")))
-        throw UsageError("--smooth, --radius, --stretch and --labels make A from a --painting; with --a/--ap, A is given");
+    if (!painting &&
+        (parser.has("--smooth") || parser.has("--radius") || parser.has("--labels") || parser.has("--stretch")))
+        throw UsageError(
+            "--smooth, --radius, --stretch and --labels make A from a --painting; with --a/--ap, A is given");
     if (parser.has("--labels") && (parser.has("--smooth") || parser.has("--radius")))
         throw UsageError("--labels makes A a label map: --smooth and --radius do not apply");
     const int max_side = parser.integer("--max-side", kPaintingMaxSide_px, 64, 4096);
@@ -172,7 +175,9 @@ int makeStyle(const std::vector<std::string>& args) {
     }
     if (painting && !labels) addPaintingDefaults(settings);
     FileRoles roles;
-    roles.input("--painting", parser.text("--painting")).input("--a", parser.text("--a")).input("--ap", parser.text("--ap"));
+    roles.input("--painting", parser.text("--painting"))
+        .input("--a", parser.text("--a"))
+        .input("--ap", parser.text("--ap"));
     roles.output("-o", dir, OutputKind::Folder);
     for (const char* file : {"A.png", "Ap.png", "style.ini", "thumb.png", "NOTICE.md"})
         roles.output("-o", dir + "/" + file, OutputKind::Inside);
@@ -203,7 +208,8 @@ int makeStyle(const std::vector<std::string>& args) {
     } else if (labels) {
         style.a = labelMap(style.a_prime, fitLabelClasses(style.a_prime, labels));
         if (!hasEveryClass(style.a, labels))
-            throw IoError(source + ": has too few tones for " + std::to_string(labels) + " label classes (a flat or "
+            throw IoError(source + ": has too few tones for " + std::to_string(labels) +
+                          " label classes (a flat or "
                           "nearly flat image); try fewer --labels");
         how_a = "the painting's label map: " + std::to_string(labels) + " luminance classes of equal area";
     } else {
@@ -214,7 +220,8 @@ int makeStyle(const std::vector<std::string>& args) {
     if (parser.has("--crop")) how_a += "; crop " + parser.text("--crop") + " of the source";
     if (parser.has("--stretch")) how_a += "; the painting's tones stretched to black and white (A' too)";
     style.settings = settings;
-    style.notice = noticeTemplate(std::filesystem::path(dir).filename().string(), source + " (where the file came from)", how_a);
+    style.notice =
+        noticeTemplate(std::filesystem::path(dir).filename().string(), source + " (where the file came from)", how_a);
     writeStyleFolder(dir, style, parser.has("--force"));
     std::printf("%s: style %dx%d (%s); use it with --style '%s'\n", dir.c_str(), style.a.cols, style.a.rows,
                 how_a.c_str(), dir.find('/') == std::string::npos ? ("./" + dir).c_str() : dir.c_str());

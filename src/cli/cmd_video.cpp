@@ -7,10 +7,8 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
-#include "cli/contact_sheet.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/keyframe_files.hpp"
-#include "cli/mode_map.hpp"
 #include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "cli/summary.hpp"
@@ -19,6 +17,8 @@
 #include "io/file_roles.hpp"
 #include "io/frame_spool.hpp"
 #include "io/image_io.hpp"
+#include "io/mode_map.hpp"
+#include "io/picture_grid.hpp"
 #include "io/video_io.hpp"
 #include "video/frame_queues.hpp"
 
@@ -26,8 +26,9 @@ namespace analogies::cli {
 namespace {
 
 std::string csvHeader(int levels) {
-    std::string header = "frame,first,cut,total_ms,build_ms,motion_ms,synthesis_ms,copy,shortcut,full,first_frame,"
-                         "finest_copy,finest_shortcut,finest_full";
+    std::string header =
+        "frame,first,cut,total_ms,build_ms,motion_ms,synthesis_ms,copy,shortcut,full,first_frame,"
+        "finest_copy,finest_shortcut,finest_full";
     for (int l = 1; l <= levels; ++l)
         header += ",l" + std::to_string(l) + "_motion_ms,l" + std::to_string(l) + "_synthesis_ms";
     return header + "\n";
@@ -94,12 +95,13 @@ struct MadeFrame {
 }  // namespace
 
 int runVideo(const std::vector<std::string>& args) {
-    ArgParser parser("analogies video (--a A.png --ap Ap.png | --style NAME | --keyframes FOLDER) -i INPUT -o OUTPUT "
-                     "[options]",
-                     "Stylizes a video (any file FFmpeg reads, an image sequence such as frames/%04d.png, or y4m\n"
-                     "from a pipe) with the seed paper's temporal coherence. OUTPUT: .mp4 (H.264), .mkv/.avi\n"
-                     "(lossless FFV1), .y4m, a numbered sequence (out/%05d.png), or - (y4m to stdout; messages\n"
-                     "go to stderr). A reader of stdout that goes away ends the run, keeping what was sent (exit 141).");
+    ArgParser parser(
+        "analogies video (--a A.png --ap Ap.png | --style NAME | --keyframes FOLDER) -i INPUT -o OUTPUT "
+        "[options]",
+        "Stylizes a video (any file FFmpeg reads, an image sequence such as frames/%04d.png, or y4m\n"
+        "from a pipe) with the seed paper's temporal coherence. OUTPUT: .mp4 (H.264), .mkv/.avi\n"
+        "(lossless FFV1), .y4m, a numbered sequence (out/%05d.png), or - (y4m to stdout; messages\n"
+        "go to stderr). A reader of stdout that goes away ends the run, keeping what was sent (exit 141).");
     addStyleOptions(parser);
     addKeyframeOptions(parser);
     parser.file("-i", "INPUT", "the video to stylize; - reads y4m from stdin (ffmpeg -f yuv4mpegpipe -)", Dash::Stdio)
@@ -111,8 +113,10 @@ int runVideo(const std::vector<std::string>& args) {
         .option("--frames", "N", "stop after N frames (default: all)")
         .file("--stats", "stats.csv", "per-frame statistics: times per stage and level, mode shares (- : stdout)",
               Dash::Stdio)
-        .file("--save-modes", "modes.mkv", "the finest level's search mode per pixel as a colour video, lossless "
-                                           "(.mkv, .avi or a .png sequence)", Dash::Refused)
+        .file("--save-modes", "modes.mkv",
+              "the finest level's search mode per pixel as a colour video, lossless "
+              "(.mkv, .avi or a .png sequence)",
+              Dash::Refused)
         .file("--contact-sheet", "sheet.png", "four frames, input beside output, as one image", Dash::Refused)
         .flag("--no-audio", "leave the input's audio out (by default every audio stream is kept, cut to the frames)");
     addProgressOption(parser);
@@ -156,8 +160,8 @@ int runVideo(const std::vector<std::string>& args) {
 
     const bool keep_audio = !parser.has("--no-audio") && input != "-" && !isSequencePattern(input);
     const bool audio_said = keep_audio && sinkKind(output) != SinkKind::Container;
-    for (const std::string& line :
-         streamsLeftOut(input, reader.file(), audio_said ? "this output holds no audio (.mkv, .mp4 or .avi keep it)" : ""))
+    for (const std::string& line : streamsLeftOut(
+             input, reader.file(), audio_said ? "this output holds no audio (.mkv, .mp4 or .avi keep it)" : ""))
         std::fprintf(stderr, "%s\n", line.c_str());
 
     std::vector<Keyframe> keyframes = readPaintings(paintings, size);
@@ -177,9 +181,10 @@ int runVideo(const std::vector<std::string>& args) {
             size_change_noted = true;
         }
         if (reader.irregularGapMs() > 0 && !irregular_rate_noted) {
-            std::snprintf(note, sizeof note, ": variable frame rate (frame %d comes %.0f ms after the one before, not "
-                                             "%.0f): every frame is kept once, in order, and the output plays at a "
-                                             "constant %.2f fps",
+            std::snprintf(note, sizeof note,
+                          ": variable frame rate (frame %d comes %.0f ms after the one before, not "
+                          "%.0f): every frame is kept once, in order, and the output plays at a "
+                          "constant %.2f fps",
                           reader.framesRead() - 1, reader.irregularGapMs(), 1000.0 / reader.fps(), reader.fps());
             next.notes.push_back(input + note);
             irregular_rate_noted = true;
@@ -209,8 +214,8 @@ int runVideo(const std::vector<std::string>& args) {
         }
         checkKeyframes(keyframes, paintings, *clip, frame_count, input);
         scratch = std::make_unique<FrameSpool>(size, CV_8UC(5), "the backward runs' frames");
-        keyed_synthesizer = std::make_unique<KeyframeSynthesizer>(keyframes, params, *clip, frame_count, *scratch,
-                                                                  style_cache.get());
+        keyed_synthesizer =
+            std::make_unique<KeyframeSynthesizer>(keyframes, params, *clip, frame_count, *scratch, style_cache.get());
     } else {
         synthesizer = std::make_unique<TemporalSynthesizer>(style.a, style.a_prime, params, style_cache.get());
     }
@@ -240,8 +245,9 @@ int runVideo(const std::vector<std::string>& args) {
         for (const MadeFrame& made : write_behind.takeWritten()) {
             const FrameStats& stats = made.result.stats;
             if (stats.labels_made && !labels_made_noted) {
-                std::fprintf(stderr, "\n%s: no label map: each shot is made into one of %d classes, fitted on its "
-                                     "first frame (analogies labels makes one to look at)\n",
+                std::fprintf(stderr,
+                             "\n%s: no label map: each shot is made into one of %d classes, fitted on its "
+                             "first frame (analogies labels makes one to look at)\n",
                              input.c_str(), params.label_classes);
                 labels_made_noted = true;
             }
@@ -332,20 +338,24 @@ int runVideo(const std::vector<std::string>& args) {
     // Only a count the container keeps: Matroska's estimate from its duration may be the audio's.
     const int counted = reader.file().counted_frames;
     if (disk_full.empty() && !interrupted() && writer.framesWritten() < max_frames && reader.framesRead() < counted)
-        std::fprintf(stderr, "%s: the stream ended after %d frames, where the container counts %d (a damaged or "
-                             "cut file, or a wrong header): the output holds every frame that could be decoded\n",
+        std::fprintf(stderr,
+                     "%s: the stream ended after %d frames, where the container counts %d (a damaged or "
+                     "cut file, or a wrong header): the output holds every frame that could be decoded\n",
                      input.c_str(), reader.framesRead(), counted);
     if (!disk_full.empty()) {
         if (modes_writer) modes_writer->close();
         // No copy with audio: it would need the room of the video again.
-        const bool audio_lost = keep_audio && sinkKind(output) == SinkKind::Container &&
-                                std::any_of(reader.file().others.begin(), reader.file().others.end(),
-                                            [](const VideoFile::Stream& s) { return s.type == AVMediaTypeCode::Audio; });
+        const bool audio_lost =
+            keep_audio && sinkKind(output) == SinkKind::Container &&
+            std::any_of(reader.file().others.begin(), reader.file().others.end(),
+                        [](const VideoFile::Stream& s) { return s.type == AVMediaTypeCode::Audio; });
         stopOnFullOutput(writer, disk_full, audio_lost ? "the audio: no room for the copy that adds it" : "");
     }
     // The side outputs first: where one fails, nothing is left under OUTPUT's name either.
-    if (stats_on_stdout) std::fputs(csv.c_str(), stdout);
-    else if (parser.has("--stats")) writeTextFile(parser.text("--stats"), csv);
+    if (stats_on_stdout)
+        std::fputs(csv.c_str(), stdout);
+    else if (parser.has("--stats"))
+        writeTextFile(parser.text("--stats"), csv);
     if (parser.has("--contact-sheet")) writeImage(parser.text("--contact-sheet"), sheet.image());
     if (modes_writer) modes_writer->close();
     // Not on a full disk (above): the copy with audio would need the room of the video again.

@@ -1,11 +1,12 @@
 // Owning handles for the C objects of FFmpeg's libraries (libavformat, libavcodec, libavutil,
-// libswresample), and FFmpeg's error codes as text.
+// libswresample, libswscale), and FFmpeg's error codes as text.
 #pragma once
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
 #include <libavutil/audio_fifo.h>
 #include <libswresample/swresample.h>
+#include <libswscale/swscale.h>
 }
 #include <memory>
 #include <stdexcept>
@@ -35,6 +36,9 @@ struct FrameFreer {
 struct ResamplerFreer {
     void operator()(SwrContext* s) const { swr_free(&s); }
 };
+struct ScalerFreer {
+    void operator()(SwsContext* s) const { sws_freeContext(s); }
+};
 struct FifoFreer {
     void operator()(AVAudioFifo* f) const { av_audio_fifo_free(f); }
 };
@@ -45,6 +49,7 @@ using Codec = std::unique_ptr<AVCodecContext, CodecFreer>;
 using Packet = std::unique_ptr<AVPacket, PacketFreer>;
 using Frame = std::unique_ptr<AVFrame, FrameFreer>;
 using Resampler = std::unique_ptr<SwrContext, ResamplerFreer>;
+using Scaler = std::unique_ptr<SwsContext, ScalerFreer>;
 using Fifo = std::unique_ptr<AVAudioFifo, FifoFreer>;
 
 // FFmpeg's own log lines ("moov atom not found") would follow our one-line errors and say

@@ -15,10 +15,6 @@ extern "C" {
 namespace analogies {
 namespace {
 
-struct ScalerFreer {
-    void operator()(SwsContext* s) const { sws_freeContext(s); }
-};
-
 // A damaged stretch fails some reads and then the file reads again; at a real read error every
 // read fails, and these tries cost nothing.
 constexpr int kFailedReadsBeforeEnd = 64;
@@ -41,7 +37,7 @@ struct VideoDecoder::State {
     av::Codec codec;
     av::Packet packet{av_packet_alloc()};
     av::Frame picture{av_frame_alloc()};
-    std::unique_ptr<SwsContext, ScalerFreer> scaler;
+    av::Scaler scaler;
     std::string path;
     AVStream* stream = nullptr;
     VideoFile file;

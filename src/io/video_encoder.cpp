@@ -18,10 +18,6 @@ extern "C" {
 namespace analogies {
 namespace {
 
-struct ScalerFreer {
-    void operator()(SwsContext* s) const { sws_freeContext(s); }
-};
-
 // What finishing a file may still write once the device is full: the encoder's
 // held frames (x264's lookahead, about 40 frames, compresses to far less than
 // four raw ones), FFmpeg's I/O buffer, and the container's index, which grows
@@ -56,7 +52,7 @@ struct VideoEncoder::State {
     av::Codec codec;
     av::Frame frame;
     av::Packet packet;
-    std::unique_ptr<SwsContext, ScalerFreer> scaler;  // BGR to the codec's pixels
+    av::Scaler scaler;  // BGR to the codec's pixels
     long frames = 0, packets = 0;
     long most_held = 0;  // frames the encoder held back at most (x264's lookahead)
     int64_t largest_packet_bytes = 0;
@@ -166,8 +162,9 @@ VideoEncoder::VideoEncoder(const std::string& file, const std::string& name, cv:
     s.prior_frame_bytes = isH264(file) ? raw_frame_bytes / 20 : raw_frame_bytes;
     if (s.size_limit < kTrailerBytes + 2 * static_cast<std::uintmax_t>(s.prior_frame_bytes))
         throw DiskFullError(fileError(name, "the file size limit (ulimit -f, " + std::to_string(s.size_limit >> 10) +
-                                                " KiB) leaves no room to finish a file of " + std::to_string(size.width) +
-                                                "x" + std::to_string(size.height) + " frames")
+                                                " KiB) leaves no room to finish a file of " +
+                                                std::to_string(size.width) + "x" + std::to_string(size.height) +
+                                                " frames")
                                 .what());
     s.reserve = std::make_unique<DiskReserve>(name, reserveFor(size, kFramesPerStep));
     s.fd = open(file.c_str(), O_WRONLY | O_CLOEXEC);

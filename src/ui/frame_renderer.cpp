@@ -3,9 +3,12 @@
 #define GL_GLEXT_PROTOTYPES
 #include <GL/glcorearb.h>
 
+#include <array>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "io/mode_map.hpp"
 
 namespace analogies::ui {
 namespace {
@@ -94,6 +97,10 @@ void FrameRenderer::draw(Stream stream, const PanelRect& r, int window_width, in
     glUseProgram(program_);
     glUniform4f(glGetUniformLocation(program_, "u_rect"), x0, y0, x1, y1);
     glUniform1f(glGetUniformLocation(program_, "u_overlay"), sizes_[Modes].area() > 0 ? overlay : 0.0f);
+    std::array<GLfloat, 3 * kPixelModes> tints_rgb;
+    for (int mode = 0; mode < kPixelModes; ++mode)
+        for (int c = 0; c < 3; ++c) tints_rgb[3 * mode + c] = kPixelModeColoursBgr[mode][2 - c] / 255.0f;
+    glUniform3fv(glGetUniformLocation(program_, "u_mode_tints"), kPixelModes, tints_rgb.data());
     glUniform1i(glGetUniformLocation(program_, "u_frame"), 0);
     glUniform1i(glGetUniformLocation(program_, "u_modes"), 1);
     glActiveTexture(GL_TEXTURE1);

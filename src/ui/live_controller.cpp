@@ -298,8 +298,8 @@ void LiveController::useFrameAsA() {
 }
 
 void LiveController::apply(const UiActions& actions) {
-    if (actions.eps2_steps != 0) stepEps2(actions.eps2_steps);
-    if (actions.params_changed || actions.eps2_steps != 0) {
+    if (actions.copy_threshold_steps != 0) stepEps2(actions.copy_threshold_steps);
+    if (actions.params_changed || actions.copy_threshold_steps != 0) {
         pipeline_.setParams(state_.params);
         if (state_.keyframe_in_use >= 0) keyframes_->setParams(state_.params);
         printSettings();

@@ -114,7 +114,8 @@ struct LiveWindow::Impl {
                 return;
             case GLFW_KEY_LEFT_BRACKET:
             case GLFW_KEY_RIGHT_BRACKET:
-                actions.eps2_steps = (key == GLFW_KEY_RIGHT_BRACKET ? 1 : -1) * ((mods & GLFW_MOD_SHIFT) ? 2 : 1);
+                actions.copy_threshold_steps =
+                    (key == GLFW_KEY_RIGHT_BRACKET ? 1 : -1) * ((mods & GLFW_MOD_SHIFT) ? 2 : 1);
                 break;
             default:
                 if (key < GLFW_KEY_1 || key > GLFW_KEY_9) return;

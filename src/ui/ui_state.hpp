@@ -65,10 +65,10 @@ struct UiActions {
     bool toggle_record = false, load_style = false, use_frame_as_a = false, reopen = false;
     bool screenshot = false;  // the window's to take: the frame as drawn
     bool save_style_settings = false, add_keyframe = false, back_to_style = false;
-    int eps2_steps = 0;        // eps2 up (or down) this many steps
-    int choose_style = -1;     // into UiState::styles
-    int choose_keyframe = -1;  // into UiState::keyframes
-    std::string painting;      // dropped: make a style of it
+    int copy_threshold_steps = 0;  // the copy path's threshold up (or down) this many steps
+    int choose_style = -1;         // into UiState::styles
+    int choose_keyframe = -1;      // into UiState::keyframes
+    std::string painting;          // dropped: make a style of it
 };
 
 }  // namespace analogies::ui

@@ -7,12 +7,12 @@
 #include <regex>
 
 #include "support/cli_runner.hpp"
+#include "support/test_data.hpp"
 
 namespace analogies {
 namespace {
 
-const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
-const std::string kBench = "bench video -i " + kClip + " --size 64x48 --frames 5";
+const std::string kBench = "bench video -i " + test::demoClip() + " --size 64x48 --frames 5";
 
 class BenchCommand : public test::TempFolderTest {};
 
@@ -20,8 +20,9 @@ TEST_F(BenchCommand, VideoGivesItsRatioAgainstIndependentAndAgainstASavedBaselin
     const test::Outcome saved = test::runCli(kBench + " --independent-frames 4 --save-baseline " + path("base.txt"));
     ASSERT_EQ(saved.exit_code, 0) << saved.output;
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(saved.output, m, std::regex("against --independent \\(the same frames, this process, 1 "
-                                                              "steady\\): ([0-9.]+) ms vs ([0-9.]+) ms median: ([0-9.]+)x")))
+    ASSERT_TRUE(std::regex_search(saved.output, m,
+                                  std::regex("against --independent \\(the same frames, this process, 1 "
+                                             "steady\\): ([0-9.]+) ms vs ([0-9.]+) ms median: ([0-9.]+)x")))
         << saved.output;
     // The medians are printed to 0.1 ms: the ratio of the printed figures is within their rounding.
     const double temporal = std::stod(m[1]), alone = std::stod(m[2]);
@@ -31,8 +32,10 @@ TEST_F(BenchCommand, VideoGivesItsRatioAgainstIndependentAndAgainstASavedBaselin
     EXPECT_TRUE(std::regex_search(text, std::regex("median_ms=[0-9.]+\n"))) << text;
     EXPECT_TRUE(std::regex_search(text, std::regex("independent_median_ms=[0-9.]+\n"))) << text;
 
-    const test::Outcome again = test::runCli("bench video -i " + kClip + " --size 80x60 --frames 5 --independent-frames 0 "
-                                             "--baseline " + path("base.txt"));
+    const test::Outcome again = test::runCli("bench video -i " + test::demoClip() +
+                                             " --size 80x60 --frames 5 --independent-frames 0 "
+                                             "--baseline " +
+                                             path("base.txt"));
     ASSERT_EQ(again.exit_code, 0) << again.output;
     EXPECT_NE(again.output.find("against " + path("base.txt") + " (saved "), std::string::npos) << again.output;
     EXPECT_NE(again.output.find("note: the baseline's size was 64x48, this run's is 80x60"), std::string::npos)
@@ -49,8 +52,9 @@ TEST_F(BenchCommand, VideoGivesItsRatioAgainstIndependentAndAgainstASavedBaselin
 TEST_F(BenchCommand, VideoTimesTheBundledDemoClipByDefault) {
     const test::Outcome r = test::runCli("bench video --size 64x48 --frames 4 --independent-frames 0 --first-frames 0");
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_NE(r.output.find("bench video: " + std::filesystem::canonical(kClip).string() + " at 64x48, 4 frames"),
-              std::string::npos)
+    EXPECT_NE(
+        r.output.find("bench video: " + std::filesystem::canonical(test::demoClip()).string() + " at 64x48, 4 frames"),
+        std::string::npos)
         << r.output;
 }
 
@@ -67,9 +71,9 @@ TEST_F(BenchCommand, QualityNamesTheFetchedFileItLacks) {
 }
 
 TEST_F(BenchCommand, CompareRunsBothBuildsInTurnAndGivesTheRatio) {
-    const test::Outcome r = test::runCli("bench compare --old " + std::string(ANALOGIES_EXE) + " --new " +
-                                         std::string(ANALOGIES_EXE) + " --rounds 2 --bench \"-i " + kClip +
-                                         " --size 64x48 --frames 4\"");
+    const test::Outcome r =
+        test::runCli("bench compare --old " + std::string(ANALOGIES_EXE) + " --new " + std::string(ANALOGIES_EXE) +
+                     " --rounds 2 --bench \"-i " + test::demoClip() + " --size 64x48 --frames 4\"");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("bench compare: 2 rounds each, in turn"), std::string::npos) << r.output;
     // One build against itself: the figure is noise (a loaded machine slows one round, not the
@@ -93,26 +97,30 @@ TEST_F(BenchCommand, CompareRunsBothBuildsInTurnAndGivesTheRatio) {
         << r.output;
     EXPECT_LE(round_min, std::stod(m[2])) << r.output;
     EXPECT_LE(std::stod(m[2]), round_max) << r.output;
-    const test::Outcome missing = test::runCli("bench compare --old /nonexistent/analogies --new " + std::string(ANALOGIES_EXE));
+    const test::Outcome missing =
+        test::runCli("bench compare --old /nonexistent/analogies --new " + std::string(ANALOGIES_EXE));
     EXPECT_EQ(missing.exit_code, 2);
     EXPECT_NE(missing.output.find("/nonexistent/analogies: not an executable"), std::string::npos) << missing.output;
 }
 
 TEST_F(BenchCommand, CompareSplitsBenchAsAShellDoesAndItsOptionsOverrideItsOwn) {
     std::filesystem::create_directory(path("a b"));
-    std::filesystem::copy_file(kClip, path("a b/clip.mp4"));
+    std::filesystem::copy_file(test::demoClip(), path("a b/clip.mp4"));
     const std::string compare = "bench compare --old " + std::string(ANALOGIES_EXE) + " --new " +
                                 std::string(ANALOGIES_EXE) + " --rounds 1 --bench ";
     // A quoted path with a space; --independent-frames, which compare gives too, once.
-    const test::Outcome r = test::runCli(compare + "\"-i '" + path("a b/clip.mp4") +
-                                         "' --size 64x48 --frames=4 --independent-frames 4\"");
+    const test::Outcome r =
+        test::runCli(compare + "\"-i '" + path("a b/clip.mp4") + "' --size 64x48 --frames=4 --independent-frames 4\"");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("new / old: "), std::string::npos) << r.output;
-    const test::Outcome bad = test::runCli(compare + "\"-i " + kClip + " --size 64x48 --frames 4 --kappa 'not a number'\"");
+    const test::Outcome bad =
+        test::runCli(compare + "\"-i " + test::demoClip() + " --size 64x48 --frames 4 --kappa 'not a number'\"");
     EXPECT_EQ(bad.exit_code, 1);
-    EXPECT_NE(bad.output.find("\nanalogies bench: error: " + std::string(ANALOGIES_EXE) + ": bench video failed (exit 2): "
+    EXPECT_NE(bad.output.find("\nanalogies bench: error: " + std::string(ANALOGIES_EXE) +
+                              ": bench video failed (exit 2): "
                               "analogies bench: --kappa must be a number in [0, 100], got 'not a number'\n"),
-              std::string::npos) << bad.output;
+              std::string::npos)
+        << bad.output;
     const test::Outcome open_quote = test::runCli(compare + "\"--frames '4\"");
     EXPECT_EQ(open_quote.exit_code, 2);
     EXPECT_NE(open_quote.output.find("--bench: a ' without its closing ' in '--frames '4'"), std::string::npos)

@@ -20,7 +20,6 @@ using test::runCli;
 
 const std::string kSource = ANALOGIES_SOURCE_DIR;
 const std::string kPhoto = kSource + "/recordings/demo.png";
-const std::string kExe = ANALOGIES_EXE;
 
 // Commands that print to stdout and end at once.
 const std::vector<std::string> kPrinters = {"--help", "--version", "styles", "video --help",
@@ -33,14 +32,14 @@ Outcome runIntoClosedPipe(const std::string& args) {
     int fds[2];
     EXPECT_EQ(pipe(fds), 0);
     close(fds[0]);
-    const Outcome r = test::runShell("{ " + kExe + " " + args + " 2>&1 >&" + std::to_string(fds[1]) + "; }");
+    const Outcome r = test::runShell("{ " + test::analogiesExe() + " " + args + " 2>&1 >&" + std::to_string(fds[1]) + "; }");
     close(fds[1]);
     return r;
 }
 
 TEST(Conventions, AStdoutThatCannotBeWrittenIsAnErrorInOneLine) {
     for (const std::string& command : kPrinters) {
-        const Outcome r = test::runShell("{ " + kExe + " " + command + " > /dev/full; }");
+        const Outcome r = test::runShell("{ " + test::analogiesExe() + " " + command + " > /dev/full; }");
         EXPECT_EQ(r.exit_code, 1) << command << "\n" << r.output;
         EXPECT_TRUE(oneLine(r.output)) << command << "\n" << r.output;
         EXPECT_NE(r.output.find("stdout: could not be written: No space left on device"), std::string::npos)
@@ -93,10 +92,10 @@ protected:
     std::string inFolder() const { return "cd " + dir_.string() + " && "; }
     // What `args` writes to stdout alone, and to stderr alone.
     Outcome stdoutOf(const std::string& args) const {
-        return test::runShell(inFolder() + "{ " + kExe + " " + args + " 2>/dev/null; }");
+        return test::runShell(inFolder() + "{ " + test::analogiesExe() + " " + args + " 2>/dev/null; }");
     }
     Outcome stderrOf(const std::string& args) const {
-        return test::runShell(inFolder() + "{ " + kExe + " " + args + " >/dev/null; }");
+        return test::runShell(inFolder() + "{ " + test::analogiesExe() + " " + args + " >/dev/null; }");
     }
     const std::string clip_ = kSource + "/tests/data/labels_vtest.mkv";
 };

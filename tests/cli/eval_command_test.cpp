@@ -14,7 +14,7 @@ namespace {
 using test::Outcome;
 using test::runCli;
 
-const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/tests/data/labels_vtest.mkv";
+const std::string kLabelsClip = std::string(ANALOGIES_SOURCE_DIR) + "/tests/data/labels_vtest.mkv";
 
 class EvalCommand : public test::TempFolderTest {};
 
@@ -37,8 +37,8 @@ TEST_F(EvalCommand, IdenticalInputsGiveNullWithItsReasonNotInf) {
 }
 
 TEST_F(EvalCommand, ClipsOfDifferentLengthsAreComparedOverTheShorterAndSaySo) {
-    ASSERT_EQ(runCli("labels -i " + kClip + " --frames 10 -o " + path("short.mkv")).exit_code, 0);
-    const Outcome r = runCli("eval psnr --a " + kClip + " --b " + path("short.mkv") + " --json");
+    ASSERT_EQ(runCli("labels -i " + kLabelsClip + " --frames 10 -o " + path("short.mkv")).exit_code, 0);
+    const Outcome r = runCli("eval psnr --a " + kLabelsClip + " --b " + path("short.mkv") + " --json");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("is longer than " + path("short.mkv") + ": compared over the first 10 frames"),
               std::string::npos) << r.output;
@@ -89,11 +89,11 @@ TEST_F(EvalCommand, AFlatClipGivesUndefinedFiguresThatNeverHold) {
 }
 
 TEST_F(EvalCommand, SizesTooSmallToMeasureAreRefusedBeforeAnyWork) {
-    const Outcome style = runCli("eval style --faces off -i " + kClip + " --size 8x8");
+    const Outcome style = runCli("eval style --faces off -i " + kLabelsClip + " --size 8x8");
     EXPECT_EQ(style.exit_code, 2) << style.output;
     EXPECT_NE(style.output.find("--size 8x8: 8x8 is smaller than the 12x12 needed by the synthesis and the reference "
                                 "flow (OpenCV's DIS)"), std::string::npos) << style.output;
-    const Outcome warp = runCli("eval warp -i " + kClip + " --result " + kClip + " --size 10x10");
+    const Outcome warp = runCli("eval warp -i " + kLabelsClip + " --result " + kLabelsClip + " --size 10x10");
     EXPECT_EQ(warp.exit_code, 2) << warp.output;
     EXPECT_NE(warp.output.find("--size 10x10: 10x10 is smaller than the 12x12"), std::string::npos) << warp.output;
     EXPECT_EQ(warp.output.find("OpenCV"), warp.output.find("OpenCV's DIS")) << warp.output;

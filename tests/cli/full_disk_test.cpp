@@ -17,7 +17,6 @@ namespace analogies {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
 // More than x264 holds back (its lookahead): the disk must fill under the
 // encoder.
 constexpr int kFedFrames = 64, kFramesBeforeTheFill = 3;
@@ -34,9 +33,9 @@ protected:
     std::string fillingScript(const std::string& command, long written_bytes = 0) {
         const std::string stream = path("in.y4m");
         {
-            VideoWriter writer(stream, kSize, VideoReader(kClip).fps());
+            VideoWriter writer(stream, kSize, VideoReader(test::demoClip()).fps());
             for (int pass = 0; pass < 2; ++pass) {
-                VideoReader reader(kClip);
+                VideoReader reader(test::demoClip());
                 cv::Mat frame, small;
                 while (writer.framesWritten() < kFedFrames && reader.read(frame)) {
                     cv::resize(frame, small, kSize, 0, 0, cv::INTER_AREA);
@@ -53,10 +52,10 @@ protected:
         const std::string script = path("fill.sh");
         std::ofstream(script) << "mkdir -p " << path("disk/out") << "\n{ head -c " << first_part << " " << stream
                               << "; sleep 1; " << waitForBytes(path("disk"), written_bytes)
-                              << "dd if=/dev/zero of=" << path("disk/fill")
-                              << " bs=64k 2>/dev/null; tail -c +" << first_part + 1 << " " << stream << "; } | "
-                              << command << "\ncode=$?; ls -A " << path("disk") << "; cp -r " << path("disk")
-                              << "/out* " << path(".") << " 2>/dev/null; exit $code\n";
+                              << "dd if=/dev/zero of=" << path("disk/fill") << " bs=64k 2>/dev/null; tail -c +"
+                              << first_part + 1 << " " << stream << "; } | " << command << "\ncode=$?; ls -A "
+                              << path("disk") << "; cp -r " << path("disk") << "/out* " << path(".")
+                              << " 2>/dev/null; exit $code\n";
         return "sh " + script;
     }
 
@@ -92,7 +91,9 @@ TEST_P(FullDiskVideo, ADiskFilledByAnotherProcessKeepsEveryFrameFinished) {
     const std::optional<test::Outcome> r = test::runOnRamDisk(
         path("disk"), "size=4m",
         fillingScript(std::string(ANALOGIES_EXE) + " video --style oil -i - -o " + path("disk/" + output),
-                      output == "out.y4m" ? kSize.area() * 3 / 2 : output == "out/%04d.png" ? 1 : 0));
+                      output == "out.y4m"        ? kSize.area() * 3 / 2
+                      : output == "out/%04d.png" ? 1
+                                                 : 0));
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     expectStoppedAndKept(*r, path("disk/" + output), path(output));
 }
@@ -105,8 +106,7 @@ INSTANTIATE_TEST_SUITE_P(EveryWriter, FullDiskVideo,
 
 TEST_F(FullDisk, LabelsOnADiskFilledByAnotherProcessKeepsItsFrames) {
     const std::optional<test::Outcome> r = test::runOnRamDisk(
-        path("disk"), "size=4m",
-        fillingScript(std::string(ANALOGIES_EXE) + " labels -i - -o " + path("disk/out.mkv")));
+        path("disk"), "size=4m", fillingScript(std::string(ANALOGIES_EXE) + " labels -i - -o " + path("disk/out.mkv")));
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     expectStoppedAndKept(*r, path("disk/out.mkv"), path("out.mkv"));
 }
@@ -118,7 +118,7 @@ TEST_F(FullDisk, ADiskThatTakesNoWholeFrameLeavesNoFile) {
         const std::optional<test::Outcome> r = test::runOnRamDisk(
             path("disk"), "size=1m",
             "mkdir -p " + path("disk/out") + "; dd if=/dev/zero of=" + path("disk/fill") + " bs=64k 2>/dev/null; " +
-                ANALOGIES_EXE + " video --style oil -i " + kClip + " --size 160x120 --frames 4 -o " +
+                ANALOGIES_EXE + " video --style oil -i " + test::demoClip() + " --size 160x120 --frames 4 -o " +
                 path("disk/" + output) + "; code=$?; ls -A " + path("disk") + " " + path("disk/out") + "; exit $code");
         if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
         EXPECT_EQ(r->exit_code, 1) << r->output;
@@ -138,7 +138,7 @@ TEST_P(FullDiskRecording, ALiveRecordingOnADiskFilledByAnotherProcessKeepsItsFra
     const std::optional<test::Outcome> r = test::runOnRamDisk(
         path("disk"), "size=4m",
         fillingScript(std::string(ANALOGIES_EXE) + " live --headless --lock-step --style oil -i - --record " +
-                          path("disk/" + output)));
+                      path("disk/" + output)));
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     EXPECT_NE(r->output.find(path("disk/" + output) + ": the disk is full"), std::string::npos) << r->output;
     EXPECT_NE(r->exit_code, 0) << r->output;
@@ -164,7 +164,7 @@ TEST_P(FileSizeLimit, IsTreatedAsAFullDisk) {
     const std::string output = path(GetParam().output);
     const test::Outcome r =
         test::runShell("ulimit -f " + std::to_string(GetParam().blocks) + "; exec " + std::string(ANALOGIES_EXE) +
-                       " video --style oil -i " + kClip + " --size 160x120 -o " + output);
+                       " video --style oil -i " + test::demoClip() + " --size 160x120 -o " + output);
     EXPECT_EQ(r.exit_code, 1) << r.output;
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.output, m,

@@ -15,13 +15,16 @@ namespace {
 namespace fs = std::filesystem;
 
 // The bundled demo clip: 36 frames.
-const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
 const std::string kFast = " --size 96x72 --levels 2 --style-cache off";
 
 class KeyframesCommand : public test::TempFolderTest {
 protected:
-    test::Outcome keyframes(const std::string& args) { return test::runCli("keyframes -i " + kClip + " " + args); }
-    test::Outcome video(const std::string& args) { return test::runCli("video -i " + kClip + kFast + " " + args); }
+    test::Outcome keyframes(const std::string& args) {
+        return test::runCli("keyframes -i " + test::demoClip() + " " + args);
+    }
+    test::Outcome video(const std::string& args) {
+        return test::runCli("video -i " + test::demoClip() + kFast + " " + args);
+    }
     // Paints keys/NNNNN-paint.png: the frame turned to its negative.
     void paint(int frame) {
         char name[32];
@@ -132,7 +135,7 @@ TEST_F(KeyframesCommand, VideoRefusesBadKeyframesBeforeAnyWork) {
     expectNoOutput(video("--keyframe 3 -o " + path("out.mkv")), 2);
     // A painting is an input: the output may not replace it.
     const test::Outcome same =
-        test::runCli("video -i " + kClip + kFast + " --keyframe 10=" + painting + " -o " + painting);
+        test::runCli("video -i " + test::demoClip() + kFast + " --keyframe 10=" + painting + " -o " + painting);
     EXPECT_EQ(same.exit_code, 2) << same.output;
     EXPECT_TRUE(fs::exists(painting));
 }
@@ -144,9 +147,9 @@ TEST_F(KeyframesCommand, TheFolderItselfMustBeWritableNotItsParent) {
     const std::optional<test::Outcome> r =
         test::runOnRamDisk(disk, "size=4m",
                            "mkdir " + keys + " " + disk + "/sealed && mount -t tmpfs -o size=2m tmpfs " + keys +
-                               " && mount -o remount,ro " + disk + " && " + ANALOGIES_EXE + " keyframes -i " + kClip +
-                               " --at 3 --size 96x72 -o " + keys + " && ls " + keys + " && " + ANALOGIES_EXE +
-                               " keyframes -i " + kClip + " --at 3 -o " + disk + "/sealed");
+                               " && mount -o remount,ro " + disk + " && " + ANALOGIES_EXE + " keyframes -i " +
+                               test::demoClip() + " --at 3 --size 96x72 -o " + keys + " && ls " + keys + " && " +
+                               ANALOGIES_EXE + " keyframes -i " + test::demoClip() + " --at 3 -o " + disk + "/sealed");
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     EXPECT_EQ(r->exit_code, 2) << r->output;
     EXPECT_NE(r->output.find("00003-paint.png"), std::string::npos) << r->output;
@@ -159,9 +162,9 @@ TEST_F(KeyframesCommand, ATmpdirThatIsNoFolderIsSaid) {
     paint(3);
     test::runShell("touch " + path("file"));
     for (const std::string& tmpdir : {path("missing"), path("file")}) {
-        const test::Outcome r =
-            test::runCli("video -i " + kClip + kFast + " --keyframes " + path("keys") + " -o " + path("out.mkv"),
-                         "TMPDIR=" + tmpdir);
+        const test::Outcome r = test::runCli(
+            "video -i " + test::demoClip() + kFast + " --keyframes " + path("keys") + " -o " + path("out.mkv"),
+            "TMPDIR=" + tmpdir);
         expectNoOutput(r, 1);
         EXPECT_NE(r.output.find("TMPDIR " + tmpdir + ": no such folder, where the clip's frames would be kept"),
                   std::string::npos)
@@ -177,7 +180,7 @@ TEST_F(KeyframesCommand, ATmpdirThatFillsUpInABackwardRunKeepsTheFramesMade) {
     // The clip takes 746 KiB there, the first backward run 338 KiB more, the second 844.
     const std::optional<test::Outcome> r =
         test::runOnRamDisk(path("tmp"), "size=1200k",
-                           "TMPDIR=" + path("tmp") + " " + ANALOGIES_EXE + " video -i " + kClip + kFast +
+                           "TMPDIR=" + path("tmp") + " " + ANALOGIES_EXE + " video -i " + test::demoClip() + kFast +
                                " --keyframes " + path("keys") + " -o " + path("out.mkv"));
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     EXPECT_EQ(r->exit_code, 1) << r->output;

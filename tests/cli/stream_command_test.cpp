@@ -15,8 +15,6 @@ namespace analogies {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
-const std::string kExe = ANALOGIES_EXE;
 constexpr int kFrames = 12;
 constexpr size_t kFrameBytes = 80 * 60 * 3 / 2;  // yuv420p at 80x60
 
@@ -49,8 +47,11 @@ protected:
         TempFolderTest::SetUp();
         fs::current_path(dir_);
         // The input as ffmpeg pipes it: 12 frames of the bundled clip, 80x60, yuv420p.
-        ASSERT_EQ(test::runShell("ffmpeg -v error -i " + kClip + " -vf scale=80:60 -frames:v 12 -pix_fmt yuv420p "
-                                 "-f yuv4mpegpipe in.y4m").exit_code, 0);
+        ASSERT_EQ(test::runShell("ffmpeg -v error -i " + test::demoClip() +
+                                 " -vf scale=80:60 -frames:v 12 -pix_fmt yuv420p "
+                                 "-f yuv4mpegpipe in.y4m")
+                      .exit_code,
+                  0);
     }
     void TearDown() override {
         fs::current_path(fs::temp_directory_path());
@@ -67,14 +68,18 @@ protected:
 
 TEST_F(StreamCommand, VideoThroughFfmpegOnBothSidesEqualsTheFileOutput) {
     writeReference("video");
-    const test::Outcome r = runPipeline("ffmpeg -v error -i " + kClip + " -vf scale=80:60 -frames:v 12 -pix_fmt yuv420p "
-                                        "-f yuv4mpegpipe - | " + kExe + " video --style oil -i - -o - 2>video.log | "
+    const test::Outcome r = runPipeline("ffmpeg -v error -i " + test::demoClip() +
+                                        " -vf scale=80:60 -frames:v 12 -pix_fmt yuv420p "
+                                        "-f yuv4mpegpipe - | " +
+                                        test::analogiesExe() +
+                                        " video --style oil -i - -o - 2>video.log | "
                                         "ffmpeg -v error -f yuv4mpegpipe -i - -f rawvideo out.yuv");
     EXPECT_EQ(stages(r), "0 0 0") << r.output << contents("video.log");
     EXPECT_EQ(contents("out.yuv"), contents("ref.yuv")) << "frames differ from -o ref.y4m";
     EXPECT_NE(contents("video.log").find("stdout: 12 frames 80x60"), std::string::npos) << contents("video.log");
     // Into an encoder, as the README's recipe does.
-    const test::Outcome mp4 = runPipeline("cat in.y4m | " + kExe + " video --style oil -i - -o - 2>/dev/null | "
+    const test::Outcome mp4 = runPipeline("cat in.y4m | " + test::analogiesExe() +
+                                          " video --style oil -i - -o - 2>/dev/null | "
                                           "ffmpeg -v error -f yuv4mpegpipe -i - out.mp4");
     EXPECT_EQ(stages(mp4), "0 0 0") << mp4.output;
     EXPECT_EQ(test::countFrames("out.mp4"), kFrames);
@@ -83,7 +88,8 @@ TEST_F(StreamCommand, VideoThroughFfmpegOnBothSidesEqualsTheFileOutput) {
 
 TEST_F(StreamCommand, StdoutHoldsTheStreamAndNothingElse) {
     writeReference("video");
-    const test::Outcome r = runPipeline(kExe + " video --style oil -i - -o - --stats stats.csv < in.y4m > out.y4m");
+    const test::Outcome r =
+        runPipeline(test::analogiesExe() + " video --style oil -i - -o - --stats stats.csv < in.y4m > out.y4m");
     EXPECT_EQ(stages(r), "0") << r.output;
     EXPECT_EQ(contents("out.y4m"), contents("ref.y4m"));
     EXPECT_TRUE(fs::exists("stats.csv"));
@@ -91,8 +97,11 @@ TEST_F(StreamCommand, StdoutHoldsTheStreamAndNothingElse) {
 
 TEST_F(StreamCommand, LiveHeadlessThroughFfmpegOnBothSidesKeepsEveryFrameAndItsSize) {
     writeReference("video");  // in lock-step, live synthesises what video does
-    const test::Outcome r = runPipeline("ffmpeg -v error -i " + kClip + " -vf scale=80:60 -frames:v 12 -pix_fmt yuv420p "
-                                        "-f yuv4mpegpipe - | " + kExe + " live --headless --lock-step --style oil -i - -o - "
+    const test::Outcome r = runPipeline("ffmpeg -v error -i " + test::demoClip() +
+                                        " -vf scale=80:60 -frames:v 12 -pix_fmt yuv420p "
+                                        "-f yuv4mpegpipe - | " +
+                                        test::analogiesExe() +
+                                        " live --headless --lock-step --style oil -i - -o - "
                                         "2>live.log | ffmpeg -v error -f yuv4mpegpipe -i - -f rawvideo out.yuv");
     EXPECT_EQ(stages(r), "0 0 0") << r.output << contents("live.log");
     EXPECT_EQ(fs::file_size("out.yuv"), kFrames * kFrameBytes) << contents("live.log");
@@ -101,8 +110,10 @@ TEST_F(StreamCommand, LiveHeadlessThroughFfmpegOnBothSidesKeepsEveryFrameAndItsS
 }
 
 TEST_F(StreamCommand, AReaderThatStopsEndsTheRunWith141) {
-    for (const std::string command : {"video --style oil -i in.y4m -o -", "live --headless --lock-step --style oil -i - -o - < in.y4m"}) {
-        const test::Outcome r = runPipeline(kExe + " " + command + " 2>err.log | head -c 9000 > /dev/null");
+    for (const std::string command :
+         {"video --style oil -i in.y4m -o -", "live --headless --lock-step --style oil -i - -o - < in.y4m"}) {
+        const test::Outcome r =
+            runPipeline(test::analogiesExe() + " " + command + " 2>err.log | head -c 9000 > /dev/null");
         EXPECT_EQ(stages(r), "141 0") << command << "\n" << r.output << contents("err.log");
         EXPECT_NE(contents("err.log").find("stdout: the reader closed the stream after"), std::string::npos)
             << contents("err.log");
@@ -128,7 +139,8 @@ TEST_F(StreamCommand, AReaderThatIsGoneEndsTheRunWhileStdinIsSilent) {
                                   "except subprocess.TimeoutExpired:\n"
                                   "    p.kill()\n"
                                   "    print('rc=hung')\n";
-    const test::Outcome r = test::runShell("python3 silent.py " + kExe + " video --style oil -i - -o -");
+    const test::Outcome r =
+        test::runShell("python3 silent.py " + test::analogiesExe() + " video --style oil -i - -o -");
     EXPECT_NE(r.output.find("rc=141"), std::string::npos) << r.output << contents("err.log");
     EXPECT_NE(contents("err.log").find("stdout: the reader closed the stream after 0 frames"), std::string::npos)
         << contents("err.log");
@@ -136,19 +148,20 @@ TEST_F(StreamCommand, AReaderThatIsGoneEndsTheRunWhileStdinIsSilent) {
 
 TEST_F(StreamCommand, AnUpstreamThatEndsInsideAFrameEndsTheStreamThereKeepingWholeFrames) {
     const size_t header = contents("in.y4m").find('\n') + 1, frame = 6 + kFrameBytes;
-    const test::Outcome r = runPipeline("head -c " + std::to_string(header + 5 * frame + 100) + " in.y4m | " + kExe +
-                                        " video --style oil -i - -o cut.mkv");
+    const test::Outcome r = runPipeline("head -c " + std::to_string(header + 5 * frame + 100) + " in.y4m | " +
+                                        test::analogiesExe() + " video --style oil -i - -o cut.mkv");
     EXPECT_EQ(stages(r), "0 0") << r.output;
-    EXPECT_NE(r.output.find("stdin: the stream ends inside frame 6 (after 5 whole frames)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("stdin: the stream ends inside frame 6 (after 5 whole frames)"), std::string::npos)
+        << r.output;
     EXPECT_EQ(test::countFrames("cut.mkv"), 5);
 }
 
 TEST_F(StreamCommand, BadStreamsAndTwoStreamsToStdoutAreRefusedInOneLine) {
     std::ofstream("junk.txt") << "hello\n";
-    const test::Outcome junk = runPipeline(kExe + " video --style oil -i - -o out.mkv < junk.txt");
+    const test::Outcome junk = runPipeline(test::analogiesExe() + " video --style oil -i - -o out.mkv < junk.txt");
     EXPECT_EQ(stages(junk), "1");
     EXPECT_NE(junk.output.find("stdin: not a y4m stream"), std::string::npos) << junk.output;
-    const test::Outcome empty = runPipeline(kExe + " video --style oil -i - -o out.mkv < /dev/null");
+    const test::Outcome empty = runPipeline(test::analogiesExe() + " video --style oil -i - -o out.mkv < /dev/null");
     EXPECT_NE(empty.output.find("stdin: the stream is empty"), std::string::npos) << empty.output;
     const test::Outcome twice = test::runCli("video --style oil -i in.y4m -o - --stats -");
     EXPECT_EQ(twice.exit_code, 2);
@@ -165,7 +178,7 @@ TEST_F(StreamCommand, AStopRequestEndsARunWhoseReaderHasStalled) {
     // The reader takes nothing (sleep holds the FIFO open). Once the writer waits in poll() on
     // the full pipe (the input is a file: no other wait polls), SIGINT must end the run at once.
     const test::Outcome r = runPipeline(
-        "mkfifo stalled; sleep 60 < stalled >/dev/null 2>&1 & reader=$!; " + kExe +
+        "mkfifo stalled; sleep 60 < stalled >/dev/null 2>&1 & reader=$!; " + test::analogiesExe() +
         " video --style oil -i in.y4m -o - > stalled 2>err.log & pid=$!; (sleep 40; kill -9 $pid) >/dev/null 2>&1 & "
         "watchdog=$!; for i in $(seq 300); do cat /proc/$pid/task/*/wchan 2>/dev/null | grep -q poll && break; "
         "sleep 0.1; done; start=$(date +%s%N); kill -INT $pid; wait $pid; rc=$?; end=$(date +%s%N); "
@@ -206,8 +219,10 @@ TEST_F(StreamCommand, ASequenceThatCannotBeMovedIntoPlaceKeepsItsFramesAndSaysWh
     fs::create_directories("d/0003.png");  // a folder where frame 3 goes
     const test::Outcome r = test::runCli("video --style oil -i in.y4m --frames 5 -o d/%04d.png");
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.output.find("d/0003.png: could not be written: Is a directory; frames 3 to 5 are kept in d/.%04d.partial-"),
-              std::string::npos) << r.output;
+    EXPECT_NE(
+        r.output.find("d/0003.png: could not be written: Is a directory; frames 3 to 5 are kept in d/.%04d.partial-"),
+        std::string::npos)
+        << r.output;
     int kept = 0;
     for (const auto& entry : fs::directory_iterator("d"))
         if (entry.path().filename().string().rfind(".%04d.partial-", 0) == 0)
@@ -218,31 +233,37 @@ TEST_F(StreamCommand, ASequenceThatCannotBeMovedIntoPlaceKeepsItsFramesAndSaysWh
 
 TEST_F(StreamCommand, ProgressForScriptsComesInKeyValueBlocksBesideTheStream) {
     writeReference("video");
-    const test::Outcome r = runPipeline(kExe + " video --style oil -i in.y4m -o - --progress pipe:2 2>err.log > out.y4m");
+    const test::Outcome r =
+        runPipeline(test::analogiesExe() + " video --style oil -i in.y4m -o - --progress pipe:2 2>err.log > out.y4m");
     EXPECT_EQ(stages(r), "0");
     EXPECT_EQ(contents("out.y4m"), contents("ref.y4m"));
     const std::string log = contents("err.log");
     EXPECT_TRUE(std::regex_search(log, std::regex("frame=12\nfps=[0-9.]+\nelapsed_s=[0-9.]+\ncopy=0\\.[0-9]{4}\n"
                                                   "shortcut=[0-9.]+\nfull=[0-9.]+\nframe_ms=[0-9.]+\nprogress=end\n")))
         << log;
-    const test::Outcome live = test::runCli("live --headless --lock-step --style oil -i - -o live.y4m --progress p.txt < in.y4m");
+    const test::Outcome live =
+        test::runCli("live --headless --lock-step --style oil -i - -o live.y4m --progress p.txt < in.y4m");
     EXPECT_EQ(live.exit_code, 0) << live.output;
-    EXPECT_TRUE(std::regex_search(contents("p.txt"), std::regex("frame=12\ncaptured=12\ndropped=0\n(.*\n)*progress=end\n$")))
+    EXPECT_TRUE(
+        std::regex_search(contents("p.txt"), std::regex("frame=12\ncaptured=12\ndropped=0\n(.*\n)*progress=end\n$")))
         << contents("p.txt");
 
     const test::Outcome onto_frames = test::runCli("video --style oil -i in.y4m -o - --progress pipe:1");
     EXPECT_EQ(onto_frames.exit_code, 2);
-    EXPECT_NE(onto_frames.output.find("--progress pipe:1: stdout carries the frames"), std::string::npos) << onto_frames.output;
+    EXPECT_NE(onto_frames.output.find("--progress pipe:1: stdout carries the frames"), std::string::npos)
+        << onto_frames.output;
     const test::Outcome closed = test::runCli("video --style oil -i in.y4m -o out.mkv --progress pipe:9");
     EXPECT_EQ(closed.exit_code, 2);
     EXPECT_NE(closed.output.find("descriptor 9 is not open"), std::string::npos) << closed.output;
     const test::Outcome onto_input = test::runCli("video --style oil -i in.y4m -o out.mkv --progress in.y4m");
     EXPECT_EQ(onto_input.exit_code, 2) << onto_input.output;
-    const test::Outcome onto_stream = runPipeline(kExe + " video --style oil -i in.y4m -o - --progress pipe:3 3>&1 | wc -c");
+    const test::Outcome onto_stream =
+        runPipeline(test::analogiesExe() + " video --style oil -i in.y4m -o - --progress pipe:3 3>&1 | wc -c");
     EXPECT_NE(onto_stream.output.find("--progress pipe:3 is the stream the frames go to"), std::string::npos)
         << onto_stream.output;
     ASSERT_EQ(test::runShell("mkfifo nobody").exit_code, 0);
-    const test::Outcome no_reader = test::runCli("video --style oil -i in.y4m -o out.mkv --progress nobody", "timeout 20");
+    const test::Outcome no_reader =
+        test::runCli("video --style oil -i in.y4m -o out.mkv --progress nobody", "timeout 20");
     EXPECT_EQ(no_reader.exit_code, 2) << no_reader.output;
     EXPECT_NE(no_reader.output.find("--progress nobody: a FIFO with no reader"), std::string::npos) << no_reader.output;
     EXPECT_FALSE(fs::exists("out.mkv"));
@@ -297,7 +318,8 @@ TEST_F(StreamCommand, AKilledSequenceLeavesAClearlyNamedPartialFolderThatTheNext
     std::smatch m;
     ASSERT_TRUE(std::regex_search(cut.output, m, std::regex("(\\d+) frames 160x120 \\(interrupted"))) << cut.output;
     int files = 0;
-    for (const auto& entry : fs::directory_iterator("seq")) files += entry.path().extension() == ".png" && !entry.is_directory();
+    for (const auto& entry : fs::directory_iterator("seq"))
+        files += entry.path().extension() == ".png" && !entry.is_directory();
     EXPECT_EQ(files, std::stoi(m[1]));
     EXPECT_EQ(std::distance(fs::directory_iterator("seq"), fs::directory_iterator()), files);
 }

@@ -17,16 +17,14 @@ namespace analogies {
 namespace {
 namespace fs = std::filesystem;
 
-const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
-
 class VideoCommand : public test::TempFolderTest {};
 
 TEST_F(VideoCommand, WritesEveryFramePlayableWithStatsAndModes) {
-    const test::Outcome r = test::runCli("video --style oil -i " + kClip + " -o " + path("out.mp4") +
-                                         " --size 80x60 --stats " + path("stats.csv") + " --save-modes " +
-                                         path("modes.mkv"));
+    const test::Outcome r =
+        test::runCli("video --style oil -i " + test::demoClip() + " -o " + path("out.mp4") + " --size 80x60 --stats " +
+                     path("stats.csv") + " --save-modes " + path("modes.mkv"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const int input_frames = test::countFrames(kClip);
+    const int input_frames = test::countFrames(test::demoClip());
     EXPECT_EQ(input_frames, 36);
     EXPECT_EQ(test::countFrames(path("out.mp4")), input_frames);
     EXPECT_EQ(test::countFrames(path("modes.mkv")), input_frames);
@@ -41,21 +39,23 @@ TEST_F(VideoCommand, WritesEveryFramePlayableWithStatsAndModes) {
 }
 
 TEST_F(VideoCommand, LosslessMkvAndAFrameLimit) {
-    const test::Outcome r = test::runCli("video --style oil -i " + kClip + " -o " + path("out.mkv") +
+    const test::Outcome r = test::runCli("video --style oil -i " + test::demoClip() + " -o " + path("out.mkv") +
                                          " --size 64x48 --frames 5 --independent");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(test::countFrames(path("out.mkv")), 5);
 }
 
 TEST_F(VideoCommand, ADiskThatFillsUpStopsTheRunAndTheFileKeepsEveryFrameWritten) {
-    const std::optional<test::Outcome> r = test::runOnRamDisk(
-        path("disk"), "size=1600k",
-        std::string(ANALOGIES_EXE) + " video --style oil -i " + kClip + " --size 160x120 -o " + path("disk/out.mkv") +
-            "; code=$?; ls -A " + path("disk") + "; cp " + path("disk/out.mkv") + " " + path("kept.mkv") + "; exit $code");
+    const std::optional<test::Outcome> r =
+        test::runOnRamDisk(path("disk"), "size=1600k",
+                           std::string(ANALOGIES_EXE) + " video --style oil -i " + test::demoClip() +
+                               " --size 160x120 -o " + path("disk/out.mkv") + "; code=$?; ls -A " + path("disk") +
+                               "; cp " + path("disk/out.mkv") + " " + path("kept.mkv") + "; exit $code");
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     EXPECT_EQ(r->exit_code, 1) << r->output;
     std::smatch m;
-    const std::regex stopped(path("disk/out.mkv") + ": the disk is full; stopped after (\\d+) frames?, which the output keeps");
+    const std::regex stopped(path("disk/out.mkv") +
+                             ": the disk is full; stopped after (\\d+) frames?, which the output keeps");
     ASSERT_TRUE(std::regex_search(r->output, m, stopped)) << r->output;
     const int kept = std::stoi(m[1]);
     EXPECT_GT(kept, 0);
@@ -67,8 +67,8 @@ TEST_F(VideoCommand, ADiskThatFillsUpStopsTheRunAndTheFileKeepsEveryFrameWritten
 TEST_F(VideoCommand, ADiskWithNoRoomIsRefusedBeforeTheWork) {
     const std::optional<test::Outcome> r = test::runOnRamDisk(
         path("disk"), "size=512k",
-        std::string(ANALOGIES_EXE) + " video --style oil -i " + kClip + " --size 160x120 -o " + path("disk/out.mkv") +
-            "; code=$?; ls -A " + path("disk") + "; exit $code");
+        std::string(ANALOGIES_EXE) + " video --style oil -i " + test::demoClip() + " --size 160x120 -o " +
+            path("disk/out.mkv") + "; code=$?; ls -A " + path("disk") + "; exit $code");
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     EXPECT_EQ(r->exit_code, 1) << r->output;
     EXPECT_NE(r->output.find(path("disk/out.mkv") + ": the disk is nearly full (0.5 MiB left"), std::string::npos)
@@ -79,7 +79,8 @@ TEST_F(VideoCommand, ADiskWithNoRoomIsRefusedBeforeTheWork) {
 
 TEST_F(VideoCommand, AReadOnlyDiskIsRefusedBeforeTheWork) {
     const std::optional<test::Outcome> r = test::runOnRamDisk(
-        path("disk"), "ro", std::string(ANALOGIES_EXE) + " video --style oil -i " + kClip + " -o " + path("disk/out.mkv"));
+        path("disk"), "ro",
+        std::string(ANALOGIES_EXE) + " video --style oil -i " + test::demoClip() + " -o " + path("disk/out.mkv"));
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     EXPECT_EQ(r->exit_code, 2) << r->output;
     EXPECT_NE(r->output.find(path("disk/out.mkv") + ": folder " + path("disk") + " is not writable"), std::string::npos)
@@ -97,10 +98,11 @@ TEST_F(VideoCommand, AnImageIsNoVideo) {
     cv::imwrite(path("still.png"), cv::Mat(40, 40, CV_8UC3, cv::Scalar(1, 2, 3)));
     const test::Outcome still = test::runCli("video -i " + path("still.png") + " -o " + path("out.mp4"));
     EXPECT_EQ(still.exit_code, 1);
-    EXPECT_NE(still.output.find(path("still.png") + ": is a still image, not a video"), std::string::npos) << still.output;
-    const test::Outcome clip = test::runCli("image --b " + kClip + " -o " + path("out.png"));
+    EXPECT_NE(still.output.find(path("still.png") + ": is a still image, not a video"), std::string::npos)
+        << still.output;
+    const test::Outcome clip = test::runCli("image --b " + test::demoClip() + " -o " + path("out.png"));
     EXPECT_EQ(clip.exit_code, 1);
-    EXPECT_NE(clip.output.find(kClip + ": is a video, not an image"), std::string::npos) << clip.output;
+    EXPECT_NE(clip.output.find(test::demoClip() + ": is a video, not an image"), std::string::npos) << clip.output;
     std::ofstream(path("text.mp4")) << "not a video";
     const test::Outcome text = test::runCli("video -i " + path("text.mp4") + " -o " + path("out.mp4"));
     EXPECT_EQ(text.exit_code, 1);
@@ -109,10 +111,11 @@ TEST_F(VideoCommand, AnImageIsNoVideo) {
 }
 
 TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
-    const std::string base = "video -i " + kClip + " -o " + path("out.mp4");
+    const std::string base = "video -i " + test::demoClip() + " -o " + path("out.mp4");
     const test::Outcome order = test::runCli(base + " --eps1 0.9 --eps2 0.5");
     EXPECT_EQ(order.exit_code, 2);
-    EXPECT_NE(order.output.find("eps1 must not exceed eps2, got eps1 0.9 > eps2 0.5"), std::string::npos) << order.output;
+    EXPECT_NE(order.output.find("eps1 must not exceed eps2, got eps1 0.9 > eps2 0.5"), std::string::npos)
+        << order.output;
     const test::Outcome range = test::runCli(base + " --eps2 2");
     EXPECT_EQ(range.exit_code, 2);
     EXPECT_NE(range.output.find("--eps2 must be a number in [0, 1.01]"), std::string::npos) << range.output;
@@ -122,7 +125,7 @@ TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
     const test::Outcome search = test::runCli(base + " --motion sideways");
     EXPECT_EQ(search.exit_code, 2);
     EXPECT_NE(search.output.find("--motion must be one of full|coarse-to-fine"), std::string::npos) << search.output;
-    const test::Outcome container = test::runCli("video -i " + kClip + " -o " + path("out.gif"));
+    const test::Outcome container = test::runCli("video -i " + test::demoClip() + " -o " + path("out.gif"));
     EXPECT_EQ(container.exit_code, 2);
     EXPECT_NE(container.output.find("unknown video format"), std::string::npos) << container.output;
 }
@@ -131,10 +134,12 @@ TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrameAndItsAudio)
     // vtest.avi: 795 frames, far more than 4 s make at 160x120; here with a sound
     ASSERT_EQ(test::runShell("ffmpeg -v error -y -i " + test::dataPath("video/vtest.avi") +
                              " -f lavfi -i sine=duration=80 -map 0:v -map 1:a -c:v copy -c:a aac -shortest " +
-                             path("sound.avi")).exit_code, 0);
-    const test::Outcome r = test::runCli("video --style oil -i " + path("sound.avi") + " --size 160x120 -o " +
-                                             path("cut.mp4"),
-                                         "timeout --preserve-status -s INT 4");
+                             path("sound.avi"))
+                  .exit_code,
+              0);
+    const test::Outcome r =
+        test::runCli("video --style oil -i " + path("sound.avi") + " --size 160x120 -o " + path("cut.mp4"),
+                     "timeout --preserve-status -s INT 4");
     EXPECT_EQ(r.exit_code, 130) << r.output;
     const std::regex written("(\\d+) frames 160x120 \\(interrupted");
     std::smatch m;
@@ -157,7 +162,8 @@ protected:
                                  "-filter_complex "
                                  "\"[0:v]trim=end_frame=8[a];[1:v]trim=end_frame=8,setpts=PTS-STARTPTS[b];"
                                  "[2:v]trim=end_frame=8,setpts=PTS-STARTPTS[c];[a][b][c]concat=n=3:v=1:a=0[v]\" "
-                                 "-map [v] -frames:v 24 -c:v ffv1 " + path("joined.mkv"))
+                                 "-map [v] -frames:v 24 -c:v ffv1 " +
+                                 path("joined.mkv"))
                       .exit_code,
                   0);
     }
@@ -225,7 +231,7 @@ TEST_F(ShotCutsCommand, BadCutOptionsAreOneLineAndExitTwo) {
 
 // Progress redraws in place only on a terminal; a log or a pipe gets plain lines.
 TEST_F(VideoCommand, ProgressRedrawsOnlyOnATerminal) {
-    const std::string args = "video -i " + kClip + " --size 64x48 -o " + path("out.mkv");
+    const std::string args = "video -i " + test::demoClip() + " --size 64x48 -o " + path("out.mkv");
     const test::Outcome piped = test::runCli(args);
     ASSERT_EQ(piped.exit_code, 0) << piped.output;
     EXPECT_EQ(piped.output.find('\r'), std::string::npos) << piped.output;

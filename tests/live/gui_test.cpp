@@ -14,6 +14,7 @@
 
 #include "engine/settings.hpp"
 #include "eval/metrics.hpp"
+#include "io/mode_map.hpp"
 #include "support/cli_runner.hpp"
 #include "support/test_data.hpp"
 
@@ -22,24 +23,25 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
 const std::string kStyles = std::string(ANALOGIES_SOURCE_DIR) + "/styles";
 
 // Pieces of the shell script that drives the window; its output goes to `log`. Under
 // AddressSanitizer the GL driver (Mesa, loaded at run time) leaks a few bytes at exit, so leak
 // checking is off for the windowed process; the headless tests keep it on.
 std::string launch(const std::string& env, const std::string& args, const std::string& log) {
-    return env + " ASAN_OPTIONS=detect_leaks=0 " + std::string(ANALOGIES_EXE) + " live -i " + kClip +
+    return env + " ASAN_OPTIONS=detect_leaks=0 " + std::string(ANALOGIES_EXE) + " live -i " + test::demoClip() +
            " --size 80x60 --seconds 90 " + args + " > " + log + " 2>&1 & pid=$!; ";
 }
 std::string waitFor(const std::string& pattern, const std::string& log) {
     return "for i in $(seq 1 600); do grep -q \"" + pattern + "\" " + log + " && break; sleep 0.1; done; ";
 }
-const std::string kFocus = "wid=$(xdotool search --sync --name 'analogies live' | head -n 1); xdotool windowfocus --sync $wid; ";
+const std::string kFocus =
+    "wid=$(xdotool search --sync --name 'analogies live' | head -n 1); xdotool windowfocus --sync $wid; ";
 std::string press(const std::string& key) { return "xdotool key --delay 100 " + key + "; "; }
 // Clicks the middle of the Styles panel's save button where the last screenshot line saw it.
 std::string clickSaveSettings(const std::string& log) {
-    return "set -- $(sed -n 's/.*save settings button at \\([0-9]*\\),\\([0-9]*\\) \\([0-9]*\\)x\\([0-9]*\\)$/\\1 \\2 \\3 \\4/p' " +
+    return "set -- $(sed -n 's/.*save settings button at \\([0-9]*\\),\\([0-9]*\\) \\([0-9]*\\)x\\([0-9]*\\)$/\\1 \\2 "
+           "\\3 \\4/p' " +
            log + " | tail -n 1); xdotool mousemove --sync --window $wid $(($1 + $3 / 2)) $(($2 + $4 / 2)) click 1; ";
 }
 // Waits for a frame made with the settings of the last "settings N:" line.
@@ -54,7 +56,8 @@ std::string quit(const std::string& log) {
            // pipe closes as soon as the window has.
            "( sleep 20; kill -9 $pid ) >/dev/null 2>&1 & watchdog=$!; wait $pid; code=$?; "
            "pkill -P $watchdog; kill $watchdog 2>/dev/null; "
-           "echo \"exit $code after $(( ($(date +%s%N) - start) / 1000000 )) ms\" >> " + log;
+           "echo \"exit $code after $(( ($(date +%s%N) - start) / 1000000 )) ms\" >> " +
+           log;
 }
 
 // A drag source speaking XDND, the protocol GLFW's drop callback listens to (xdotool has no drag
@@ -127,8 +130,8 @@ protected:
     // Runs the script in the test's folder under Xvfb; returns the log (printed).
     std::string drive(const std::string& script) {
         std::ofstream(path("drive.sh")) << "cd " << dir_.string() << "\n" << script << "\n";
-        const test::Outcome r = test::runShell("sh " + std::string(ANALOGIES_SOURCE_DIR) + "/tests/support/xvfb_run.sh sh " +
-                                               path("drive.sh"));
+        const test::Outcome r = test::runShell("sh " + std::string(ANALOGIES_SOURCE_DIR) +
+                                               "/tests/support/xvfb_run.sh sh " + path("drive.sh"));
         std::ifstream in(path("log.txt"));
         std::stringstream text;
         text << in.rdbuf();
@@ -156,25 +159,62 @@ void expectStyleTakesEffect(const std::string& out, const std::string& style_lin
     EXPECT_TRUE(std::regex_search(out, std::regex("frame \\d+ uses settings " + m[1].str() + "\\b"))) << out;
 }
 
-TEST_F(LiveWindowTest, RendersScreenshotsTakesAKeyChangeAndExitsOnEscape) {
+// The share of a panel's pixels that are a mix, by `overlay`, of the frame's own pixel and one
+// colour of the search modes' palette.
+double shareTintedByAMode(const cv::Mat& shown, const cv::Mat& frame, double overlay) {
+    int tinted = 0;
+    for (int y = 0; y < frame.rows; ++y)
+        for (int x = 0; x < frame.cols; ++x) {
+            const cv::Vec3d tint =
+                (cv::Vec3d(shown.at<cv::Vec3b>(y, x)) - (1.0 - overlay) * cv::Vec3d(frame.at<cv::Vec3b>(y, x))) /
+                overlay;
+            tinted += std::any_of(kPixelModeColoursBgr.begin(), kPixelModeColoursBgr.end(), [&](const cv::Vec3b& c) {
+                return cv::norm(tint - cv::Vec3d(c), cv::NORM_INF) < 24.0;
+            });
+        }
+    return static_cast<double>(tinted) / frame.total();
+}
+
+TEST_F(LiveWindowTest, RendersScreenshotsTakesAKeyChangeShowsTheModesAndExitsOnEscape) {
     const std::string log = path("log.txt");
     // The script waits for the screenshot, lowers eps2 with '[' (as the UI's key does), waits for
-    // a frame made with it, then presses Escape and times the exit.
-    const std::string out = drive(launch("", "--screenshot-after 5 --screenshot " + path("shot.png"), log) +
-                                  waitFor("^screenshot", log) + kFocus + press("bracketleft") +
-                                  waitFor("uses settings 1", log) + quit(log));
+    // a frame made with it, shows the search modes (m) and takes a screenshot of them (s), then
+    // presses Escape and times the exit.
+    const std::string out =
+        drive(launch("", "--screenshot-after 5 --screenshot " + path("shot.png"), log) + waitFor("^screenshot", log) +
+              kFocus + press("bracketleft") + waitFor("uses settings 1", log) + press("m") + press("s") +
+              waitFor("^screenshot analogies-screenshot.png", log) + quit(log));
 
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(out, m, std::regex("output panel at (\\d+),(\\d+) (\\d+)x(\\d+), frame (\\d+)"))) << out;
+    ASSERT_TRUE(std::regex_search(out, m, std::regex("output panel at (\\d+),(\\d+) (\\d+)x(\\d+), frame (\\d+)")))
+        << out;
     const cv::Rect panel(std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stoi(m[4]));
-    const cv::Mat shot = cv::imread(path("shot.png")), frame = cv::imread(path("shot-output.png"));
-    ASSERT_FALSE(shot.empty());
+    // The panel as drawn, at the frame's size.
+    const auto shownAt = [&](const std::string& shot_path, cv::Size size) {
+        const cv::Mat shot = cv::imread(shot_path);
+        cv::Mat shown;
+        if (!shot.empty()) cv::resize(shot(panel), shown, size, 0, 0, cv::INTER_AREA);
+        return shown;
+    };
+    const cv::Mat frame = cv::imread(path("shot-output.png"));
     ASSERT_FALSE(frame.empty());
-    cv::Mat shown;
-    cv::resize(shot(panel), shown, frame.size(), 0, 0, cv::INTER_AREA);
+    const cv::Mat shown = shownAt(path("shot.png"), frame.size());
+    ASSERT_FALSE(shown.empty());
     const double psnr = psnrLuma(shown, frame);
     std::printf("output panel vs the synthesizer's frame: %.1f dB\n", psnr);
     EXPECT_GT(psnr, 30.0);
+
+    // With the modes shown, each pixel is its frame's pixel tinted by its mode's colour (the
+    // window's overlay is 0.6): the palette the shader was given is the files' palette.
+    const cv::Mat modes_frame = cv::imread(path("analogies-screenshot-output.png"));
+    ASSERT_FALSE(modes_frame.empty());
+    const cv::Mat modes_shown = shownAt(path("analogies-screenshot.png"), modes_frame.size());
+    ASSERT_FALSE(modes_shown.empty());
+    const double plain_share = shareTintedByAMode(shown, frame, 0.6);
+    const double modes_share = shareTintedByAMode(modes_shown, modes_frame, 0.6);
+    std::printf("pixels tinted by a mode's colour: %.3f shown plain, %.3f with the modes\n", plain_share, modes_share);
+    EXPECT_GT(modes_share, 0.9);
+    EXPECT_LT(plain_share, 0.5);
 
     EXPECT_TRUE(std::regex_search(out, std::regex("settings 1:.* eps1 0.3 eps2 0.75 "))) << out;
     ASSERT_TRUE(std::regex_search(out, m, std::regex("frame (\\d+) uses settings 1"))) << out;
@@ -185,13 +225,15 @@ TEST_F(LiveWindowTest, NumberKeySwitchesToTheGallerysSecondStyle) {
     // The gallery lists the bundled styles by name: it starts on the first, key 2 picks the second.
     std::vector<std::string> names;
     for (const auto& entry : fs::directory_iterator(kStyles))
-        if (fs::exists(entry.path() / "A.png") && fs::exists(entry.path() / "Ap.png")) names.push_back(entry.path().filename());
+        if (fs::exists(entry.path() / "A.png") && fs::exists(entry.path() / "Ap.png"))
+            names.push_back(entry.path().filename());
     std::sort(names.begin(), names.end());
     ASSERT_GE(names.size(), 2u);
     const std::string log = path("log.txt");
-    const std::string out = drive(launch("", "--style " + names[0] + " --screenshot-after 3 --screenshot " + path("shot.png"), log) +
-                                  waitFor("^screenshot", log) + kFocus + press("2") + waitFor("^style 2: ", log) +
-                                  waitForNewestSettings(log) + quit(log));
+    const std::string out =
+        drive(launch("", "--style " + names[0] + " --screenshot-after 3 --screenshot " + path("shot.png"), log) +
+              waitFor("^screenshot", log) + kFocus + press("2") + waitFor("^style 2: ", log) +
+              waitForNewestSettings(log) + quit(log));
     expectStyleTakesEffect(out, "style 2: " + literal(names[1] + " (" + kStyles + "/" + names[1] + ")"));
     expectCleanExit(out);
 }
@@ -220,7 +262,8 @@ TEST_F(LiveWindowTest, AMalformedStyleIsSaidAndTheOthersStillSwitch) {
     expectCleanExit(out);
 
     // Oil's frame and pastel's, of one clip a moment apart: the styles' colours set them apart.
-    const cv::Mat oil = cv::imread(path("shot-output.png")), pastel = cv::imread(path("analogies-screenshot-output.png"));
+    const cv::Mat oil = cv::imread(path("shot-output.png")),
+                  pastel = cv::imread(path("analogies-screenshot-output.png"));
     ASSERT_FALSE(oil.empty());
     ASSERT_FALSE(pastel.empty());
     const double psnr = psnrLuma(oil, pastel);
@@ -242,22 +285,24 @@ TEST_F(LiveWindowTest, ADroppedPaintingBecomesAStyleTwoFilesAPairAndSettingsAreS
     const std::string uri = "file://" + dir_.string() + "/";
     auto dropOn = [&](const std::string& uris) { return drop + " $wid " + uris + "; "; };
     // A painting twice (wheat, then wheat-2), eps2 raised and saved to wheat-2 with the Styles
-    // panel's button (the motion search the window was started with is saved too), a pair (A and A' at once), a file that is no image, then key 1.
-    const std::string out = drive(
-        launch("", "--motion full --screenshot-after 3 --screenshot " + path("shot.png"), log) +
-        waitFor("^screenshot", log) + kFocus + dropOn(uri + "wheat.png") + waitFor("^style [0-9]*: wheat ", log) + waitForNewestSettings(log) +
-        dropOn(uri + "wheat.png") + waitFor("^style [0-9]*: wheat-2 ", log) + waitForNewestSettings(log) +
-        press("bracketright") +
-        waitForNewestSettings(log) + press("s") + waitFor("^screenshot analogies-screenshot.png", log) +
-        clickSaveSettings(log) + waitFor("^saved these settings to ", log) +
-        dropOn("file://" + kStyles + "/pastel/A.png file://" + kStyles + "/pastel/Ap.png") +
-        waitFor("^style: ", log) + dropOn(uri + "notes.txt") + waitFor("notes.txt: ", log) + press("1") +
-        waitFor("^style 1: ", log) + waitForNewestSettings(log) + quit(log));
+    // panel's button (the motion search the window was started with is saved too), a pair (A and A' at once), a file
+    // that is no image, then key 1.
+    const std::string out =
+        drive(launch("", "--motion full --screenshot-after 3 --screenshot " + path("shot.png"), log) +
+              waitFor("^screenshot", log) + kFocus + dropOn(uri + "wheat.png") + waitFor("^style [0-9]*: wheat ", log) +
+              waitForNewestSettings(log) + dropOn(uri + "wheat.png") + waitFor("^style [0-9]*: wheat-2 ", log) +
+              waitForNewestSettings(log) + press("bracketright") + waitForNewestSettings(log) + press("s") +
+              waitFor("^screenshot analogies-screenshot.png", log) + clickSaveSettings(log) +
+              waitFor("^saved these settings to ", log) +
+              dropOn("file://" + kStyles + "/pastel/A.png file://" + kStyles + "/pastel/Ap.png") +
+              waitFor("^style: ", log) + dropOn(uri + "notes.txt") + waitFor("notes.txt: ", log) + press("1") +
+              waitFor("^style 1: ", log) + waitForNewestSettings(log) + quit(log));
 
     expectStyleTakesEffect(out, "style \\d+: wheat \\(analogies-styles/wheat\\)");
     // The painting is made into a style off the window's thread: the window drew frames meanwhile.
     std::smatch job;
-    ASSERT_TRUE(std::regex_search(out, job, std::regex("style made from \\S*wheat.png in \\d+ ms, (\\d+) frames drawn")))
+    ASSERT_TRUE(
+        std::regex_search(out, job, std::regex("style made from \\S*wheat.png in \\d+ ms, (\\d+) frames drawn")))
         << out;
     EXPECT_GT(std::stol(job[1]), 0) << out;
     expectStyleTakesEffect(out, "style \\d+: wheat-2 \\(analogies-styles/wheat-2\\)");
@@ -279,7 +324,8 @@ TEST_F(LiveWindowTest, ADroppedPaintingBecomesAStyleTwoFilesAPairAndSettingsAreS
     }
     EXPECT_NE(ini.str().find("description = made in the live window from wheat.png"), std::string::npos) << ini.str();
 
-    EXPECT_NE(out.find("style: " + kStyles + "/pastel/A.png : " + kStyles + "/pastel/Ap.png"), std::string::npos) << out;
+    EXPECT_NE(out.find("style: " + kStyles + "/pastel/A.png : " + kStyles + "/pastel/Ap.png"), std::string::npos)
+        << out;
     EXPECT_NE(out.find(path("notes.txt") + ": "), std::string::npos) << out;
     EXPECT_FALSE(fs::exists(dir_ / "analogies-styles/notes"));
     expectStyleTakesEffect(out, "style 1: \\S+ \\(" + literal(kStyles) + "/\\S+\\)");

@@ -12,8 +12,6 @@
 namespace analogies {
 namespace {
 
-const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
-
 long synthesisedCount(const std::string& output) {
     std::smatch m;
     const std::regex line("(\\d+) synthesised");
@@ -23,10 +21,10 @@ long synthesisedCount(const std::string& output) {
 class LiveCommand : public test::TempFolderTest {};
 
 TEST_F(LiveCommand, LockStepReplayMakesExactlyTheFramesOfAnalogiesVideo) {
-    const test::Outcome live = test::runCli("live --headless --lock-step --no-loop -i " + kClip +
+    const test::Outcome live = test::runCli("live --headless --lock-step --no-loop -i " + test::demoClip() +
                                             " --size 64x48 --record " + path("live.mkv"));
     ASSERT_EQ(live.exit_code, 0) << live.output;
-    const test::Outcome batch = test::runCli("video -i " + kClip + " --size 64x48 -o " + path("batch.mkv"));
+    const test::Outcome batch = test::runCli("video -i " + test::demoClip() + " --size 64x48 -o " + path("batch.mkv"));
     ASSERT_EQ(batch.exit_code, 0) << batch.output;
     const std::vector<cv::Mat> a = test::decodeVideo(path("live.mkv")), b = test::decodeVideo(path("batch.mkv"));
     ASSERT_EQ(a.size(), b.size());
@@ -36,8 +34,9 @@ TEST_F(LiveCommand, LockStepReplayMakesExactlyTheFramesOfAnalogiesVideo) {
 }
 
 TEST_F(LiveCommand, SigintMidRecordingLeavesAPlayableFileWithEveryFrame) {
-    const test::Outcome r = test::runCli("live --headless -i " + kClip + " --size 64x48 --record " + path("rec.mp4"),
-                                         "timeout --preserve-status -s INT 4");
+    const test::Outcome r =
+        test::runCli("live --headless -i " + test::demoClip() + " --size 64x48 --record " + path("rec.mp4"),
+                     "timeout --preserve-status -s INT 4");
     EXPECT_EQ(r.exit_code, 130) << r.output;
     const long synthesised = synthesisedCount(r.output);
     EXPECT_GT(synthesised, 5) << r.output;
@@ -46,15 +45,16 @@ TEST_F(LiveCommand, SigintMidRecordingLeavesAPlayableFileWithEveryFrame) {
 }
 
 TEST_F(LiveCommand, ADiskThatFillsUpEndsTheRecordingWithAPlayableFile) {
-    const std::optional<test::Outcome> r = test::runOnRamDisk(
-        path("disk"), "size=1600k",
-        std::string(ANALOGIES_EXE) + " live --headless --lock-step -i " + kClip + " --size 160x120 --frames 100 --record " +
-            path("disk/rec.mkv") + "; code=$?; ls -A " + path("disk") + "; cp " + path("disk/rec.mkv") + " " +
-            path("kept.mkv") + "; exit $code");
+    const std::optional<test::Outcome> r =
+        test::runOnRamDisk(path("disk"), "size=1600k",
+                           std::string(ANALOGIES_EXE) + " live --headless --lock-step -i " + test::demoClip() +
+                               " --size 160x120 --frames 100 --record " + path("disk/rec.mkv") + "; code=$?; ls -A " +
+                               path("disk") + "; cp " + path("disk/rec.mkv") + " " + path("kept.mkv") + "; exit $code");
     if (!r) GTEST_SKIP() << "no mount namespace here (needs root): skipped";
     EXPECT_EQ(r->exit_code, 1) << r->output;
     std::smatch m;
-    const std::regex stopped(path("disk/rec.mkv") + ": the disk is full; the recording was stopped and keeps its (\\d+) frames");
+    const std::regex stopped(path("disk/rec.mkv") +
+                             ": the disk is full; the recording was stopped and keeps its (\\d+) frames");
     ASSERT_TRUE(std::regex_search(r->output, m, stopped)) << r->output;
     const int kept = std::stoi(m[1]);
     EXPECT_GT(kept, 0);
@@ -63,7 +63,7 @@ TEST_F(LiveCommand, ADiskThatFillsUpEndsTheRecordingWithAPlayableFile) {
 }
 
 TEST_F(LiveCommand, WithoutADisplayItSuggestsHeadless) {
-    const test::Outcome r = test::runCli("live -i " + kClip + " --frames 3", "env -u DISPLAY");
+    const test::Outcome r = test::runCli("live -i " + test::demoClip() + " --frames 3", "env -u DISPLAY");
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.output.find("no display found"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("--headless"), std::string::npos) << r.output;
@@ -71,11 +71,13 @@ TEST_F(LiveCommand, WithoutADisplayItSuggestsHeadless) {
 
 TEST_F(LiveCommand, KeyframesDirMustBeAFolderAndIsTheWindows) {
     std::ofstream(path("notes.txt")) << "a file\n";
-    const test::Outcome file = test::runCli("live -i " + kClip + " --keyframes-dir " + path("notes.txt"), "env -u DISPLAY");
+    const test::Outcome file =
+        test::runCli("live -i " + test::demoClip() + " --keyframes-dir " + path("notes.txt"), "env -u DISPLAY");
     EXPECT_EQ(file.exit_code, 2) << file.output;
     EXPECT_NE(file.output.find("--keyframes-dir " + path("notes.txt") + ": is a file, not a folder"), std::string::npos)
         << file.output;
-    const test::Outcome headless = test::runCli("live --headless --frames 1 -i " + kClip + " --keyframes-dir " + path("kf"));
+    const test::Outcome headless =
+        test::runCli("live --headless --frames 1 -i " + test::demoClip() + " --keyframes-dir " + path("kf"));
     EXPECT_EQ(headless.exit_code, 2) << headless.output;
     EXPECT_NE(headless.output.find("--keyframes-dir is for the window's keyframes: leave out --headless"),
               std::string::npos)
@@ -91,13 +93,14 @@ TEST_F(LiveCommand, AMissingCameraIsNamed) {
         const test::Outcome usage = test::runCli(std::string("live --headless --frames 3 --camera ") + bad);
         EXPECT_EQ(usage.exit_code, 2) << bad << "\n" << usage.output;
         EXPECT_NE(usage.output.find("--camera takes a camera's index, 0-63, or its device path"), std::string::npos)
-            << bad << "\n" << usage.output;
+            << bad << "\n"
+            << usage.output;
     }
 }
 
 TEST_F(LiveCommand, FramesNMakesNFrames) {
-    const test::Outcome r = test::runCli("live --headless -i " + kClip + " --size 64x48 --frames 7 --record " +
-                                         path("seven.mkv"));
+    const test::Outcome r = test::runCli("live --headless -i " + test::demoClip() +
+                                         " --size 64x48 --frames 7 --record " + path("seven.mkv"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(synthesisedCount(r.output), 7) << r.output;
     EXPECT_EQ(test::decodeVideo(path("seven.mkv")).size(), 7u);
@@ -106,12 +109,12 @@ TEST_F(LiveCommand, FramesNMakesNFrames) {
 // The clip it loops on is deleted mid-run: one line naming it, exit 1, and the recording closed
 // and playable with every frame made before (today's capture thread aborted the process).
 TEST_F(LiveCommand, ASourceThatVanishesEndsTheRunWithAPlayableRecording) {
-    std::filesystem::copy_file(kClip, path("loop.mp4"));
+    std::filesystem::copy_file(test::demoClip(), path("loop.mp4"));
     // The clip goes once the recording has run a while (its partial file is there, then 1.5 s).
-    const test::Outcome r = test::runShell("(" + std::string(ANALOGIES_EXE) + " live --headless -i " + path("loop.mp4") +
-                                           " --size 64x48 --seconds 30 --record " + path("rec.mkv") + " & while ! ls " +
-                                           dir_.string() + "/.rec.partial-* >/dev/null 2>&1; do sleep 0.02; done; " +
-                                           "sleep 1.5; rm " + path("loop.mp4") + "; wait $!)");
+    const test::Outcome r = test::runShell(
+        "(" + std::string(ANALOGIES_EXE) + " live --headless -i " + path("loop.mp4") +
+        " --size 64x48 --seconds 30 --record " + path("rec.mkv") + " & while ! ls " + dir_.string() +
+        "/.rec.partial-* >/dev/null 2>&1; do sleep 0.02; done; " + "sleep 1.5; rm " + path("loop.mp4") + "; wait $!)");
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find("analogies live: error: " + path("loop.mp4") + ": no such file"), std::string::npos)
         << r.output;
@@ -140,17 +143,23 @@ TEST_F(LiveCommand, CameraModeOptionsAreCheckedAndNeedACamera) {
 // however often the file loops.
 TEST_F(LiveCommand, AY4mCutMidFrameIsSaid) {
     ASSERT_EQ(test::runShell("ffmpeg -v error -f lavfi -i testsrc=size=64x48:rate=10 -pix_fmt yuv420p -frames:v 3 "
-                             "-f yuv4mpegpipe " + path("full.y4m")).exit_code, 0);
+                             "-f yuv4mpegpipe " +
+                             path("full.y4m"))
+                  .exit_code,
+              0);
     const size_t bytes = std::filesystem::file_size(path("full.y4m"));
     std::filesystem::copy_file(path("full.y4m"), path("cut.y4m"));
     std::filesystem::resize_file(path("cut.y4m"), bytes - 100);
     const std::string cut = ": the stream ends inside frame 3 (after 2 whole frames)";
-    const test::Outcome file = test::runCli("live --headless --lock-step --frames 6 --size 64x48 -i " + path("cut.y4m"));
+    const test::Outcome file =
+        test::runCli("live --headless --lock-step --frames 6 --size 64x48 -i " + path("cut.y4m"));
     EXPECT_EQ(file.exit_code, 0) << file.output;
     const size_t at = file.output.find(path("cut.y4m") + cut);
     EXPECT_NE(at, std::string::npos) << file.output;
-    EXPECT_EQ(file.output.find(cut, at + path("cut.y4m").size() + 1), std::string::npos) << "said once: " << file.output;
-    const test::Outcome pipe = test::runShell(std::string(ANALOGIES_EXE) + " live --headless -i - < " + path("cut.y4m"));
+    EXPECT_EQ(file.output.find(cut, at + path("cut.y4m").size() + 1), std::string::npos)
+        << "said once: " << file.output;
+    const test::Outcome pipe =
+        test::runShell(std::string(ANALOGIES_EXE) + " live --headless -i - < " + path("cut.y4m"));
     EXPECT_EQ(pipe.exit_code, 0) << pipe.output;
     EXPECT_NE(pipe.output.find("stdin" + cut), std::string::npos) << pipe.output;
 }
@@ -158,7 +167,10 @@ TEST_F(LiveCommand, AY4mCutMidFrameIsSaid) {
 // A live recording keeps no audio, and says so.
 TEST_F(LiveCommand, ARecordingSaysTheAudioItLeavesOut) {
     ASSERT_EQ(test::runShell("ffmpeg -v error -f lavfi -i testsrc=size=64x48:rate=10:duration=0.5 -f lavfi -i "
-                             "sine=duration=0.5 -c:v ffv1 -c:a aac " + path("in.mkv")).exit_code, 0);
+                             "sine=duration=0.5 -c:v ffv1 -c:a aac " +
+                             path("in.mkv"))
+                  .exit_code,
+              0);
     const test::Outcome r = test::runCli("live --headless --lock-step --no-loop --size 64x48 -i " + path("in.mkv") +
                                          " --record " + path("rec.mkv"));
     EXPECT_EQ(r.exit_code, 0) << r.output;

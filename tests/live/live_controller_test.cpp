@@ -137,12 +137,12 @@ TEST_F(Controller, Eps2StepsReachThePipelineAndKeepEps1BelowThem) {
     low.coherence.eps1 = low.coherence.eps2 = 0.5f;
     controller.state().params = low;
     ui::UiActions down;
-    down.eps2_steps = -2;
+    down.copy_threshold_steps = -2;
     controller.apply(down);
     EXPECT_NEAR(pipeline->params().coherence.eps2, 0.4, 1e-6);
     EXPECT_NEAR(pipeline->params().coherence.eps1, 0.4, 1e-6) << "eps1 <= eps2 kept";
     ui::UiActions up;
-    up.eps2_steps = 100;
+    up.copy_threshold_steps = 100;
     controller.apply(up);
     EXPECT_NEAR(pipeline->params().coherence.eps2, setting("eps2").max, 1e-6) << "held at the range's end";
 }

@@ -20,8 +20,6 @@
 namespace analogies {
 namespace {
 
-const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
-
 #if defined(__SANITIZE_THREAD__)
 // OpenCV's TBB pool is not instrumented: under ThreadSanitizer the engine's workers are two
 // std::threads instead, so that TSan checks the engine's threads as well as the pipeline's.
@@ -37,7 +35,7 @@ void waitFinished(const LivePipeline& pipeline) {
 // The bundled clip, read as fast as the pipeline takes it, every frame processed.
 SourceSpec replay(bool loop) {
     SourceSpec spec;
-    spec.file = kClip;
+    spec.file = test::demoClip();
     spec.loop = loop;
     spec.paced = false;
     return spec;
@@ -122,7 +120,7 @@ TEST_F(Pipeline, LockStepReplayRecordsWhatTheTemporalSynthesizerMakes) {
 
     TemporalSynthesizer batch(style.a, style.a_prime, params);
     const std::vector<cv::Mat> recorded = test::decodeVideo(path("live.mkv"));
-    VideoReader reader(kClip);
+    VideoReader reader(test::demoClip());
     cv::Mat frame, scaled;
     size_t i = 0;
     for (; reader.read(frame); ++i) {
@@ -140,10 +138,11 @@ TEST_F(Pipeline, RecordingHoldsEveryFrameSynthesisedWhileItWasOn) {
     PipelineOptions options;
     options.size = kSize;
     SourceSpec spec;
-    spec.file = kClip;  // paced at 30 fps, looping: frames are dropped while synthesis is busy
+    spec.file = test::demoClip();  // paced at 30 fps, looping: frames are dropped while synthesis is busy
     LivePipeline pipeline(spec, style.a, style.a_prime, TemporalParams(), options);
     pipeline.start();
-    for (int i = 0; i < 500 && pipeline.stats().synthesised < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int i = 0; i < 500 && pipeline.stats().synthesised < 3; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     const long before = pipeline.stats().synthesised;
     pipeline.startRecording(path("part.mkv"));
     for (int i = 0; i < 6000 && pipeline.stats().synthesised < before + 8; ++i)
@@ -164,7 +163,8 @@ TEST_F(Pipeline, ParameterChangesReachTheNextFrames) {
     LivePipeline pipeline(replay(true), style.a, style.a_prime, TemporalParams(), lockStep());
     pipeline.start();
     LiveFrame frame;
-    for (int i = 0; i < 1000 && !pipeline.latest(frame, 2); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    for (int i = 0; i < 1000 && !pipeline.latest(frame, 2); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
     EXPECT_EQ(frame.settings_serial, 0);
     TemporalParams copy_everything;
     copy_everything.coherence.eps1 = copy_everything.coherence.eps2 = 0.0f;
@@ -214,7 +214,7 @@ TEST_F(Pipeline, ASynthesizerMadeElsewhereGoesOnWithNoBuildOnTheSynthesisThread)
 TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
     const test::StyleImages style = test::bundledStyle();
     SourceSpec spec;
-    spec.file = kClip;
+    spec.file = test::demoClip();
     LivePipeline idle(spec, style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
     idle.stop();
     EXPECT_EQ(idle.stats().synthesised, 0);
@@ -228,7 +228,8 @@ TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
     LivePipeline running(spec, style.a, style.a_prime, one_worker, PipelineOptions{kSize, false});
     const size_t threads_before = threadCount();
     running.start();
-    for (int i = 0; i < 6000 && running.stats().synthesised == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int i = 0; i < 6000 && running.stats().synthesised == 0; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     running.stop();
     const LiveStats stopped = running.stats();
     // Stopped means stopped: its threads have ended, so none captures or synthesises behind the
@@ -264,8 +265,10 @@ TEST_F(Pipeline, ASourceThatEndsCanBeReopenedAndTheRecordingGoesOn) {
 // late, never early). At the clip's own 30 fps, frames 31 to 35 would come 34 to 194 ms early.
 TEST_F(Pipeline, PacedReplayFollowsTheTimestampsOfAVariableFrameRateFile) {
     const std::string clip = path("vfr.mkv");
-    ASSERT_EQ(test::runShell("ffmpeg -v error -y -i " + kClip + " -vf \"setpts='N*N/900/TB'\" -fps_mode passthrough -c:v ffv1 " +
-                             clip).exit_code, 0);
+    ASSERT_EQ(test::runShell("ffmpeg -v error -y -i " + test::demoClip() +
+                             " -vf \"setpts='N*N/900/TB'\" -fps_mode passthrough -c:v ffv1 " + clip)
+                  .exit_code,
+              0);
     SourceSpec spec;
     spec.file = clip;
     spec.loop = false;
@@ -274,7 +277,8 @@ TEST_F(Pipeline, PacedReplayFollowsTheTimestampsOfAVariableFrameRateFile) {
     cv::Mat frame;
     std::vector<double> arrival_ms;
     while (source->read(frame))
-        arrival_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        arrival_ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     ASSERT_EQ(arrival_ms.size(), 36u);
     const double rounding_ms = 1.0;  // Matroska keeps timestamps in whole milliseconds
     for (int n = 0; n < 36; ++n) EXPECT_GE(arrival_ms[n], 1000.0 * n * n / 900.0 - rounding_ms) << "frame " << n;

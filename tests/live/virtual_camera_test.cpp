@@ -24,8 +24,7 @@
 namespace analogies {
 namespace {
 
-const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
-const std::string kLive = "live --headless -i " + kClip + " --size 64x48 ";
+const std::string kLive = "live --headless -i " + test::demoClip() + " --size 64x48 ";
 const cv::Size kSize(64, 48);
 const size_t kFrameBytes = 64 * 48 * 2;
 
@@ -60,7 +59,8 @@ TEST_F(VirtualCameraCommand, LockStepSendsExactlyTheRecordedFramesAsYuyv) {
     const std::vector<char> bytes = readBytes(camera);
     ASSERT_EQ(bytes.size(), 10 * kFrameBytes);
     for (size_t i = 0; i < recorded.size(); ++i)
-        EXPECT_EQ(std::memcmp(bytes.data() + i * kFrameBytes, yuyvOf(recorded[i]).data, kFrameBytes), 0) << "frame " << i;
+        EXPECT_EQ(std::memcmp(bytes.data() + i * kFrameBytes, yuyvOf(recorded[i]).data, kFrameBytes), 0)
+            << "frame " << i;
 }
 
 TEST_F(VirtualCameraCommand, BadTargetsAreOneLineErrors) {
@@ -122,7 +122,7 @@ protected:
     // The bundled clip looping, read as fast as it is taken.
     std::unique_ptr<LivePipeline> pipelineToFifo(bool lock_step) {
         SourceSpec spec;
-        spec.file = kClip;
+        spec.file = test::demoClip();
         spec.paced = false;
         const test::StyleImages style = test::bundledStyle();
         auto pipeline = std::make_unique<LivePipeline>(spec, style.a, style.a_prime, TemporalParams(),
@@ -176,9 +176,9 @@ TEST_F(VirtualCameraCommand, AV4l2LoopbackDeviceShowsTheRecordedFrames) {
     if (!device || !*device) GTEST_SKIP() << "ANALOGIES_V4L2_DEVICE not set: no v4l2loopback device to test against";
     const std::string log = path("live.log");
     std::thread live([&] {
-        test::runShell(std::string(ANALOGIES_EXE) + " live --headless -i " + kClip + " --size 160x120 --seconds 5" +
-                       " --record " + path("rec.mkv") + " --virtual-camera " + device + " > " + log +
-                       " 2>&1; echo \"exit $?\" >> " + log);
+        test::runShell(std::string(ANALOGIES_EXE) + " live --headless -i " + test::demoClip() +
+                       " --size 160x120 --seconds 5" + " --record " + path("rec.mkv") + " --virtual-camera " + device +
+                       " > " + log + " 2>&1; echo \"exit $?\" >> " + log);
     });
     // A reader that opened the device before the writer set its format would fix another one.
     waitUntil([&] { return readBytes(log).size() > 0; }, 10000);

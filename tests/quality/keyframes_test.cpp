@@ -13,24 +13,24 @@
 #include "eval/video_metrics.hpp"
 #include "io/frame_spool.hpp"
 #include "io/video_io.hpp"
+#include "support/test_data.hpp"
 
 namespace analogies {
 namespace {
 
 // The bundled demo clip: handheld, 36 frames.
-const std::string kClip = std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4";
-const cv::Size kSize(160, 120);
+const cv::Size kDemoSize(160, 120);
 
-struct Clip {
+struct SpooledClip {
     std::vector<cv::Mat> frames;
-    std::unique_ptr<FrameSpool> spool = std::make_unique<FrameSpool>(kSize, CV_8UC3, "the clip's frames");
+    std::unique_ptr<FrameSpool> spool = std::make_unique<FrameSpool>(kDemoSize, CV_8UC3, "the clip's frames");
 };
 
-Clip readDemo() {
-    Clip clip;
-    VideoReader reader(kClip);
+SpooledClip readDemo() {
+    SpooledClip clip;
+    VideoReader reader(test::demoClip());
     for (cv::Mat frame; reader.read(frame);) {
-        cv::resize(frame, frame, kSize, 0, 0, cv::INTER_AREA);
+        cv::resize(frame, frame, kDemoSize, 0, 0, cv::INTER_AREA);
         clip.spool->put(static_cast<int>(clip.frames.size()), frame);
         clip.frames.push_back(frame);
     }
@@ -47,11 +47,11 @@ TemporalParams blurParams() {
 // Each frame's FrameStats::cut, from the last stylize().
 std::vector<bool> cuts;
 
-std::vector<cv::Mat> stylize(Clip& clip, const std::vector<int>& keyframe_frames) {
+std::vector<cv::Mat> stylize(SpooledClip& clip, const std::vector<int>& keyframe_frames) {
     cuts.clear();
     std::vector<Keyframe> keyframes;
     for (int k : keyframe_frames) keyframes.push_back({k, gaussianBlur(clip.frames[k])});
-    FrameSpool scratch(kSize, CV_8UC(5), "the backward runs' frames");
+    FrameSpool scratch(kDemoSize, CV_8UC(5), "the backward runs' frames");
     KeyframeSynthesizer synthesizer(keyframes, blurParams(), *clip.spool, static_cast<int>(clip.frames.size()),
                                     scratch);
     std::vector<cv::Mat> out;
@@ -70,7 +70,7 @@ double meanPsnr(const std::vector<cv::Mat>& out, const std::vector<cv::Mat>& fra
 }
 
 TEST(Keyframes, TwoKeyframesBeatOneFarFromTheFirstAndEachReproducesItsPainting) {
-    Clip clip = readDemo();
+    SpooledClip clip = readDemo();
     const int last = static_cast<int>(clip.frames.size()) - 1;
     ASSERT_GE(last, 30);
     const std::vector<cv::Mat> one = stylize(clip, {0}), two = stylize(clip, {0, last});
@@ -104,8 +104,8 @@ TEST(Keyframes, TwoKeyframesBeatOneFarFromTheFirstAndEachReproducesItsPainting) 
 // A shot cut: each shot uses only the keyframes inside it. The first shot's frames come out bit for
 // bit as they do with its keyframe alone, and the cut is said.
 TEST(Keyframes, EachShotUsesOnlyTheKeyframesInsideIt) {
-    Clip demo = readDemo();
-    Clip clip;
+    SpooledClip demo = readDemo();
+    SpooledClip clip;
     const int cut = 12;
     for (int t = 0; t < 24; ++t) {
         cv::Mat frame = demo.frames[t].clone();

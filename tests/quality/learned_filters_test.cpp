@@ -16,7 +16,6 @@ namespace {
 
 using Filter = std::function<cv::Mat(const cv::Mat&)>;
 
-const cv::Size kSize(320, 240);
 const char* const kExample = "stills/baboon.jpg";
 const std::vector<std::string> kTargets = {"stills/home.jpg", "stills/building.jpg", "stills/squirrel_cls.jpg",
                                            "stills/fruits.jpg"};
@@ -27,13 +26,13 @@ struct Scored {
 };
 
 std::vector<Scored> learn(const Filter& filter) {
-    const cv::Mat a = test::loadPhoto(kExample, kSize);
+    const cv::Mat a = test::loadPhoto(kExample, test::kQualitySize);
     AnalogyParams params;
     params.kappa = 0.0f;
     params.color = ColorMode::Luminance;
     std::vector<Scored> out;
     for (const std::string& target : kTargets) {
-        const cv::Mat b = test::loadPhoto(target, kSize);
+        const cv::Mat b = test::loadPhoto(target, test::kQualitySize);
         out.push_back({target, b, synthesizeImage(a, filter(a), b, params).output, filter(b)});
     }
     return out;
@@ -66,7 +65,7 @@ TEST(LearnedFilters, EmbossCorrelatesWithTheTruth) {
 
 TEST(LearnedFilters, ToneFiltersAreReported) {
     const std::vector<std::pair<const char*, Filter>> filters = {{"stylization", stylization},
-                                                                  {"posterize", posterize}};
+                                                                 {"posterize", posterize}};
     for (const auto& [name, filter] : filters)
         for (const Scored& r : learn(filter)) {
             const double learned = psnrLuma(r.b_prime, r.reference), identity = psnrLuma(r.b, r.reference);

@@ -14,7 +14,6 @@
 namespace analogies {
 namespace {
 
-const cv::Size kSize(320, 240);
 constexpr int kFrames = 30;
 
 // temporal_figures: also flicker and warping error against --independent (the static camera's bars).
@@ -22,8 +21,8 @@ StyleQuality measure(const StyleFolder& style, const std::vector<cv::Mat>& frame
                      const std::optional<LabelClasses>& labels = {}, bool temporal_figures = true) {
     TemporalParams params;
     applyStyleSettings(style.settings, params);
-    const StyleQuality q = evaluateStyle(frames, readImage(style.aPath()), readImage(style.aPrimePath()), params, labels,
-                                         temporal_figures);
+    const StyleQuality q = evaluateStyle(frames, readImage(style.aPath()), readImage(style.aPrimePath()), params,
+                                         labels, temporal_figures);
     std::printf("%-20s content %.3f contrast %.3f texture %.3f", style.name.c_str(), q.content, q.contrast,
                 q.textureRatio());
     if (temporal_figures)
@@ -45,7 +44,7 @@ protected:
 };
 
 TEST_P(EveryStyle, KeepsTheSceneAndTakesTheStyleOnAStaticCamera) {
-    const StyleQuality q = measure(style, test::loadClip("video/vtest.avi", kFrames, kSize));
+    const StyleQuality q = measure(style, test::loadClip("video/vtest.avi", kFrames, test::kQualitySize));
     EXPECT_GE(q.content, StyleBars::kContentMin);
     EXPECT_GE(q.contrast, StyleBars::kContrastMin);
     EXPECT_LE(q.textureRatio(), StyleBars::kTextureMax);
@@ -55,7 +54,8 @@ TEST_P(EveryStyle, KeepsTheSceneAndTakesTheStyleOnAStaticCamera) {
 
 TEST_P(EveryStyle, KeepsTheSceneAndTakesTheStyleHandheld) {
     // The temporal bars are a static camera's.
-    const StyleQuality q = measure(style, test::loadClip("video/realshort.mp4", kFrames, kSize), {}, false);
+    const StyleQuality q =
+        measure(style, test::loadClip("video/realshort.mp4", kFrames, test::kQualitySize), {}, false);
     EXPECT_GE(q.content, StyleBars::kContentMin);
     EXPECT_GE(q.contrast, StyleBars::kContrastMin);
     EXPECT_LE(q.textureRatio(), StyleBars::kTextureMax);
@@ -70,7 +70,8 @@ TEST(BundledStyles, TextureByNumbersKeepsEveryRegionsLabel) {
     const StyleFolder style = openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/texture-by-numbers");
     const std::vector<cv::Mat> frames = test::decodeVideo(ANALOGIES_SOURCE_DIR "/tests/data/labels_vtest.mkv");
     ASSERT_EQ(frames.size(), 30u);
-    const StyleQuality q = measure(style, frames, LabelClasses::readingGreys(static_cast<int>(*style.settings.value("labels"))));
+    const StyleQuality q =
+        measure(style, frames, LabelClasses::readingGreys(static_cast<int>(*style.settings.value("labels"))));
     EXPECT_GE(*q.own_labels, StyleBars::kLabelsMin);
     EXPECT_LE(q.flicker_ratio, StyleBars::kFlickerMax);
 }

@@ -14,8 +14,6 @@
 namespace analogies {
 namespace {
 
-const cv::Size kSize(320, 240);
-
 struct Clip {
     const char* name;
     const char* path;
@@ -25,19 +23,20 @@ const Clip kStatic{"vtest", "video/vtest.avi", 60};
 const Clip kHandheld{"realshort", "video/realshort.mp4", 36};
 
 void print(const char* clip, const char* style, const ClipQuality& q) {
-    std::printf("%-9s %-6s flicker %.3f vs %.3f (x%.3f)  warp %.2f vs %.2f (x%.3f, input %.2f, %.0f%% valid)  "
-                "copy %.1f%% shortcut %.1f%% full %.1f%%  %.0f vs %.0f ms/frame",
-                clip, style, q.temporal.flicker.mean_change, q.independent.flicker.mean_change, q.flickerRatio(),
-                q.temporal.warping_error, q.independent.warping_error, q.warpRatio(), q.input_warping_error,
-                100 * q.valid_flow_share, 100 * q.temporal.copy_share, 100 * q.temporal.shortcut_share,
-                100 * q.temporal.full_share, q.temporal.median_frame_ms, q.independent.median_frame_ms);
+    std::printf(
+        "%-9s %-6s flicker %.3f vs %.3f (x%.3f)  warp %.2f vs %.2f (x%.3f, input %.2f, %.0f%% valid)  "
+        "copy %.1f%% shortcut %.1f%% full %.1f%%  %.0f vs %.0f ms/frame",
+        clip, style, q.temporal.flicker.mean_change, q.independent.flicker.mean_change, q.flickerRatio(),
+        q.temporal.warping_error, q.independent.warping_error, q.warpRatio(), q.input_warping_error,
+        100 * q.valid_flow_share, 100 * q.temporal.copy_share, 100 * q.temporal.shortcut_share,
+        100 * q.temporal.full_share, q.temporal.median_frame_ms, q.independent.median_frame_ms);
     if (q.temporal.fidelity_db > 0)
         std::printf("  fidelity %.2f vs %.2f dB", q.temporal.fidelity_db, q.independent.fidelity_db);
     std::printf("\n");
 }
 
 ClipQuality paintedStyle(const Clip& clip) {
-    const std::vector<cv::Mat> frames = test::loadClip(clip.path, clip.frames, kSize);
+    const std::vector<cv::Mat> frames = test::loadClip(clip.path, clip.frames, test::kQualitySize);
     EXPECT_EQ(static_cast<int>(frames.size()), clip.frames);
     const StyleFolder style = openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/oil");
     TemporalParams params;
@@ -48,8 +47,8 @@ ClipQuality paintedStyle(const Clip& clip) {
 }
 
 ClipQuality learnedBlur(const Clip& clip) {
-    const std::vector<cv::Mat> frames = test::loadClip(clip.path, clip.frames, kSize);
-    const cv::Mat a = test::loadPhoto("stills/baboon.jpg", kSize);
+    const std::vector<cv::Mat> frames = test::loadClip(clip.path, clip.frames, test::kQualitySize);
+    const cv::Mat a = test::loadPhoto("stills/baboon.jpg", test::kQualitySize);
     TemporalParams params;
     params.analogy.kappa = 0.0f;
     params.analogy.color = ColorMode::Luminance;
@@ -66,7 +65,8 @@ TEST(TemporalQuality, StaticCameraPaintedStyle) {
     const ClipQuality q = paintedStyle(kStatic);
     EXPECT_LE(q.flickerRatio(), TemporalBars::kFlickerMax);
     EXPECT_LE(q.warpRatio(), TemporalBars::kWarpMax);
-    EXPECT_GE(q.temporal.copy_share, TemporalBars::kStaticCopyMin) << "the copy path should take most pixels on a static camera";
+    EXPECT_GE(q.temporal.copy_share, TemporalBars::kStaticCopyMin)
+        << "the copy path should take most pixels on a static camera";
 }
 
 TEST(TemporalQuality, HandheldPaintedStyle) {

@@ -8,8 +8,10 @@
 
 namespace analogies::test {
 
+std::string analogiesExe() { return ANALOGIES_EXE; }
+
 Outcome runCli(const std::string& args, const std::string& prefix) {
-    return runShell(prefix + " " + std::string(ANALOGIES_EXE) + " " + args);
+    return runShell(prefix + " " + analogiesExe() + " " + args);
 }
 
 Outcome runShell(const std::string& command_line) {

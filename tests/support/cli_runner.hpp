@@ -13,6 +13,9 @@ struct Outcome {
     std::string output;  // stdout and stderr together
 };
 
+// The executable under test, as built beside the tests.
+std::string analogiesExe();
+
 // `args` as a shell would split them; `prefix` goes before the executable (env settings).
 Outcome runCli(const std::string& args, const std::string& prefix = "");
 // Any shell command line, with its output.

@@ -48,8 +48,9 @@ double seconds(const std::string& text) { return text.empty() || text == "N/A" ?
 std::vector<ProbedStream> probeStreams(const std::string& path) {
     std::vector<ProbedStream> streams;
     std::map<size_t, std::vector<std::pair<double, double>>> packets;  // start, duration
-    for (const Fields& f : ffprobe(path, "-show_entries stream=index,codec_type,codec_name:"
-                                         "packet=stream_index,pts_time,duration_time")) {
+    for (const Fields& f : ffprobe(path,
+                                   "-show_entries stream=index,codec_type,codec_name:"
+                                   "packet=stream_index,pts_time,duration_time")) {
         if (f.count("stream_index") && timed(f)) {
             packets[std::stoul(f.at("stream_index"))].emplace_back(seconds(f.at("pts_time")),
                                                                    seconds(f.at("duration_time")));

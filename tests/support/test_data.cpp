@@ -18,6 +18,8 @@ std::string dataPath(const std::string& relative) {
     return path;
 }
 
+std::string demoClip() { return std::string(ANALOGIES_SOURCE_DIR) + "/recordings/demo.mp4"; }
+
 std::vector<StyleFolder> painterlyStyles() {
     std::vector<StyleFolder> styles;
     for (const StyleFolder& s : listStyleFolders({ANALOGIES_STYLES_DIR}).styles)

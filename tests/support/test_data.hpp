@@ -13,6 +13,12 @@ namespace analogies::test {
 // saying to run scripts/setup.sh, where it is missing: a test without its data fails.
 std::string dataPath(const std::string& relative);
 
+// The size the quality tests work at: the product's default working size.
+inline const cv::Size kQualitySize(320, 240);
+
+// The bundled demo clip of this checkout (recordings/demo.mp4).
+std::string demoClip();
+
 // An image of tests/data/debian as BGR 8-bit, centre-cropped to the aspect of `size` and scaled to it.
 cv::Mat loadPhoto(const std::string& relative, cv::Size size);
 

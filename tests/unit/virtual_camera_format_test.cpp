@@ -28,7 +28,7 @@ std::string thrownBy(const std::function<void()>& f) {
 
 // A smooth image: gradients over the whole 8-bit range, a level or so from one pixel to the
 // next along the rows that 4:2:2 halves.
-cv::Mat smoothImage(cv::Size size) {
+cv::Mat gradientImage(cv::Size size) {
     cv::Mat image(size, CV_8UC3);
     for (int y = 0; y < size.height; ++y)
         for (int x = 0; x < size.width; ++x)
@@ -89,7 +89,7 @@ TEST(VirtualCameraFormat, AnAnswerThatDiffersIsRefusedSayingBoth) {
 }
 
 TEST(VirtualCameraFormat, YuyvReadsBackThroughOpenCvWithinTwoLevels) {
-    const cv::Mat bgr = smoothImage({256, 48});
+    const cv::Mat bgr = gradientImage({256, 48});
     cv::Mat yuyv, back;
     bgrToYuyv(bgr, yuyv, 2 * 256);
     ASSERT_EQ(yuyv.size(), cv::Size(512, 48));
@@ -106,7 +106,7 @@ TEST(VirtualCameraFormat, YuyvReadsBackThroughOpenCvWithinTwoLevels) {
 
 TEST(VirtualCameraFormat, RowPaddingIsZero) {
     cv::Mat yuyv;
-    bgrToYuyv(smoothImage({8, 4}), yuyv, 20);
+    bgrToYuyv(gradientImage({8, 4}), yuyv, 20);
     ASSERT_EQ(yuyv.size(), cv::Size(20, 4));
     EXPECT_EQ(cv::countNonZero(yuyv.colRange(16, 20)), 0);
     EXPECT_EQ(cv::countNonZero(yuyv.colRange(0, 16)), 16 * 4);
@@ -119,9 +119,9 @@ TEST(V4l2OutputTest, AFrameOfAnotherSizeIsScaledToTheNegotiatedOne) {
     std::ofstream(file, std::ios::binary) << std::string(5 * 64 * 48 * 2, 'x');  // longer: truncated on open
     {
         V4l2Output output(file, {64, 48});
-        const cv::Mat large = smoothImage({128, 96});
+        const cv::Mat large = gradientImage({128, 96});
         ASSERT_TRUE(output.write(large, [] { return false; }));
-        ASSERT_TRUE(output.write(smoothImage({64, 48}), [] { return false; }));
+        ASSERT_TRUE(output.write(gradientImage({64, 48}), [] { return false; }));
     }
     EXPECT_EQ(std::filesystem::file_size(file), 2u * 64 * 48 * 2);
     std::filesystem::remove(file);

@@ -36,7 +36,7 @@ struct Pipe {
 };
 
 // A colour image with gentle gradients (chroma subsampling keeps it within a few levels).
-cv::Mat smoothImage(cv::Size size) {
+cv::Mat blurredNoise(cv::Size size) {
     cv::Mat image;
     cv::merge(std::vector<cv::Mat>{test::randomTexture(size, 7), test::randomTexture(size, 8), test::randomTexture(size, 9)},
               image);
@@ -83,7 +83,7 @@ TEST(Y4mHeader, KeepsTheRateAndTheChromaSitingExactly) {
     EXPECT_NE(formatY4mHeader(odd).find(" F1000000:33367 "), std::string::npos) << formatY4mHeader(odd);
     Pipe p;
     Y4mWriter out(p.write_end, "stdout", odd);
-    out.write(smoothImage(odd.size));
+    out.write(blurredNoise(odd.size));
     p.closeWrite();
     Y4mReader in(p.read_end, "stdin");
     EXPECT_EQ(in.header().fps_num, 1000000);
@@ -92,7 +92,7 @@ TEST(Y4mHeader, KeepsTheRateAndTheChromaSitingExactly) {
 }
 
 TEST(Y4mColour, RoundTripsWithinRoundingAndMatchesOpenCvsI420) {
-    const cv::Mat image = smoothImage({64, 48});
+    const cv::Mat image = blurredNoise({64, 48});
     for (Y4mChroma chroma : {Y4mChroma::C420, Y4mChroma::C422, Y4mChroma::C444})
         for (bool full_range : {false, true}) {
             Y4mHeader h;
@@ -117,7 +117,7 @@ TEST(Y4mColour, RoundTripsWithinRoundingAndMatchesOpenCvsI420) {
 }
 
 TEST(Y4mStream, FramesThroughAPipeArriveWhole) {
-    const cv::Mat a = smoothImage({32, 24}), b = 255 - smoothImage({32, 24});
+    const cv::Mat a = blurredNoise({32, 24}), b = 255 - blurredNoise({32, 24});
     Pipe pipe;
     Y4mHeader h;
     h.size = a.size();
@@ -178,7 +178,7 @@ TEST(Y4mStream, AReaderThatGoesAwayIsABrokenPipe) {
     Y4mHeader h;
     h.size = {16, 16};
     Y4mWriter out(pipe.write_end, "stdout", h);
-    EXPECT_THROW(out.write(smoothImage(h.size)), BrokenPipeError);
+    EXPECT_THROW(out.write(blurredNoise(h.size)), BrokenPipeError);
 }
 
 TEST(Y4mStream, ADamagedFrameLineIsNamed) {
