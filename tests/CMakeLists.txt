@@ -66,6 +66,7 @@ analogies_test(unit_tests
   unit/image_sequence_test.cpp
   unit/still_image_test.cpp
   unit/picture_grid_test.cpp
+  unit/detail_upsampler_test.cpp
   unit/virtual_camera_format_test.cpp
   unit/camera_modes_test.cpp
   unit/shot_cuts_test.cpp

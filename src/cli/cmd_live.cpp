@@ -159,7 +159,7 @@ int runLive(const std::vector<std::string>& args) {
         .option("--seconds", "S", "stop after S seconds")
         .flag("--lock-step", "replay every frame of the file, none dropped, as fast as it goes (tests)")
         .option("--screenshot-after", "K", "window: save a screenshot once K frames have been shown")
-        .file("--screenshot", "shot.png", "where --screenshot-after saves (and shot-output.png, the frame)",
+        .file("--screenshot", "shot.png", "where --screenshot-after saves (and shot-output.png, the output as the panel shows it)",
               Dash::Refused)
         .file("--keyframes-dir", "DIR", "window: where \"keyframe\" (K) writes a frame and its copy to paint "
                                         "(default analogies-keyframes/DATE-TIME)", Dash::Refused);

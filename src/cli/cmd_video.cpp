@@ -109,7 +109,13 @@ int runVideo(const std::vector<std::string>& args) {
               Dash::Stdio);
     addTemporalOptions(parser);
     addStyleCacheOption(parser);
-    parser.option("--size", "WxH", "scale frames to this size first (default: the input's)")
+    parser
+        .option(
+            "--size", "WxH",
+            "working size: frames are synthesised at this size (default: the output's, at most 640 on the long side)")
+        .option("--output-size", "WxH",
+                "the output's size (default: the input's); larger than the working size, the painting's own detail "
+                "fills it")
         .option("--frames", "N", "stop after N frames (default: all)")
         .file("--stats", "stats.csv", "per-frame statistics: times per stage and level, mode shares (- : stdout)",
               Dash::Stdio)
@@ -155,8 +161,26 @@ int runVideo(const std::vector<std::string>& args) {
     ProgressReport report(parser);
     std::atomic<bool> reading_stopped{false}, writing_abandoned{false};  // set by the read-ahead and write-behind
     VideoReader reader(input, [&] { return interrupted() || reading_stopped; });
-    requireTargetSize(parser, input, readSize(parser, "--size", reader.frameSize()));  // before its sides are made even
-    const cv::Size size = readVideoSize(parser, "--size", reader.frameSize(), input);
+    const cv::Size input_size = reader.frameSize();
+    // Before its sides are made even.
+    requireTargetSize(parser, input,
+                      readSize(parser, "--size",
+                               keyed ? input_size : defaultWorkingSize(readSize(parser, "--output-size", input_size))));
+    // The working size (--size) and the output's (--output-size) default to each other; where
+    // neither is given, the output is the input's size and the working size defaultWorkingSize's.
+    // Keyframed clips are written at their working size.
+    cv::Size size, output_size;
+    if (keyed || parser.has("--size")) size = readVideoSize(parser, "--size", input_size, input);
+    if (parser.has("--output-size")) output_size = readVideoSize(parser, "--output-size", input_size, input);
+    if (keyed && !output_size.empty() && output_size != size)
+        throw UsageError("--output-size " + parser.text("--output-size") +
+                         ": keyframed clips are written at their working size (--size, or the input's)");
+    if (output_size.empty())
+        output_size = size.empty() ? readVideoSize(parser, "--output-size", input_size, input) : size;
+    if (size.empty()) size = defaultWorkingSize(output_size);
+    if (size != output_size)
+        std::fprintf(stderr, "%s: synthesised at %dx%d (--size), written at %dx%d (--output-size)\n", input.c_str(),
+                     size.width, size.height, output_size.width, output_size.height);
 
     const bool keep_audio = !parser.has("--no-audio") && input != "-" && !isSequencePattern(input);
     const bool audio_said = keep_audio && sinkKind(output) != SinkKind::Container;
@@ -219,7 +243,7 @@ int runVideo(const std::vector<std::string>& args) {
     } else {
         synthesizer = std::make_unique<TemporalSynthesizer>(style.a, style.a_prime, params, style_cache.get());
     }
-    VideoWriter writer(output, size, reader.fps(), scaledTags(reader.tags(), reader.frameSize(), size),
+    VideoWriter writer(output, output_size, reader.fps(), scaledTags(reader.tags(), input_size, output_size),
                        [&] { return interrupted() || writing_abandoned; });
     std::optional<VideoWriter> modes_writer;
     if (parser.has("--save-modes")) modes_writer.emplace(parser.text("--save-modes"), size, reader.fps());
@@ -232,6 +256,7 @@ int runVideo(const std::vector<std::string>& args) {
     if (!keyed) read_ahead.emplace(readFrame, max_frames, reading_stopped);
     WriteBehind<MadeFrame> write_behind(
         [&](MadeFrame& made) {
+            made.result.output = outputAt(made.result, output_size);  // beside the synthesis of the next frames
             writer.write(made.result.output);
             if (modes_writer) modes_writer->write(modeMapImage(made.result.modes));
         },
@@ -251,7 +276,7 @@ int runVideo(const std::vector<std::string>& args) {
                              input.c_str(), params.label_classes);
                 labels_made_noted = true;
             }
-            sheet.offer(stats.frame, made.input, made.result.output);
+            sheet.offer(stats.frame, fitFrame(made.input, output_size), made.result.output);
             if (csv.empty()) csv = csvHeader(static_cast<int>(stats.levels.size()));
             csv += csvRow(stats);
             last = stats;
@@ -364,8 +389,8 @@ int runVideo(const std::vector<std::string>& args) {
     for (const std::string& note : writer.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
     if (!spool_full.empty()) stopOnFullOutput(writer, spool_full);
     std::fprintf(stats_on_stdout ? stderr : stdout, "%s: %d frames %dx%d%s%s\n",
-                 output == "-" ? "stdout" : output.c_str(), writer.framesWritten(), size.width, size.height,
-                 cut_frames.empty() ? "" : (", " + shotCutsNote(cut_frames)).c_str(),
+                 output == "-" ? "stdout" : output.c_str(), writer.framesWritten(), output_size.width,
+                 output_size.height, cut_frames.empty() ? "" : (", " + shotCutsNote(cut_frames)).c_str(),
                  interrupted() ? " (interrupted: every finished frame kept)" : "");
     noteOlderSequenceFrames(output, writer.framesWritten());
     return interrupted() ? kInterruptedExitCode : 0;

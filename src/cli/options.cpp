@@ -23,15 +23,19 @@ namespace fs = std::filesystem;
 void addStyleOptions(ArgParser& parser) {
     parser.file("--a", "A.png", "the unfiltered example A", Dash::Refused)
         .file("--ap", "Ap.png", "the filtered example A' (same size as A)", Dash::Refused)
-        .file("--style", "NAME|DIR", std::string("a bundled style (analogies styles lists them) or a style folder, "
-                                                 "instead of --a/--ap (default: ") + kDefaultStyle + ")", Dash::Refused);
+        .file("--style", "NAME|DIR",
+              std::string("a bundled style (analogies styles lists them) or a style folder, "
+                          "instead of --a/--ap (default: ") +
+                  kDefaultStyle + ")",
+              Dash::Refused);
 }
 
 void addStyleCacheOption(ArgParser& parser) {
     parser.file("--style-cache", "DIR|off",
                 "where prepared styles are kept, so that a style starts at once the next time, or off "
                 "(default: $ANALOGIES_CACHE, else $XDG_CACHE_HOME/analogies where it is an absolute path, else "
-                "~/.cache/analogies)", Dash::Refused);
+                "~/.cache/analogies)",
+                Dash::Refused);
 }
 
 std::string styleCacheFolder(const ArgParser& parser) {
@@ -42,7 +46,8 @@ std::string styleCacheFolder(const ArgParser& parser) {
 std::unique_ptr<StyleCache> openStyleCache(const ArgParser& parser) {
     const std::string folder = styleCacheFolder(parser);
     if (folder.empty()) return nullptr;
-    return std::make_unique<StyleCache>(folder, [](const std::string& note) { std::fprintf(stderr, "%s\n", note.c_str()); });
+    return std::make_unique<StyleCache>(folder,
+                                        [](const std::string& note) { std::fprintf(stderr, "%s\n", note.c_str()); });
 }
 
 std::string styleDir(const std::string& name_or_path) {
@@ -58,7 +63,8 @@ std::string styleDir(const std::string& name_or_path) {
     std::sort(names.begin(), names.end());
     std::string known;
     for (const std::string& name : names) known += (known.empty() ? "" : ", ") + name;
-    const char* source = std::getenv("ANALOGIES_STYLES") && *std::getenv("ANALOGIES_STYLES") ? ", from ANALOGIES_STYLES" : "";
+    const char* source =
+        std::getenv("ANALOGIES_STYLES") && *std::getenv("ANALOGIES_STYLES") ? ", from ANALOGIES_STYLES" : "";
     throw UsageError("unknown style '" + name_or_path + "' (bundled in " + stylesRoot() + source + ": " +
                      (known.empty() ? (ec ? "cannot be read: " + ec.message() : std::string("none")) : known) +
                      "; or give a style folder's path)");
@@ -84,9 +90,8 @@ StylePair loadStyle(const ArgParser& parser) {
                       std::to_string(kMinCoarsestSide_px) + " needed by an example pair");
     if (pair.a.size() != pair.a_prime.size())
         throw IoError(ap_path + ": A' is " + std::to_string(pair.a_prime.cols) + "x" +
-                         std::to_string(pair.a_prime.rows) + " but A (" + a_path + ") is " +
-                         std::to_string(pair.a.cols) + "x" + std::to_string(pair.a.rows) +
-                         ": the example pair must have one size");
+                      std::to_string(pair.a_prime.rows) + " but A (" + a_path + ") is " + std::to_string(pair.a.cols) +
+                      "x" + std::to_string(pair.a.rows) + ": the example pair must have one size");
     return pair;
 }
 
@@ -95,7 +100,8 @@ void stopOnFullOutput(VideoWriter& writer, const std::string& why, const std::st
     const int kept = writer.framesWritten();
     throw IoError(why + (kept == 0 ? std::string("; nothing was written")
                                    : "; stopped after " + std::to_string(kept) + " frame" + (kept == 1 ? "" : "s") +
-                                         ", which the output keeps" + (left_out.empty() ? "" : " (without " + left_out + ")")));
+                                         ", which the output keeps" +
+                                         (left_out.empty() ? "" : " (without " + left_out + ")")));
 }
 
 void noteOlderSequenceFrames(const std::string& output, int frames_written) {
@@ -104,8 +110,9 @@ void noteOlderSequenceFrames(const std::string& output, int frames_written) {
     for (const SequenceFrame& frame : sequenceFrames(output))
         if (frame.number < 1 || frame.number > frames_written) older.push_back(frame);
     if (older.empty()) return;
-    std::fprintf(stderr, "%s: %zu older files match the pattern beside the %d frames written (%s%s): they are left as "
-                         "they were; remove them before reading the sequence back\n",
+    std::fprintf(stderr,
+                 "%s: %zu older files match the pattern beside the %d frames written (%s%s): they are left as "
+                 "they were; remove them before reading the sequence back\n",
                  output.c_str(), older.size(), frames_written, older.front().path.c_str(),
                  older.size() > 1 ? (" to " + older.back().path).c_str() : "");
 }
@@ -185,8 +192,9 @@ void requireTargetSize(const ArgParser& parser, const std::string& path, cv::Siz
               : " is larger than the " + std::to_string(kMaxTargetSide_px) + "x" + std::to_string(kMaxTargetSide_px) +
                     " this tool synthesises";
     if (parser.has("--size")) throw UsageError("--size " + parser.text("--size") + limit);
-    throw std::runtime_error(path + ": " + std::to_string(size.width) + "x" + std::to_string(size.height) + limit +
-                             (small ? "" : std::string("; scale it down") + (parser.declares("--size") ? " (or use --size)" : "")));
+    throw std::runtime_error(
+        path + ": " + std::to_string(size.width) + "x" + std::to_string(size.height) + limit +
+        (small ? "" : std::string("; scale it down") + (parser.declares("--size") ? " (or use --size)" : "")));
 }
 
 cv::Size readSize(const ArgParser& parser, const std::string& option, cv::Size fallback) {
@@ -202,24 +210,36 @@ cv::Size readVideoSize(const ArgParser& parser, const std::string& option, cv::S
     if (size.width % 2 == 0 && size.height % 2 == 0) return size;
     const cv::Size even(size.width - size.width % 2, size.height - size.height % 2);
     const std::string even_text = std::to_string(even.width) + "x" + std::to_string(even.height);
-    const std::string larger = std::to_string(even.width + 2 * (size.width % 2)) + "x" +
-                               std::to_string(even.height + 2 * (size.height % 2));
+    const std::string larger =
+        std::to_string(even.width + 2 * (size.width % 2)) + "x" + std::to_string(even.height + 2 * (size.height % 2));
     if (parser.has(option))
-        throw UsageError(option + " " + parser.text(option) + ": video files take even sides only (H.264's 4:2:0 and "
-                         "the writer); use " + option + " " + even_text + " or " + larger);
-    std::fprintf(stderr, "%s: %dx%d has an odd side; video files take even sides only, so the output is %s "
-                         "(%s sets another)\n",
+        throw UsageError(option + " " + parser.text(option) +
+                         ": video files take even sides only (H.264's 4:2:0 and "
+                         "the writer); use " +
+                         option + " " + even_text + " or " + larger);
+    std::fprintf(stderr,
+                 "%s: %dx%d has an odd side; video files take even sides only, so the output is %s "
+                 "(%s sets another)\n",
                  input_path.c_str(), size.width, size.height, even_text.c_str(), option.c_str());
     return even;
 }
 
+cv::Size defaultWorkingSize(cv::Size output_size) {
+    const int long_side = std::max(output_size.width, output_size.height);
+    if (long_side <= kDefaultWorkingSide_px) return output_size;
+    const double scale = static_cast<double>(kDefaultWorkingSide_px) / long_side;
+    const auto even = [&](int side) { return std::max(2, 2 * static_cast<int>(std::lround(side * scale / 2))); };
+    return {even(output_size.width), even(output_size.height)};
+}
+
 cv::Mat fitInside(const cv::Mat& photo, cv::Size size) {
-    const double scale = std::min({1.0, static_cast<double>(size.width) / photo.cols,
-                                   static_cast<double>(size.height) / photo.rows});
+    const double scale =
+        std::min({1.0, static_cast<double>(size.width) / photo.cols, static_cast<double>(size.height) / photo.rows});
     if (scale == 1.0) return photo;
     cv::Mat out;
-    cv::resize(photo, out, cv::Size(std::max(1, static_cast<int>(std::lround(photo.cols * scale))),
-                                    std::max(1, static_cast<int>(std::lround(photo.rows * scale)))),
+    cv::resize(photo, out,
+               cv::Size(std::max(1, static_cast<int>(std::lround(photo.cols * scale))),
+                        std::max(1, static_cast<int>(std::lround(photo.rows * scale)))),
                0, 0, cv::INTER_AREA);
     return out;
 }

@@ -41,7 +41,6 @@ std::string styleCacheFolder(const ArgParser& parser);
 // The cache in that folder, or null. Its notes go to stderr.
 std::unique_ptr<StyleCache> openStyleCache(const ArgParser& parser);
 
-
 // An image sequence written over an older, longer one leaves the older frames after the new
 // ones: says so on stderr (they are not removed: they are the user's).
 void noteOlderSequenceFrames(const std::string& output, int frames_written);
@@ -86,6 +85,12 @@ cv::Size readSize(const ArgParser& parser, const std::string& option, cv::Size f
 // once on stderr where it is odd.
 cv::Size readVideoSize(const ArgParser& parser, const std::string& option, cv::Size input_size,
                        const std::string& input_path);
+
+// The working size `video` synthesises at for an output of this size where --size is not given:
+// the output's, scaled down to kDefaultWorkingSide_px on its long side where it is longer, with even
+// sides (the detail of larger outputs comes from the painting: DetailUpsampler).
+constexpr int kDefaultWorkingSide_px = 640;
+cv::Size defaultWorkingSize(cv::Size output_size);
 
 // The frame scaled to `size` (area averaging), or itself where it has that size already.
 cv::Mat fitFrame(const cv::Mat& frame, cv::Size size);

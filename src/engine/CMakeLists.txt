@@ -2,6 +2,7 @@
 # parallel loops run on workers whose count the caller gives (workers.hpp).
 add_library(analogies_engine STATIC
   workers.cpp
+  detail_upsampler.cpp
   color.cpp
   pyramid.cpp
   huge_pages.cpp

@@ -182,6 +182,14 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
     result.output = composeOutput(model, current_.back().source_map, frame, filtered_y, params_.analogy.color);
     result.modes = modes;
     result.source_map = sourceMapToXY(current_.back().source_map, model.finest().width());
+    const cv::Size working(model.finest().width(), model.finest().height());
+    if (!detail_ || detail_->working() != working) detail_ = std::make_shared<PaintingDetail>(a_prime_, working);
+    result.detail = detail_;
+    // In luminance mode B''s luminance is A''s mapped back to B's grey levels (the remap's
+    // inverse, and local tone's where structure is carried): A''s detail is scaled alike.
+    if (luminance_mode)
+        result.detail_luminance_gain =
+            static_cast<float>(1.0 / (to_model_->gain * (tone ? StructureGuide::kToneDetailGain : 1.0)));
     std::swap(current_, previous_);
     has_previous_ = true;
     if (building) {
@@ -190,6 +198,13 @@ FrameResult TemporalSynthesizer::process(const cv::Mat& input) {
     }
     stats.total_ms = msSince(start);
     return result;
+}
+
+cv::Mat outputAt(const FrameResult& result, cv::Size output_size) {
+    if (output_size == result.output.size()) return result.output;
+    CV_Assert(result.detail);
+    return upsampleWithDetail(result.output, result.source_map, *result.detail, output_size,
+                              result.detail_luminance_gain);
 }
 
 }  // namespace analogies

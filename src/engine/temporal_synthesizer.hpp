@@ -9,6 +9,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "engine/detail_upsampler.hpp"
 #include "engine/label_map.hpp"
 #include "engine/level_synthesis.hpp"
 #include "engine/params.hpp"
@@ -21,23 +22,23 @@ namespace analogies {
 
 struct TemporalParams {
     AnalogyParams analogy;
-    CoherenceThresholds coherence;   // eps1 0.3, eps2 0.8, tau 6, n 5
-    float motion_smoothness = 0.16f; // see estimateMotion; 0 is the paper's plain MAD
+    CoherenceThresholds coherence;                            // eps1 0.3, eps2 0.8, tau 6, n 5
+    float motion_smoothness = 0.16f;                          // see estimateMotion; 0 is the paper's plain MAD
     MotionSearch motion_search = MotionSearch::CoarseToFine;  // Full: the paper's window at every level
-    bool temporal = true;            // false: every frame alone (the --independent baseline)
-    CutParams cuts;                  // shot cuts found in the frames start a new shot (with temporal)
+    bool temporal = true;                                     // false: every frame alone (the --independent baseline)
+    CutParams cuts;  // shot cuts found in the frames start a new shot (with temporal)
     // Texture by numbers: A is a label map of this many classes, and B is made into one where it
     // is not (label_map.hpp's LabelInput); 0: B as it is.
     int label_classes = 0;
 };
 
 struct FrameStats {
-    int frame = 0;             // frames since construction, from 0
-    bool first = false;        // synthesised as a first frame (start, reset, new size or cut)
-    bool cut = false;          // a shot cut found in the frames starts a new shot here (not a reset by hand)
-    double build_ms = 0.0;     // preparing the example pair (or loading it), on a shot's first frame
-    bool model_loaded = false; // the style model came from the store, not built
-    bool labels_made = false;  // B was no label map and was made into one (texture by numbers)
+    int frame = 0;              // frames since construction, from 0
+    bool first = false;         // synthesised as a first frame (start, reset, new size or cut)
+    bool cut = false;           // a shot cut found in the frames starts a new shot here (not a reset by hand)
+    double build_ms = 0.0;      // preparing the example pair (or loading it), on a shot's first frame
+    bool model_loaded = false;  // the style model came from the store, not built
+    bool labels_made = false;   // B was no label map and was made into one (texture by numbers)
     double motion_ms = 0.0;
     double synthesis_ms = 0.0;
     double total_ms = 0.0;
@@ -52,8 +53,16 @@ struct FrameResult {
     cv::Mat output;      // B'_t, BGR 8-bit
     cv::Mat modes;       // finest level's PixelMode per pixel (CV_8U)
     cv::Mat source_map;  // finest level's s_t as (x, y) into A' at its working size (CV_32SC2)
+    // What outputAt reads to write B' above the working size: A''s detail, and the gain on its
+    // luminance (0: B' is in A''s colours, its detail added in colour).
+    std::shared_ptr<const PaintingDetail> detail;
+    float detail_luminance_gain = 0.0f;
     FrameStats stats;
 };
+
+// B' of a frame at `output_size`: where that is larger than the working size, with A''s detail
+// at A''s own size (upsampleWithDetail).
+cv::Mat outputAt(const FrameResult& result, cv::Size output_size);
 
 class TemporalSynthesizer {
 public:
@@ -95,12 +104,14 @@ private:
     std::unique_ptr<StyleModel> model_;
     StyleModelKey model_key_;
     cv::Size shot_size_;
-    std::optional<LumaMap> to_model_;  // this shot's luminance onto A's statistics (its first frame's fit)
-    std::optional<double> shot_mean_;  // this shot's first frame's mean luminance, for localTone
+    std::optional<LumaMap> to_model_;   // this shot's luminance onto A's statistics (its first frame's fit)
+    std::optional<double> shot_mean_;   // this shot's first frame's mean luminance, for localTone
     std::optional<LabelInput> labels_;  // texture by numbers: B as the label map A is
     ShotCutDetector cuts_;
     MotionEstimator motion_;
-    std::unique_ptr<Workers> workers_;  // params_.analogy.threads of them: what process() runs on
+    std::unique_ptr<Workers> workers_;
+    std::shared_ptr<const PaintingDetail>
+        detail_;  // A''s, at the model's working size  // params_.analogy.threads of them: what process() runs on
 
     // Buffers kept from frame to frame, as a shot keeps its size: B's pyramid, and the levels of
     // this frame and the previous one, swapped after each frame.

@@ -162,8 +162,13 @@ struct LiveWindow::Impl {
         cv::flip(rgba, flipped, 0);
         cv::cvtColor(flipped, bgr, cv::COLOR_RGBA2BGR);
         writeImage(path, bgr);
+        // The output as the panel shows it, made on the CPU (the shader's rule).
+        const LiveFrame& shown = controller->shown();
         const std::string output_path = screenshotOutputPath(path);
-        writeImage(output_path, controller->shown().output);
+        writeImage(output_path, shown.detail
+                                    ? upsampleWithDetail(shown.output, shown.source_map, *shown.detail,
+                                                         {output.width, output.height}, shown.detail_luminance_gain)
+                                    : shown.output);
         UiState& state = controller->state();
         const PanelRect& button = state.save_settings_button;
         std::printf(
@@ -191,6 +196,7 @@ struct LiveWindow::Impl {
                 renderer->upload(FrameRenderer::Input, shown.input);
                 renderer->upload(FrameRenderer::Output, shown.output);
                 renderer->upload(FrameRenderer::Modes, shown.modes);
+                renderer->uploadMatches(shown.source_map, shown.detail, shown.detail_luminance_gain);
             }
             controller->sync();
             uploadThumbnails();

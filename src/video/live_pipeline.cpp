@@ -26,10 +26,15 @@ double rate(const std::deque<LiveClock::time_point>& times) {
 
 LivePipeline::LivePipeline(const SourceSpec& source, cv::Mat a, cv::Mat a_prime, const TemporalParams& params,
                            const PipelineOptions& options)
-    : spec_(source), source_(openSource(source)), options_(options), mailbox_(options.lock_step),
-      synthesizer_(std::make_unique<TemporalSynthesizer>(std::move(a), std::move(a_prime), params,
-                                                        options.style_store)), params_(params),
-      size_(options.size), fps_(source_->fps()) {}
+    : spec_(source),
+      source_(openSource(source)),
+      options_(options),
+      mailbox_(options.lock_step),
+      synthesizer_(
+          std::make_unique<TemporalSynthesizer>(std::move(a), std::move(a_prime), params, options.style_store)),
+      params_(params),
+      size_(options.size),
+      fps_(source_->fps()) {}
 
 LivePipeline::~LivePipeline() {
     try {
@@ -124,22 +129,29 @@ void LivePipeline::synthesisLoop() {
             serial = settings_serial_;
         }
         if (controls.synthesizer) synthesizer_ = std::move(controls.synthesizer);
-        if (controls.style) synthesizer_ = std::make_unique<TemporalSynthesizer>(
-                                controls.style->first, controls.style->second,
-                                controls.params ? *controls.params : synthesizer_->params(), options_.style_store);
-        else if (controls.params) synthesizer_->setParams(*controls.params);
+        if (controls.style)
+            synthesizer_ = std::make_unique<TemporalSynthesizer>(
+                controls.style->first, controls.style->second,
+                controls.params ? *controls.params : synthesizer_->params(), options_.style_store);
+        else if (controls.params)
+            synthesizer_->setParams(*controls.params);
         if (controls.reset) synthesizer_->reset();
         if (controls.size) options_.size = *controls.size;
 
         const cv::Size size = options_.size.area() > 0 ? options_.size : captured.frame.size();
         LiveFrame out;
         out.captured = captured.time;
-        if (captured.frame.size() == size) out.input = captured.frame;
-        else cv::resize(captured.frame, out.input, size, 0, 0, cv::INTER_AREA);
+        if (captured.frame.size() == size)
+            out.input = captured.frame;
+        else
+            cv::resize(captured.frame, out.input, size, 0, 0, cv::INTER_AREA);
         try {
             FrameResult result = synthesizer_->process(out.input);
             out.output = result.output;
             out.modes = result.modes;
+            out.source_map = result.source_map;
+            out.detail = result.detail;
+            out.detail_luminance_gain = result.detail_luminance_gain;
             out.stats = result.stats;
         } catch (const std::exception& e) {
             std::lock_guard<std::mutex> lock(mutex_);

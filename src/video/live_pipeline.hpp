@@ -38,21 +38,25 @@ struct PipelineOptions {
 };
 
 struct LiveFrame {
-    long index = -1;          // frames synthesised before this one
+    long index = -1;           // frames synthesised before this one
     long settings_serial = 0;  // which parameters and style produced it
     LiveClock::time_point captured;
     cv::Mat input, output, modes;
+    // For drawing the output larger than its size with the painting's detail (outputAt).
+    cv::Mat source_map;
+    std::shared_ptr<const PaintingDetail> detail;
+    float detail_luminance_gain = 0.0f;
     FrameStats stats;
 };
 
 struct LiveStats {
     long captured = 0, synthesised = 0, dropped = 0;
-    double input_fps = 0.0, output_fps = 0.0;  // over the last second or so
+    double input_fps = 0.0, output_fps = 0.0;              // over the last second or so
     double latency_median_ms = 0.0, latency_p95_ms = 0.0;  // capture to publication, recent frames
     bool source_ended = false;
-    long cuts = 0;            // shot cuts found in the frames (each started a new shot)
-    long last_cut_frame = -1;  // the last one's LiveFrame::index
-    std::string error;  // a synthesis, recording or virtual camera failure, shown to the user
+    long cuts = 0;                    // shot cuts found in the frames (each started a new shot)
+    long last_cut_frame = -1;         // the last one's LiveFrame::index
+    std::string error;                // a synthesis, recording or virtual camera failure, shown to the user
     bool record_reader_gone = false;  // the error: the recording's pipe was closed by its reader
     bool recording = false;
     std::string record_path;
@@ -151,7 +155,7 @@ private:
     std::string error_;
     std::vector<std::string> notes_;  // the source's, not yet taken
     bool record_reader_gone_ = false;
-    std::shared_ptr<Recorder> recorder_;  // shared, so a push that blocks holds no lock here
+    std::shared_ptr<Recorder> recorder_;             // shared, so a push that blocks holds no lock here
     std::shared_ptr<VirtualCamera> virtual_camera_;  // kept once stopped, for its figures
     double fps_ = 30.0;
     std::function<void()> on_publish_;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <regex>
 #include <sstream>
 
@@ -36,6 +37,54 @@ TEST_F(VideoCommand, WritesEveryFramePlayableWithStatsAndModes) {
     EXPECT_EQ(rows, input_frames);
     EXPECT_NE(r.output.find("36 frames 80x60"), std::string::npos) << r.output;
     EXPECT_TRUE(partialFiles().empty());
+}
+
+// Energy of the finest detail: the mean absolute Laplacian of the luminance.
+double fineDetail(const cv::Mat& bgr) {
+    cv::Mat grey, laplacian;
+    cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+    cv::Laplacian(grey, laplacian, CV_32F);
+    return cv::mean(cv::abs(laplacian))[0];
+}
+
+TEST_F(VideoCommand, AnOutputLargerThanTheWorkingSizeHasThePaintingsDetail) {
+    // One clip synthesised at 80x60, written at 80x60 and at 160x120.
+    const std::string run = "video --style oil -i " + test::demoClip() + " --size 80x60 --frames 3 -o ";
+    const test::Outcome small = test::runCli(run + path("small.mkv") + " --output-size 80x60");
+    const test::Outcome large = test::runCli(run + path("large.mkv") + " --output-size 160x120");
+    ASSERT_EQ(small.exit_code, 0) << small.output;
+    ASSERT_EQ(large.exit_code, 0) << large.output;
+    EXPECT_NE(large.output.find("synthesised at 80x60 (--size), written at 160x120 (--output-size)"), std::string::npos)
+        << large.output;
+    EXPECT_NE(large.output.find("3 frames 160x120"), std::string::npos) << large.output;
+    const std::vector<cv::Mat> smalls = test::decodeVideo(path("small.mkv")),
+                               larges = test::decodeVideo(path("large.mkv"));
+    ASSERT_EQ(smalls.size(), 3u);
+    ASSERT_EQ(larges.size(), 3u);
+    for (size_t i = 0; i < smalls.size(); ++i) {
+        ASSERT_EQ(larges[i].size(), cv::Size(160, 120));
+        // The same picture: scaled down, the large frame is the small one...
+        cv::Mat down, up;
+        cv::resize(larges[i], down, smalls[i].size(), 0, 0, cv::INTER_AREA);
+        EXPECT_GT(cv::PSNR(down, smalls[i]), 25.0) << i;
+        // ...and it has the painting's fine detail, which the small one scaled up lacks.
+        cv::resize(smalls[i], up, larges[i].size(), 0, 0, cv::INTER_LINEAR);
+        std::printf("frame %zu: fine detail %.2f written large, %.2f scaled up\n", i, fineDetail(larges[i]),
+                    fineDetail(up));
+        EXPECT_GT(fineDetail(larges[i]), 1.5 * fineDetail(up)) << i;
+    }
+}
+
+TEST_F(VideoCommand, AnInputLongerThan640IsSynthesisedAt640AndWrittenAtItsOwnSize) {
+    fs::create_directories(path("seq"));
+    const cv::Mat photo = test::loadPhoto("stills/fruits.jpg", {700, 100});
+    for (const char* name : {"seq/0000.png", "seq/0001.png"}) cv::imwrite(path(name), photo);
+    const test::Outcome r = test::runCli("video --style oil -i " + path("seq/%04d.png") + " -o " + path("out.mkv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("synthesised at 640x92 (--size), written at 700x100 (--output-size)"), std::string::npos)
+        << r.output;
+    EXPECT_EQ(VideoReader(path("out.mkv")).frameSize(), cv::Size(700, 100));
+    EXPECT_EQ(test::countFrames(path("out.mkv")), 2);
 }
 
 TEST_F(VideoCommand, LosslessMkvAndAFrameLimit) {

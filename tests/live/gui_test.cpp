@@ -175,6 +175,19 @@ double shareTintedByAMode(const cv::Mat& shown, const cv::Mat& frame, double ove
     return static_cast<double>(tinted) / frame.total();
 }
 
+// The share of aligned 2x2 blocks whose four pixels are one colour: 1 for a frame drawn at twice
+// its size with nearest-neighbour filtering.
+double shareOfRepeatedBlocks(const cv::Mat& image) {
+    int repeated = 0, blocks = 0;
+    for (int y = 0; y + 1 < image.rows; y += 2)
+        for (int x = 0; x + 1 < image.cols; x += 2, ++blocks) {
+            const cv::Vec3b p = image.at<cv::Vec3b>(y, x);
+            repeated += p == image.at<cv::Vec3b>(y, x + 1) && p == image.at<cv::Vec3b>(y + 1, x) &&
+                        p == image.at<cv::Vec3b>(y + 1, x + 1);
+        }
+    return static_cast<double>(repeated) / blocks;
+}
+
 TEST_F(LiveWindowTest, RendersScreenshotsTakesAKeyChangeShowsTheModesAndExitsOnEscape) {
     const std::string log = path("log.txt");
     // The script waits for the screenshot, lowers eps2 with '[' (as the UI's key does), waits for
@@ -200,9 +213,14 @@ TEST_F(LiveWindowTest, RendersScreenshotsTakesAKeyChangeShowsTheModesAndExitsOnE
     ASSERT_FALSE(frame.empty());
     const cv::Mat shown = shownAt(path("shot.png"), frame.size());
     ASSERT_FALSE(shown.empty());
-    const double psnr = psnrLuma(shown, frame);
-    std::printf("output panel vs the synthesizer's frame: %.1f dB\n", psnr);
+    // The panel (twice the working size) is the output with the painting's detail, as the CPU
+    // makes it for files, and no pixel of the working size drawn as a 2x2 block.
+    const double psnr = psnrLuma(shown, frame), repeated = shareOfRepeatedBlocks(shown);
+    std::printf("output panel vs the synthesizer's frame with its detail: %.1f dB; repeated 2x2 blocks %.3f\n", psnr,
+                repeated);
+    EXPECT_EQ(frame.size(), panel.size());
     EXPECT_GT(psnr, 30.0);
+    EXPECT_LT(repeated, 0.2);
 
     // With the modes shown, each pixel is its frame's pixel tinted by its mode's colour (the
     // window's overlay is 0.6): the palette the shader was given is the files' palette.
@@ -391,8 +409,14 @@ TEST_F(LiveWindowTest, KeyPaintsAKeyframeWhosePaintingsTheOutputTakesUp) {
     ASSERT_TRUE(painted) << out;
 
     EXPECT_EQ(frame.size(), cv::Size(80, 60));  // the working size
-    const cv::Mat oil = cv::imread(path("shot-output.png"));
-    const cv::Mat second = cv::imread(path("analogies-screenshot-output.png"));
+    // The outputs as the panel shows them, at the working size.
+    const auto atWorkingSize = [&](cv::Mat shown) {
+        if (!shown.empty()) cv::resize(shown, shown, frame.size(), 0, 0, cv::INTER_AREA);
+        return shown;
+    };
+    const cv::Mat oil = atWorkingSize(cv::imread(path("shot-output.png")));
+    const cv::Mat second = atWorkingSize(cv::imread(path("analogies-screenshot-output.png")));
+    first = atWorkingSize(first);
     ASSERT_FALSE(oil.empty());
     ASSERT_FALSE(first.empty());
     ASSERT_FALSE(second.empty());
