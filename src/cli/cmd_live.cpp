@@ -26,12 +26,14 @@ namespace fs = std::filesystem;
 constexpr int kMaxCameraIndex = 63;  // V4L2's /dev/video0-63
 
 void printStats(double seconds, const LiveStats& s, const FrameStats& frame) {
-    std::printf("t=%5.1fs  in %5.1f fps  out %5.1f fps  latency %4.0f ms (p95 %4.0f)  dropped %ld  "
-                "copy %3.0f%% shortcut %3.0f%% full %3.0f%%",
-                seconds, s.input_fps, s.output_fps, s.latency_median_ms, s.latency_p95_ms, s.dropped,
-                100 * frame.modeShare(PixelMode::Copy), 100 * frame.modeShare(PixelMode::Shortcut),
-                100 * (frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame)));
-    if (s.recording) std::printf("  rec %s %d frames (queue %d)", s.record_path.c_str(), s.record_written, s.record_queued);
+    std::printf(
+        "t=%5.1fs  in %5.1f fps  out %5.1f fps  latency %4.0f ms (p95 %4.0f)  dropped %ld  "
+        "copy %3.0f%% shortcut %3.0f%% full %3.0f%%",
+        seconds, s.input_fps, s.output_fps, s.latency_median_ms, s.latency_p95_ms, s.dropped,
+        100 * frame.modeShare(PixelMode::Copy), 100 * frame.modeShare(PixelMode::Shortcut),
+        100 * (frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame)));
+    if (s.recording)
+        std::printf("  rec %s %d frames (queue %d)", s.record_path.c_str(), s.record_written, s.record_queued);
     if (!s.virtual_camera_path.empty())
         std::printf("  vcam %s %ld frames (%ld dropped)", s.virtual_camera_path.c_str(), s.virtual_camera_written,
                     s.virtual_camera_dropped);
@@ -40,11 +42,12 @@ void printStats(double seconds, const LiveStats& s, const FrameStats& frame) {
 }
 
 void printSummary(const LiveStats& s, double seconds) {
-    std::printf("live: %ld frames captured, %ld synthesised (%.2f fps over %.1f s), %ld dropped (%.0f %%), "
-                "capture to synthesis %.0f ms median, %.0f ms p95, peak RSS %.0f MiB%s\n",
-                s.captured, s.synthesised, s.synthesised / seconds, seconds, s.dropped,
-                s.captured ? 100.0 * s.dropped / s.captured : 0.0, s.latency_median_ms, s.latency_p95_ms, peakRssMiB(),
-                interrupted() ? " (interrupted)" : "");
+    std::printf(
+        "live: %ld frames captured, %ld synthesised (%.2f fps over %.1f s), %ld dropped (%.0f %%), "
+        "capture to synthesis %.0f ms median, %.0f ms p95, peak RSS %.0f MiB%s\n",
+        s.captured, s.synthesised, s.synthesised / seconds, seconds, s.dropped,
+        s.captured ? 100.0 * s.dropped / s.captured : 0.0, s.latency_median_ms, s.latency_p95_ms, peakRssMiB(),
+        interrupted() ? " (interrupted)" : "");
     if (s.cuts > 0) std::printf("shot cuts: %ld, the last at frame %ld\n", s.cuts, s.last_cut_frame);
     if (!s.virtual_camera_path.empty())
         std::printf("virtual camera %s: %ld frames, %ld dropped\n", s.virtual_camera_path.c_str(),
@@ -77,7 +80,8 @@ CameraRequest readCameraRequest(const ArgParser& parser) {
     for (const char* option : {"--camera-size", "--camera-fps", "--camera-format"})
         if (parser.has(option) && !parser.has("--camera"))
             throw UsageError(std::string(option) + " sets how a camera captures: give --camera DEVICE too");
-    if (parser.has("--camera-size")) parseSize("--camera-size", parser.text("--camera-size"), mode.size.width, mode.size.height);
+    if (parser.has("--camera-size"))
+        parseSize("--camera-size", parser.text("--camera-size"), mode.size.width, mode.size.height);
     if (parser.has("--camera-fps")) mode.fps = parser.number("--camera-fps", 0.0, 1.0, 240.0);
     if (parser.has("--camera-format")) mode.format = parser.choice("--camera-format", {"MJPG", "YUYV"});
     return mode;
@@ -137,8 +141,11 @@ int runLive(const std::vector<std::string>& args) {
                      "Stylizes a camera or a file live: a window with input and output side by side, live\n"
                      "figures and the method's thresholds to tune while it runs; --headless for no window.\n"
                      "Without -i or --camera it replays the bundled demo clip, looping.");
-    parser.file("-i", "CLIP", "a video file, replayed at its own frame rate (looping); - reads y4m from stdin, "
-                              "taking the newest frame as from a camera", Dash::Stdio)
+    parser
+        .file("-i", "CLIP",
+              "a video file, replayed at its own frame rate (looping); - reads y4m from stdin, "
+              "taking the newest frame as from a camera",
+              Dash::Stdio)
         .file("--camera", "DEVICE", "a camera by index (0) or device path (/dev/video2), through V4L2", Dash::Refused)
         .option("--camera-size", "WxH", "capture the camera at this size (default: its own; see --list-cameras)")
         .option("--camera-fps", "N", "capture the camera at this rate, 1-240")
@@ -148,21 +155,28 @@ int runLive(const std::vector<std::string>& args) {
     addStyleOptions(parser);
     addStyleCacheOption(parser);
     parser.option("--size", "WxH", "working size (default 320x240; for -i -, the stream's)")
-        .file("--record", "OUT", "record every stylized frame from the start (.mkv lossless, .mp4 H.264, .y4m, "
-                                 "out/%05d.png, or - for y4m to stdout)", Dash::Stdio)
+        .option("--output-size", "WxH",
+                "recordings' size (default: the working size); above it, the painting's detail fills it")
+        .file("--record", "OUT",
+              "record every stylized frame from the start (.mkv lossless, .mp4 H.264, .y4m, "
+              "out/%05d.png, or - for y4m to stdout)",
+              Dash::Stdio)
         .file("-o", "OUT", "the same as --record (- writes y4m to stdout; the figures then go to stderr)", Dash::Stdio)
-        .option("--virtual-camera", "DEVICE",
-                "send the stylized frames to a v4l2loopback device (/dev/video10), or a FIFO or file that exists, as YUYV "
-                "(a file that is not empty must be named .yuyv or .yuv: it is replaced)")
+        .option(
+            "--virtual-camera", "DEVICE",
+            "send the stylized frames to a v4l2loopback device (/dev/video10), or a FIFO or file that exists, as YUYV "
+            "(a file that is not empty must be named .yuyv or .yuv: it is replaced)")
         .flag("--headless", "no window: print the figures once a second")
         .option("--frames", "N", "stop after N synthesised frames")
         .option("--seconds", "S", "stop after S seconds")
         .flag("--lock-step", "replay every frame of the file, none dropped, as fast as it goes (tests)")
         .option("--screenshot-after", "K", "window: save a screenshot once K frames have been shown")
-        .file("--screenshot", "shot.png", "where --screenshot-after saves (and shot-output.png, the output as the panel shows it)",
-              Dash::Refused)
-        .file("--keyframes-dir", "DIR", "window: where \"keyframe\" (K) writes a frame and its copy to paint "
-                                        "(default analogies-keyframes/DATE-TIME)", Dash::Refused);
+        .file("--screenshot", "shot.png",
+              "where --screenshot-after saves (and shot-output.png, the output as the panel shows it)", Dash::Refused)
+        .file("--keyframes-dir", "DIR",
+              "window: where \"keyframe\" (K) writes a frame and its copy to paint "
+              "(default analogies-keyframes/DATE-TIME)",
+              Dash::Refused);
     addTemporalOptions(parser);
     addProgressOption(parser);
     if (!parser.parse(args)) return 0;
@@ -172,12 +186,15 @@ int runLive(const std::vector<std::string>& args) {
         for (const std::string& c : cameras) std::printf("%s\n", c.c_str());
         return 0;
     }
-    if (parser.has("-i") && parser.has("--camera")) throw UsageError("give either -i CLIP or --camera DEVICE, not both");
-    if (parser.has("-o") && parser.has("--record")) throw UsageError("-o and --record are one option: give one of them");
+    if (parser.has("-i") && parser.has("--camera"))
+        throw UsageError("give either -i CLIP or --camera DEVICE, not both");
+    if (parser.has("-o") && parser.has("--record"))
+        throw UsageError("-o and --record are one option: give one of them");
     const std::string record_path = parser.text("-o", parser.text("--record"));
     if (record_path == "-") stdoutForFrames();
     const bool headless = parser.has("--headless");
-    if (parser.has("--progress") && !headless) throw UsageError("--progress reports headless runs (--headless); the window shows its figures");
+    if (parser.has("--progress") && !headless)
+        throw UsageError("--progress reports headless runs (--headless); the window shows its figures");
     const std::string keyframes_dir = parser.text("--keyframes-dir", defaultKeyframesDir());
     if (parser.has("--keyframes-dir") && headless)
         throw UsageError("--keyframes-dir is for the window's keyframes: leave out --headless");
@@ -208,7 +225,9 @@ int runLive(const std::vector<std::string>& args) {
     PipelineOptions options;
     // A pipe's frames keep their size (what comes in is what goes out); files and cameras are
     // scaled to a size that runs live.
-    options.size = spec.file == "-" && !parser.has("--size") ? cv::Size() : readVideoSize(parser, "--size", {320, 240}, "");
+    options.size =
+        spec.file == "-" && !parser.has("--size") ? cv::Size() : readVideoSize(parser, "--size", {320, 240}, "");
+    if (parser.has("--output-size")) options.record_size = readVideoSize(parser, "--output-size", {}, "");
     options.lock_step = parser.has("--lock-step");
     const long max_frames = parser.integer("--frames", 1 << 30, 1, 1 << 30);
     if (parser.has("--frames")) options.max_frames = max_frames;
@@ -239,7 +258,8 @@ int runLive(const std::vector<std::string>& args) {
     if (!record_path.empty()) {
         // A recording holds the frames as they were synthesised, live: no audio to keep in step.
         if (!spec.file.empty() && spec.file != "-" && !isSequencePattern(spec.file))
-            for (const std::string& line : streamsLeftOut(spec.file, probeVideoFile(spec.file), "a live recording holds no audio"))
+            for (const std::string& line :
+                 streamsLeftOut(spec.file, probeVideoFile(spec.file), "a live recording holds no audio"))
                 std::fprintf(stderr, "%s\n", line.c_str());
         pipeline.startRecording(record_path);
     }

@@ -166,7 +166,10 @@ void LivePipeline::synthesisLoop() {
             camera = virtual_camera_;
         }
         if (recorder) {
-            recorder->push(out.output);
+            recorder->push(options_.record_size.empty() || !out.detail
+                               ? out.output
+                               : upsampleWithDetail(out.output, out.source_map, *out.detail, options_.record_size,
+                                                    out.detail_luminance_gain));
             const std::string failure = recorder->failure();
             if (!failure.empty()) {
                 std::lock_guard<std::mutex> lock(mutex_);
@@ -311,7 +314,7 @@ cv::Size LivePipeline::outputSize() const {
 void LivePipeline::startRecording(const std::string& path) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (recorder_) return;
-    const cv::Size size = outputSize();
+    const cv::Size size = options_.record_size.empty() ? outputSize() : options_.record_size;
     if (size.area() == 0) throw IoError(path + ": nothing to record yet (no frame synthesised)");
     recorder_ = std::make_shared<Recorder>(path, size, fps_, scaledTags(source_->tags(), source_->frameSize(), size));
 }

@@ -35,6 +35,9 @@ struct PipelineOptions {
     // Prepared style models are looked for here and kept here (null: none); used by the
     // synthesis thread only, and must outlive the pipeline.
     StyleModelStore* style_store = nullptr;
+    // Recordings' frame size; empty: the working size. Larger, the painting's detail fills it
+    // (outputAt), as `video --output-size` writes files.
+    cv::Size record_size{};
 };
 
 struct LiveFrame {

@@ -134,7 +134,8 @@ TEST_F(Keyframes, TheLastPaintedIsUsedAndAnotherPaintedOneCanBeChosen) {
     KeyframeWorker worker(path("kf"), TemporalParams());
     worker.add(frame_);
     worker.add(painting_);
-    for (int i = 0; i < 1000 && worker.rows().size() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int i = 0; i < 1000 && worker.rows().size() < 2; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     ASSERT_EQ(worker.rows().size(), 2u);
     writeImage(path("kf/00002-paint.png"), frame_);
     std::optional<ui::PreparedKeyframe> prepared = waitForPrepared(worker);

@@ -33,6 +33,22 @@ TEST_F(LiveCommand, LockStepReplayMakesExactlyTheFramesOfAnalogiesVideo) {
     EXPECT_EQ(synthesisedCount(live.output), 36) << live.output;
 }
 
+TEST_F(LiveCommand, ARecordingAtAnOutputSizeIsWhatVideoWritesAtIt) {
+    const std::string sizes = " --size 64x48 --output-size 128x96 --frames 8";
+    const test::Outcome live = test::runCli("live --headless --lock-step --no-loop -i " + test::demoClip() + sizes +
+                                            " --record " + path("live.mkv"));
+    ASSERT_EQ(live.exit_code, 0) << live.output;
+    const test::Outcome batch = test::runCli("video -i " + test::demoClip() + sizes + " -o " + path("batch.mkv"));
+    ASSERT_EQ(batch.exit_code, 0) << batch.output;
+    const std::vector<cv::Mat> a = test::decodeVideo(path("live.mkv")), b = test::decodeVideo(path("batch.mkv"));
+    ASSERT_EQ(a.size(), 8u);
+    ASSERT_EQ(b.size(), 8u);
+    for (size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].size(), cv::Size(128, 96));
+        EXPECT_EQ(cv::norm(a[i], b[i], cv::NORM_INF), 0.0) << "frame " << i;
+    }
+}
+
 TEST_F(LiveCommand, SigintMidRecordingLeavesAPlayableFileWithEveryFrame) {
     const test::Outcome r =
         test::runCli("live --headless -i " + test::demoClip() + " --size 64x48 --record " + path("rec.mp4"),

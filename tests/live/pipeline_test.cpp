@@ -50,7 +50,13 @@ bool waitForSerial(const LivePipeline& pipeline, long serial, LiveFrame& frame) 
     return false;
 }
 
-PipelineOptions lockStep() { return PipelineOptions{kSize, true}; }
+PipelineOptions options(bool lock_step) {
+    PipelineOptions o;
+    o.size = kSize;
+    o.lock_step = lock_step;
+    return o;
+}
+PipelineOptions lockStep() { return options(true); }
 
 size_t threadCount() {
     const std::filesystem::directory_iterator tasks("/proc/self/task");
@@ -215,7 +221,7 @@ TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
     const test::StyleImages style = test::bundledStyle();
     SourceSpec spec;
     spec.file = test::demoClip();
-    LivePipeline idle(spec, style.a, style.a_prime, TemporalParams(), PipelineOptions{kSize, false});
+    LivePipeline idle(spec, style.a, style.a_prime, TemporalParams(), options(false));
     idle.stop();
     EXPECT_EQ(idle.stats().synthesised, 0);
     EXPECT_EQ(idle.stats().captured, 0);
@@ -225,7 +231,7 @@ TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {
     cv::setNumThreads(1);
     TemporalParams one_worker;
     one_worker.analogy.threads = 1;
-    LivePipeline running(spec, style.a, style.a_prime, one_worker, PipelineOptions{kSize, false});
+    LivePipeline running(spec, style.a, style.a_prime, one_worker, options(false));
     const size_t threads_before = threadCount();
     running.start();
     for (int i = 0; i < 6000 && running.stats().synthesised == 0; ++i)
