@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -390,7 +391,13 @@ TEST_F(LiveWindowTest, KeyPaintsAKeyframeWhosePaintingsTheOutputTakesUp) {
         frame = cv::imread(kf + "/00001.png");
         // Painted the inverse, saved as many programs save: to another name, renamed over the copy.
         cv::imwrite(kf + "/inverse.tmp.png", cv::Scalar::all(255) - frame);
+        const auto saved = std::chrono::steady_clock::now();
         fs::rename(kf + "/inverse.tmp.png", paint);
+        // Said, not asserted (a loaded machine may take longer): the time the window takes to
+        // use a saved painting, to the 100 ms that waitInLog looks.
+        if (waitInLog(log, "keyframe 1 in use"))
+            std::printf("painting saved to its keyframe in use: %.0f ms\n",
+                        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - saved).count());
         if (!waitInLog(log, "analogies-screenshot.png")) return false;
         first = cv::imread(path("analogies-screenshot-output.png"));
         // Painted again, its blue alone, written in place in two steps: half, then the whole file.
