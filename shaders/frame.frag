@@ -17,14 +17,14 @@ out vec4 colour;
 
 vec3 paintingDetail() {
     ivec2 size = textureSize(u_source, 0);
-    vec2 u = max(v_uv * vec2(size) - 0.5, vec2(0.0));
-    ivec2 q0 = ivec2(u);
-    vec2 f = u - vec2(q0);
+    vec2 u = v_uv * vec2(size) - 0.5;  // read as it is past the border; only the neighbours clamp
+    ivec2 q0 = ivec2(floor(u));
+    vec2 f = u - floor(u);
     vec2 detail_size = vec2(textureSize(u_detail, 0));
     vec3 sum = vec3(0.0);
     for (int i = 0; i < 4; ++i) {
         ivec2 d = ivec2(i & 1, i >> 1);
-        ivec2 q = min(q0 + d, size - 1);
+        ivec2 q = clamp(q0 + d, ivec2(0), size - 1);
         float w = mix(1.0 - f.x, f.x, float(d.x)) * mix(1.0 - f.y, f.y, float(d.y));
         vec2 s = texelFetch(u_source, q, 0).xy;
         vec2 p = (s - vec2(q) + u + 0.5) * u_to_full;  // in A''s pixels, from its corner

@@ -76,17 +76,19 @@ cv::Mat upsampleWithDetail(const cv::Mat& b_prime, const cv::Mat& source_xy, con
     const float to_full_y = static_cast<float>(detail.rows) / painting.working().height;
     parallelForRanges(output_size.height, [&](int begin, int end) {
         for (int y = begin; y < end; ++y) {
-            const float v = std::max(0.0f, (y + 0.5f) * to_working_y - 0.5f);
-            const int q_y0 = std::min(static_cast<int>(v), b_prime.rows - 1);
-            const int q_y1 = std::min(q_y0 + 1, b_prime.rows - 1);
-            const float wy = v - q_y0;
+            // The working position is read as it is, past the first pixel's centre too: only the
+            // neighbours are clamped (clamping it would smear the top and left borders).
+            const float v = (y + 0.5f) * to_working_y - 0.5f;
+            const int v0 = static_cast<int>(std::floor(v));
+            const int q_y0 = std::clamp(v0, 0, b_prime.rows - 1), q_y1 = std::clamp(v0 + 1, 0, b_prime.rows - 1);
+            const float wy = v - v0;
             const cv::Vec3b* base_row = base.ptr<cv::Vec3b>(y);
             cv::Vec3b* out_row = out.ptr<cv::Vec3b>(y);
             for (int x = 0; x < output_size.width; ++x) {
-                const float u = std::max(0.0f, (x + 0.5f) * to_working_x - 0.5f);
-                const int q_x0 = std::min(static_cast<int>(u), b_prime.cols - 1);
-                const int q_x1 = std::min(q_x0 + 1, b_prime.cols - 1);
-                const float wx = u - q_x0;
+                const float u = (x + 0.5f) * to_working_x - 0.5f;
+                const int u0 = static_cast<int>(std::floor(u));
+                const int q_x0 = std::clamp(u0, 0, b_prime.cols - 1), q_x1 = std::clamp(u0 + 1, 0, b_prime.cols - 1);
+                const float wx = u - u0;
                 const int qx[4] = {q_x0, q_x1, q_x0, q_x1}, qy[4] = {q_y0, q_y0, q_y1, q_y1};
                 const float w[4] = {(1 - wx) * (1 - wy), wx * (1 - wy), (1 - wx) * wy, wx * wy};
                 float sum[3] = {0, 0, 0};

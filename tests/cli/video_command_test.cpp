@@ -54,8 +54,7 @@ TEST_F(VideoCommand, AnOutputLargerThanTheWorkingSizeHasThePaintingsDetail) {
     const test::Outcome large = test::runCli(run + path("large.mkv") + " --output-size 160x120");
     ASSERT_EQ(small.exit_code, 0) << small.output;
     ASSERT_EQ(large.exit_code, 0) << large.output;
-    EXPECT_NE(large.output.find("synthesised at 80x60 (--size), written at 160x120 (--output-size)"), std::string::npos)
-        << large.output;
+    EXPECT_NE(large.output.find("synthesised at 80x60, written at 160x120"), std::string::npos) << large.output;
     EXPECT_NE(large.output.find("3 frames 160x120"), std::string::npos) << large.output;
     const std::vector<cv::Mat> smalls = test::decodeVideo(path("small.mkv")),
                                larges = test::decodeVideo(path("large.mkv"));
@@ -81,7 +80,8 @@ TEST_F(VideoCommand, AnInputLongerThan640IsSynthesisedAt640AndWrittenAtItsOwnSiz
     for (const char* name : {"seq/0000.png", "seq/0001.png"}) cv::imwrite(path(name), photo);
     const test::Outcome r = test::runCli("video --style oil -i " + path("seq/%04d.png") + " -o " + path("out.mkv"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_NE(r.output.find("synthesised at 640x92 (--size), written at 700x100 (--output-size)"), std::string::npos)
+    EXPECT_NE(r.output.find("synthesised at 640x92, written at 700x100 (--size and --output-size set them)"),
+              std::string::npos)
         << r.output;
     EXPECT_EQ(VideoReader(path("out.mkv")).frameSize(), cv::Size(700, 100));
     EXPECT_EQ(test::countFrames(path("out.mkv")), 2);

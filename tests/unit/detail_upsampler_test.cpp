@@ -71,6 +71,20 @@ TEST(UpsampleWithDetail, AMovedPatchReadsTheDetailWhereItsMatchesPoint) {
     EXPECT_GT(cv::PSNR(out(inner), expected(inner)), 40.0);
 }
 
+TEST(UpsampleWithDetail, TheBordersAreReadLikeTheInside) {
+    // Ten times the working size: a border read at one place would smear five pixels of it.
+    const cv::Mat a_prime = paintingAtFullSize();
+    const cv::Size working(24, 18);
+    cv::Mat b_prime;
+    cv::resize(a_prime, b_prime, working, 0, 0, cv::INTER_AREA);
+    const cv::Mat out =
+        upsampleWithDetail(b_prime, shiftedMap(working, {0, 0}), PaintingDetail(a_prime, working), kFull, 0.0f);
+    const cv::Rect left(0, 0, 6, kFull.height), top(0, 0, kFull.width, 6);
+    const cv::Rect right(kFull.width - 6, 0, 6, kFull.height), bottom(0, kFull.height - 6, kFull.width, 6);
+    for (const cv::Rect& border : {left, top, right, bottom})
+        EXPECT_GT(cv::PSNR(out(border), a_prime(border)), 35.0) << border;
+}
+
 TEST(UpsampleWithDetail, InLuminanceModeOnlyTheLuminanceGainsDetail) {
     const cv::Mat a_prime = paintingAtFullSize();
     const cv::Mat b_prime = atWorkingSize(test::loadPhoto("stills/home.jpg", kFull));
