@@ -67,6 +67,7 @@ analogies_test(unit_tests
   unit/still_image_test.cpp
   unit/picture_grid_test.cpp
   unit/detail_upsampler_test.cpp
+  unit/working_size_governor_test.cpp
   unit/virtual_camera_format_test.cpp
   unit/camera_modes_test.cpp
   unit/shot_cuts_test.cpp

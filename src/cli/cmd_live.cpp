@@ -37,7 +37,8 @@ void printStats(double seconds, const LiveStats& s, const FrameStats& frame) {
     if (!s.virtual_camera_path.empty())
         std::printf("  vcam %s %ld frames (%ld dropped)", s.virtual_camera_path.c_str(), s.virtual_camera_written,
                     s.virtual_camera_dropped);
-    std::printf("  synthesised %ld  rss %.0f MiB\n", s.synthesised, currentRssMiB());
+    std::printf("  size %dx%d%s  synthesised %ld  rss %.0f MiB\n", s.working_size.width, s.working_size.height,
+                s.working_size_adapts ? " (auto)" : "", s.synthesised, currentRssMiB());
     std::fflush(stdout);
 }
 
@@ -48,6 +49,9 @@ void printSummary(const LiveStats& s, double seconds) {
         s.captured, s.synthesised, s.synthesised / seconds, seconds, s.dropped,
         s.captured ? 100.0 * s.dropped / s.captured : 0.0, s.latency_median_ms, s.latency_p95_ms, peakRssMiB(),
         interrupted() ? " (interrupted)" : "");
+    if (s.working_size_adapts)
+        std::printf("working size %dx%d at the end (chosen to keep the source's rate; --size fixes it)\n",
+                    s.working_size.width, s.working_size.height);
     if (s.cuts > 0) std::printf("shot cuts: %ld, the last at frame %ld\n", s.cuts, s.last_cut_frame);
     if (!s.virtual_camera_path.empty())
         std::printf("virtual camera %s: %ld frames, %ld dropped\n", s.virtual_camera_path.c_str(),
@@ -154,7 +158,10 @@ int runLive(const std::vector<std::string>& args) {
         .flag("--no-loop", "stop at the end of the file instead of starting again");
     addStyleOptions(parser);
     addStyleCacheOption(parser);
-    parser.option("--size", "WxH", "working size (default 320x240; for -i -, the stream's)")
+    parser
+        .option("--size", "WxH",
+                "working size (default: from 320x240, the largest up to the source's that keeps its frame rate; "
+                "for -i - or --lock-step, the stream's or 320x240)")
         .option("--output-size", "WxH",
                 "recordings' size (default: the working size); above it, the painting's detail fills it")
         .file("--record", "OUT",
@@ -229,6 +236,8 @@ int runLive(const std::vector<std::string>& args) {
         spec.file == "-" && !parser.has("--size") ? cv::Size() : readVideoSize(parser, "--size", {320, 240}, "");
     if (parser.has("--output-size")) options.record_size = readVideoSize(parser, "--output-size", {}, "");
     options.lock_step = parser.has("--lock-step");
+    // At the source's own pace, the working size follows the machine unless --size fixes it.
+    options.adapt_size = spec.paced && !parser.has("--size");
     const long max_frames = parser.integer("--frames", 1 << 30, 1, 1 << 30);
     if (parser.has("--frames")) options.max_frames = max_frames;
     const double max_seconds = parser.number("--seconds", 1e9, 0.1, 1e9);

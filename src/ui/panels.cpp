@@ -14,8 +14,8 @@ namespace {
 
 void plot(const char* label, const std::deque<float>& history, const char* overlay) {
     const std::vector<float> values(history.begin(), history.end());
-    ImGui::PlotLines(label, values.empty() ? nullptr : values.data(), static_cast<int>(values.size()), 0, overlay,
-                     0.0f, FLT_MAX, ImVec2(0, 32));  // two of them and every line fit the panel
+    ImGui::PlotLines(label, values.empty() ? nullptr : values.data(), static_cast<int>(values.size()), 0, overlay, 0.0f,
+                     FLT_MAX, ImVec2(0, 32));  // two of them and every line fit the panel
 }
 
 constexpr float kThumbWidth = 56.0f, kThumbHeight = 42.0f, kThumbPadding = 2.0f, kThumbSpacing = 4.0f;
@@ -33,8 +33,9 @@ bool thumbnailButton(unsigned texture, float aspect, bool in_use) {
     ImVec2 uv0, uv1;
     cropToBox(aspect, uv0, uv1);
     ImGui::PushStyleColor(ImGuiCol_Button, in_use ? ImVec4(1.0f, 0.6f, 0.1f, 1.0f) : ImVec4(0, 0, 0, 0));
-    const bool clicked = ImGui::ImageButton(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture)),
-                                            ImVec2(kThumbWidth, kThumbHeight), uv0, uv1, static_cast<int>(kThumbPadding));
+    const bool clicked =
+        ImGui::ImageButton(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(texture)),
+                           ImVec2(kThumbWidth, kThumbHeight), uv0, uv1, static_cast<int>(kThumbPadding));
     ImGui::PopStyleColor();
     return clicked;
 }
@@ -51,6 +52,8 @@ void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStat
     ImGui::SetNextWindowSize(ImVec2(420, 210), ImGuiCond_FirstUseEver);
     ImGui::Begin("Live figures");
     ImGui::Text("input %.1f fps   output %.1f fps   dropped %ld", live.input_fps, live.output_fps, live.dropped);
+    ImGui::Text("working size %dx%d%s", live.working_size.width, live.working_size.height,
+                live.working_size_adapts ? " (follows the machine; the Method panel's size fixes it)" : "");
     ImGui::Text("latency capture->display %.0f ms (synthesis median %.0f, p95 %.0f)", state.display_latency_ms,
                 live.latency_median_ms, live.latency_p95_ms);
     ImGui::Text("frame: motion %.1f ms, synthesis %.1f ms, total %.1f ms", frame.motion_ms, frame.synthesis_ms,
@@ -59,8 +62,10 @@ void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStat
                 100 * frame.modeShare(PixelMode::Shortcut),
                 100 * (frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame)));
     ImGui::SameLine();  // a line more would not fit the panel
-    if (live.cuts > 0) ImGui::Text("  cuts %ld, last at %ld", live.cuts, live.last_cut_frame);
-    else ImGui::Text("  cuts 0");
+    if (live.cuts > 0)
+        ImGui::Text("  cuts %ld, last at %ld", live.cuts, live.last_cut_frame);
+    else
+        ImGui::Text("  cuts 0");
     if (!live.virtual_camera_path.empty())
         ImGui::Text("virtual camera %s: %ld frames, %ld dropped", live.virtual_camera_path.c_str(),
                     live.virtual_camera_written, live.virtual_camera_dropped);
@@ -205,8 +210,9 @@ void ShowKeyframesPanel(const UiState& state, UiActions& actions) {
     ImGui::Begin("Keyframes");
     actions.add_keyframe |= ImGui::Button("keyframe (K)");
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("writes this input frame as NNNNN.png and a copy to paint, NNNNN-paint.png: save the\n"
-                          "painted copy from any paint program and the output takes it up");
+        ImGui::SetTooltip(
+            "writes this input frame as NNNNN.png and a copy to paint, NNNNN-paint.png: save the\n"
+            "painted copy from any paint program and the output takes it up");
     ImGui::SameLine();
     ImGui::BeginDisabled(state.keyframe_in_use < 0);
     actions.back_to_style |= ImGui::Button("back to the style");

@@ -136,7 +136,15 @@ void LivePipeline::synthesisLoop() {
         else if (controls.params)
             synthesizer_->setParams(*controls.params);
         if (controls.reset) synthesizer_->reset();
-        if (controls.size) options_.size = *controls.size;
+        if (controls.size) {
+            options_.size = *controls.size;
+            options_.adapt_size = false;  // a size chosen is kept
+            governor_.reset();
+        }
+        if (options_.adapt_size && !governor_ && adaptable()) {
+            governor_.emplace(captured.frame.size(), fps_, options_.size);
+            setAdaptedSize(governor_->size());
+        }
 
         const cv::Size size = options_.size.area() > 0 ? options_.size : captured.frame.size();
         LiveFrame out;
@@ -193,6 +201,15 @@ void LivePipeline::synthesisLoop() {
             if (latencies_ms_.size() > kLatencyWindow) latencies_ms_.pop_front();
         }
         if (camera) camera->push(out.output);  // every output the window or the headless loop may show
+        if (governor_ && !adaptable()) {
+            governor_.reset();
+            options_.adapt_size = false;
+        }
+        if (governor_ && governor_->observe(out.stats.total_ms)) setAdaptedSize(governor_->size());
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            adapting_ = governor_.has_value();
+        }
         if (on_publish_) on_publish_();
         if (options_.max_frames > 0 && out.index + 1 >= options_.max_frames) {
             source_ended_ = true;  // as many frames as were asked for: no more are taken
@@ -226,6 +243,8 @@ LiveStats LivePipeline::stats() const {
     s.error = error_;
     s.record_reader_gone = record_reader_gone_;
     s.paused = paused_;
+    s.working_size = latest_.output.size();
+    s.working_size_adapts = adapting_;
     if (virtual_camera_) {
         s.virtual_camera_path = virtual_camera_->path();
         s.virtual_camera_written = virtual_camera_->written();
@@ -276,6 +295,18 @@ void LivePipeline::useSynthesizer(std::unique_ptr<TemporalSynthesizer> synthesiz
     pending_.reset = false;  // the synthesizer's own temporal state goes on
     pending_.synthesizer = std::move(synthesizer);
     ++settings_serial_;
+}
+
+bool LivePipeline::adaptable() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // A recording at the working size, and a virtual camera, keep the size they started at.
+    return !options_.lock_step && !(recorder_ && options_.record_size.empty()) && !virtual_camera_;
+}
+
+void LivePipeline::setAdaptedSize(cv::Size size) {
+    options_.size = size;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!pending_.size) size_ = size;  // a size set meanwhile is the next one
 }
 
 void LivePipeline::setSize(cv::Size size) {

@@ -23,6 +23,7 @@
 #include "video/mailbox.hpp"
 #include "video/recorder.hpp"
 #include "video/virtual_camera.hpp"
+#include "video/working_size_governor.hpp"
 
 namespace analogies {
 
@@ -38,6 +39,9 @@ struct PipelineOptions {
     // Recordings' frame size; empty: the working size. Larger, the painting's detail fills it
     // (outputAt), as `video --output-size` writes files.
     cv::Size record_size{};
+    // The working size follows the machine (WorkingSizeGovernor, from `size`) until one is set
+    // (setSize) or something records at it (a recording at the working size, a virtual camera).
+    bool adapt_size = false;
 };
 
 struct LiveFrame {
@@ -68,6 +72,8 @@ struct LiveStats {
     std::string virtual_camera_path;  // empty: no virtual camera
     long virtual_camera_written = 0, virtual_camera_dropped = 0;
     bool paused = false;
+    cv::Size working_size;  // the newest output's
+    bool working_size_adapts = false;
 };
 
 class LivePipeline {
@@ -133,6 +139,10 @@ private:
     void captureLoop();
     void synthesisLoop();
     void noteRate(std::deque<LiveClock::time_point>& times, LiveClock::time_point now);
+    // Whether the working size may adapt now (takes mutex_), and an adapted size from the next
+    // frame on (synthesis thread).
+    bool adaptable() const;
+    void setAdaptedSize(cv::Size size);
     cv::Size outputSize() const;  // with mutex_ held; empty before the first frame of a source's size
 
     SourceSpec spec_;
@@ -146,7 +156,9 @@ private:
     mutable std::mutex mutex_;  // guards everything below
     Controls pending_;
     TemporalParams params_;
-    cv::Size size_;  // what options_.size will be from the next frame on
+    cv::Size size_;                                // what options_.size will be from the next frame on
+    std::optional<WorkingSizeGovernor> governor_;  // while the working size adapts (synthesis thread)
+    bool adapting_ = false;                        // governor_ is in use (guarded by mutex_, for stats)
     long settings_serial_ = 0;
     bool paused_ = false;
     int steps_ = 0;

@@ -49,6 +49,17 @@ TEST_F(LiveCommand, ARecordingAtAnOutputSizeIsWhatVideoWritesAtIt) {
     }
 }
 
+TEST_F(LiveCommand, TheWorkingSizeFollowsTheMachineUnlessSizeFixesIt) {
+    const test::Outcome adapts = test::runCli("live --headless --frames 20 -i " + test::demoClip());
+    ASSERT_EQ(adapts.exit_code, 0) << adapts.output;
+    EXPECT_TRUE(std::regex_search(adapts.output, std::regex("working size \\d+x\\d+ at the end \\(chosen to keep")))
+        << adapts.output;
+    const test::Outcome fixed = test::runCli("live --headless --frames 20 --size 96x72 -i " + test::demoClip());
+    ASSERT_EQ(fixed.exit_code, 0) << fixed.output;
+    EXPECT_EQ(fixed.output.find("working size"), std::string::npos) << fixed.output;
+    EXPECT_EQ(fixed.output.find("(auto)"), std::string::npos) << fixed.output;
+}
+
 TEST_F(LiveCommand, SigintMidRecordingLeavesAPlayableFileWithEveryFrame) {
     const test::Outcome r =
         test::runCli("live --headless -i " + test::demoClip() + " --size 64x48 --record " + path("rec.mp4"),

@@ -1,0 +1,38 @@
+// The live preview's working size where none is fixed (--size): the largest of a ladder of sizes,
+// up to the source's own, whose synthesis keeps up with the source's frame rate. Each size is
+// judged on the median time of kFramesJudged frames after the kFramesSettling that follow a
+// change (a new size starts a new shot, whose first frames search everything): slower than
+// kSlowShare of the frame period steps down; fast enough that the next size up, at its share of
+// the pixels more, would take under kFastShare of it steps up. The gap between the two shares
+// keeps a size that is near the limit from going up and down.
+#pragma once
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace analogies {
+
+class WorkingSizeGovernor {
+public:
+    static constexpr int kFramesSettling = 3, kFramesJudged = 10;
+    static constexpr double kSlowShare = 0.95, kFastShare = 0.75;
+
+    // source: the frames' size; fps: the source's rate; start: the first size (fitted to the
+    // ladder: the largest step no larger).
+    WorkingSizeGovernor(cv::Size source, double fps, cv::Size start);
+
+    cv::Size size() const { return ladder_[step_]; }
+    // The synthesis time of a frame made at size(); true where size() has changed with it.
+    bool observe(double synthesis_ms);
+
+    // Long sides of the ladder's steps; each step keeps the source's aspect with even sides.
+    static constexpr int kLongSides_px[] = {160, 240, 320, 400, 480, 640, 800, 960, 1280, 1920};
+
+private:
+    std::vector<cv::Size> ladder_;  // smallest first, none larger than the source
+    size_t step_ = 0;
+    double period_ms_;
+    int seen_ = 0;  // frames since the last change
+    std::vector<double> times_ms_;
+};
+
+}  // namespace analogies
