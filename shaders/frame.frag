@@ -6,11 +6,11 @@
 uniform sampler2D u_frame;
 uniform sampler2D u_modes;    // PixelMode as 0..3 in the red channel
 uniform sampler2D u_source;   // s(q) as (x, y) into A' at its working size (floats)
-uniform sampler2D u_detail;   // A''s detail above its working size, BGR, at A''s own size
+uniform sampler2D u_detail;   // A''s detail above its working size, BGR, at the output's scale
 uniform vec3 u_mode_tints[4]; // RGB, indexed by PixelMode (io/mode_map.hpp's palette)
 uniform float u_overlay;      // 0: no overlay, 1: modes only
 uniform bool u_with_detail;
-uniform vec2 u_to_full;          // A''s own size over its working size
+uniform vec2 u_to_full;          // the detail's size over A''s working size
 uniform float u_luminance_gain;  // 0: the detail in colour; else its luminance, times this
 in vec2 v_uv;
 out vec4 colour;

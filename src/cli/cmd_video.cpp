@@ -114,8 +114,8 @@ int runVideo(const std::vector<std::string>& args) {
             "--size", "WxH",
             "working size: frames are synthesised at this size (default: the output's, at most 640 on the long side)")
         .option("--output-size", "WxH",
-                "the output's size (default: the input's); larger than the working size, the painting's own detail "
-                "fills it")
+                "the output's size (default: --size, or the input's); above the working size, the painting's "
+                "own detail fills it")
         .option("--frames", "N", "stop after N frames (default: all)")
         .file("--stats", "stats.csv", "per-frame statistics: times per stage and level, mode shares (- : stdout)",
               Dash::Stdio)
@@ -166,9 +166,9 @@ int runVideo(const std::vector<std::string>& args) {
     requireTargetSize(parser, input,
                       readSize(parser, "--size",
                                keyed ? input_size : defaultWorkingSize(readSize(parser, "--output-size", input_size))));
-    // The working size (--size) and the output's (--output-size) default to each other; where
-    // neither is given, the output is the input's size and the working size defaultWorkingSize's.
-    // Keyframed clips are written at their working size.
+    // --output-size defaults to --size, or without it to the input's size; --size to the
+    // output's, at most 640 on its long side (defaultWorkingSize). Keyframed clips are written at
+    // their working size.
     cv::Size size, output_size;
     if (keyed || parser.has("--size")) size = readVideoSize(parser, "--size", input_size, input);
     if (parser.has("--output-size")) output_size = readVideoSize(parser, "--output-size", input_size, input);

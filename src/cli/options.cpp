@@ -225,11 +225,8 @@ cv::Size readVideoSize(const ArgParser& parser, const std::string& option, cv::S
 }
 
 cv::Size defaultWorkingSize(cv::Size output_size) {
-    const int long_side = std::max(output_size.width, output_size.height);
-    if (long_side <= kDefaultWorkingSide_px) return output_size;
-    const double scale = static_cast<double>(kDefaultWorkingSide_px) / long_side;
-    const auto even = [&](int side) { return std::max(2, 2 * static_cast<int>(std::lround(side * scale / 2))); };
-    return {even(output_size.width), even(output_size.height)};
+    if (std::max(output_size.width, output_size.height) <= kDefaultWorkingSide_px) return output_size;
+    return evenSizeWithLongSide(output_size, kDefaultWorkingSide_px);
 }
 
 cv::Mat fitInside(const cv::Mat& photo, cv::Size size) {

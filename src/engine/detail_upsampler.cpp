@@ -37,8 +37,12 @@ PaintingDetail::PaintingDetail(cv::Mat a_prime, cv::Size working) : a_prime_(std
 std::shared_ptr<const PaintingDetail::Layer> PaintingDetail::layerFor(double scale) const {
     const cv::Size size(std::clamp(static_cast<int>(std::lround(working_.width * scale)), 2, a_prime_.cols),
                         std::clamp(static_cast<int>(std::lround(working_.height * scale)), 2, a_prime_.rows));
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (kept_ && kept_->bgr.size() == size) return kept_;
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        for (const auto& layer : kept_)
+            if (layer->bgr.size() == size) return layer;
+    }
+    // Made outside the lock: another thread asking for another scale does not wait for it.
     // Detail finer than the output's pixels would alias there: A' at the output's scale, not its own.
     cv::Mat full, at_size, working, back;
     a_prime_.convertTo(full, CV_32FC3);
@@ -48,7 +52,11 @@ std::shared_ptr<const PaintingDetail::Layer> PaintingDetail::layerFor(double sca
     auto layer = std::make_shared<Layer>();
     layer->bgr = at_size - back;
     cv::cvtColor(layer->bgr, layer->y, cv::COLOR_BGR2GRAY);
-    kept_ = layer;
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& kept : kept_)
+        if (kept->bgr.size() == size) return kept;  // made meanwhile by another thread: one copy
+    if (kept_.size() == kKeptLayers) kept_.erase(kept_.begin());
+    kept_.push_back(layer);
     return layer;
 }
 

@@ -11,6 +11,7 @@
 #include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace analogies {
 
@@ -27,14 +28,16 @@ public:
         cv::Mat bgr;  // CV_32FC3
         cv::Mat y;    // its luminance, CV_32F
     };
-    // The layer for an output `scale` times the working size (the last one asked for is kept).
+    // The layer for an output `scale` times the working size. The last kKeptLayers sizes asked
+    // for are kept: the window's panel and a recording each ask for their own.
     std::shared_ptr<const Layer> layerFor(double scale) const;
+    static constexpr size_t kKeptLayers = 4;
 
 private:
     cv::Mat a_prime_;
     cv::Size working_;
-    mutable std::mutex mutex_;  // guards the kept layer: outputs are made beside the synthesis
-    mutable std::shared_ptr<const Layer> kept_;
+    mutable std::mutex mutex_;                                // guards kept_: outputs are made beside the synthesis
+    mutable std::vector<std::shared_ptr<const Layer>> kept_;  // oldest first
 };
 
 // b_prime: B' at the working size, BGR 8-bit; source_xy: its source map, (x, y) into A' at its

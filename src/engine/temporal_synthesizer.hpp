@@ -61,7 +61,7 @@ struct FrameResult {
 };
 
 // B' of a frame at `output_size`: where that is larger than the working size, with A''s detail
-// at A''s own size (upsampleWithDetail).
+// at the output's scale (upsampleWithDetail).
 cv::Mat outputAt(const FrameResult& result, cv::Size output_size);
 
 class TemporalSynthesizer {
@@ -109,9 +109,8 @@ private:
     std::optional<LabelInput> labels_;  // texture by numbers: B as the label map A is
     ShotCutDetector cuts_;
     MotionEstimator motion_;
-    std::unique_ptr<Workers> workers_;
-    std::shared_ptr<const PaintingDetail>
-        detail_;  // A''s, at the model's working size  // params_.analogy.threads of them: what process() runs on
+    std::unique_ptr<Workers> workers_;              // params_.analogy.threads of them: what process() runs on
+    std::shared_ptr<const PaintingDetail> detail_;  // A' at the model's working size, for outputAt
 
     // Buffers kept from frame to frame, as a shot keeps its size: B's pyramid, and the levels of
     // this frame and the previous one, swapped after each frame.

@@ -17,6 +17,10 @@
 
 namespace analogies {
 
+// `size` scaled to `long_side_px` on its long side, keeping its aspect, with even sides (as video
+// files take them), each at least 2.
+cv::Size evenSizeWithLongSide(cv::Size size, int long_side_px);
+
 class VideoReader {
 public:
     // A video file, a printf-style image sequence pattern (frames/%04d.png: its files in the
@@ -33,7 +37,7 @@ public:
 
     const std::string& path() const { return path_; }
     cv::Size frameSize() const { return size_; }  // of the first frame
-    double fps() const { return fps_; }  // the container's rate, 25 where it has none
+    double fps() const { return fps_; }           // the container's rate, 25 where it has none
     int framesRead() const { return frames_read_; }
     // The frame count the container's header gives (an estimate for some formats); 0 if none.
     int claimedFrames() const { return claimed_frames_; }

@@ -165,10 +165,7 @@ struct LiveWindow::Impl {
         // The output as the panel shows it, made on the CPU (the shader's rule).
         const LiveFrame& shown = controller->shown();
         const std::string output_path = screenshotOutputPath(path);
-        writeImage(output_path, shown.detail
-                                    ? upsampleWithDetail(shown.output, shown.source_map, *shown.detail,
-                                                         {output.width, output.height}, shown.detail_luminance_gain)
-                                    : shown.output);
+        writeImage(output_path, outputAt(shown, {output.width, output.height}));
         UiState& state = controller->state();
         const PanelRect& button = state.save_settings_button;
         std::printf(

@@ -24,8 +24,9 @@ public:
     // Calls `read` on a thread, at most `limit` times, until it gives false (the end). `stopping`
     // is set by stop(): a read that waits on a silent source (VideoReader's stop) should give up.
     ReadAhead(std::function<bool(T&)> read, int limit, std::atomic<bool>& stopping, int capacity = kQueuedFrames)
-        : read_(std::move(read)), limit_(limit), stopping_(stopping), queue_(true, capacity),
-          thread_([this] { run(); }) {}
+        : read_(std::move(read)), limit_(limit), stopping_(stopping), queue_(true, capacity), thread_([this] {
+              run();
+          }) {}
     ~ReadAhead() { stop(); }
     ReadAhead(const ReadAhead&) = delete;
     ReadAhead& operator=(const ReadAhead&) = delete;

@@ -17,7 +17,8 @@ class CameraSource : public FrameSource {
 public:
     CameraSource(const std::string& device, const CameraRequest& mode) : device_(device) {
         const bool index = !device.empty() && std::all_of(device.begin(), device.end(), ::isdigit);
-        const bool opened = index ? capture_.open(std::stoi(device), cv::CAP_V4L2) : capture_.open(device, cv::CAP_V4L2);
+        const bool opened =
+            index ? capture_.open(std::stoi(device), cv::CAP_V4L2) : capture_.open(device, cv::CAP_V4L2);
         if (!opened || !capture_.isOpened())
             throw IoError("camera " + device + ": not found, busy, or not a V4L2 capture device (see --list-cameras)");
         if (mode.any()) choose(mode);
@@ -28,7 +29,8 @@ public:
         return fps > 0.5 ? fps : 30.0;
     }
     cv::Size frameSize() const override {
-        return {static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH)), static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT))};
+        return {static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_WIDTH)),
+                static_cast<int>(capture_.get(cv::CAP_PROP_FRAME_HEIGHT))};
     }
     std::string describe() const override { return "camera " + device_; }
 
@@ -46,7 +48,8 @@ private:
         const int fourcc = static_cast<int>(capture_.get(cv::CAP_PROP_FOURCC));
         std::string format;
         for (int i = 0; i < 4; ++i) format += static_cast<char>((fourcc >> (8 * i)) & 0xff);
-        const std::string mismatch = cameraModeMismatch(device_, mode, frameSize(), capture_.get(cv::CAP_PROP_FPS), format);
+        const std::string mismatch =
+            cameraModeMismatch(device_, mode, frameSize(), capture_.get(cv::CAP_PROP_FPS), format);
         if (!mismatch.empty()) throw IoError(mismatch);
     }
 
@@ -57,7 +60,11 @@ private:
 class FileSource : public FrameSource {
 public:
     explicit FileSource(const SourceSpec& spec)
-        : spec_(spec), reader_(open()), size_(reader_->frameSize()), tags_(reader_->tags()), pass_start_(Clock::now()) {}
+        : spec_(spec),
+          reader_(open()),
+          size_(reader_->frameSize()),
+          tags_(reader_->tags()),
+          pass_start_(Clock::now()) {}
 
     // Paced replay follows the file's own timestamps, so a variable-frame-rate file plays as
     // recorded; a reader that falls behind by more than 100 ms starts counting again from now.
@@ -72,8 +79,10 @@ public:
         }
         if (spec_.paced) {
             const Clock::time_point due = pass_start_ + since(reader_->timestampMs());
-            if (Clock::now() - due > std::chrono::milliseconds(100)) pass_start_ = Clock::now() - since(reader_->timestampMs());
-            else std::this_thread::sleep_until(due);
+            if (Clock::now() - due > std::chrono::milliseconds(100))
+                pass_start_ = Clock::now() - since(reader_->timestampMs());
+            else
+                std::this_thread::sleep_until(due);
         }
         return true;
     }
@@ -108,7 +117,7 @@ private:
     std::unique_ptr<VideoReader> reader_;
     const cv::Size size_;  // the first pass's, read while reader_ may be replaced
     const VideoTags tags_;
-    Clock::time_point pass_start_;  // when the current pass through the file began
+    Clock::time_point pass_start_;    // when the current pass through the file began
     std::vector<std::string> notes_;  // not yet taken
     std::set<std::string> said_;      // every note taken or waiting, for a file that loops
 };

@@ -15,11 +15,11 @@
 namespace analogies {
 
 struct SourceSpec {
-    std::string camera;  // an index ("0") or a device path ("/dev/video2"); empty for a file
+    std::string camera;         // an index ("0") or a device path ("/dev/video2"); empty for a file
     CameraRequest camera_mode;  // cameras: the size, rate and format to capture at (empty: its own)
-    std::string file;    // a video file, an image-sequence pattern, or "-": y4m from stdin
-    bool loop = true;    // files: start again at the end
-    bool paced = true;   // files: deliver at the file's frame rate (false: as fast as read)
+    std::string file;           // a video file, an image-sequence pattern, or "-": y4m from stdin
+    bool loop = true;           // files: start again at the end
+    bool paced = true;          // files: deliver at the file's frame rate (false: as fast as read)
 };
 
 class FrameSource {
@@ -28,7 +28,7 @@ public:
     // The next frame (BGR 8-bit); false when the source has ended or failed.
     virtual bool read(cv::Mat& frame) = 0;
     virtual double fps() const = 0;
-    virtual cv::Size frameSize() const = 0;  // of the first frame
+    virtual cv::Size frameSize() const = 0;        // of the first frame
     virtual VideoTags tags() const { return {}; }  // a file's pixel shape and colour tags
     virtual std::string describe() const = 0;
     // From another thread: a read that waits on a silent pipe returns false soon after.

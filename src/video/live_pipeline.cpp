@@ -115,6 +115,11 @@ void LivePipeline::captureLoop() {
     mailbox_.close();  // the synthesis thread still takes the last frame
 }
 
+cv::Mat outputAt(const LiveFrame& frame, cv::Size size) {
+    if (size == frame.output.size() || !frame.detail) return frame.output;
+    return upsampleWithDetail(frame.output, frame.source_map, *frame.detail, size, frame.detail_luminance_gain);
+}
+
 void LivePipeline::synthesisLoop() {
     Captured captured;
     while (mailbox_.take(captured)) {
@@ -141,10 +146,13 @@ void LivePipeline::synthesisLoop() {
             options_.adapt_size = false;  // a size chosen is kept
             governor_.reset();
         }
-        if (options_.adapt_size && !governor_ && adaptable()) {
-            governor_.emplace(captured.frame.size(), fps_, options_.size);
-            setAdaptedSize(governor_->size());
+        if (options_.adapt_size && !governor_) {
+            // From the size in use: a recording or a virtual camera may have held it.
+            governor_.emplace(captured.frame.size(), fps_,
+                              options_.size.area() > 0 ? options_.size : captured.frame.size());
+            if (!tryAdaptedSize(governor_->size())) governor_.reset();
         }
+        const auto work_start = LiveClock::now();
 
         const cv::Size size = options_.size.area() > 0 ? options_.size : captured.frame.size();
         LiveFrame out;
@@ -174,10 +182,7 @@ void LivePipeline::synthesisLoop() {
             camera = virtual_camera_;
         }
         if (recorder) {
-            recorder->push(options_.record_size.empty() || !out.detail
-                               ? out.output
-                               : upsampleWithDetail(out.output, out.source_map, *out.detail, options_.record_size,
-                                                    out.detail_luminance_gain));
+            recorder->push(options_.record_size.empty() ? out.output : outputAt(out, options_.record_size));
             const std::string failure = recorder->failure();
             if (!failure.empty()) {
                 std::lock_guard<std::mutex> lock(mutex_);
@@ -201,13 +206,13 @@ void LivePipeline::synthesisLoop() {
             if (latencies_ms_.size() > kLatencyWindow) latencies_ms_.pop_front();
         }
         if (camera) camera->push(out.output);  // every output the window or the headless loop may show
-        if (governor_ && !adaptable()) {
-            governor_.reset();
-            options_.adapt_size = false;
-        }
-        if (governor_ && governor_->observe(out.stats.total_ms)) setAdaptedSize(governor_->size());
+        // Judged on all the frame's work here (a recording's detail too), not the synthesis alone;
+        // a size that cannot change now (held) is given up, and the next frame starts anew.
+        const double work_ms = std::chrono::duration<double, std::milli>(LiveClock::now() - work_start).count();
+        if (governor_ && governor_->observe(work_ms) && !tryAdaptedSize(governor_->size())) governor_.reset();
         {
             std::lock_guard<std::mutex> lock(mutex_);
+            if (sizeHeld()) governor_.reset();
             adapting_ = governor_.has_value();
         }
         if (on_publish_) on_publish_();
@@ -297,16 +302,16 @@ void LivePipeline::useSynthesizer(std::unique_ptr<TemporalSynthesizer> synthesiz
     ++settings_serial_;
 }
 
-bool LivePipeline::adaptable() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    // A recording at the working size, and a virtual camera, keep the size they started at.
-    return !options_.lock_step && !(recorder_ && options_.record_size.empty()) && !virtual_camera_;
+bool LivePipeline::sizeHeld() const {
+    return (recorder_ && options_.record_size.empty()) || virtual_camera_ || pending_.size;
 }
 
-void LivePipeline::setAdaptedSize(cv::Size size) {
+bool LivePipeline::tryAdaptedSize(cv::Size size) {
+    std::lock_guard<std::mutex> lock(mutex_);  // so that no recording starts between the check and the change
+    if (sizeHeld()) return false;
     options_.size = size;
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!pending_.size) size_ = size;  // a size set meanwhile is the next one
+    size_ = size;
+    return true;
 }
 
 void LivePipeline::setSize(cv::Size size) {

@@ -56,6 +56,10 @@ struct LiveFrame {
     FrameStats stats;
 };
 
+// The frame's output at `size`, with the painting's detail above the working size (the engine's
+// outputAt, for a LiveFrame).
+cv::Mat outputAt(const LiveFrame& frame, cv::Size size);
+
 struct LiveStats {
     long captured = 0, synthesised = 0, dropped = 0;
     double input_fps = 0.0, output_fps = 0.0;              // over the last second or so
@@ -139,10 +143,11 @@ private:
     void captureLoop();
     void synthesisLoop();
     void noteRate(std::deque<LiveClock::time_point>& times, LiveClock::time_point now);
-    // Whether the working size may adapt now (takes mutex_), and an adapted size from the next
-    // frame on (synthesis thread).
-    bool adaptable() const;
-    void setAdaptedSize(cv::Size size);
+    // The working size cannot adapt now: a recording at it, a virtual camera, or a size set for
+    // the next frame (with mutex_ held).
+    bool sizeHeld() const;
+    // The working size from the next frame on, unless it is held (synthesis thread).
+    bool tryAdaptedSize(cv::Size size);
     cv::Size outputSize() const;  // with mutex_ held; empty before the first frame of a source's size
 
     SourceSpec spec_;
@@ -150,15 +155,15 @@ private:
     PipelineOptions options_;  // options_.size: synthesis thread only, after start()
     Mailbox<Captured> mailbox_;
     std::unique_ptr<TemporalSynthesizer> synthesizer_;  // synthesis thread only
+    std::optional<WorkingSizeGovernor> governor_;       // synthesis thread only: while the working size adapts
     std::atomic<bool> running_{false}, finished_{false}, source_ended_{false};
     std::thread capture_thread_, synthesis_thread_;
 
     mutable std::mutex mutex_;  // guards everything below
     Controls pending_;
     TemporalParams params_;
-    cv::Size size_;                                // what options_.size will be from the next frame on
-    std::optional<WorkingSizeGovernor> governor_;  // while the working size adapts (synthesis thread)
-    bool adapting_ = false;                        // governor_ is in use (guarded by mutex_, for stats)
+    cv::Size size_;          // what options_.size will be from the next frame on
+    bool adapting_ = false;  // governor_ is in use (for stats)
     long settings_serial_ = 0;
     bool paused_ = false;
     int steps_ = 0;

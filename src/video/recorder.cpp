@@ -6,7 +6,10 @@
 namespace analogies {
 
 Recorder::Recorder(const std::string& path, cv::Size size, double fps, const VideoTags& tags, int capacity)
-    : writer_(path, size, fps, tags, [this] { return abandon_.load(); }), size_(size), capacity_(capacity), thread_([this] { run(); }) {}
+    : writer_(path, size, fps, tags, [this] { return abandon_.load(); }),
+      size_(size),
+      capacity_(capacity),
+      thread_([this] { run(); }) {}
 
 Recorder::~Recorder() {
     try {
@@ -23,8 +26,10 @@ void Recorder::push(const cv::Mat& frame) {
     blocked_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (stopping_) return;
     cv::Mat copy;
-    if (frame.size() == size_) copy = frame.clone();
-    else cv::resize(frame, copy, size_, 0, 0, cv::INTER_AREA);
+    if (frame.size() == size_)
+        copy = frame.clone();
+    else
+        cv::resize(frame, copy, size_, 0, 0, cv::INTER_AREA);
     queue_.push_back(std::move(copy));
     not_empty_.notify_one();
 }
@@ -65,9 +70,10 @@ void Recorder::fail(const std::string& why) {
     std::string failure = why;
     try {
         writer_.close();
-        failure += writer_.framesWritten() == 0
-                       ? std::string("; the recording was stopped before its first frame: nothing was written")
-                       : "; the recording was stopped and keeps its " + std::to_string(writer_.framesWritten()) + " frames";
+        failure +=
+            writer_.framesWritten() == 0
+                ? std::string("; the recording was stopped before its first frame: nothing was written")
+                : "; the recording was stopped and keeps its " + std::to_string(writer_.framesWritten()) + " frames";
     } catch (const IoError& e) {
         failure = e.what();
     }

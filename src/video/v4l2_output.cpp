@@ -20,10 +20,13 @@ constexpr int kPollMs = 100;  // between looks at keep_waiting while the target 
 
 std::string reason(int error) {
     switch (error) {
-        case EPIPE: return "the reader closed the pipe";
+        case EPIPE:
+            return "the reader closed the pipe";
         case ENODEV:
-        case ENXIO: return "the device went away";
-        default: return std::strerror(error);
+        case ENXIO:
+            return "the device went away";
+        default:
+            return std::strerror(error);
     }
 }
 
@@ -34,10 +37,14 @@ IoError notAnOutputDevice(const std::string& path) {
 int openTarget(const std::string& path, const struct stat& st) {
     if (S_ISDIR(st.st_mode)) throw IoError(path + ": is a folder, not a V4L2 output device");
     int flags = O_NONBLOCK | O_CLOEXEC;
-    if (S_ISCHR(st.st_mode)) flags |= O_RDWR;
-    else if (S_ISFIFO(st.st_mode)) flags |= O_WRONLY;
-    else if (S_ISREG(st.st_mode)) flags |= O_WRONLY | O_TRUNC;
-    else throw notAnOutputDevice(path);
+    if (S_ISCHR(st.st_mode))
+        flags |= O_RDWR;
+    else if (S_ISFIFO(st.st_mode))
+        flags |= O_WRONLY;
+    else if (S_ISREG(st.st_mode))
+        flags |= O_WRONLY | O_TRUNC;
+    else
+        throw notAnOutputDevice(path);
     const int fd = ::open(path.c_str(), flags);
     if (fd >= 0) return fd;
     if (errno == ENXIO && S_ISFIFO(st.st_mode))
@@ -68,20 +75,21 @@ V4l2Output::~V4l2Output() { ::close(fd_); }
 void V4l2Output::negotiate() {
     v4l2_capability capability{};
     if (::ioctl(fd_, VIDIOC_QUERYCAP, &capability) != 0) throw notAnOutputDevice(path_);
-    const uint32_t caps = (capability.capabilities & V4L2_CAP_DEVICE_CAPS) ? capability.device_caps
-                                                                           : capability.capabilities;
+    const uint32_t caps =
+        (capability.capabilities & V4L2_CAP_DEVICE_CAPS) ? capability.device_caps : capability.capabilities;
     // With exclusive_caps=1, v4l2loopback shows capture only once another program writes to it.
     const bool loopback = std::strcmp(reinterpret_cast<const char*>(capability.driver), "v4l2 loopback") == 0;
     if (!(caps & V4L2_CAP_VIDEO_OUTPUT) && loopback)
-        throw IoError(path_ + ": this v4l2loopback device takes no output now (is another program writing to it? "
+        throw IoError(path_ +
+                      ": this v4l2loopback device takes no output now (is another program writing to it? "
                       "with exclusive_caps=1 it then shows as a capture device only)");
     if (!(caps & V4L2_CAP_VIDEO_OUTPUT)) throw notAnOutputDevice(path_);
     if (!(caps & V4L2_CAP_READWRITE))
         throw IoError(path_ + ": a V4L2 output device that takes no write() (streaming I/O only)");
     const v4l2_format asked = format_;
     if (::ioctl(fd_, VIDIOC_S_FMT, &format_) != 0)
-        throw IoError(path_ + ": the driver refused " + describeFormat(asked.fmt.pix) + " (VIDIOC_S_FMT: " +
-                      std::strerror(errno) + ")");
+        throw IoError(path_ + ": the driver refused " + describeFormat(asked.fmt.pix) +
+                      " (VIDIOC_S_FMT: " + std::strerror(errno) + ")");
     checkDriverFormat(path_, asked, format_);
 }
 

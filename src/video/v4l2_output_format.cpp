@@ -43,11 +43,11 @@ v4l2_format yuyvOutputFormat(const std::string& device, cv::Size size) {
 
 void checkDriverFormat(const std::string& device, const v4l2_format& asked, const v4l2_format& answer) {
     const v4l2_pix_format &want = asked.fmt.pix, &got = answer.fmt.pix;
-    if (got.width != want.width || got.height != want.height || got.pixelformat != want.pixelformat)
-    {
-        const std::string or_size = got.pixelformat == want.pixelformat
-                                        ? ", or use --size " + std::to_string(got.width) + "x" + std::to_string(got.height)
-                                        : "";
+    if (got.width != want.width || got.height != want.height || got.pixelformat != want.pixelformat) {
+        const std::string or_size =
+            got.pixelformat == want.pixelformat
+                ? ", or use --size " + std::to_string(got.width) + "x" + std::to_string(got.height)
+                : "";
         throw IoError(device + ": the driver set " + describeFormat(got) + " where " + describeFormat(want) +
                       " was asked (another program holds the device's format: close it" + or_size + ")");
     }

@@ -2,9 +2,10 @@
 // up to the source's own, whose synthesis keeps up with the source's frame rate. Each size is
 // judged on the median time of kFramesJudged frames after the kFramesSettling that follow a
 // change (a new size starts a new shot, whose first frames search everything): slower than
-// kSlowShare of the frame period steps down; fast enough that the next size up, at its share of
-// the pixels more, would take under kFastShare of it steps up. The gap between the two shares
-// keeps a size that is near the limit from going up and down.
+// kSlowShare of the frame period steps down; fast enough that the next size up would take under
+// kFastShare of it steps up (predicted from its own time a pixel where it has been judged, else
+// from this size's). The gap between the two shares, and a step's own figure, keep a size near
+// the limit from going up and down.
 #pragma once
 #include <opencv2/core.hpp>
 #include <vector>
@@ -33,6 +34,7 @@ private:
     double period_ms_;
     int seen_ = 0;  // frames since the last change
     std::vector<double> times_ms_;
+    std::vector<double> ms_per_pixel_;  // per step, as last judged there; 0: not yet
 };
 
 }  // namespace analogies

@@ -1,6 +1,8 @@
 // The live preview's working size that follows the machine (video/working_size_governor.hpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "video/working_size_governor.hpp"
 
 namespace analogies {
@@ -39,6 +41,17 @@ TEST(WorkingSizeGovernor, SettlesOnTheLargestSizeThatKeepsTheRateAndStaysThere) 
     run(governor, ms_per_pixel, 20 * kFramesPerJudgement);
     EXPECT_EQ(governor.size(), cv::Size(320, 180));
     EXPECT_EQ(run(governor, ms_per_pixel, 50 * kFramesPerJudgement).size(), 1u) << "no change once settled";
+}
+
+TEST(WorkingSizeGovernor, AStepFoundTooSlowIsNotTriedAgain) {
+    // A cost that grows faster than the pixels: 320x240 looks fast enough from 240x180 (its
+    // pixels alone predict 62 % of the period) but takes 99 %.
+    WorkingSizeGovernor governor({640, 480}, 30, {240, 180});
+    const auto cost_ms = [&](cv::Size s) { return 0.35 * kPeriod_ms * std::pow(s.area() / (240.0 * 180), 1.8); };
+    std::vector<cv::Size> sizes{governor.size()};
+    for (int i = 0; i < 30 * kFramesPerJudgement; ++i)
+        if (governor.observe(cost_ms(governor.size()))) sizes.push_back(governor.size());
+    EXPECT_EQ(sizes, (std::vector<cv::Size>{{240, 180}, {320, 240}, {240, 180}}));
 }
 
 TEST(WorkingSizeGovernor, TheFramesAfterAChangeAreNotJudged) {
