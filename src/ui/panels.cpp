@@ -53,7 +53,7 @@ void ShowStatsPanel(const UiState& state, const LiveStats& live, const FrameStat
     ImGui::Begin("Live figures");
     ImGui::Text("input %.1f fps   output %.1f fps   dropped %ld", live.input_fps, live.output_fps, live.dropped);
     ImGui::Text("working size %dx%d%s", live.working_size.width, live.working_size.height,
-                live.working_size_adapts ? " (follows the machine; the Method panel's size fixes it)" : "");
+                live.working_size_adapts ? " (auto)" : "");
     ImGui::Text("latency capture->display %.0f ms (synthesis median %.0f, p95 %.0f)", state.display_latency_ms,
                 live.latency_median_ms, live.latency_p95_ms);
     ImGui::Text("frame: motion %.1f ms, synthesis %.1f ms, total %.1f ms", frame.motion_ms, frame.synthesis_ms,
