@@ -205,9 +205,10 @@ void ShowStylesPanel(UiState& state, UiActions& actions) {
 }
 
 void ShowKeyframesPanel(const UiState& state, UiActions& actions) {
-    ImGui::SetNextWindowPos(ImVec2(10, 290), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(340, 200), ImGuiCond_FirstUseEver);
-    ImGui::Begin("Keyframes");
+    // As tall as what it holds, its foot kept on the figures' head: over as little of the input as it
+    // can (an auto-sized window is placed by its size, known from its second frame on).
+    ImGui::SetNextWindowPos(ImVec2(10, 490), ImGuiCond_Always, ImVec2(0, 1));
+    ImGui::Begin("Keyframes", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     actions.add_keyframe |= ImGui::Button("keyframe (K)");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip(
