@@ -102,13 +102,20 @@ private:
     bool audio_live_ = true;     // audio packets still come: the muxer interleaves
 };
 
-Mux::Mux(AVFormatContext& source, const std::string& source_path, const std::string& video,
-         const std::string& partial, double duration_s, Copying copying, std::vector<std::string>& notes)
-    : source_(source), source_path_(source_path), partial_(partial), notes_(notes), video_(openInput(video)),
-      slot_(source.nb_streams, -1), video_start_s_(videoStartS(source)), duration_s_(duration_s) {
+Mux::Mux(AVFormatContext& source, const std::string& source_path, const std::string& video, const std::string& partial,
+         double duration_s, Copying copying, std::vector<std::string>& notes)
+    : source_(source),
+      source_path_(source_path),
+      partial_(partial),
+      notes_(notes),
+      video_(openInput(video)),
+      slot_(source.nb_streams, -1),
+      video_start_s_(videoStartS(source)),
+      duration_s_(duration_s) {
     AVFormatContext* out = nullptr;
     check(avformat_alloc_output_context2(&out, nullptr, nullptr, partial.c_str()), "choosing the container");
     out_.reset(out);
+    out->flags |= AVFMT_FLAG_BITEXACT;  // as the video's own file: the same bytes from the same input
     if (video_->nb_streams == 0) throw std::runtime_error("the video written holds no stream");
     const AVStream& frames = *video_->streams[0];
     AVStream* stream = avformat_new_stream(out, nullptr);
@@ -123,11 +130,14 @@ Mux::Mux(AVFormatContext& source, const std::string& source_path, const std::str
 void Mux::addAudio(int index, Copying copying) {
     const AVStream& source = *source_.streams[index];
     // AVI has no start offset: audio that starts after the picture is heard from its start.
-    const double late_s = source.start_time == AV_NOPTS_VALUE ? 0.0 : source.start_time * av_q2d(source.time_base) - video_start_s_;
+    const double late_s =
+        source.start_time == AV_NOPTS_VALUE ? 0.0 : source.start_time * av_q2d(source.time_base) - video_start_s_;
     if (std::string(out_->oformat->name) == "avi" && late_s > kAviOffsetNoted_s) {
         char note[160];
-        std::snprintf(note, sizeof note, ": audio stream %d starts %.2f s after the picture and AVI holds no start offset: "
-                                         "it plays %.2f s early (.mkv or .mp4 keep it in sync)", index, late_s, late_s);
+        std::snprintf(note, sizeof note,
+                      ": audio stream %d starts %.2f s after the picture and AVI holds no start offset: "
+                      "it plays %.2f s early (.mkv or .mp4 keep it in sync)",
+                      index, late_s, late_s);
         notes_.push_back(source_path_ + note);
     }
     const AVCodecID codec = targetCodec(source.codecpar->codec_id, *out_->oformat, copying);
@@ -234,7 +244,8 @@ AudioTranscoder::PacketSink Mux::sinkFor(AudioStream& stream) {
         // AVI holds no time before 0: its muxer would move every stream by the lead-in, and the
         // frames, rounded to their slots, would no longer be evenly spaced.
         const bool fixed_slots = !(out_->oformat->flags & (AVFMT_TS_NEGATIVE | AVFMT_VARIABLE_FPS));
-        if (fixed_slots && encoded.pts != AV_NOPTS_VALUE && encoded.pts + stream.priming < 0) stream.priming = -encoded.pts;
+        if (fixed_slots && encoded.pts != AV_NOPTS_VALUE && encoded.pts + stream.priming < 0)
+            stream.priming = -encoded.pts;
         if (encoded.pts != AV_NOPTS_VALUE) encoded.pts += stream.priming;
         if (encoded.dts != AV_NOPTS_VALUE) encoded.dts += stream.priming;
         encoded.stream_index = stream.out->index;

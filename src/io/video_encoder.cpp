@@ -178,6 +178,7 @@ VideoEncoder::VideoEncoder(const std::string& file, const std::string& name, cv:
         AVFormatContext* opened = nullptr;
         av::check(avformat_alloc_output_context2(&opened, nullptr, nullptr, file.c_str()), "choosing the container");
         s.container.reset(opened);
+        opened->flags |= AVFMT_FLAG_BITEXACT;  // no random ids or version tags: one input, one file's bytes
         s.codec.reset(avcodec_alloc_context3(encoder));
         s.frame.reset(av_frame_alloc());
         s.packet.reset(av_packet_alloc());

@@ -87,6 +87,15 @@ TEST_F(VideoCommand, AnInputLongerThan640IsSynthesisedAt640AndWrittenAtItsOwnSiz
     EXPECT_EQ(test::countFrames(path("out.mkv")), 2);
 }
 
+TEST_F(VideoCommand, OneInputGivesOneFilesBytesInEveryContainer) {
+    for (const std::string name : {"out.mkv", "out.mp4", "out.avi"}) {
+        const std::string run = "video --style oil -i " + test::demoClip() + " --size 64x48 --frames 3 -o ";
+        ASSERT_EQ(test::runCli(run + path("1-" + name)).exit_code, 0);
+        ASSERT_EQ(test::runCli(run + path("2-" + name)).exit_code, 0);
+        EXPECT_EQ(test::runShell("cmp " + path("1-" + name) + " " + path("2-" + name)).exit_code, 0) << name;
+    }
+}
+
 TEST_F(VideoCommand, LosslessMkvAndAFrameLimit) {
     const test::Outcome r = test::runCli("video --style oil -i " + test::demoClip() + " -o " + path("out.mkv") +
                                          " --size 64x48 --frames 5 --independent");
