@@ -25,8 +25,11 @@ public:
     // The synthesis time of a frame made at size(); true where size() has changed with it.
     bool observe(double synthesis_ms);
 
-    // Long sides of the ladder's steps; each step keeps the source's aspect with even sides.
-    static constexpr int kLongSides_px[] = {160, 240, 320, 400, 480, 640, 800, 960, 1280, 1920};
+    // Long sides of the ladder's steps; each step keeps the source's aspect with even sides. None
+    // below 320: a person a few metres from the camera has a face some 40 px tall at 320x240,
+    // and at 240x180 or 160x120 most styles paint it over (the eyes and mouth are 2-3 px there),
+    // so a slow machine drops frames rather than faces.
+    static constexpr int kLongSides_px[] = {320, 400, 480, 640, 800, 960, 1280, 1920};
 
 private:
     std::vector<cv::Size> ladder_;  // smallest first, none larger than the source
