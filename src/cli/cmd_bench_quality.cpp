@@ -4,11 +4,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <opencv2/imgproc.hpp>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/options.hpp"
+#include "engine/temporal_synthesizer.hpp"
 #include "eval/clip_quality.hpp"
 #include "eval/known_filters.hpp"
 #include "eval/structure_quality.hpp"
@@ -30,9 +32,16 @@ const ClipSpec kPeople[] = {{"astronaut", "stills/astronaut.png", 1}, {"webcam",
 // A of the learned blur.
 const char* const kBlurExample = "stills/baboon.jpg";
 
+// A person a few metres from a 640x480 camera, for the live working sizes: the photo's person
+// (a face some 75 px tall) walking slowly across a room.
+const char* const kRoom = "stills/home.jpg";
+const cv::Size kCamera(640, 480);
+constexpr int kPersonSide_px = 240, kPersonFrames = 12, kPersonStep_px = 3;
+const cv::Size kLiveWorkingSizes[] = {{160, 120}, {240, 180}, {320, 240}};
+
 // Every file it reads, under the data folder.
 std::vector<std::string> dataFiles() {
-    std::vector<std::string> files = {kBlurExample};
+    std::vector<std::string> files = {kBlurExample, kRoom};
     for (const ClipSpec& clip : kClips) files.push_back(clip.path);
     for (const ClipSpec& people : kPeople) files.push_back(people.path);
     return files;
@@ -43,6 +52,37 @@ int bars_missed = 0;
 void bar(const char* what, double value, const char* relation, double limit, bool holds) {
     std::printf("    %-34s %8.3f  bar %s %-6.3g %s\n", what, value, relation, limit, holds ? "holds" : "MISSED");
     bars_missed += !holds;
+}
+
+std::vector<cv::Mat> personInRoom(const std::string& data) {
+    const cv::Mat room = fitFrame(readImage(data + "/" + kRoom), kCamera);
+    cv::Mat person;
+    cv::resize(readImage(data + "/" + kPeople[0].path), person, {kPersonSide_px, kPersonSide_px}, 0, 0, cv::INTER_AREA);
+    std::vector<cv::Mat> frames;
+    for (int t = 0; t < kPersonFrames; ++t) {
+        cv::Mat frame = room.clone();
+        person.copyTo(frame(cv::Rect({200 + kPersonStep_px * t, kCamera.height - kPersonSide_px}, person.size())));
+        frames.push_back(frame);
+    }
+    return frames;
+}
+
+// The faces of personInRoom kept at the camera's size, synthesised at each of the live
+// preview's working sizes and drawn at 640x480 with the painting's detail, as the window does.
+void benchFacesAtWorkingSizes(FaceDetector& detector, const std::string& data, const StylePair& style,
+                              const TemporalParams& params) {
+    const std::vector<cv::Mat> camera = personInRoom(data);
+    for (const cv::Size working : kLiveWorkingSizes) {
+        TemporalSynthesizer synthesizer(style.a, style.a_prime, params);
+        FaceFigures faces;
+        for (const cv::Mat& frame : camera) {
+            cv::Mat b;
+            cv::resize(frame, b, working, 0, 0, cv::INTER_AREA);
+            faces += measureFaces(detector, frame, outputAt(synthesizer.process(b), kCamera));
+        }
+        std::printf("person in a room, 640x480, face about 75 px: synthesised at %dx%d, faces kept %d of %d\n",
+                    working.width, working.height, faces.kept, faces.found);
+    }
 }
 
 // The style over the photos and clips of people: faces kept (the bar) and the fine structure.
@@ -73,19 +113,27 @@ void benchFaces(const std::string& data, const StylePair& style, const TemporalP
         bar("faces kept", *q.faces.keptShare(), ">=", StructureBars::kFacesKeptMin,
             *q.faces.keptShare() >= StructureBars::kFacesKeptMin);
     }
+    benchFacesAtWorkingSizes(detector, data, style, params);
 }
 
 }  // namespace
 
 int benchQuality(const std::vector<std::string>& args) {
-    ArgParser parser("analogies bench quality [options]",
-                     "Runs the temporal method and the --independent baseline on vtest.avi (static camera, 60\n"
-                     "frames) and realshort.mp4 (handheld, 36 frames) at 320x240, with a style (--style, default\n"
-                     "the default style) and a learned Gaussian blur (A = stills/baboon.jpg), and prints every figure beside its bar;\n"
-                     "then the style on people (stills/astronaut.png and 30 frames of video/kphotoalbum_movie.avi): the\n"
-                     "faces OpenCV's frontal-face cascade finds in B that it still finds in B', and the fine structure kept.");
-    parser.file("--data", "DIR", "the folder of those files (default: the checkout's tests/data/debian, which "
-                                 "scripts/setup.sh fetches)", Dash::Refused)
+    ArgParser parser(
+        "analogies bench quality [options]",
+        "Runs the temporal method and the --independent baseline on vtest.avi (static camera, 60\n"
+        "frames) and realshort.mp4 (handheld, 36 frames) at 320x240, with a style (--style, default\n"
+        "the default style) and a learned Gaussian blur (A = stills/baboon.jpg), and prints every figure beside its "
+        "bar;\n"
+        "then the style on people (stills/astronaut.png and 30 frames of video/kphotoalbum_movie.avi): the\n"
+        "faces OpenCV's frontal-face cascade finds in B that it still finds in B', and the fine structure kept;\n"
+        "and the faces kept of the photo's person walking across a 640x480 room (stills/home.jpg), synthesised\n"
+        "at the live preview's working sizes 160x120, 240x180 and 320x240 and drawn at 640x480.");
+    parser
+        .file("--data", "DIR",
+              "the folder of those files (default: the checkout's tests/data/debian, which "
+              "scripts/setup.sh fetches)",
+              Dash::Refused)
         .option("--clip", "NAME", "vtest, realshort, people or all (default all)")
         .option("--pair", "NAME", "style, blur or all (default all)")
         .option("--frames", "N", "frames per clip instead of 60 / 36")
@@ -135,7 +183,8 @@ int benchQuality(const std::vector<std::string>& args) {
                         1000 / q.independent.median_frame_ms);
             bar("flicker ratio", q.flickerRatio(), "<=", TemporalBars::kFlickerMax,
                 q.flickerRatio() <= TemporalBars::kFlickerMax);
-            bar("warping error ratio", q.warpRatio(), "<=", TemporalBars::kWarpMax, q.warpRatio() <= TemporalBars::kWarpMax);
+            bar("warping error ratio", q.warpRatio(), "<=", TemporalBars::kWarpMax,
+                q.warpRatio() <= TemporalBars::kWarpMax);
             if (blur) {
                 const double loss = q.independent.fidelity_db - q.temporal.fidelity_db;
                 bar("fidelity loss, dB", loss, "<=", TemporalBars::kFidelityLossMax_db,

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
-#include "engine/color.hpp"
 #include "engine/workers.hpp"
 
 namespace analogies {

@@ -86,12 +86,17 @@ TEST(Keyframes, TwoKeyframesBeatOneFarFromTheFirstAndEachReproducesItsPainting) 
 
     const ReferenceFlow flow(clip.frames);
     const Flicker flicker_one = staticFlicker(clip.frames, one), flicker_two = staticFlicker(clip.frames, two);
+    // f(B)'s own flicker, said beside them: a static camera's one-keyframe output holds the first
+    // frame's painting and is stiller than the truth it is scored against.
+    std::vector<cv::Mat> truth;
+    for (const cv::Mat& frame : clip.frames) truth.push_back(gaussianBlur(frame));
+    const Flicker flicker_truth = staticFlicker(clip.frames, truth);
     const double warp_one = flow.warpingError(one), warp_two = flow.warpingError(two);
     std::printf(
         "keyframes  far third vs f(B): one %.2f dB, two %.2f dB (%+.2f); own frames %.2f / %.2f dB; "
-        "flicker %.3f / %.3f; warp %.3f / %.3f\n",
+        "flicker %.3f / %.3f (f(B) itself %.3f); warp %.3f / %.3f\n",
         psnr_one, psnr_two, psnr_two - psnr_one, own_first, own_last, flicker_one.mean_change, flicker_two.mean_change,
-        warp_one, warp_two);
+        flicker_truth.mean_change, warp_one, warp_two);
     EXPECT_GE(psnr_two - psnr_one, 1.0);
     EXPECT_GE(own_first, 30.0);
     EXPECT_GE(own_last, 30.0);
