@@ -14,6 +14,7 @@
 #include "cli/summary.hpp"
 #include "engine/keyframes.hpp"
 #include "engine/temporal_synthesizer.hpp"
+#include "engine/timing.hpp"
 #include "io/file_roles.hpp"
 #include "io/frame_spool.hpp"
 #include "io/image_io.hpp"
@@ -28,13 +29,14 @@ namespace {
 std::string csvHeader(int levels) {
     std::string header =
         "frame,first,cut,total_ms,build_ms,motion_ms,synthesis_ms,copy,shortcut,full,first_frame,"
-        "finest_copy,finest_shortcut,finest_full";
+        "finest_copy,finest_shortcut,finest_full,output_ms";
     for (int l = 1; l <= levels; ++l)
         header += ",l" + std::to_string(l) + "_motion_ms,l" + std::to_string(l) + "_synthesis_ms";
     return header + "\n";
 }
 
-std::string csvRow(const FrameStats& s) {
+// output_ms: B' made at the output's size (outputAt) on the writing thread, beside total_ms.
+std::string csvRow(const FrameStats& s, double output_ms) {
     std::ostringstream row;
     const auto all = s.modePixels();
     const auto finest = s.finestModePixels();
@@ -52,6 +54,7 @@ std::string csvRow(const FrameStats& s) {
         row << ',' << share(all[static_cast<int>(m)], total);
     for (PixelMode m : {PixelMode::Copy, PixelMode::Shortcut, PixelMode::Full})
         row << ',' << share(finest[static_cast<int>(m)], finest_total);
+    row << ',' << output_ms;
     for (const LevelStats& l : s.levels) row << ',' << l.motion_ms << ',' << l.synthesis_ms;
     return row.str() + "\n";
 }
@@ -90,6 +93,7 @@ void sayNotes(const std::vector<std::string>& notes) {
 struct MadeFrame {
     cv::Mat input;
     FrameResult result;
+    double output_ms = 0;  // outputAt's time; 0 where the output is the working size
 };
 
 }  // namespace
@@ -256,7 +260,11 @@ int runVideo(const std::vector<std::string>& args) {
     if (!keyed) read_ahead.emplace(readFrame, max_frames, reading_stopped);
     WriteBehind<MadeFrame> write_behind(
         [&](MadeFrame& made) {
-            made.result.output = outputAt(made.result, output_size);  // beside the synthesis of the next frames
+            if (made.result.output.size() != output_size) {  // beside the synthesis of the next frames
+                const Clock::time_point start = Clock::now();
+                made.result.output = outputAt(made.result, output_size);
+                made.output_ms = msSince(start);
+            }
             writer.write(made.result.output);
             if (modes_writer) modes_writer->write(modeMapImage(made.result.modes));
         },
@@ -278,7 +286,7 @@ int runVideo(const std::vector<std::string>& args) {
             }
             sheet.offer(stats.frame, fitFrame(made.input, output_size), made.result.output);
             if (csv.empty()) csv = csvHeader(static_cast<int>(stats.levels.size()));
-            csv += csvRow(stats);
+            csv += csvRow(stats, made.output_ms);
             last = stats;
             ProgressFields fields = modeFields(last);
             if (last.cut) {

@@ -39,6 +39,25 @@ TEST_F(VideoCommand, WritesEveryFramePlayableWithStatsAndModes) {
     EXPECT_TRUE(partialFiles().empty());
 }
 
+// One column of a --stats file, by its header's name, a value a frame.
+std::vector<double> statsColumn(const std::string& csv_path, const std::string& name) {
+    std::ifstream csv(csv_path);
+    std::string line, cell;
+    std::getline(csv, line);
+    std::istringstream header(line);
+    int column = 0;
+    while (std::getline(header, cell, ',') && cell != name) ++column;
+    std::vector<double> values;
+    if (cell != name) return values;
+    while (std::getline(csv, line)) {
+        std::istringstream row(line);
+        for (int c = 0; c <= column && std::getline(row, cell, ','); ++c) {
+        }
+        values.push_back(std::stod(cell));
+    }
+    return values;
+}
+
 // Energy of the finest detail: the mean absolute Laplacian of the luminance.
 double fineDetail(const cv::Mat& bgr) {
     cv::Mat grey, laplacian;
@@ -50,8 +69,10 @@ double fineDetail(const cv::Mat& bgr) {
 TEST_F(VideoCommand, AnOutputLargerThanTheWorkingSizeHasThePaintingsDetail) {
     // One clip synthesised at 80x60, written at 80x60 and at 160x120.
     const std::string run = "video --style oil -i " + test::demoClip() + " --size 80x60 --frames 3 -o ";
-    const test::Outcome small = test::runCli(run + path("small.mkv") + " --output-size 80x60");
-    const test::Outcome large = test::runCli(run + path("large.mkv") + " --output-size 160x120");
+    const test::Outcome small =
+        test::runCli(run + path("small.mkv") + " --output-size 80x60 --stats " + path("small.csv"));
+    const test::Outcome large =
+        test::runCli(run + path("large.mkv") + " --output-size 160x120 --stats " + path("large.csv"));
     ASSERT_EQ(small.exit_code, 0) << small.output;
     ASSERT_EQ(large.exit_code, 0) << large.output;
     EXPECT_NE(large.output.find("synthesised at 80x60, written at 160x120"), std::string::npos) << large.output;
@@ -72,6 +93,11 @@ TEST_F(VideoCommand, AnOutputLargerThanTheWorkingSizeHasThePaintingsDetail) {
                     fineDetail(up));
         EXPECT_GT(fineDetail(larges[i]), 1.5 * fineDetail(up)) << i;
     }
+    // --stats times the detail, made on the writing thread: nothing to make at the working size.
+    EXPECT_EQ(statsColumn(path("small.csv"), "output_ms"), std::vector<double>(3, 0.0));
+    const std::vector<double> output_ms = statsColumn(path("large.csv"), "output_ms");
+    ASSERT_EQ(output_ms.size(), 3u);
+    for (double ms : output_ms) EXPECT_GT(ms, 0.0);
 }
 
 TEST_F(VideoCommand, AnInputLongerThan640IsSynthesisedAt640AndWrittenAtItsOwnSize) {
