@@ -107,6 +107,11 @@ const std::vector<Setting> kTable = {
     {"motion_n", "motion and coh neighbourhood; the motion search window is 6N+1 px wide",
      S::Video, E::NextFrame, R::Look, 1, 9, 2, {}, 9,
      getPart<kCoherence, &CoherenceThresholds::n>, setPart<kCoherence, &CoherenceThresholds::n>},
+    {"motion_smoothness", "grey levels a pixel of displacement costs the motion search, so that only a clearly "
+                          "better match moves (0: the paper's plain MAD; about 0.5 for a noisy camera: its still "
+                          "background is copied instead of searched again each frame)",
+     S::Video, E::NextFrame, R::Run, 0, 4, 0, {}, 2,
+     getTop<&TemporalParams::motion_smoothness>, setTop<&TemporalParams::motion_smoothness>},
     {"motion", "motion search: the whole window at every level (the paper's), or the coarsest level's window and "
                "finer levels near the coarser motion",
      S::Video, E::NextFrame, R::Run, 0, 0, 0, {"full", "coarse-to-fine"}, 1,

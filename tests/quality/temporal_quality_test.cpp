@@ -21,6 +21,8 @@ struct Clip {
 };
 const Clip kStatic{"vtest", "video/vtest.avi", 60};
 const Clip kHandheld{"realshort", "video/realshort.mp4", 36};
+// A webcam in a dim room (MJPEG, 160x120): a still background under heavy noise, a face that moves.
+const Clip kWebcam{"webcam", "video/kphotoalbum_movie.avi", 30};
 
 void print(const char* clip, const char* style, const ClipQuality& q) {
     std::printf(
@@ -35,12 +37,13 @@ void print(const char* clip, const char* style, const ClipQuality& q) {
     std::printf("\n");
 }
 
-ClipQuality paintedStyle(const Clip& clip) {
+ClipQuality paintedStyle(const Clip& clip, float motion_smoothness = TemporalParams().motion_smoothness) {
     const std::vector<cv::Mat> frames = test::loadClip(clip.path, clip.frames, test::kQualitySize);
     EXPECT_EQ(static_cast<int>(frames.size()), clip.frames);
     const StyleFolder style = openStyleFolder(std::string(ANALOGIES_STYLES_DIR) + "/oil");
     TemporalParams params;
     applyStyleSettings(style.settings, params);
+    params.motion_smoothness = motion_smoothness;
     const ClipQuality q = evaluateClip(frames, readImage(style.aPath()), readImage(style.aPrimePath()), params);
     print(clip.name, "oil", q);
     return q;
@@ -72,6 +75,15 @@ TEST(TemporalQuality, StaticCameraPaintedStyle) {
 TEST(TemporalQuality, HandheldPaintedStyle) {
     const ClipQuality q = paintedStyle(kHandheld);
     EXPECT_LE(q.warpRatio(), TemporalBars::kWarpMax);
+}
+
+// --motion-smoothness for a noisy camera: the noise no longer moves the still background's
+// matches, so it is copied and stops flickering.
+TEST(TemporalQuality, ANoisyWebcamsStillBackgroundIsCopiedWithMotionSmoothness) {
+    const ClipQuality plain = paintedStyle(kWebcam), smooth = paintedStyle(kWebcam, 0.5f);
+    EXPECT_GT(smooth.temporal.copy_share, plain.temporal.copy_share + 0.1);
+    EXPECT_LE(smooth.temporal.flicker.mean_change, 0.5 * plain.temporal.flicker.mean_change);
+    EXPECT_LE(smooth.flickerRatio(), TemporalBars::kFlickerMax);
 }
 
 TEST(TemporalQuality, StaticCameraLearnedBlurKeepsFidelity) {
