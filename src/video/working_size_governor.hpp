@@ -26,10 +26,10 @@ public:
     bool observe(double synthesis_ms);
 
     // Long sides of the ladder's steps; each step keeps the source's aspect with even sides. None
-    // below 320: a person a few metres from the camera has a face some 40 px tall at 320x240,
-    // and at 240x180 or 160x120 most styles paint it over (the eyes and mouth are 2-3 px there),
-    // so a slow machine drops frames rather than faces.
-    static constexpr int kLongSides_px[] = {320, 400, 480, 640, 800, 960, 1280, 1920};
+    // below 240: at 160x120 every bundled style paints over a face some 75 px tall in a 640x480
+    // camera (0-1 of 15 kept, bench quality --clip people), at 240x180 two keep most of them and
+    // at 320x240 four (a face filling a webcam's frame is kept at any of these sizes).
+    static constexpr int kLongSides_px[] = {240, 320, 400, 480, 640, 800, 960, 1280, 1920};
 
 private:
     std::vector<cv::Size> ladder_;  // smallest first, none larger than the source

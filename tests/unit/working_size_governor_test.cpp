@@ -31,8 +31,8 @@ TEST(WorkingSizeGovernor, AFastMachineClimbsToTheSourcesOwnSizeAndNoFurther) {
 TEST(WorkingSizeGovernor, ASlowMachineStepsDownToTheSmallestAndNoFurther) {
     WorkingSizeGovernor governor({1280, 960}, 30, {640, 480});
     const std::vector<cv::Size> sizes = run(governor, 1.0, 20 * kFramesPerJudgement);
-    EXPECT_EQ(sizes.back(), cv::Size(320, 240)) << "the smallest that keeps a face readable";
-    EXPECT_EQ(sizes.size(), 4u);  // 640, 480, 400, 320 on the long side
+    EXPECT_EQ(sizes.back(), cv::Size(240, 180)) << "the smallest that keeps a face readable";
+    EXPECT_EQ(sizes.size(), 5u);  // 640, 480, 400, 320, 240 on the long side
 }
 
 TEST(WorkingSizeGovernor, SettlesOnTheLargestSizeThatKeepsTheRateAndStaysThere) {
@@ -66,8 +66,8 @@ TEST(WorkingSizeGovernor, TheFramesAfterAChangeAreNotJudged) {
 }
 
 TEST(WorkingSizeGovernor, ASourceSmallerThanTheLadderIsItsOwnOnlyStep) {
-    WorkingSizeGovernor governor({240, 180}, 30, {320, 240});
-    EXPECT_EQ(governor.size(), cv::Size(240, 180));
+    WorkingSizeGovernor governor({200, 150}, 30, {320, 240});
+    EXPECT_EQ(governor.size(), cv::Size(200, 150));
     EXPECT_EQ(run(governor, 1e-6, 5 * kFramesPerJudgement).size(), 1u);
 }
 
