@@ -142,6 +142,7 @@ int benchQuality(const std::vector<std::string>& args) {
     addTemporalOptions(parser);
     if (!parser.parse(args)) return 0;
     const std::string data = parser.has("--data") ? parser.text("--data") : testDataDir(dataFiles(), "--data DIR");
+    for (const std::string& file : dataFiles()) requireRegularFile(data + "/" + file, "a file of the tests' data");
     const std::string clip_choice = parser.choice("--clip", {"all", "vtest", "realshort", "people"});
     const std::string pair_choice = parser.choice("--pair", {"all", "style", "blur"});
     const StylePair style = loadStyle(parser);

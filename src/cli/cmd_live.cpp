@@ -50,8 +50,11 @@ void printSummary(const LiveStats& s, double seconds) {
         s.captured ? 100.0 * s.dropped / s.captured : 0.0, s.latency_median_ms, s.latency_p95_ms, peakRssMiB(),
         interrupted() ? " (interrupted)" : "");
     if (s.working_size_adapts)
-        std::printf("working size %dx%d at the end (chosen to keep the source's rate; --size fixes it)\n",
-                    s.working_size.width, s.working_size.height);
+        std::printf("working size %dx%d at the end (%s; --size fixes it)\n", s.working_size.width,
+                    s.working_size.height,
+                    s.working_size_keeps_rate ? "chosen to keep the source's rate"
+                                              : "the smallest it takes, and this machine is too slow for the "
+                                                "source's rate there");
     if (s.cuts > 0) std::printf("shot cuts: %ld, the last at frame %ld\n", s.cuts, s.last_cut_frame);
     if (!s.virtual_camera_path.empty())
         std::printf("virtual camera %s: %ld frames, %ld dropped\n", s.virtual_camera_path.c_str(),

@@ -183,7 +183,7 @@ int runVideo(const std::vector<std::string>& args) {
         output_size = size.empty() ? readVideoSize(parser, "--output-size", input_size, input) : size;
     if (size.empty()) size = defaultWorkingSize(output_size);
     if (size != output_size)
-        std::fprintf(stderr, "%s: synthesised at %dx%d, written at %dx%d (--size and --output-size set them)\n",
+        std::fprintf(stderr, "%s: synthesised at %dx%d, written at %dx%d (--size and --output-size choose others)\n",
                      input.c_str(), size.width, size.height, output_size.width, output_size.height);
 
     const bool keep_audio = !parser.has("--no-audio") && input != "-" && !isSequencePattern(input);

@@ -9,6 +9,7 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 #include <memory>
+#include <opencv2/core.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -51,6 +52,15 @@ using Frame = std::unique_ptr<AVFrame, FrameFreer>;
 using Resampler = std::unique_ptr<SwrContext, ResamplerFreer>;
 using Scaler = std::unique_ptr<SwsContext, ScalerFreer>;
 using Fifo = std::unique_ptr<AVAudioFifo, FifoFreer>;
+
+// Room for a BGR picture that swscale writes or reads. Its vector code moves whole blocks of
+// pixels, past a row's last pixel where the width is no multiple of the block (decoding a 200x150
+// clip overran the heap), so the rows are padded to kRowBlock_px and a spare row follows; the
+// picture itself is the top-left `size` of it.
+constexpr int kRowBlock_px = 64;
+inline cv::Mat paddedBgr(cv::Size size) {
+    return cv::Mat(size.height + 1, (size.width + kRowBlock_px - 1) / kRowBlock_px * kRowBlock_px, CV_8UC3);
+}
 
 // FFmpeg's own log lines ("moov atom not found") would follow our one-line errors and say
 // nothing they do not. Process-wide: FFmpeg has no other.

@@ -55,14 +55,16 @@ struct VideoDecoder::State {
             throw fileError(path, std::string("its pixel format (") +
                                       av_get_pix_fmt_name(static_cast<AVPixelFormat>(frame.format)) +
                                       ") cannot be converted to BGR");
-        cv::Mat upright(frame.height, frame.width, CV_8UC3);
-        uint8_t* planes[4] = {upright.data, nullptr, nullptr, nullptr};
-        int steps[4] = {static_cast<int>(upright.step), 0, 0, 0};
+        const cv::Size size(frame.width, frame.height);
+        cv::Mat padded = av::paddedBgr(size);
+        uint8_t* planes[4] = {padded.data, nullptr, nullptr, nullptr};
+        int steps[4] = {static_cast<int>(padded.step), 0, 0, 0};
         sws_scale(scaler.get(), frame.data, frame.linesize, 0, frame.height, planes, steps);
+        const cv::Mat upright = padded(cv::Rect({}, size));  // copied out below: the frame alone
         static constexpr cv::RotateFlags kTurns[] = {cv::ROTATE_90_CLOCKWISE, cv::ROTATE_180,
                                                      cv::ROTATE_90_COUNTERCLOCKWISE};
         if (quarter_turns == 0)
-            bgr = upright;
+            bgr = upright.clone();
         else
             cv::rotate(upright, bgr, kTurns[quarter_turns - 1]);
     }

@@ -52,7 +52,8 @@ struct VideoEncoder::State {
     av::Codec codec;
     av::Frame frame;
     av::Packet packet;
-    av::Scaler scaler;  // BGR to the codec's pixels
+    av::Scaler scaler;   // BGR to the codec's pixels
+    cv::Mat padded_bgr;  // each frame, copied where swscale may read past its rows (av::paddedBgr)
     long frames = 0, packets = 0;
     long most_held = 0;  // frames the encoder held back at most (x264's lookahead)
     int64_t largest_packet_bytes = 0;
@@ -258,8 +259,10 @@ void VideoEncoder::write(const cv::Mat& bgr) {
     CV_Assert(bgr.type() == CV_8UC3 && bgr.size() == s.size);
     try {
         av::check(av_frame_make_writable(s.frame.get()), "encoding");
-        const uint8_t* planes[1] = {bgr.data};
-        const int strides[1] = {static_cast<int>(bgr.step)};
+        if (s.padded_bgr.empty()) s.padded_bgr = av::paddedBgr(s.size);
+        bgr.copyTo(s.padded_bgr(cv::Rect({}, s.size)));
+        const uint8_t* planes[1] = {s.padded_bgr.data};
+        const int strides[1] = {static_cast<int>(s.padded_bgr.step)};
         sws_scale(s.scaler.get(), planes, strides, 0, s.size.height, s.frame->data, s.frame->linesize);
         s.frame->pts = s.frames;
         s.encode(s.frame.get());

@@ -34,7 +34,12 @@ LivePipeline::LivePipeline(const SourceSpec& source, cv::Mat a, cv::Mat a_prime,
           std::make_unique<TemporalSynthesizer>(std::move(a), std::move(a_prime), params, options.style_store)),
       params_(params),
       size_(options.size),
-      fps_(source_->fps()) {}
+      fps_(source_->fps()) {
+    // A size that follows the machine starts on its ladder's step for this source, never above the
+    // source's own size, before a recording started with the pipeline takes the size in use.
+    if (options_.adapt_size && source_->frameSize().area() > 0)
+        options_.size = size_ = WorkingSizeGovernor(source_->frameSize(), fps_, options_.size).size();
+}
 
 LivePipeline::~LivePipeline() {
     try {
@@ -214,6 +219,7 @@ void LivePipeline::synthesisLoop() {
             std::lock_guard<std::mutex> lock(mutex_);
             if (sizeHeld()) governor_.reset();
             adapting_ = governor_.has_value();
+            keeps_rate_ = !governor_ || governor_->keepsRate();
         }
         if (on_publish_) on_publish_();
         if (options_.max_frames > 0 && out.index + 1 >= options_.max_frames) {
@@ -250,6 +256,7 @@ LiveStats LivePipeline::stats() const {
     s.paused = paused_;
     s.working_size = latest_.output.size();
     s.working_size_adapts = adapting_;
+    s.working_size_keeps_rate = keeps_rate_;
     if (virtual_camera_) {
         s.virtual_camera_path = virtual_camera_->path();
         s.virtual_camera_written = virtual_camera_->written();

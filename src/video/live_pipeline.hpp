@@ -78,6 +78,7 @@ struct LiveStats {
     bool paused = false;
     cv::Size working_size;  // the newest output's
     bool working_size_adapts = false;
+    bool working_size_keeps_rate = true;  // false: the smallest adaptive size, and still too slow
 };
 
 class LivePipeline {
@@ -162,8 +163,9 @@ private:
     mutable std::mutex mutex_;  // guards everything below
     Controls pending_;
     TemporalParams params_;
-    cv::Size size_;          // what options_.size will be from the next frame on
-    bool adapting_ = false;  // governor_ is in use (for stats)
+    cv::Size size_;           // what options_.size will be from the next frame on
+    bool adapting_ = false;   // governor_ is in use (for stats)
+    bool keeps_rate_ = true;  // governor_'s keepsRate()
     long settings_serial_ = 0;
     bool paused_ = false;
     int steps_ = 0;

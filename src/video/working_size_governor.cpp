@@ -35,6 +35,7 @@ bool WorkingSizeGovernor::observe(double synthesis_ms) {
     const double typical_ms = median(times_ms_);
     times_ms_.clear();
     ms_per_pixel_[step_] = typical_ms / ladder_[step_].area();
+    keeps_rate_ = step_ > 0 || typical_ms <= kSlowShare * period_ms_;
     size_t next = step_;
     if (typical_ms > kSlowShare * period_ms_ && step_ > 0) {
         next = step_ - 1;

@@ -22,6 +22,8 @@ public:
     WorkingSizeGovernor(cv::Size source, double fps, cv::Size start);
 
     cv::Size size() const { return ladder_[step_]; }
+    // False where size() was last judged too slow: the smallest step, on a machine too slow for it.
+    bool keepsRate() const { return keeps_rate_; }
     // The synthesis time of a frame made at size(); true where size() has changed with it.
     bool observe(double synthesis_ms);
 
@@ -36,6 +38,7 @@ private:
     size_t step_ = 0;
     double period_ms_;
     int seen_ = 0;  // frames since the last change
+    bool keeps_rate_ = true;
     std::vector<double> times_ms_;
     std::vector<double> ms_per_pixel_;  // per step, as last judged there; 0: not yet
 };

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <regex>
@@ -100,13 +101,42 @@ TEST_F(VideoCommand, AnOutputLargerThanTheWorkingSizeHasThePaintingsDetail) {
     for (double ms : output_ms) EXPECT_GT(ms, 0.0);
 }
 
+// Widths that are no multiple of swscale's blocks: its conversion to BGR wrote past the frame's
+// rows (200x150 corrupted the heap). Each frame as FFmpeg's own command converts it.
+TEST_F(VideoCommand, FramesOfAnyWidthAreDecodedWhole) {
+    for (const char* size : {"200x150", "232x174", "250x188", "120x90", "322x242"}) {
+        const std::string clip = path(std::string(size) + ".mp4"), raw = path(std::string(size) + ".bgr");
+        ASSERT_EQ(test::runShell(std::string("ffmpeg -loglevel error -f lavfi -i testsrc=size=") + size +
+                                 ":rate=10 -frames:v 3 -pix_fmt yuv420p " + clip + " && ffmpeg -loglevel error -i " +
+                                 clip + " -pix_fmt bgr24 -f rawvideo " + raw)
+                      .exit_code,
+                  0);
+        std::ifstream in(raw, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        VideoReader reader(clip);
+        const cv::Size frame_size = reader.frameSize();
+        ASSERT_EQ(bytes.size(), 3u * frame_size.area() * 3) << size;
+        int frames = 0;
+        for (cv::Mat frame; reader.read(frame); ++frames) {
+            ASSERT_EQ(frame.size(), frame_size) << size;
+            const cv::Mat ffmpeg(frame_size, CV_8UC3, const_cast<char*>(bytes.data()) + 3 * frame_size.area() * frames);
+            EXPECT_LE(cv::norm(frame, ffmpeg, cv::NORM_INF), 2.0) << size << " frame " << frames;
+        }
+        EXPECT_EQ(frames, 3) << size;
+    }
+    // And written: the encoder's swscale reads the BGR rows the same way.
+    const test::Outcome r = test::runCli("video --style oil -i " + path("250x188.mp4") + " -o " + path("out.mp4"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(test::decodeVideo(path("out.mp4")).size(), 3u);
+}
+
 TEST_F(VideoCommand, AnInputLongerThan640IsSynthesisedAt640AndWrittenAtItsOwnSize) {
     fs::create_directories(path("seq"));
     const cv::Mat photo = test::loadPhoto("stills/fruits.jpg", {700, 100});
     for (const char* name : {"seq/0000.png", "seq/0001.png"}) cv::imwrite(path(name), photo);
     const test::Outcome r = test::runCli("video --style oil -i " + path("seq/%04d.png") + " -o " + path("out.mkv"));
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    EXPECT_NE(r.output.find("synthesised at 640x92, written at 700x100 (--size and --output-size set them)"),
+    EXPECT_NE(r.output.find("synthesised at 640x92, written at 700x100 (--size and --output-size choose others)"),
               std::string::npos)
         << r.output;
     EXPECT_EQ(VideoReader(path("out.mkv")).frameSize(), cv::Size(700, 100));

@@ -60,6 +60,20 @@ TEST_F(LiveCommand, TheWorkingSizeFollowsTheMachineUnlessSizeFixesIt) {
     EXPECT_EQ(fixed.output.find("(auto)"), std::string::npos) << fixed.output;
 }
 
+// A source below the ladder's smallest step runs at its own size, a recording from the start too.
+TEST_F(LiveCommand, ASmallSourceIsSynthesisedAndRecordedAtItsOwnSize) {
+    ASSERT_EQ(test::runShell("ffmpeg -loglevel error -i " + test::demoClip() + " -vf scale=200:150 -c:v ffv1 " +
+                             path("small.mkv"))
+                  .exit_code,
+              0);
+    const test::Outcome r =
+        test::runCli("live --headless --frames 5 -i " + path("small.mkv") + " --record " + path("rec.mkv"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::vector<cv::Mat> recorded = test::decodeVideo(path("rec.mkv"));
+    ASSERT_FALSE(recorded.empty()) << r.output;
+    EXPECT_EQ(recorded.front().size(), cv::Size(200, 150)) << r.output;
+}
+
 TEST_F(LiveCommand, SigintMidRecordingLeavesAPlayableFileWithEveryFrame) {
     const test::Outcome r =
         test::runCli("live --headless -i " + test::demoClip() + " --size 64x48 --record " + path("rec.mp4"),

@@ -26,6 +26,7 @@ TEST(WorkingSizeGovernor, AFastMachineClimbsToTheSourcesOwnSizeAndNoFurther) {
     EXPECT_EQ(sizes.front(), cv::Size(320, 240));
     EXPECT_EQ(sizes.back(), cv::Size(640, 480));
     EXPECT_EQ(sizes.size(), 4u);  // 320, 400, 480, 640 on the long side, one step a judgement
+    EXPECT_TRUE(governor.keepsRate());
 }
 
 TEST(WorkingSizeGovernor, ASlowMachineStepsDownToTheSmallestAndNoFurther) {
@@ -33,6 +34,7 @@ TEST(WorkingSizeGovernor, ASlowMachineStepsDownToTheSmallestAndNoFurther) {
     const std::vector<cv::Size> sizes = run(governor, 1.0, 20 * kFramesPerJudgement);
     EXPECT_EQ(sizes.back(), cv::Size(240, 180)) << "the smallest that keeps a face readable";
     EXPECT_EQ(sizes.size(), 5u);  // 640, 480, 400, 320, 240 on the long side
+    EXPECT_FALSE(governor.keepsRate());
 }
 
 TEST(WorkingSizeGovernor, SettlesOnTheLargestSizeThatKeepsTheRateAndStaysThere) {
