@@ -364,7 +364,18 @@ int runVideo(const std::vector<std::string>& args) {
         return kInterruptedExitCode;  // the writer's partial file goes with it
     }
     for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
+    // The side outputs first: where one fails, nothing is left under OUTPUT's name either. A
+    // reader of -o - that went away keeps them too: they are of the frames it was given.
+    const auto writeSideOutputs = [&] {
+        if (stats_on_stdout)
+            std::fputs(csv.c_str(), stdout);
+        else if (parser.has("--stats"))
+            writeTextFile(parser.text("--stats"), csv);
+        if (parser.has("--contact-sheet")) writeImage(parser.text("--contact-sheet"), sheet.image());
+        if (modes_writer) modes_writer->close();
+    };
     if (!broken_pipe.empty()) {
+        writeSideOutputs();
         std::fprintf(stderr, "%s: stopped\n", broken_pipe.c_str());
         return kBrokenPipeExitCode;
     }
@@ -384,13 +395,7 @@ int runVideo(const std::vector<std::string>& args) {
                         [](const VideoFile::Stream& s) { return s.type == AVMediaTypeCode::Audio; });
         stopOnFullOutput(writer, disk_full, audio_lost ? "the audio: no room for the copy that adds it" : "");
     }
-    // The side outputs first: where one fails, nothing is left under OUTPUT's name either.
-    if (stats_on_stdout)
-        std::fputs(csv.c_str(), stdout);
-    else if (parser.has("--stats"))
-        writeTextFile(parser.text("--stats"), csv);
-    if (parser.has("--contact-sheet")) writeImage(parser.text("--contact-sheet"), sheet.image());
-    if (modes_writer) modes_writer->close();
+    writeSideOutputs();
     // Not on a full disk (above): the copy with audio would need the room of the video again.
     if (keep_audio) writer.keepAudioOf(input);
     writer.close();

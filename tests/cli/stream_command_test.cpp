@@ -110,14 +110,16 @@ TEST_F(StreamCommand, LiveHeadlessThroughFfmpegOnBothSidesKeepsEveryFrameAndItsS
 }
 
 TEST_F(StreamCommand, AReaderThatStopsEndsTheRunWith141) {
-    for (const std::string command :
-         {"video --style oil -i in.y4m -o -", "live --headless --lock-step --style oil -i - -o - < in.y4m"}) {
+    for (const std::string command : {"video --style oil -i in.y4m -o - --stats stats.csv",
+                                      "live --headless --lock-step --style oil -i - -o - < in.y4m"}) {
         const test::Outcome r =
             runPipeline(test::analogiesExe() + " " + command + " 2>err.log | head -c 9000 > /dev/null");
         EXPECT_EQ(stages(r), "141 0") << command << "\n" << r.output << contents("err.log");
         EXPECT_NE(contents("err.log").find("stdout: the reader closed the stream after"), std::string::npos)
             << contents("err.log");
     }
+    // The stats of the frames the reader was given are kept.
+    EXPECT_EQ(contents("stats.csv").rfind("frame,first,cut,", 0), 0u) << contents("stats.csv");
 }
 
 TEST_F(StreamCommand, AReaderThatIsGoneEndsTheRunWhileStdinIsSilent) {
