@@ -163,7 +163,8 @@ int runVideo(const std::vector<std::string>& args) {
     if (stats_on_stdout && progressOnStdout(parser))
         throw UsageError("--stats - and --progress " + parser.text("--progress") + " are both stdout: give one a file");
     ProgressReport report(parser);
-    std::atomic<bool> reading_stopped{false}, writing_abandoned{false};  // set by the read-ahead and write-behind
+    // Set by the read-ahead's stop (and a failed write) and by the write-behind's abandon.
+    std::atomic<bool> reading_stopped{false}, writing_abandoned{false};
     VideoReader reader(input, [&] { return interrupted() || reading_stopped; });
     const cv::Size input_size = reader.frameSize();
     // Before its sides are made even.
@@ -260,13 +261,20 @@ int runVideo(const std::vector<std::string>& args) {
     if (!keyed) read_ahead.emplace(readFrame, max_frames, reading_stopped);
     WriteBehind<MadeFrame> write_behind(
         [&](MadeFrame& made) {
-            if (made.result.output.size() != output_size) {  // beside the synthesis of the next frames
-                const Clock::time_point start = Clock::now();
-                made.result.output = outputAt(made.result, output_size);
-                made.output_ms = msSince(start);
+            try {
+                if (made.result.output.size() != output_size) {  // beside the synthesis of the next frames
+                    const Clock::time_point start = Clock::now();
+                    made.result.output = outputAt(made.result, output_size);
+                    made.output_ms = msSince(start);
+                }
+                writer.write(made.result.output);
+                if (modes_writer) modes_writer->write(modeMapImage(made.result.modes));
+            } catch (...) {
+                // The synthesis may be waiting on a silent source for a frame that would not be
+                // written: the read ends, and the run with it.
+                reading_stopped = true;
+                throw;
             }
-            writer.write(made.result.output);
-            if (modes_writer) modes_writer->write(modeMapImage(made.result.modes));
         },
         writing_abandoned);
     int frames_made = 0, frames_said = 0;
