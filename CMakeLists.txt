@@ -17,6 +17,9 @@ set(CMAKE_EXE_LINKER_FLAGS_TSAN "-fsanitize=thread")
 
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio video photo objdetect)
 find_package(flann 1.9 REQUIRED)
+# PNG and JPEG without OpenCV's imgcodecs, which loads GDAL (src/io/still_codecs.hpp).
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 # FFmpeg's own libraries, for the audio that OpenCV's video writer leaves out.
@@ -49,7 +52,7 @@ add_subdirectory(packaging)
 # OpenCV's core headers compiled once per large target instead of once per file (about 1 s of
 # each file's 1.5 to 6 s), where there is no compiler launcher: a ccache would miss on them.
 if(NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  foreach(target analogies_engine analogies_io analogies_video analogies)
+  foreach(target analogies_engine analogies_io analogies_video analogies-full)
     target_precompile_headers(${target} PRIVATE <opencv2/core.hpp> <opencv2/imgproc.hpp> <string> <vector>)
   endforeach()
 endif()

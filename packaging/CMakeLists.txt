@@ -3,7 +3,7 @@
 # (src/cli/install_paths.hpp), so the installed tree can be moved as a whole.
 include(GNUInstallDirs)
 set(data_dir ${CMAKE_INSTALL_DATADIR}/analogies)
-install(TARGETS analogies RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS analogies analogies-full RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/styles ${PROJECT_SOURCE_DIR}/shaders DESTINATION ${data_dir})
 install(FILES ${PROJECT_SOURCE_DIR}/recordings/demo.mp4 ${PROJECT_SOURCE_DIR}/recordings/demo.png
               ${PROJECT_SOURCE_DIR}/recordings/person.mp4

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages the build and the tests need, only those missing, and fetches
 # the tests' footage and photos (scripts/fetch_test_data.sh).
 set -euo pipefail
-packages=(cmake g++ make pkg-config libopencv-dev libflann-dev liblz4-dev libgtest-dev ffmpeg
+packages=(cmake g++ make pkg-config libopencv-dev libflann-dev liblz4-dev libpng-dev libjpeg-dev libgtest-dev ffmpeg
           libavformat-dev libavcodec-dev libavutil-dev libswresample-dev libswscale-dev  # video files and their audio
           libglfw3-dev libimgui-dev libgl-dev libgl1-mesa-dri xvfb xauth xdotool
           libx11-dev   # libx11-dev: the GUI test builds an XDND drag source to drop files on the window

@@ -65,6 +65,7 @@ analogies_test(unit_tests
   unit/y4m_test.cpp
   unit/image_sequence_test.cpp
   unit/still_image_test.cpp
+  unit/still_codecs_test.cpp
   unit/picture_grid_test.cpp
   unit/detail_upsampler_test.cpp
   unit/working_size_governor_test.cpp
@@ -90,7 +91,7 @@ analogies_test(cli_tests support/cli_runner.cpp support/media_probe.cpp cli/imag
                cli/video_command_test.cpp cli/video_audio_test.cpp cli/bad_input_test.cpp
                cli/style_command_test.cpp cli/output_safety_test.cpp cli/full_disk_test.cpp cli/video_tags_test.cpp
                cli/eval_command_test.cpp cli/stream_command_test.cpp cli/bench_command_test.cpp cli/conventions_test.cpp
-               cli/keyframes_command_test.cpp)
+               cli/keyframes_command_test.cpp cli/hand_off_test.cpp)
 target_compile_definitions(cli_tests PRIVATE ANALOGIES_EXE="$<TARGET_FILE:analogies>"
                                              ANALOGIES_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              ANALOGIES_VERSION="${PROJECT_VERSION}")

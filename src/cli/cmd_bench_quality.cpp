@@ -10,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/options.hpp"
+#include "cli/video_options.hpp"
 #include "engine/temporal_synthesizer.hpp"
 #include "eval/clip_quality.hpp"
 #include "eval/known_filters.hpp"

@@ -10,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/options.hpp"
+#include "cli/video_options.hpp"
 #include "cli/summary.hpp"
 #include "engine/temporal_synthesizer.hpp"
 #include "io/file_roles.hpp"

@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "cli/video_options.hpp"
 #include "engine/label_map.hpp"
 #include "engine/motion.hpp"
 #include "engine/pyramid.hpp"

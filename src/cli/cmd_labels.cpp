@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/options.hpp"
+#include "cli/video_options.hpp"
 #include "cli/progress.hpp"
 #include "engine/label_map.hpp"
 #include "io/file_roles.hpp"

@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/options.hpp"
+#include "cli/video_options.hpp"
 #include "cli/progress.hpp"
 #include "engine/label_map.hpp"
 #include "engine/painting_pair.hpp"
@@ -107,9 +108,10 @@ int listStyles(const std::vector<std::string>& args) {
         for (const StyleFolder& s : listing.styles) roles.style(s.dir, s.aPath(), s.aPrimePath());
         roles.check();
     }
+    // Before anything is said: `analogies` hands a clip to analogies-full, which says it all again.
+    const std::vector<cv::Mat> frames = sheet ? readClip(clip, frame_count, size) : std::vector<cv::Mat>();
     for (const std::string& problem : listing.problems) std::fprintf(stderr, "%s (left out)\n", problem.c_str());
     if (listing.styles.empty()) throw IoError(stylesRoot() + ": holds no style folder");
-    const std::vector<cv::Mat> frames = sheet ? readClip(clip, frame_count, size) : std::vector<cv::Mat>();
     for (const StyleFolder& s : listing.styles)
         std::printf("  %-20s %s%s\n", s.name.c_str(), s.settings.description.c_str(),
                     s.name == kDefaultStyle ? " (the default)" : "");

@@ -10,6 +10,7 @@
 #include "cli/interrupt.hpp"
 #include "cli/keyframe_files.hpp"
 #include "cli/options.hpp"
+#include "cli/video_options.hpp"
 #include "cli/progress.hpp"
 #include "cli/summary.hpp"
 #include "engine/keyframes.hpp"

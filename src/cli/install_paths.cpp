@@ -48,6 +48,8 @@ std::string demoClip() { return dataRoot() + "/recordings/demo.mp4"; }
 
 std::string demoStill() { return dataRoot() + "/recordings/demo.png"; }
 
+std::string fullExecutable() { return (executable().parent_path() / "analogies-full").string(); }
+
 std::string testDataDir(const std::vector<std::string>& needed, const std::string& option) {
     const fs::path dir = aboveExecutable() / "tests/data/debian";
     std::error_code ec;

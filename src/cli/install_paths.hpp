@@ -20,6 +20,9 @@ std::string shadersDir();
 std::string demoClip();
 std::string demoStill();
 
+// analogies-full, beside this executable (hand_off.hpp).
+std::string fullExecutable();
+
 // The tests' footage and photos, for bench quality: tests/data/debian of the checkout the
 // executable was built in (scripts/setup.sh fetches them). Throws IoError naming the first of
 // `needed` (paths under it) that is missing there, and `option` to give instead.

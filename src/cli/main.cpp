@@ -19,23 +19,39 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/hand_off.hpp"
 #include "cli/interrupt.hpp"
+#include "io/image_formats.hpp"
 
 namespace {
 
 using Command = int (*)(const std::vector<std::string>&);
 
+// Built twice (src/cli/CMakeLists.txt): as analogies-full, which runs every command, and with
+// ANALOGIES_HANDS_OFF as `analogies`, which runs the commands that need no video library and
+// hands the others to analogies-full (hand_off.hpp). Their table is one.
+#ifdef ANALOGIES_HANDS_OFF
+constexpr bool kHandsOff = true;
+#define IN_FULL(run) nullptr
+#else
+constexpr bool kHandsOff = false;
+#define IN_FULL(run) run
+#endif
+
+// Each command, and what it does; a null command is analogies-full's.
 const std::map<std::string, std::pair<Command, const char*>>& commands() {
     static const std::map<std::string, std::pair<Command, const char*>> table = {
         {"image", {analogies::cli::runImage, "stylize one image: A : A' :: B : B'"}},
-        {"video", {analogies::cli::runVideo, "stylize a video with temporal coherence"}},
-        {"live", {analogies::cli::runLive, "stylize a camera or a file live (window or --headless), and record"}},
-        {"eval", {analogies::cli::runEval, "measure quality: flicker, warp, psnr, epe"}},
-        {"bench", {analogies::cli::runBench, "measure speed and quality (bench image|video|quality)"}},
+        {"video", {IN_FULL(analogies::cli::runVideo), "stylize a video with temporal coherence"}},
+        {"live",
+         {IN_FULL(analogies::cli::runLive), "stylize a camera or a file live (window or --headless), and record"}},
+        {"eval", {IN_FULL(analogies::cli::runEval), "measure quality: flicker, warp, psnr, epe"}},
+        {"bench", {IN_FULL(analogies::cli::runBench), "measure speed and quality (bench image|video|quality)"}},
         {"styles", {analogies::cli::runStyles, "list the bundled styles"}},
         {"style", {analogies::cli::runStyle, "make a style folder from a painting or a pair (style make)"}},
-        {"labels", {analogies::cli::runLabels, "turn a video into a label video for texture by numbers"}},
-        {"keyframes", {analogies::cli::runKeyframes, "write frames of a clip to paint on (then video --keyframes)"}},
+        {"labels", {IN_FULL(analogies::cli::runLabels), "turn a video into a label video for texture by numbers"}},
+        {"keyframes",
+         {IN_FULL(analogies::cli::runKeyframes), "write frames of a clip to paint on (then video --keyframes)"}},
     };
     return table;
 }
@@ -117,7 +133,7 @@ int finishStdout(const std::string& who, const FileId& at_start, int code) {
     return code != 0 ? code : 1;
 }
 
-int run(const std::string& name, const std::vector<std::string>& args) {
+int run(const std::string& name, const std::vector<std::string>& args, char** argv) {
     if (name == "--help" || name == "-h" || name == "help") {
         printUsage(stdout);
         return 0;
@@ -131,26 +147,34 @@ int run(const std::string& name, const std::vector<std::string>& args) {
         std::fprintf(stderr, "analogies: unknown command '%s' (see analogies --help)\n", printable(name).c_str());
         return 2;
     }
+    if constexpr (kHandsOff)
+        if (!command->second.first) analogies::cli::handOff(argv);
     // Our messages say what went wrong; OpenCV's own log lines ("[ WARN:0@0.1] global ...") would
     // follow them with its view of the same thing.
     cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
     rlim_t open_files = 0;
     if (!enoughOpenFiles(open_files)) {
-        std::fprintf(stderr, "analogies %s: too many open files (EMFILE) ahead: ulimit -n allows %llu, and a run may "
-                             "need %llu (its inputs, outputs, partial files and FFmpeg's own); raise it with ulimit -n\n",
+        std::fprintf(stderr,
+                     "analogies %s: too many open files (EMFILE) ahead: ulimit -n allows %llu, and a run may "
+                     "need %llu (its inputs, outputs, partial files and FFmpeg's own); raise it with ulimit -n\n",
                      name.c_str(), static_cast<unsigned long long>(open_files),
                      static_cast<unsigned long long>(kMinOpenFiles));
         return 1;
     }
     const char* doing = command->second.second;
     const auto outOfMemory = [&](const std::string& detail) {
-        std::fprintf(stderr, "analogies %s: out of memory (%s): %s; give it more memory (ulimit -v, or free the "
-                             "machine's)\n",
+        std::fprintf(stderr,
+                     "analogies %s: out of memory (%s): %s; give it more memory (ulimit -v, or free the "
+                     "machine's)\n",
                      name.c_str(), doing, detail.c_str());
         return 1;
     };
     try {
         return command->second.first(args);
+    } catch (const analogies::NotInThisExecutable& e) {
+        if constexpr (kHandsOff) analogies::cli::handOff(argv);  // before its outputs: it starts again there
+        std::fprintf(stderr, "analogies %s: error: %s\n", name.c_str(), printable(e.what()).c_str());
+        return 1;
     } catch (const analogies::UsageError& e) {
         std::fprintf(stderr, "analogies %s: %s\n", name.c_str(), printable(e.what()).c_str());
         return 2;
@@ -190,6 +214,6 @@ int main(int argc, char** argv) {
     if (!isatty(STDOUT_FILENO)) std::setvbuf(stdout, stdout_buffer, _IOFBF, sizeof stdout_buffer);
     const FileId stdout_at_start = stdoutId();
     const std::string name = argv[1];
-    const int code = run(name, std::vector<std::string>(argv + 2, argv + argc));
+    const int code = run(name, std::vector<std::string>(argv + 2, argv + argc), argv);
     return finishStdout(commands().count(name) ? "analogies " + name : "analogies", stdout_at_start, code);
 }

@@ -14,8 +14,8 @@
 #include "engine/pyramid.hpp"
 #include "engine/settings.hpp"
 #include "io/image_io.hpp"
+#include "io/output_names.hpp"
 #include "style/style_folder.hpp"
-#include "io/video_io.hpp"
 
 namespace analogies::cli {
 namespace fs = std::filesystem;
@@ -93,28 +93,6 @@ StylePair loadStyle(const ArgParser& parser) {
                       std::to_string(pair.a_prime.rows) + " but A (" + a_path + ") is " + std::to_string(pair.a.cols) +
                       "x" + std::to_string(pair.a.rows) + ": the example pair must have one size");
     return pair;
-}
-
-void stopOnFullOutput(VideoWriter& writer, const std::string& why, const std::string& left_out) {
-    writer.close();
-    const int kept = writer.framesWritten();
-    throw IoError(why + (kept == 0 ? std::string("; nothing was written")
-                                   : "; stopped after " + std::to_string(kept) + " frame" + (kept == 1 ? "" : "s") +
-                                         ", which the output keeps" +
-                                         (left_out.empty() ? "" : " (without " + left_out + ")")));
-}
-
-void noteOlderSequenceFrames(const std::string& output, int frames_written) {
-    if (sinkKind(output) != SinkKind::ImageSequence) return;
-    std::vector<SequenceFrame> older;
-    for (const SequenceFrame& frame : sequenceFrames(output))
-        if (frame.number < 1 || frame.number > frames_written) older.push_back(frame);
-    if (older.empty()) return;
-    std::fprintf(stderr,
-                 "%s: %zu older files match the pattern beside the %d frames written (%s%s): they are left as "
-                 "they were; remove them before reading the sequence back\n",
-                 output.c_str(), older.size(), frames_written, older.front().path.c_str(),
-                 older.size() > 1 ? (" to " + older.back().path).c_str() : "");
 }
 
 void addSettingOption(ArgParser& parser, const Setting& setting) {
@@ -246,17 +224,6 @@ cv::Mat fitFrame(const cv::Mat& frame, cv::Size size) {
     cv::Mat out;
     cv::resize(frame, out, size, 0, 0, cv::INTER_AREA);
     return out;
-}
-
-std::vector<cv::Mat> readClip(const std::string& path, int max_frames, cv::Size size) {
-    VideoReader reader(path);
-    std::vector<cv::Mat> frames;
-    cv::Mat frame;
-    while (static_cast<int>(frames.size()) < max_frames && reader.read(frame)) {
-        for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
-        frames.push_back(size.area() > 0 ? fitFrame(frame, size) : frame.clone());
-    }
-    return frames;
 }
 
 }  // namespace analogies::cli

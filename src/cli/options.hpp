@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "cli/args.hpp"
-#include "io/video_io.hpp"
 #include "engine/params.hpp"
 #include "engine/settings.hpp"
 #include "engine/pyramid.hpp"
@@ -40,14 +39,6 @@ void addStyleCacheOption(ArgParser& parser);
 std::string styleCacheFolder(const ArgParser& parser);
 // The cache in that folder, or null. Its notes go to stderr.
 std::unique_ptr<StyleCache> openStyleCache(const ArgParser& parser);
-
-// An image sequence written over an older, longer one leaves the older frames after the new
-// ones: says so on stderr (they are not removed: they are the user's).
-void noteOlderSequenceFrames(const std::string& output, int frames_written);
-
-// Closes `writer` after it took no more (DiskFullError `why`) and throws IoError saying what the
-// output keeps; `left_out`: what else the output lost with it ("the audio"), or empty.
-[[noreturn]] void stopOnFullOutput(VideoWriter& writer, const std::string& why, const std::string& left_out = "");
 
 // The option of one setting (engine/settings.hpp), and its value over `params` where it is given
 // (UsageError for a bad one).
@@ -96,7 +87,4 @@ cv::Size defaultWorkingSize(cv::Size output_size);
 cv::Mat fitFrame(const cv::Mat& frame, cv::Size size);
 // A photo scaled down (area averaging) to fit inside `size`, keeping its aspect ratio.
 cv::Mat fitInside(const cv::Mat& photo, cv::Size size);
-// Up to `max_frames` frames of a clip, each scaled to `size` (an empty size keeps theirs).
-std::vector<cv::Mat> readClip(const std::string& path, int max_frames, cv::Size size);
-
 }  // namespace analogies::cli

@@ -7,7 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "io/frame_sink.hpp"
+#include "io/output_names.hpp"
 #include "io/image_io.hpp"
 
 namespace analogies::cli {

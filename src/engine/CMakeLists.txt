@@ -32,5 +32,5 @@ target_include_directories(analogies_engine PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # must round alike for the output to be the same on every machine.
 target_compile_options(analogies_engine PRIVATE -ffp-contract=off)
 target_link_libraries(analogies_engine
-  PUBLIC ${OpenCV_LIBS}
+  PUBLIC opencv_core opencv_imgproc
   PRIVATE flann::flann_cpp PkgConfig::LZ4 project_warnings)

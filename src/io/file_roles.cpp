@@ -9,7 +9,7 @@
 #include "io/image_io.hpp"
 #include "io/image_sequence.hpp"
 #include "io/partial_file.hpp"
-#include "io/video_io.hpp"
+#include "io/output_names.hpp"
 
 namespace analogies {
 namespace fs = std::filesystem;

@@ -21,7 +21,6 @@ namespace analogies {
 namespace fs = std::filesystem;
 namespace {
 
-
 // Renames a finished partial file onto its output; removes it where that fails.
 void renameInto(const std::string& partial, const std::string& path) {
     std::error_code ec;
@@ -47,7 +46,8 @@ Y4mHeader y4mHeaderFor(cv::Size size, double fps, const VideoTags& tags) {
     header.sar_num = tags.sar_num;
     header.sar_den = tags.sar_num > 0 ? tags.sar_den : 0;
     header.siting = tags.siting;
-    if (tags.rate_num > 0 && tags.rate_den > 0 && std::abs(static_cast<double>(tags.rate_num) / tags.rate_den - fps) < 1e-9) {
+    if (tags.rate_num > 0 && tags.rate_den > 0 &&
+        std::abs(static_cast<double>(tags.rate_num) / tags.rate_den - fps) < 1e-9) {
         header.fps_num = tags.rate_num;
         header.fps_den = tags.rate_den;
         return header;
@@ -64,7 +64,6 @@ Y4mHeader y4mHeaderFor(cv::Size size, double fps, const VideoTags& tags) {
     }
     return header;
 }
-
 
 class ContainerSink : public FrameSink {
 public:
@@ -151,7 +150,8 @@ class Y4mSink : public FrameSink {
 public:
     // A file: through a partial file; stdout: straight into the stream.
     Y4mSink(const std::string& path, cv::Size size, double fps, const VideoTags& tags, std::function<bool()> stop)
-        : path_(path), partial_(path == "-" ? "" : createPartialFile(path)),
+        : path_(path),
+          partial_(path == "-" ? "" : createPartialFile(path)),
           fd_(path == "-" ? stdoutForFrames() : open(partial_.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC)),
           writer_(fd_, path == "-" ? "stdout" : path, y4mHeaderFor(size, fps, tags), std::move(stop)) {
         if (fd_ < 0) {
@@ -172,7 +172,8 @@ public:
         try {
             writer_.write(bgr);
         } catch (const DiskFullError&) {
-            if (!partial_.empty() && ftruncate(fd_, whole_bytes_) != 0) throw fileError(path_, "could not be cut to its last whole frame");
+            if (!partial_.empty() && ftruncate(fd_, whole_bytes_) != 0)
+                throw fileError(path_, "could not be cut to its last whole frame");
             throw;
         }
         if (!partial_.empty()) whole_bytes_ = lseek(fd_, 0, SEEK_CUR);
@@ -235,9 +236,9 @@ public:
             fs::rename(fs::path(staging_) / names_[i], folder / names_[i], ec);
             if (!ec) continue;
             keep_staging_ = true;  // the frames not moved stay where they are, under a name that says so
-            throw fileError((folder / names_[i]).string(), "could not be written: " + ec.message() + "; frames " +
-                                                               std::to_string(i + 1) + " to " + std::to_string(names_.size()) +
-                                                               " are kept in " + staging_);
+            throw fileError((folder / names_[i]).string(),
+                            "could not be written: " + ec.message() + "; frames " + std::to_string(i + 1) + " to " +
+                                std::to_string(names_.size()) + " are kept in " + staging_);
         }
         return static_cast<int>(names_.size());
     }
@@ -251,59 +252,18 @@ private:
 
 }  // namespace
 
-SinkKind sinkKind(const std::string& path) {
-    if (path == "-") return SinkKind::Stdout;
-    if (lowerExtension(path) == ".y4m") return SinkKind::Y4mFile;
-    if (isSequencePattern(path)) return SinkKind::ImageSequence;
-    return SinkKind::Container;
-}
-
 std::unique_ptr<FrameSink> openFrameSink(const std::string& path, cv::Size size, double fps, const VideoTags& tags,
                                          std::function<bool()> stop) {
     switch (sinkKind(path)) {
         case SinkKind::Stdout:
-        case SinkKind::Y4mFile: return std::make_unique<Y4mSink>(path, size, fps, tags, std::move(stop));
-        case SinkKind::ImageSequence: return std::make_unique<SequenceSink>(path);
-        case SinkKind::Container: break;
-    }
-    return std::make_unique<ContainerSink>(path, size, fps, tags);
-}
-
-void checkVideoWritable(const std::string& path) {
-    switch (sinkKind(path)) {
-        case SinkKind::Stdout: return;
-        case SinkKind::ImageSequence: {
-            const std::string problem = outputPatternProblem(fs::path(path).filename().string());
-            if (!problem.empty()) throw fileError(path, problem);
-            checkImageWritable(path);
-            return;
-        }
-        case SinkKind::Y4mFile: break;
+        case SinkKind::Y4mFile:
+            return std::make_unique<Y4mSink>(path, size, fps, tags, std::move(stop));
+        case SinkKind::ImageSequence:
+            return std::make_unique<SequenceSink>(path);
         case SinkKind::Container:
-            if (!VideoEncoder::knownContainer(path))
-                throw fileError(path, "unknown video format (use .mp4 for H.264, .mkv or .avi for lossless FFV1, .y4m, "
-                                      "- for y4m to stdout, or a sequence such as out/%05d.png)");
             break;
     }
-    checkFolderWritable(path);
-    checkPartialName(path);
-}
-
-int stdoutForFrames() {
-    static const int fd = [] {
-        if (isatty(STDOUT_FILENO))
-            throw IoError("-o -: stdout is a terminal; send the stream into a program (| ffmpeg -f yuv4mpegpipe -i - ...)");
-        std::fflush(stdout);
-        const int saved = fcntl(STDOUT_FILENO, F_DUPFD_CLOEXEC, 3);
-        if (saved < 0) throw IoError(std::string("stdout: cannot be used for frames: ") + std::strerror(errno));
-        // With stderr closed, stdout goes nowhere rather than into the stream.
-        if (dup2(STDERR_FILENO, STDOUT_FILENO) < 0) {
-            const int null = open("/dev/null", O_WRONLY | O_CLOEXEC);
-            if (null >= 0) dup2(null, STDOUT_FILENO), close(null);
-        }
-        return saved;
-    }();
-    return fd;
+    return std::make_unique<ContainerSink>(path, size, fps, tags);
 }
 
 }  // namespace analogies

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "io/disk_reserve.hpp"
+#include "io/output_names.hpp"
 #include "io/video_tags.hpp"
 
 namespace analogies {
@@ -36,20 +37,5 @@ public:
 // `stop` is asked while a stream's reader takes nothing (y4m.hpp's Y4mWriter).
 std::unique_ptr<FrameSink> openFrameSink(const std::string& path, cv::Size size, double fps, const VideoTags& tags,
                                          std::function<bool()> stop = {});
-
-// The kind of output `path` names, for the checks made before any work.
-enum class SinkKind { Stdout, Y4mFile, ImageSequence, Container };
-SinkKind sinkKind(const std::string& path);
-
-// Throws IoError unless `path` names a writable place and a format VideoWriter writes: "-"
-// (y4m to stdout), .y4m, an image sequence pattern of a still format (out/%05d.png), or a
-// container (.mp4 for H.264, .mkv or .avi for lossless FFV1).
-void checkVideoWritable(const std::string& path);
-
-// Frames to stdout must be the only bytes there: the first call moves stdout to a descriptor of
-// its own, which it returns (on every call), and points descriptor 1 at stderr, so that a
-// message printed anywhere cannot reach the stream. Call it before anything is printed. Throws
-// IoError where stdout is a terminal (frames are no text).
-int stdoutForFrames();
 
 }  // namespace analogies

@@ -7,18 +7,19 @@
 #include <filesystem>
 #include <limits>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
+#include <iterator>
+#include <vector>
 #include <opencv2/imgproc.hpp>
 #include <sys/statvfs.h>
 #include <unistd.h>
 
 #include "io/partial_file.hpp"
-#include "io/video_decoder.hpp"
+#include "io/image_formats.hpp"
+#include "io/still_codecs.hpp"
 
 namespace analogies {
 namespace fs = std::filesystem;
 namespace {
-
 
 // /proc, /sys, cgroups: file systems whose files are the kernel's answers, not stored data. They
 // have no blocks, so statvfs says 0 bytes free and file_size 0 for files that read as text.
@@ -27,26 +28,55 @@ bool kernelFileSystem(const fs::path& path) {
     return statvfs(path.c_str(), &vfs) == 0 && vfs.f_blocks == 0;
 }
 
-// A PNG ends with its IEND chunk; one cut short makes libpng print its own error on stderr
-// before ours, so it is told here without decoding.
-bool truncatedPng(const std::string& path) {
-    static const char kSignature[] = "\x89PNG\r\n\x1a\n", kEnd[] = "IEND\xae\x42\x60\x82";
+// A PNG ends with its IEND chunk: one cut short is said so, not as a decoder's complaint.
+bool truncatedPng(const std::vector<uchar>& bytes) {
+    static const char kEnd[] = "IEND\xae\x42\x60\x82";
+    return bytes.size() < 16 || std::memcmp(bytes.data() + bytes.size() - 8, kEnd, 8) != 0;
+}
+
+std::vector<uchar> fileBytes(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    char head[8] = {}, tail[8] = {};
-    if (!in.read(head, 8) || std::memcmp(head, kSignature, 8) != 0) return false;
-    in.seekg(-8, std::ios::end);
-    return !in.read(tail, 8) || std::memcmp(tail, kEnd, 8) != 0;
+    std::vector<uchar> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw fileError(path, std::strerror(errno));
+    return bytes;
+}
+
+// The image, decoded by its first bytes' format; empty where it cannot be.
+cv::Mat decode(const std::string& path) {
+    const std::vector<uchar> bytes = fileBytes(path);
+    std::string error;
+    cv::Mat image;
+    switch (stillFormatOf(bytes)) {
+        case StillFormat::Png:
+            if (truncatedPng(bytes)) throw fileError(path, "a truncated PNG (it ends before its IEND chunk)");
+            image = decodePng(bytes, error);
+            break;
+        case StillFormat::Jpeg:
+            image = decodeJpeg(bytes, error);
+            break;
+        case StillFormat::Other:
+            break;
+    }
+    if (!error.empty()) throw fileError(path, error);
+    return image.empty() ? decodeOtherImage(path) : image;  // another format, or a CMYK JPEG
 }
 
 cv::Mat toBgr8(const cv::Mat& image) {
     cv::Mat eight = image;
-    if (image.depth() == CV_16U) image.convertTo(eight, CV_8U, 1.0 / 257.0);
-    else if (image.depth() != CV_8U) cv::normalize(image, eight, 0, 255, cv::NORM_MINMAX, CV_8U);
+    if (image.depth() == CV_16U)
+        image.convertTo(eight, CV_8U, 1.0 / 257.0);
+    else if (image.depth() != CV_8U)
+        cv::normalize(image, eight, 0, 255, cv::NORM_MINMAX, CV_8U);
     cv::Mat bgr;
     switch (eight.channels()) {
-        case 1: cv::cvtColor(eight, bgr, cv::COLOR_GRAY2BGR); break;
-        case 4: cv::cvtColor(eight, bgr, cv::COLOR_BGRA2BGR); break;
-        default: bgr = eight;
+        case 1:
+            cv::cvtColor(eight, bgr, cv::COLOR_GRAY2BGR);
+            break;
+        case 4:
+            cv::cvtColor(eight, bgr, cv::COLOR_BGRA2BGR);
+            break;
+        default:
+            bgr = eight;
     }
     return bgr;
 }
@@ -67,25 +97,7 @@ cv::Mat readImage(const std::string& path) {
     std::error_code ec;
     if (fs::file_size(path, ec) == 0) throw fileError(path, "the file is empty");
     if (access(path.c_str(), R_OK) != 0) throw fileError(path, std::strerror(errno));
-    if (truncatedPng(path)) throw fileError(path, "a truncated PNG (it ends before its IEND chunk)");
-    cv::Mat image;
-    try {
-        // Not IMREAD_UNCHANGED, which ignores EXIF orientation: a portrait phone photo is upright
-        // here as in every viewer. Any depth and channel count still come through.
-        image = cv::imread(path, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
-    } catch (const cv::Exception&) {
-        image.release();
-    }
-    if (image.empty() && lowerExtension(path) == ".gif") {
-        // OpenCV's imread has no GIF decoder; FFmpeg's has: the first frame.
-        bool decoded = false;
-        try {
-            VideoDecoder gif(path);
-            decoded = gif.read(image);
-        } catch (const IoError&) {
-        }
-        if (!decoded) throw fileError(path, "a GIF that cannot be decoded (convert it to PNG)");
-    }
+    const cv::Mat image = decode(path);
     if (image.empty()) {
         const std::string ext = fs::path(path).extension().string();
         for (const char* video : {".mp4", ".avi", ".mkv", ".mov", ".webm", ".m4v"})
@@ -96,18 +108,7 @@ cv::Mat readImage(const std::string& path) {
 }
 
 void checkImageWritable(const std::string& path) {
-    if (!cv::haveImageWriter(path)) throw fileError(path, "unknown image format (use .png, .jpg, .bmp, .tif)");
-    // A writer may be there and refuse at run time (OpenEXR is off in Debian's OpenCV): try it on
-    // a small image now rather than after the work.
-    std::vector<uchar> bytes;
-    bool encodes = false;
-    try {
-        encodes = cv::imencode(lowerExtension(path), cv::Mat(8, 8, CV_8UC3, cv::Scalar::all(128)), bytes);
-    } catch (const cv::Exception&) {
-        encodes = false;
-    }
-    if (!encodes)
-        throw fileError(path, "OpenCV here cannot write " + lowerExtension(path) + " images (use .png, .jpg, .bmp, .tif)");
+    if (stillFormatNamed(path) == StillFormat::Other) checkOtherImageWritable(path);
     checkFolderWritable(path);
     checkPartialName(path);
 }
@@ -134,18 +135,19 @@ void checkFolderWritable(const std::string& path) {
     std::error_code ec;
     if (!fs::is_directory(parent, ec)) throw fileError(path, "folder " + parent.string() + " does not exist");
     if (kernelFileSystem(parent))
-        throw fileError(path, "folder " + parent.string() + " is the kernel's (/proc, /sys), not a file system that "
-                              "stores files: nothing can be written there");
+        throw fileError(path, "folder " + parent.string() +
+                                  " is the kernel's (/proc, /sys), not a file system that "
+                                  "stores files: nothing can be written there");
     if (access(parent.c_str(), W_OK) != 0) throw fileError(path, "folder " + parent.string() + " is not writable");
 }
 
 bool writeEncodedImage(const std::string& path, const cv::Mat& image) {
     std::vector<uchar> bytes;
-    try {
-        if (!cv::imencode(lowerExtension(path), image, bytes)) return false;
-    } catch (const cv::Exception&) {
-        return false;
-    }
+    const StillFormat format = stillFormatNamed(path);
+    const bool encoded = format == StillFormat::Png    ? encodePng(image, bytes)
+                         : format == StillFormat::Jpeg ? encodeJpeg(image, bytes)
+                                                       : encodeOtherImage(path, image, bytes);
+    if (!encoded) return false;
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
     out.close();

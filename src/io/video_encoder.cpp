@@ -145,11 +145,6 @@ struct VideoEncoder::State {
     }
 };
 
-bool VideoEncoder::knownContainer(const std::string& path) {
-    const std::string ext = lowerExtension(path);
-    return ext == ".mp4" || ext == ".mkv" || ext == ".avi";
-}
-
 VideoEncoder::VideoEncoder(const std::string& file, const std::string& name, cv::Size size, double fps,
                            const VideoTags& tags)
     : state_(std::make_unique<State>()) {

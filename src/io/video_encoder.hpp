@@ -32,9 +32,6 @@ public:
     void finish();
     long frames() const;  // given to write(), and in the file once finish() returns
 
-    // .mp4, .mkv or .avi.
-    static bool knownContainer(const std::string& path);
-
 private:
     struct State;
     std::unique_ptr<State> state_;

@@ -6,12 +6,6 @@
 
 namespace analogies {
 
-cv::Size evenSizeWithLongSide(cv::Size size, int long_side_px) {
-    const double scale = static_cast<double>(long_side_px) / std::max(size.width, size.height);
-    const auto even = [&](int side) { return std::max(2, 2 * static_cast<int>(std::lround(side * scale / 2))); };
-    return {even(size.width), even(size.height)};
-}
-
 VideoReader::VideoReader(const std::string& path, std::function<bool()> stop)
     : path_(path), frames_(openFrameReader(path, std::move(stop))) {
     const double fps = frames_->fps();

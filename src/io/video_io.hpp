@@ -17,10 +17,6 @@
 
 namespace analogies {
 
-// `size` scaled to `long_side_px` on its long side, keeping its aspect, with even sides (as video
-// files take them), each at least 2.
-cv::Size evenSizeWithLongSide(cv::Size size, int long_side_px);
-
 class VideoReader {
 public:
     // A video file, a printf-style image sequence pattern (frames/%04d.png: its files in the

@@ -63,6 +63,8 @@ TEST_F(BenchCommand, VideoTimesTheBundledDemoClipByDefault) {
 TEST_F(BenchCommand, QualityNamesTheFetchedFileItLacks) {
     std::filesystem::create_directories(path("checkout/build"));
     std::filesystem::copy_file(ANALOGIES_EXE, path("checkout/build/analogies"));
+    std::filesystem::copy_file(std::filesystem::path(ANALOGIES_EXE).parent_path() / "analogies-full",
+                               path("checkout/build/analogies-full"));
     const test::Outcome r = test::runShell(path("checkout/build/analogies") + " bench quality");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.output, "analogies bench: error: " + std::filesystem::canonical(path("checkout")).string() +

@@ -12,7 +12,7 @@ cpack -G DEB --config "$build/CPackConfig.cmake" -B "$tmp" >/dev/null
 deb=$tmp/analogies_${version}_$(dpkg --print-architecture).deb
 [ -f "$deb" ] || fail "cpack made no $deb: $(ls "$tmp")"
 contents=$(dpkg-deb -c "$deb")
-for file in usr/bin/analogies usr/share/analogies/styles/oil/A.png usr/share/analogies/shaders/frame.vert \
+for file in usr/bin/analogies usr/bin/analogies-full usr/share/analogies/styles/oil/A.png usr/share/analogies/shaders/frame.vert \
             usr/share/analogies/shaders/frame.frag usr/share/analogies/recordings/demo.mp4 \
             usr/share/analogies/recordings/NOTICE.md usr/share/doc/analogies/copyright; do
   grep -q " \./$file\$" <<<"$contents" || fail "$deb holds no $file"

@@ -1,6 +1,7 @@
 #include "support/test_data.hpp"
 
 #include "cli/options.hpp"
+#include "cli/video_options.hpp"
 #include "io/video_io.hpp"
 
 #include <cctype>

@@ -1,0 +1,37 @@
+// PNG and JPEG, read and written with libpng and libjpeg themselves. OpenCV's imgcodecs would do
+// it too, but it brings GDAL and about 100 more shared libraries: 0.1 s of every start-up, more
+// than a small image's whole synthesis. Other formats go through it (image_formats.hpp).
+#pragma once
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+namespace analogies {
+
+enum class StillFormat { Png, Jpeg, Other };
+
+// Whether a header's size is past what is decoded (2^30 pixels, as OpenCV's imread allows: a
+// header may claim any size); `error` then says so.
+bool tooManyPixels(unsigned width, unsigned height, std::string& error);
+
+// The format `bytes` (a file's first bytes, at least 8 of them) say they are.
+StillFormat stillFormatOf(const std::vector<uchar>& head);
+// The format an output named `path` is written in, by its extension.
+StillFormat stillFormatNamed(const std::string& path);
+
+// The decoded image as cv::imread(IMREAD_ANYDEPTH | IMREAD_ANYCOLOR) gives it, with its colour
+// channels as BGR (alpha dropped, grey repeated), at the file's depth: 8 or 16 bits. Empty where
+// libpng refused the file; `error` then says why, as a file's problem ("a PNG that cannot be
+// decoded (libpng: ...)").
+cv::Mat decodePng(const std::vector<uchar>& bytes, std::string& error);
+// 8 or 16 bits, 1, 3 or 4 channels (BGR, BGRA).
+bool encodePng(const cv::Mat& image, std::vector<uchar>& bytes);
+
+// As above, 8-bit BGR, turned as its EXIF orientation says (as every viewer shows a phone's
+// portrait photo). Empty where libjpeg refused it or the file is cut short, with `error` saying
+// which; and empty with no error for CMYK, which is left to the other formats' decoder.
+cv::Mat decodeJpeg(const std::vector<uchar>& bytes, std::string& error);
+// 8-bit, 1 or 3 channels (BGR), at OpenCV's default quality (95).
+bool encodeJpeg(const cv::Mat& image, std::vector<uchar>& bytes);
+
+}  // namespace analogies
