@@ -119,9 +119,9 @@ int runHeadless(LivePipeline& pipeline, double max_seconds, ProgressReport& repo
         printNotes(pipeline);
         const LiveStats s = pipeline.stats();
         if (!s.error.empty()) break;
-        report.write(liveFields(s, frame.stats));
+        report.write(liveFields(s, frame.result.stats));
         if (elapsed() >= next_report) {
-            printStats(elapsed(), s, frame.stats);
+            printStats(elapsed(), s, frame.result.stats);
             next_report += 1.0;
         }
         if (elapsed() >= max_seconds) break;
@@ -129,14 +129,14 @@ int runHeadless(LivePipeline& pipeline, double max_seconds, ProgressReport& repo
     pipeline.stop();  // closes any recording, playable, before an error is said
     printNotes(pipeline);
     const LiveStats s = pipeline.stats();
-    report.write(liveFields(s, frame.stats), true);
+    report.write(liveFields(s, frame.result.stats), true);
     if (s.record_reader_gone) {
         std::fprintf(stderr, "%s: stopped\n", s.error.c_str());
         printSummary(s, elapsed());
         return kBrokenPipeExitCode;
     }
     if (!s.error.empty()) throw std::runtime_error(s.error);
-    printStats(elapsed(), s, frame.stats);
+    printStats(elapsed(), s, frame.result.stats);
     printSummary(s, elapsed());
     return interrupted() ? kInterruptedExitCode : 0;
 }

@@ -13,7 +13,7 @@ namespace {
 fs::path executable() {
     std::error_code ec;
     const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-    if (ec) throw IoError("/proc/self/exe: cannot be read (" + ec.message() + "), so the data folder cannot be found");
+    if (ec) throw IoError("/proc/self/exe: cannot be read (" + ec.message() + "), so the folder of this executable (its data, analogies-full) cannot be found");
     return exe;
 }
 

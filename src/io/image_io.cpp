@@ -28,12 +28,6 @@ bool kernelFileSystem(const fs::path& path) {
     return statvfs(path.c_str(), &vfs) == 0 && vfs.f_blocks == 0;
 }
 
-// A PNG ends with its IEND chunk: one cut short is said so, not as a decoder's complaint.
-bool truncatedPng(const std::vector<uchar>& bytes) {
-    static const char kEnd[] = "IEND\xae\x42\x60\x82";
-    return bytes.size() < 16 || std::memcmp(bytes.data() + bytes.size() - 8, kEnd, 8) != 0;
-}
-
 std::vector<uchar> fileBytes(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     std::vector<uchar> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -48,7 +42,6 @@ cv::Mat decode(const std::string& path) {
     cv::Mat image;
     switch (stillFormatOf(bytes)) {
         case StillFormat::Png:
-            if (truncatedPng(bytes)) throw fileError(path, "a truncated PNG (it ends before its IEND chunk)");
             image = decodePng(bytes, error);
             break;
         case StillFormat::Jpeg:

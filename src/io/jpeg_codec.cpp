@@ -30,11 +30,12 @@ struct JpegErrors {
     jpeg->err->format_message(jpeg, errors->message);
     std::longjmp(errors->jump, 1);
 }
-// libjpeg goes on past a file cut short, with grey for the rest; it is an error here. Its other
-// warnings would be printed on stderr after ours.
+// libjpeg goes on where the image data ends early (a file cut short, or a marker inside the
+// data), with grey for the rest; it is an error here. A file that lacks only its end marker is
+// whole. Its other warnings would be printed on stderr after ours.
 void onJpegMessage(j_common_ptr jpeg, int level) {
     auto* errors = reinterpret_cast<JpegErrors*>(jpeg->err);
-    if (level < 0 && jpeg->err->msg_code == JWRN_JPEG_EOF) errors->cut_short = true;
+    if (level < 0 && jpeg->err->msg_code == JWRN_HIT_MARKER) errors->cut_short = true;
 }
 
 jpeg_error_mgr* JpegErrors::install() {
@@ -46,64 +47,6 @@ jpeg_error_mgr* JpegErrors::install() {
 
 constexpr unsigned kExifMarker = JPEG_APP0 + 1;
 
-// The EXIF orientation tag (1-8) of the APP1 segment `data`; 1 (upright) where there is none.
-int exifOrientation(const JOCTET* data, unsigned length) {
-    if (length < 14 || std::memcmp(data, "Exif\0\0", 6) != 0) return 1;
-    const JOCTET* tiff = data + 6;
-    const unsigned size = length - 6;
-    const bool little = tiff[0] == 'I';
-    const auto u16 = [&](unsigned at) {
-        return at + 2 > size ? 0u : little ? tiff[at] | tiff[at + 1] << 8 : tiff[at] << 8 | tiff[at + 1];
-    };
-    const auto u32 = [&](unsigned at) {
-        return at + 4 > size ? 0u : little ? u16(at) | u16(at + 2) << 16 : u16(at) << 16 | u16(at + 2);
-    };
-    const unsigned ifd = u32(4);
-    const unsigned entries = u16(ifd);
-    for (unsigned i = 0; i < entries; ++i) {
-        const unsigned entry = ifd + 2 + 12 * i;
-        if (entry + 12 > size) break;
-        if (u16(entry) == 0x0112) {
-            const unsigned value = u16(entry + 8);
-            return value >= 1 && value <= 8 ? static_cast<int>(value) : 1;
-        }
-    }
-    return 1;
-}
-
-// The image turned upright from its EXIF orientation, as OpenCV's imread does.
-cv::Mat upright(const cv::Mat& image, int orientation) {
-    cv::Mat out;
-    switch (orientation) {
-        case 2:
-            cv::flip(image, out, 1);
-            return out;  // mirrored
-        case 3:
-            cv::flip(image, out, -1);
-            return out;  // turned half round
-        case 4:
-            cv::flip(image, out, 0);
-            return out;  // upside down, mirrored
-        case 5:
-            cv::transpose(image, out);
-            return out;
-        case 6:
-            cv::transpose(image, out);
-            cv::flip(out, out, 1);
-            return out;  // turned right
-        case 7:
-            cv::transpose(image, out);
-            cv::flip(out, out, -1);
-            return out;
-        case 8:
-            cv::transpose(image, out);
-            cv::flip(out, out, 0);
-            return out;  // turned left
-        default:
-            return image;
-    }
-}
-
 // Also the EXIF orientation: the saved markers go with the image's memory at the end.
 bool readJpegHeader(jpeg_decompress_struct& jpeg, JpegErrors& errors, const std::vector<uchar>& bytes,
                     int& orientation) {
@@ -112,7 +55,8 @@ bool readJpegHeader(jpeg_decompress_struct& jpeg, JpegErrors& errors, const std:
     jpeg_save_markers(&jpeg, kExifMarker, 0xffff);
     jpeg_read_header(&jpeg, TRUE);
     for (jpeg_saved_marker_ptr m = jpeg.marker_list; m && orientation == 1; m = m->next)
-        if (m->marker == kExifMarker) orientation = exifOrientation(m->data, m->data_length);
+        if (m->marker == kExifMarker && m->data_length > 6 && std::memcmp(m->data, "Exif\0\0", 6) == 0)
+            orientation = exifOrientation(m->data + 6, m->data_length - 6);
     if (jpeg.jpeg_color_space == JCS_CMYK || jpeg.jpeg_color_space == JCS_YCCK) return true;  // not decoded here
     jpeg.out_color_space = JCS_EXT_BGR;
     jpeg_start_decompress(&jpeg);
@@ -154,7 +98,7 @@ cv::Mat decodeJpeg(const std::vector<uchar>& bytes, std::string& error) {
         return {};
     }
     if (errors.cut_short) {
-        error = "a truncated JPEG (it ends inside the image)";
+        error = "a truncated or corrupt JPEG (its image data ends early)";
         return {};
     }
     return cmyk ? cv::Mat() : upright(image, orientation);

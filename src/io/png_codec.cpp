@@ -25,11 +25,15 @@ void onPngWarning(png_structp, png_const_charp) {}  // ours say what matters, in
 struct Source {
     const std::vector<uchar>* bytes;
     size_t at;
+    bool cut_short;  // it ended before its IEND chunk
 };
 
 void readFromMemory(png_structp png, png_bytep out, size_t length) {
     auto* source = static_cast<Source*>(png_get_io_ptr(png));
-    if (source->bytes->size() - source->at < length) png_error(png, "the file ends inside the image");
+    if (source->bytes->size() - source->at < length) {
+        source->cut_short = true;
+        png_error(png, "the file ends early");
+    }
     std::memcpy(out, source->bytes->data() + source->at, length);
     source->at += length;
 }
@@ -54,11 +58,18 @@ bool readPngHeader(png_structp png, png_infop info, PngErrors& errors) {
     return true;
 }
 
-bool readPngRows(png_structp png, png_bytepp rows, PngErrors& errors) {
+// Also the chunks after the image (an eXIf may come there) into `info`.
+bool readPngRows(png_structp png, png_infop info, png_bytepp rows, PngErrors& errors) {
     if (setjmp(errors.jump)) return false;
     png_read_image(png, rows);
-    png_read_end(png, nullptr);
+    png_read_end(png, info);
     return true;
+}
+
+int pngOrientation(png_structp png, png_infop info) {
+    png_uint_32 size = 0;
+    png_bytep exif = nullptr;
+    return png_get_eXIf_1(png, info, &size, &exif) != 0 && exif ? exifOrientation(exif, size) : 1;
 }
 
 }  // namespace
@@ -72,7 +83,7 @@ cv::Mat decodePng(const std::vector<uchar>& bytes, std::string& error) {
         error = "out of memory";
         return {};
     }
-    Source source{&bytes, 0};
+    Source source{&bytes, 0, false};
     png_set_read_fn(png, &source, readFromMemory);
     cv::Mat image;
     bool read = readPngHeader(png, info, errors);
@@ -86,11 +97,13 @@ cv::Mat decodePng(const std::vector<uchar>& bytes, std::string& error) {
                      CV_MAKETYPE(png_get_bit_depth(png, info) == 16 ? CV_16U : CV_8U, 3));
         std::vector<png_bytep> rows(static_cast<size_t>(image.rows));
         for (int y = 0; y < image.rows; ++y) rows[static_cast<size_t>(y)] = image.ptr(y);
-        read = readPngRows(png, rows.data(), errors);
+        read = readPngRows(png, info, rows.data(), errors);
     }
+    const int orientation = read ? pngOrientation(png, info) : 1;
     png_destroy_read_struct(&png, &info, nullptr);
-    if (read) return image;
-    error = std::string("a PNG that cannot be decoded (libpng: ") + errors.message + ")";
+    if (read) return upright(image, orientation);
+    error = source.cut_short ? "a truncated PNG (it ends before its IEND chunk)"
+                             : std::string("a PNG that cannot be decoded (libpng: ") + errors.message + ")";
     return {};
 }
 

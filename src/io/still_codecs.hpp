@@ -19,10 +19,16 @@ StillFormat stillFormatOf(const std::vector<uchar>& head);
 // The format an output named `path` is written in, by its extension.
 StillFormat stillFormatNamed(const std::string& path);
 
+// The Orientation tag (1-8) of EXIF's TIFF data (a JPEG's APP1 segment after "Exif\0\0", a
+// PNG's eXIf chunk); 1, upright, where there is none or it is out of range.
+int exifOrientation(const uchar* tiff, size_t size);
+// The image turned upright from that orientation, as OpenCV's imread does.
+cv::Mat upright(const cv::Mat& image, int orientation);
+
 // The decoded image as cv::imread(IMREAD_ANYDEPTH | IMREAD_ANYCOLOR) gives it, with its colour
 // channels as BGR (alpha dropped, grey repeated), at the file's depth: 8 or 16 bits. Empty where
 // libpng refused the file; `error` then says why, as a file's problem ("a PNG that cannot be
-// decoded (libpng: ...)").
+// decoded (libpng: ...)"). Turned as its eXIf chunk's orientation says, as in a JPEG.
 cv::Mat decodePng(const std::vector<uchar>& bytes, std::string& error);
 // 8 or 16 bits, 1, 3 or 4 channels (BGR, BGRA).
 bool encodePng(const cv::Mat& image, std::vector<uchar>& bytes);

@@ -144,7 +144,7 @@ struct LiveWindow::Impl {
 
     // Input and output side by side (or the output alone) across the window's top.
     void layout(int width, PanelRect& input, PanelRect& output) const {
-        const cv::Mat& shown = controller->shown().output;
+        const cv::Mat& shown = controller->shown().result.output;
         const bool side_by_side = controller->state().side_by_side;
         const cv::Size size = shown.empty() ? cv::Size(4, 3) : shown.size();
         const int panel_w = side_by_side ? width / 2 : width;
@@ -163,9 +163,9 @@ struct LiveWindow::Impl {
         cv::cvtColor(flipped, bgr, cv::COLOR_RGBA2BGR);
         writeImage(path, bgr);
         // The output as the panel shows it, made on the CPU (the shader's rule).
-        const LiveFrame& shown = controller->shown();
-        const std::string output_path = screenshotOutputPath(path);
-        writeImage(output_path, outputAt(shown, {output.width, output.height}));
+        const FrameResult& shown = controller->shown().result;
+        const std::string output_path = shown.output.empty() ? "none yet" : screenshotOutputPath(path);
+        if (!shown.output.empty()) writeImage(output_path, outputAt(shown, {output.width, output.height}));
         UiState& state = controller->state();
         const PanelRect& button = state.save_settings_button;
         std::printf(
@@ -191,9 +191,10 @@ struct LiveWindow::Impl {
             const LiveFrame& shown = controller->shown();
             if (controller->takeFrame()) {
                 renderer->upload(FrameRenderer::Input, shown.input);
-                renderer->upload(FrameRenderer::Output, shown.output);
-                renderer->upload(FrameRenderer::Modes, shown.modes);
-                renderer->uploadMatches(shown.source_map, shown.detail, shown.detail_luminance_gain);
+                renderer->upload(FrameRenderer::Output, shown.result.output);
+                renderer->upload(FrameRenderer::Modes, shown.result.modes);
+                renderer->uploadMatches(shown.result.source_map, shown.result.detail,
+                                        shown.result.detail_luminance_gain);
             }
             controller->sync();
             uploadThumbnails();
@@ -203,7 +204,7 @@ struct LiveWindow::Impl {
             ImGui::NewFrame();
             UiState& state = controller->state();
             UiActions actions;
-            ShowStatsPanel(state, controller->stats(), shown.stats, actions);
+            ShowStatsPanel(state, controller->stats(), shown.result.stats, actions);
             ShowControlsPanel(state, controller->stats(), actions);
             ShowStylesPanel(state, actions);
             ShowKeyframesPanel(state, actions);

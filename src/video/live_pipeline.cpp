@@ -37,8 +37,10 @@ LivePipeline::LivePipeline(const SourceSpec& source, cv::Mat a, cv::Mat a_prime,
       fps_(source_->fps()) {
     // A size that follows the machine starts on its ladder's step for this source, never above the
     // source's own size, before a recording started with the pipeline takes the size in use.
-    if (options_.adapt_size && source_->frameSize().area() > 0)
-        options_.size = size_ = WorkingSizeGovernor(source_->frameSize(), fps_, options_.size).size();
+    if (options_.adapt_size && source_->frameSize().area() > 0) {
+        governor_.emplace(source_->frameSize(), fps_, options_.size);
+        options_.size = size_ = governor_->size();
+    }
 }
 
 LivePipeline::~LivePipeline() {
@@ -120,11 +122,6 @@ void LivePipeline::captureLoop() {
     mailbox_.close();  // the synthesis thread still takes the last frame
 }
 
-cv::Mat outputAt(const LiveFrame& frame, cv::Size size) {
-    if (size == frame.output.size() || !frame.detail) return frame.output;
-    return upsampleWithDetail(frame.output, frame.source_map, *frame.detail, size, frame.detail_luminance_gain);
-}
-
 void LivePipeline::synthesisLoop() {
     Captured captured;
     while (mailbox_.take(captured)) {
@@ -167,13 +164,7 @@ void LivePipeline::synthesisLoop() {
         else
             cv::resize(captured.frame, out.input, size, 0, 0, cv::INTER_AREA);
         try {
-            FrameResult result = synthesizer_->process(out.input);
-            out.output = result.output;
-            out.modes = result.modes;
-            out.source_map = result.source_map;
-            out.detail = result.detail;
-            out.detail_luminance_gain = result.detail_luminance_gain;
-            out.stats = result.stats;
+            out.result = synthesizer_->process(out.input);
         } catch (const std::exception& e) {
             std::lock_guard<std::mutex> lock(mutex_);
             error_ = e.what();
@@ -187,7 +178,8 @@ void LivePipeline::synthesisLoop() {
             camera = virtual_camera_;
         }
         if (recorder) {
-            recorder->push(options_.record_size.empty() ? out.output : outputAt(out, options_.record_size));
+            recorder->push(options_.record_size.empty() ? out.result.output
+                                                        : outputAt(out.result, options_.record_size));
             const std::string failure = recorder->failure();
             if (!failure.empty()) {
                 std::lock_guard<std::mutex> lock(mutex_);
@@ -201,7 +193,7 @@ void LivePipeline::synthesisLoop() {
             std::lock_guard<std::mutex> lock(mutex_);
             out.index = latest_.index + 1;
             out.settings_serial = serial;
-            if (out.stats.cut) {
+            if (out.result.stats.cut) {
                 ++cuts_;
                 last_cut_frame_ = out.index;
             }
@@ -210,7 +202,7 @@ void LivePipeline::synthesisLoop() {
             latencies_ms_.push_back(std::chrono::duration<double, std::milli>(now - captured.time).count());
             if (latencies_ms_.size() > kLatencyWindow) latencies_ms_.pop_front();
         }
-        if (camera) camera->push(out.output);  // every output the window or the headless loop may show
+        if (camera) camera->push(out.result.output);  // every output the window or the headless loop may show
         // Judged on all the frame's work here (a recording's detail too), not the synthesis alone;
         // a size that cannot change now (held) is given up, and the next frame starts anew.
         const double work_ms = std::chrono::duration<double, std::milli>(LiveClock::now() - work_start).count();
@@ -254,7 +246,7 @@ LiveStats LivePipeline::stats() const {
     s.error = error_;
     s.record_reader_gone = record_reader_gone_;
     s.paused = paused_;
-    s.working_size = latest_.output.size();
+    s.working_size = latest_.result.output.size();
     s.working_size_adapts = adapting_;
     s.working_size_keeps_rate = keeps_rate_;
     if (virtual_camera_) {
@@ -351,7 +343,8 @@ long LivePipeline::settingsSerial() const {
 }
 
 cv::Size LivePipeline::outputSize() const {
-    return size_.area() > 0 ? size_ : (latest_.output.empty() ? source_->frameSize() : latest_.output.size());
+    return size_.area() > 0 ? size_
+                            : (latest_.result.output.empty() ? source_->frameSize() : latest_.result.output.size());
 }
 
 void LivePipeline::startRecording(const std::string& path) {

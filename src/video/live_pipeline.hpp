@@ -48,17 +48,9 @@ struct LiveFrame {
     long index = -1;           // frames synthesised before this one
     long settings_serial = 0;  // which parameters and style produced it
     LiveClock::time_point captured;
-    cv::Mat input, output, modes;
-    // For drawing the output larger than its size with the painting's detail (outputAt).
-    cv::Mat source_map;
-    std::shared_ptr<const PaintingDetail> detail;
-    float detail_luminance_gain = 0.0f;
-    FrameStats stats;
+    cv::Mat input;       // B_t at the working size
+    FrameResult result;  // B'_t, its modes and matches (outputAt draws it larger), its figures
 };
-
-// The frame's output at `size`, with the painting's detail above the working size (the engine's
-// outputAt, for a LiveFrame).
-cv::Mat outputAt(const LiveFrame& frame, cv::Size size);
 
 struct LiveStats {
     long captured = 0, synthesised = 0, dropped = 0;

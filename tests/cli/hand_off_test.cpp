@@ -60,7 +60,7 @@ TEST_F(HandOff, BothExecutablesMakeTheSameStillInAnyFormat) {
     EXPECT_EQ(cv::norm(tif, png, cv::NORM_INF), 0);
 }
 
-TEST_F(HandOff, AMissingFullExecutableIsSaidInOneLine) {
+TEST_F(HandOff, AMissingOrWrongFullExecutableIsSaidInOneLine) {
     fs::copy_file(test::analogiesExe(), path("analogies"));
     fs::permissions(path("analogies"), fs::perms::owner_all);
     const Outcome help = test::runShell(path("analogies") + " --help");
@@ -71,6 +71,13 @@ TEST_F(HandOff, AMissingFullExecutableIsSaidInOneLine) {
               std::string::npos)
         << video.output;
     EXPECT_EQ(std::count(video.output.begin(), video.output.end(), '\n'), 1) << video.output;
+    // Itself under the other's name would exec itself for ever.
+    fs::create_symlink("analogies", path("analogies-full"));
+    const Outcome loop = test::runShell("timeout 20 " + path("analogies") + " video --help");
+    EXPECT_EQ(loop.exit_code, 1) << loop.output;
+    EXPECT_NE(loop.output.find("analogies: " + path("analogies-full") + ": is this executable itself"),
+              std::string::npos)
+        << loop.output;
 }
 
 }  // namespace

@@ -182,8 +182,8 @@ TEST_F(Pipeline, ParameterChangesReachTheNextFrames) {
     ASSERT_TRUE(seen);
     EXPECT_GT(frame.index, changed_at);
     // eps1 = eps2 = 0: only pixels without a correspondence are searched.
-    EXPECT_EQ(frame.stats.modePixels()[static_cast<int>(PixelMode::Shortcut)], 0);
-    EXPECT_GT(frame.stats.modeShare(PixelMode::Copy), 0.5);
+    EXPECT_EQ(frame.result.stats.modePixels()[static_cast<int>(PixelMode::Shortcut)], 0);
+    EXPECT_GT(frame.result.stats.modeShare(PixelMode::Copy), 0.5);
 }
 
 TEST_F(Pipeline, ASynthesizerMadeElsewhereGoesOnWithNoBuildOnTheSynthesisThread) {
@@ -212,9 +212,9 @@ TEST_F(Pipeline, ASynthesizerMadeElsewhereGoesOnWithNoBuildOnTheSynthesisThread)
     const bool seen = waitForSerial(pipeline, serial, frame);
     pipeline.stop();
     ASSERT_TRUE(seen);
-    EXPECT_FALSE(frame.stats.first);  // it went on from the frame it was run on: no model built
-    EXPECT_EQ(frame.stats.build_ms, 0.0);
-    EXPECT_EQ(cv::norm(frame.output, twin->process(frame.input).output, cv::NORM_INF), 0.0);
+    EXPECT_FALSE(frame.result.stats.first);  // it went on from the frame it was run on: no model built
+    EXPECT_EQ(frame.result.stats.build_ms, 0.0);
+    EXPECT_EQ(cv::norm(frame.result.output, twin->process(frame.input).output, cv::NORM_INF), 0.0);
 }
 
 TEST_F(Pipeline, StopsTwiceAndWithoutStarting) {

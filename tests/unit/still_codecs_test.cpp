@@ -110,18 +110,6 @@ TEST_F(StillCodecs, WritesThePixelsOpenCvReadsBack) {
     }
 }
 
-TEST_F(StillCodecs, AJpegCutShortIsSaidSo) {
-    std::vector<uchar> jpeg;
-    ASSERT_TRUE(cv::imencode(".jpg", readImage(test::dataPath("stills/home.jpg")), jpeg));
-    std::ofstream(path("cut.jpg"), std::ios::binary).write(reinterpret_cast<const char*>(jpeg.data()), 5000);
-    try {
-        readImage(path("cut.jpg"));
-        ADD_FAILURE() << "a JPEG cut at 5000 bytes was decoded";
-    } catch (const IoError& e) {
-        EXPECT_EQ(std::string(e.what()), path("cut.jpg") + ": a truncated JPEG (it ends inside the image)");
-    }
-}
-
 // A PNG's chunk: length, type, data, CRC-32 of type and data.
 std::vector<uchar> pngChunk(const std::string& type, const std::vector<uchar>& data) {
     std::vector<uchar> chunk;
@@ -154,6 +142,54 @@ TEST_F(StillCodecs, AHeaderThatClaimsAHugeImageIsRefusedBeforeItsMemoryIsTaken) 
         EXPECT_EQ(std::string(e.what()),
                   path("huge.png") + ": an image of 100000x100000 pixels, more than the 2^30 that are decoded");
     }
+}
+
+void writeBytes(const std::string& path, const std::vector<uchar>& bytes) {
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
+TEST_F(StillCodecs, FilesWholeButForTheirEndsDecodeAsOpenCvDoesAndThoseCutInsideTheImageAreSaid) {
+    cv::Mat photo = readImage(test::dataPath("stills/home.jpg"));
+    std::vector<uchar> png, jpeg;
+    ASSERT_TRUE(cv::imencode(".png", photo, png));
+    ASSERT_TRUE(cv::imencode(".jpg", photo, jpeg));
+    std::vector<uchar> trailing = png;  // bytes after IEND, as some tools leave
+    trailing.insert(trailing.end(), {'\n', 0, 0});
+    writeBytes(path("trailing.png"), trailing);
+    writeBytes(path("no-eoi.jpg"), std::vector<uchar>(jpeg.begin(), jpeg.end() - 2));  // all but its end marker
+    for (const char* name : {"trailing.png", "no-eoi.jpg"})
+        EXPECT_TRUE(same(readImage(path(name)), asOpenCvRead(path(name)))) << name;
+    // Cut in the middle of the image data, with an end marker put after the cut.
+    std::vector<uchar> cut(jpeg.begin(), jpeg.begin() + static_cast<long>(jpeg.size() / 2));
+    cut.insert(cut.end(), {0xff, 0xd9});
+    writeBytes(path("cut.jpg"), cut);
+    writeBytes(path("cut.png"), std::vector<uchar>(png.begin(), png.begin() + static_cast<long>(png.size() / 2)));
+    for (const auto& [name, said] : {std::pair{"cut.jpg", "a truncated or corrupt JPEG (its image data ends early)"},
+                                     std::pair{"cut.png", "a truncated PNG (it ends before its IEND chunk)"}})
+        try {
+            readImage(path(name));
+            ADD_FAILURE() << name << " was decoded";
+        } catch (const IoError& e) {
+            EXPECT_EQ(std::string(e.what()), path(name) + ": " + said);
+        }
+}
+
+TEST_F(StillCodecs, APngsExifOrientationIsHonouredAsInAJpeg) {
+    cv::Mat landscape(30, 40, CV_8UC3, cv::Scalar(40, 40, 40));
+    landscape(cv::Rect(0, 0, 40, 10)).setTo(cv::Scalar(250, 250, 250));
+    std::vector<uchar> png;
+    ASSERT_TRUE(cv::imencode(".png", landscape, png));
+    // "Turn right" (6): TIFF little-endian, one entry, 0x0112 SHORT 1 = 6.
+    const std::vector<uchar> exif = {'I', 'I', 0x2a, 0, 8, 0, 0, 0, 1, 0, 0x12, 0x01, 3,
+                                     0,   1,   0,    0, 0, 6, 0, 0, 0, 0, 0,    0,    0};
+    const std::vector<uchar> chunk = pngChunk("eXIf", exif);
+    std::vector<uchar> turned(png.begin(), png.begin() + 33);  // the signature and IHDR
+    turned.insert(turned.end(), chunk.begin(), chunk.end());
+    turned.insert(turned.end(), png.begin() + 33, png.end());
+    writeBytes(path("turned.png"), turned);
+    const cv::Mat read = readImage(path("turned.png"));
+    EXPECT_EQ(read.size(), cv::Size(30, 40)) << "portrait, as a viewer shows it";
+    EXPECT_TRUE(same(read, asOpenCvRead(path("turned.png"))));
 }
 
 }  // namespace
