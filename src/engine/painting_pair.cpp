@@ -1,5 +1,6 @@
 #include "engine/painting_pair.hpp"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -21,8 +22,12 @@ cv::Mat smoothPainting(const cv::Mat& painting, Smoothing how, int radius_px) {
     CV_Assert(painting.type() == CV_8UC3 && radius_px >= 1);
     cv::Mat a;
     switch (how) {
-        case Smoothing::Gaussian: cv::GaussianBlur(painting, a, cv::Size(), radius_px / 2.0); break;
-        case Smoothing::Median: cv::medianBlur(painting, a, 2 * radius_px + 1); break;
+        case Smoothing::Gaussian:
+            cv::GaussianBlur(painting, a, cv::Size(), radius_px / 2.0);
+            break;
+        case Smoothing::Median:
+            cv::medianBlur(painting, a, 2 * radius_px + 1);
+            break;
         case Smoothing::Bilateral: {
             // Three passes of a small filter flatten texture the way one large pass cannot,
             // at a fraction of its cost.
@@ -33,7 +38,9 @@ cv::Mat smoothPainting(const cv::Mat& painting, Smoothing how, int radius_px) {
             }
             break;
         }
-        case Smoothing::MeanShift: cv::pyrMeanShiftFiltering(painting, a, radius_px, 30.0); break;
+        case Smoothing::MeanShift:
+            cv::pyrMeanShiftFiltering(painting, a, radius_px, 30.0);
+            break;
     }
     return a;
 }
@@ -43,7 +50,12 @@ cv::Mat fitLongSide(const cv::Mat& image, int max_side_px) {
     if (side <= max_side_px) return image;
     const double scale = static_cast<double>(max_side_px) / side;
     cv::Mat out;
-    cv::resize(image, out, cv::Size(), scale, scale, cv::INTER_AREA);
+    if (cvRound(std::min(image.cols, image.rows) * scale) > 0)  // as resize rounds
+        cv::resize(image, out, cv::Size(), scale, scale, cv::INTER_AREA);
+    else  // a strip (20000x1) that would scale to nothing across: 1 px
+        cv::resize(image, out,
+                   cv::Size(std::max(1, cvRound(image.cols * scale)), std::max(1, cvRound(image.rows * scale))), 0, 0,
+                   cv::INTER_AREA);
     return out;
 }
 

@@ -1,11 +1,16 @@
 #include "style/style_folder.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 #include <unistd.h>
 
 #include "io/image_io.hpp"
+#include "io/partial_file.hpp"
 
 namespace analogies {
 namespace fs = std::filesystem;
@@ -56,12 +61,16 @@ cv::Mat styleThumbnail(const cv::Mat& a_prime) {
 }
 
 std::string noticeTemplate(const std::string& name, const std::string& source, const std::string& how_a) {
-    return "# " + name + "\n\n"
+    return "# " + name +
+           "\n\n"
            "- Artwork: (title, year)\n"
            "- Artist: (name, and the year they died)\n"
-           "- Source: " + source + "\n"
+           "- Source: " +
+           source +
+           "\n"
            "- Licence: (public domain? state the basis)\n"
-           "- How A was made: " + how_a + "\n";
+           "- How A was made: " +
+           how_a + "\n";
 }
 
 void checkStyleFolderWritable(const std::string& dir, bool replace) {
@@ -79,22 +88,47 @@ void checkStyleFolderWritable(const std::string& dir, bool replace) {
     checkFolderWritable(dir);
 }
 
+namespace {
+
+// Renames the finished folder `from` onto `target`, which must still not exist: another run's
+// is kept. `named`: the folder as the user gave it.
+void renameNewFolder(const std::string& from, const std::string& target, const std::string& named) {
+    if (renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, target.c_str(), RENAME_NOREPLACE) == 0) return;
+    int error = errno;
+    std::error_code ec;
+    if (error == EINVAL && !fs::exists(target, ec)) {  // a file system without it (NFS)
+        fs::rename(from, target, ec);
+        if (!ec) return;
+        error = ec.value();
+    }
+    throw IoError(named + (error == EEXIST || error == EINVAL || error == ENOTEMPTY
+                               ? std::string(": another run made the folder meanwhile: it is kept")
+                               : std::string(": the folder could not be made: ") + std::strerror(error)));
+}
+
+}  // namespace
+
 void writeStyleFolder(const std::string& dir, const NewStyle& style, bool replace) {
     checkStyleFolderWritable(dir, replace);
     if (style.a.size() != style.a_prime.size()) throw IoError(dir + ": A and A' differ in size");
     std::error_code ec;
-    const bool created = !fs::exists(dir, ec);
-    if (created && !fs::create_directory(dir, ec)) throw IoError(dir + ": the folder could not be made: " + ec.message());
+    std::string target = dir;  // a partial name goes beside it: without its trailing slashes
+    while (target.size() > 1 && target.back() == '/') target.pop_back();
+    const bool created = !fs::exists(target, ec);
+    // A new folder is made under a partial name and renamed into place whole: a run that fails or
+    // is killed leaves no half-made style to be mistaken for one, nor one that blocks the next run.
+    const std::string into = created ? createPartialFolder(target) : target;
     try {
-        if (access(dir.c_str(), W_OK) != 0) throw IoError(dir + ": the folder is not writable");
-        const std::string base = dir + "/";
+        if (access(into.c_str(), W_OK) != 0) throw IoError(dir + ": the folder is not writable");
+        const std::string base = into + "/";
         writeImage(base + "A.png", style.a);
         writeImage(base + "Ap.png", style.a_prime);
         writeImage(base + "thumb.png", styleThumbnail(style.a_prime));
         writeTextFile(base + "style.ini", formatStyleSettings(style.settings));
         if (!fs::exists(base + "NOTICE.md", ec)) writeTextFile(base + "NOTICE.md", style.notice);
+        if (created) renameNewFolder(into, target, dir);
     } catch (const IoError&) {
-        if (created) fs::remove_all(dir, ec);  // no half-made style left to be mistaken for one
+        if (created) fs::remove_all(into, ec);
         throw;
     }
 }

@@ -115,6 +115,7 @@ TEST_F(StyleCommand, MakesALabelStyleForTextureByNumbers) {
 TEST_F(StyleCommand, BadInputGetsOneLine) {
     writeText("not-an-image.png", "hello");
     cv::imwrite(path("thin.png"), cv::Mat(20, 2000, CV_8UC3, cv::Scalar(9, 99, 199)));
+    cv::imwrite(path("strip.png"), cv::Mat(1, 4000, CV_8UC3, cv::Scalar(9, 99, 199)));  // nothing across at 800
     cv::imwrite(path("flat.png"), cv::Mat(100, 100, CV_8UC3, cv::Scalar(50, 50, 50)));
     struct Case {
         std::string args, message;
@@ -133,6 +134,7 @@ TEST_F(StyleCommand, BadInputGetsOneLine) {
         {"--painting " + path("painting.png") + " --crop 0,0,4294967396,100 -o " + path("s"), "--crop must be x,y,w,h", 2},
         {"--painting " + path("painting.png") + " --description \"$(printf 'two\\nlabels = 4')\" -o " + path("s"), "must be one line", 2},
         {"--painting " + path("thin.png") + " -o " + path("s"), "a style needs at least 48 px on its short side", 1},
+        {"--painting " + path("strip.png") + " -o " + path("s"), "800x1 once scaled to --max-side 800", 1},
         {"--painting " + path("flat.png") + " --labels 3 -o " + path("s"), "too few tones for 3 label classes", 1},
     };
     for (const Case& c : cases) {
@@ -153,6 +155,28 @@ TEST_F(StyleCommand, AnExistingFolderIsKeptUnlessForced) {
     const cv::Mat before = cv::imread(path("s/A.png"));
     EXPECT_EQ(runCli("style make --painting " + path("painting.png") + " --radius 8 --force -o " + path("s")).exit_code, 0);
     EXPECT_GT(cv::norm(before, cv::imread(path("s/A.png")), cv::NORM_L1), 0.0);
+}
+
+// The folder is written under a partial name and renamed whole: a run killed while it writes
+// leaves nothing under the folder's name, and the next run makes it (naming what was left).
+TEST_F(StyleCommand, AMakeKilledWhileItWritesLeavesNoHalfMadeFolder) {
+    cv::Mat painting(2400, 3000, CV_8UC3);
+    cv::randu(painting, 0, 255);
+    cv::GaussianBlur(painting, painting, cv::Size(), 2.0);
+    ASSERT_TRUE(cv::imwrite(path("big.jpg"), painting));
+    const std::string make = test::analogiesExe() + " style make --painting " + path("big.jpg") +
+                             " --max-side 3000 -o " + path("sty");
+    const Outcome killed = test::runShell("cd " + path("") + "; " + make +
+                                          " >/dev/null 2>&1 & pid=$!; for i in $(seq 3000); do ls -a | grep -q "
+                                          "'^\\.sty\\.partial-' && break; sleep 0.01; done; kill -9 $pid; wait $pid; "
+                                          "echo rc=$?");
+    ASSERT_NE(killed.output.find("rc=137"), std::string::npos) << killed.output;
+    EXPECT_FALSE(fs::exists(path("sty"))) << "a half-made style under the folder's name";
+    const Outcome again = test::runShell(make);
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    EXPECT_NE(again.output.find("was left by a run that was killed"), std::string::npos) << again.output;
+    for (const char* file : {"A.png", "Ap.png", "style.ini", "thumb.png", "NOTICE.md"})
+        EXPECT_TRUE(fs::exists(path("sty/") + file)) << file;
 }
 
 // One malformed style among the bundled ones is named and left out; the others are listed.
