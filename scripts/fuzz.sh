@@ -6,8 +6,8 @@ seconds=${1:-60}
 command -v clang++ >/dev/null || { echo "fuzz: needs clang++ (apt-get install clang libclang-rt-14-dev)" >&2; exit 1; }
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DBUILD_TESTING=OFF \
   -DANALOGIES_FUZZ=ON -DCMAKE_CXX_FLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined" >/dev/null
-cmake --build build-fuzz -j2 --target fuzz_args fuzz_style_pair fuzz_style_settings
-for target in args style_pair style_settings; do
+cmake --build build-fuzz -j2 --target fuzz_args fuzz_style_pair fuzz_style_settings fuzz_still_codecs
+for target in args style_pair style_settings still_codecs; do
   corpus="build-fuzz/corpus/$target"
   mkdir -p "$corpus"
   echo "== fuzz_$target, $seconds s"

@@ -15,7 +15,7 @@
 namespace analogies {
 
 enum class OutputKind {
-    Image,   // a format OpenCV writes (.png, .jpg, ...)
+    Image,   // a still format (.png, .jpg, .tif, ...)
     Video,   // .mp4, .mkv, .avi
     Text,    // any name
     Folder,  // a folder to create (its parent must exist)

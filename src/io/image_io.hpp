@@ -16,7 +16,9 @@ public:
 // hang the reader, a folder is no file. `what` names what was expected ("an image").
 void requireRegularFile(const std::string& path, const std::string& what);
 
-// Any image OpenCV decodes, as BGR 8-bit: grayscale is expanded, 16-bit scaled, alpha dropped.
+// A PNG or JPEG (still_codecs.hpp), or an image in another format that OpenCV or FFmpeg decodes
+// (image_formats.hpp), as BGR 8-bit: grayscale is expanded, 16-bit scaled, alpha dropped, and the
+// EXIF orientation applied.
 cv::Mat readImage(const std::string& path);
 
 // Throws unless a file could be created at `path`: its folder exists and is writable. Call
@@ -39,8 +41,7 @@ std::string lowerExtension(const std::string& path);
 std::uintmax_t availableBytes(const std::string& path);
 
 // Encodes `image` in the format `path`'s extension names and writes it there; false where the
-// encoder or the disk refused it. Nothing is printed: cv::imwrite lets libpng say "Write Error"
-// on stderr when the disk is full.
+// encoder or the disk refused it. Nothing is printed.
 bool writeEncodedImage(const std::string& path, const cv::Mat& image);
 
 enum class Existing { Replace, Keep };

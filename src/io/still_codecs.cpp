@@ -14,9 +14,9 @@ StillFormat stillFormatOf(const std::vector<uchar>& head) {
 }
 
 bool tooManyPixels(unsigned width, unsigned height, std::string& error) {
-    if (static_cast<double>(width) * height <= static_cast<double>(1 << 30)) return false;
+    if (static_cast<double>(width) * height <= static_cast<double>(1 << 28)) return false;
     error = "an image of " + std::to_string(width) + "x" + std::to_string(height) +
-            " pixels, more than the 2^30 that are decoded";
+            " pixels, more than the 2^28 that are decoded";
     return true;
 }
 

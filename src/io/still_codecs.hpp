@@ -10,8 +10,9 @@ namespace analogies {
 
 enum class StillFormat { Png, Jpeg, Other };
 
-// Whether a header's size is past what is decoded (2^30 pixels, as OpenCV's imread allows: a
-// header may claim any size); `error` then says so.
+// Whether a header's size is past what is decoded, 2^28 pixels (a 200 MP phone photo is less):
+// a header may claim any size, and OpenCV's imread allows 2^30, whose 3 GB a JPEG of 160 bytes
+// asked for under the fuzzer (tests/fuzz/fuzz_still_codecs). `error` then says so.
 bool tooManyPixels(unsigned width, unsigned height, std::string& error);
 
 // The format `bytes` (a file's first bytes, at least 8 of them) say they are.

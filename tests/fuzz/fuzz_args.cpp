@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const cv::Size size = readSize(parser, "--size", {320, 240});
         parser.integer("--frames", 1, 1, 1 << 30);
         if (params.coherence.eps1 > params.coherence.eps2 || params.coherence.n % 2 == 0 || size.width < 8) __builtin_trap();
-    } catch (const UsageError&) {
+    } catch (const analogies::UsageError&) {
     }
     return 0;
 }

@@ -140,7 +140,7 @@ TEST_F(StillCodecs, AHeaderThatClaimsAHugeImageIsRefusedBeforeItsMemoryIsTaken) 
         ADD_FAILURE() << "a 100000x100000 PNG was decoded";
     } catch (const IoError& e) {
         EXPECT_EQ(std::string(e.what()),
-                  path("huge.png") + ": an image of 100000x100000 pixels, more than the 2^30 that are decoded");
+                  path("huge.png") + ": an image of 100000x100000 pixels, more than the 2^28 that are decoded");
     }
 }
 
