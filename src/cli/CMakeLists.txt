@@ -3,7 +3,7 @@
 # (src/io/CMakeLists.txt); analogies_cli_options adds those of videos.
 add_library(analogies_cli_options_objects OBJECT args.cpp options.cpp install_paths.cpp)
 target_include_directories(analogies_cli_options_objects PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(analogies_cli_options_objects PUBLIC analogies_engine analogies_style_objects
+target_link_libraries(analogies_cli_options_objects PUBLIC analogies_engine analogies_stills analogies_style_objects
                       PRIVATE project_warnings)
 add_library(analogies_cli_options STATIC video_options.cpp)
 target_link_libraries(analogies_cli_options PUBLIC analogies_cli_options_objects analogies_style analogies_io

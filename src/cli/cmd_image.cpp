@@ -37,6 +37,9 @@ int runImage(const std::vector<std::string>& args) {
     if (!parser.parse(args)) return 0;
     const std::string b_path = parser.required("--b"), out_path = parser.required("-o");
     const StylePair style = loadStyle(parser);
+    // The inputs before the checks, whose notes (a partial file left beside an output) would be
+    // said twice where `analogies` hands a format it does not read to analogies-full.
+    const cv::Mat b = readImage(b_path);
     FileRoles()
         .input("--b", b_path)
         .style(style.dir, style.a_path, style.a_prime_path)
@@ -45,10 +48,10 @@ int runImage(const std::vector<std::string>& args) {
         .output("--save-source-map", parser.text("--save-source-map"), OutputKind::Image)
         .check();
     if (parser.has("--save-source-map"))
-        requireExactFormat("--save-source-map", parser.text("--save-source-map"),
-                           {"the source map's coordinates in A'", std::max(style.a_prime.cols, style.a_prime.rows) - 1});
+        requireExactFormat(
+            "--save-source-map", parser.text("--save-source-map"),
+            {"the source map's coordinates in A'", std::max(style.a_prime.cols, style.a_prime.rows) - 1});
     const AnalogyParams params = readAnalogyParams(parser, style.settings);
-    const cv::Mat b = readImage(b_path);
     requireTargetSize(parser, b_path, b.size());
 
     const std::unique_ptr<StyleCache> cache = openStyleCache(parser);
@@ -60,7 +63,8 @@ int runImage(const std::vector<std::string>& args) {
         throw std::runtime_error((target ? b_path : style.a_path) + ": " + e.what());
     }
     writeImage(out_path, result.output);
-    if (parser.has("--save-source-map")) writeImage(parser.text("--save-source-map"), sourceMapImage(result.source_map));
+    if (parser.has("--save-source-map"))
+        writeImage(parser.text("--save-source-map"), sourceMapImage(result.source_map));
     std::printf("%s: %dx%d, %zu levels, %.0f ms (example pair %.0f ms, %s), %.0f%% of pixels from coherence\n",
                 out_path.c_str(), b.cols, b.rows, result.stats.levels.size(), result.stats.total_ms,
                 result.stats.build_ms, result.stats.model_loaded ? "from the style cache" : "prepared",

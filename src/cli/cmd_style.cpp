@@ -176,6 +176,11 @@ int makeStyle(const std::vector<std::string>& args) {
         if (!settings.value("remap")) settings.set("remap", 0);  // label greys are labels, not tones to match
     }
     if (painting && !labels) addPaintingDefaults(settings);
+    // The inputs before the checks, as in `image` (cmd_image.cpp).
+    const std::string source = painting ? parser.text("--painting") : parser.text("--ap");
+    NewStyle style;
+    style.a_prime = readImage(source);
+    cv::Mat a = painting ? cv::Mat() : readImage(parser.text("--a"));
     FileRoles roles;
     roles.input("--painting", parser.text("--painting"))
         .input("--a", parser.text("--a"))
@@ -186,10 +191,6 @@ int makeStyle(const std::vector<std::string>& args) {
     roles.check();
     checkStyleFolderWritable(dir, parser.has("--force"));
 
-    const std::string source = painting ? parser.text("--painting") : parser.text("--ap");
-    NewStyle style;
-    style.a_prime = readImage(source);
-    cv::Mat a = painting ? cv::Mat() : readImage(parser.text("--a"));
     if (!painting && a.size() != style.a_prime.size())
         throw IoError(parser.text("--ap") + ": A' differs in size from A (" + parser.text("--a") + ")");
     if (parser.has("--crop")) {

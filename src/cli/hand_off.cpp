@@ -28,7 +28,6 @@ void handOff(char** argv) {
                      full.c_str());
         std::exit(1);
     }
-    std::fflush(stderr);
     execv(full.c_str(), argv);
     std::fprintf(stderr,
                  "analogies: %s: cannot be run (%s); it runs the video commands and the image formats other than "

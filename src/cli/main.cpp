@@ -171,9 +171,10 @@ int run(const std::string& name, const std::vector<std::string>& args, char** ar
     };
     try {
         return command->second.first(args);
-    } catch (const analogies::NotInThisExecutable& e) {
-        if constexpr (kHandsOff) analogies::cli::handOff(argv);  // before its outputs: it starts again there
-        std::fprintf(stderr, "analogies %s: error: %s\n", name.c_str(), printable(e.what()).c_str());
+    } catch (const analogies::NotInThisExecutable&) {
+        // Thrown in `analogies` only (not_in_this_executable.cpp), before the command's outputs and
+        // its notes: it starts again in analogies-full.
+        if constexpr (kHandsOff) analogies::cli::handOff(argv);
         return 1;
     } catch (const analogies::UsageError& e) {
         std::fprintf(stderr, "analogies %s: %s\n", name.c_str(), printable(e.what()).c_str());

@@ -1,8 +1,10 @@
 #include "engine/ann_index.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <flann/flann.hpp>
 #include <limits>
+#include <new>
 #include <type_traits>
 
 #include "engine/huge_pages.hpp"
@@ -146,11 +148,23 @@ struct AnnIndex::Impl {
     std::vector<int> position;     // row -> position
     cv::Mat blocks;                // each leaf's points: a row of dims Lanes per eight points
 
+    // FLANN's pool allocator gives null where malloc fails, and writes through it: a process at
+    // its memory limit (ulimit -v) crashed building a tree. Asking first for room for the tree's
+    // nodes and indices makes that, mostly, std::bad_alloc: said as out of memory.
+    static void requireRoomForTree(int points) {
+        const size_t bytes =
+            (2 * static_cast<size_t>(points) / kLeafSize + 64) * 64 + 4 * static_cast<size_t>(points) + (1 << 20);
+        void* room = std::malloc(bytes);
+        if (!room) throw std::bad_alloc();
+        std::free(room);
+    }
+
     Impl() = default;
     Impl(const cv::Mat& source, float eps, int leaves)
         : size(source.rows), dims(source.cols), eps_factor(1.0f + eps),
           max_leaves(leaves > 0 ? leaves : std::numeric_limits<int>::max()) {
         const cv::Mat points = source.isContinuous() ? source : source.clone();
+        requireRoomForTree(size);
         // Not reordered: the view keeps its own copy of the points, in leaf blocks.
         FlannIndex index(flann::Matrix<float>(const_cast<float*>(points.ptr<float>()), size, dims),
                          flann::KDTreeSingleIndexParams(kLeafSize, false));

@@ -9,6 +9,7 @@
 #include "io/image_io.hpp"
 #include "io/image_sequence.hpp"
 #include "io/partial_file.hpp"
+#include "io/still_codecs.hpp"
 #include "io/output_names.hpp"
 
 namespace analogies {
@@ -192,7 +193,7 @@ void requireExactFormat(const std::string& option, const std::string& path, cons
     const std::string ext = lowerExtension(path);
     if (path != "-" && std::find(exact.begin(), exact.end(), ext) != exact.end()) return;
     const bool lossy =
-        path == "-" || ext == ".jpg" || ext == ".jpeg" || ext == ".jpe" || ext == ".mp4" || ext == ".y4m";
+        path == "-" || stillFormatNamed(path) == StillFormat::Jpeg || ext == ".mp4" || ext == ".y4m";
     std::string why = "a format that does not keep every value exactly";
     if (lossy)
         why = "a lossy format: the values come back changed";

@@ -28,19 +28,30 @@ bool kernelFileSystem(const fs::path& path) {
     return statvfs(path.c_str(), &vfs) == 0 && vfs.f_blocks == 0;
 }
 
-std::vector<uchar> fileBytes(const std::string& path) {
+// The file's first `count` bytes, or all of them (-1).
+std::vector<uchar> fileBytes(const std::string& path, std::streamsize count = -1) {
     std::ifstream in(path, std::ios::binary);
-    std::vector<uchar> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::vector<uchar> bytes;
+    if (count < 0) {
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    } else {
+        bytes.resize(static_cast<size_t>(count));
+        in.read(reinterpret_cast<char*>(bytes.data()), count);
+        bytes.resize(static_cast<size_t>(in.gcount()));
+    }
     if (in.bad()) throw fileError(path, std::strerror(errno));
     return bytes;
 }
 
-// The image, decoded by its first bytes' format; empty where it cannot be.
+// The image, decoded by its first bytes' format; empty where it cannot be. Only a PNG or a JPEG
+// is read whole here: another file (a TIFF, a clip given by mistake) is left to its decoder.
 cv::Mat decode(const std::string& path) {
+    const StillFormat format = stillFormatOf(fileBytes(path, 8));
+    if (format == StillFormat::Other) return decodeOtherImage(path);
     const std::vector<uchar> bytes = fileBytes(path);
     std::string error;
     cv::Mat image;
-    switch (stillFormatOf(bytes)) {
+    switch (format) {
         case StillFormat::Png:
             image = decodePng(bytes, error);
             break;

@@ -47,17 +47,25 @@ jpeg_error_mgr* JpegErrors::install() {
 
 constexpr unsigned kExifMarker = JPEG_APP0 + 1;
 
-// Also the EXIF orientation: the saved markers go with the image's memory at the end.
+// Creates the decompressor (its own failures jump too) and reads the header, and the EXIF
+// orientation: the saved markers go with the image's memory at the end.
 bool readJpegHeader(jpeg_decompress_struct& jpeg, JpegErrors& errors, const std::vector<uchar>& bytes,
                     int& orientation) {
     if (setjmp(errors.jump)) return false;
+    jpeg_create_decompress(&jpeg);
     jpeg_mem_src(&jpeg, bytes.data(), static_cast<unsigned long>(bytes.size()));
     jpeg_save_markers(&jpeg, kExifMarker, 0xffff);
     jpeg_read_header(&jpeg, TRUE);
     for (jpeg_saved_marker_ptr m = jpeg.marker_list; m && orientation == 1; m = m->next)
         if (m->marker == kExifMarker && m->data_length > 6 && std::memcmp(m->data, "Exif\0\0", 6) == 0)
             orientation = exifOrientation(m->data + 6, m->data_length - 6);
-    if (jpeg.jpeg_color_space == JCS_CMYK || jpeg.jpeg_color_space == JCS_YCCK) return true;  // not decoded here
+    return true;
+}
+
+// A progressive JPEG's scans are all read here, into a buffer of the whole image's size: after
+// the size is checked.
+bool startJpeg(jpeg_decompress_struct& jpeg, JpegErrors& errors) {
+    if (setjmp(errors.jump)) return false;
     jpeg.out_color_space = JCS_EXT_BGR;
     jpeg_start_decompress(&jpeg);
     return true;
@@ -77,15 +85,16 @@ cv::Mat decodeJpeg(const std::vector<uchar>& bytes, std::string& error) {
     jpeg_decompress_struct jpeg{};
     JpegErrors errors{};
     jpeg.err = errors.install();
-    jpeg_create_decompress(&jpeg);
     cv::Mat image;
     int orientation = 1;
     bool read = readJpegHeader(jpeg, errors, bytes, orientation);
-    const bool cmyk = read && jpeg.out_color_space != JCS_EXT_BGR;
-    if (read && !cmyk && tooManyPixels(jpeg.output_width, jpeg.output_height, error)) {
+    // CMYK and YCCK: left to the other formats' decoder.
+    const bool cmyk = read && (jpeg.jpeg_color_space == JCS_CMYK || jpeg.jpeg_color_space == JCS_YCCK);
+    if (read && !cmyk && tooManyPixels(jpeg.image_width, jpeg.image_height, error)) {
         jpeg_destroy_decompress(&jpeg);
         return {};
     }
+    if (read && !cmyk) read = startJpeg(jpeg, errors);
     if (read && !cmyk) {
         image.create(static_cast<int>(jpeg.output_height), static_cast<int>(jpeg.output_width), CV_8UC3);
         std::vector<JSAMPROW> rows(static_cast<size_t>(image.rows));
@@ -109,6 +118,7 @@ namespace {
 bool writeJpeg(jpeg_compress_struct& jpeg, JpegErrors& errors, const cv::Mat& image, unsigned char** out,
                unsigned long* size) {
     if (setjmp(errors.jump)) return false;
+    jpeg_create_compress(&jpeg);  // its own failures jump too
     jpeg_mem_dest(&jpeg, out, size);
     jpeg.image_width = static_cast<JDIMENSION>(image.cols);
     jpeg.image_height = static_cast<JDIMENSION>(image.rows);
@@ -132,7 +142,6 @@ bool encodeJpeg(const cv::Mat& image, std::vector<uchar>& bytes) {
     jpeg_compress_struct jpeg{};
     JpegErrors errors{};
     jpeg.err = errors.install();
-    jpeg_create_compress(&jpeg);
     unsigned char* out = nullptr;
     unsigned long size = 0;
     const bool written = writeJpeg(jpeg, errors, image, &out, &size);

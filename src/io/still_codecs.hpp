@@ -15,7 +15,7 @@ enum class StillFormat { Png, Jpeg, Other };
 // asked for under the fuzzer (tests/fuzz/fuzz_still_codecs). `error` then says so.
 bool tooManyPixels(unsigned width, unsigned height, std::string& error);
 
-// The format `bytes` (a file's first bytes, at least 8 of them) say they are.
+// The format a file's first bytes (8 are enough) say it is.
 StillFormat stillFormatOf(const std::vector<uchar>& head);
 // The format an output named `path` is written in, by its extension.
 StillFormat stillFormatNamed(const std::string& path);
@@ -26,8 +26,8 @@ int exifOrientation(const uchar* tiff, size_t size);
 // The image turned upright from that orientation, as OpenCV's imread does.
 cv::Mat upright(const cv::Mat& image, int orientation);
 
-// The decoded image as cv::imread(IMREAD_ANYDEPTH | IMREAD_ANYCOLOR) gives it, with its colour
-// channels as BGR (alpha dropped, grey repeated), at the file's depth: 8 or 16 bits. Empty where
+// The decoded image: imread(IMREAD_ANYDEPTH | IMREAD_ANYCOLOR)'s pixels at the file's depth, 8 or
+// 16 bits, always as 3 channels of BGR (grey repeated, alpha dropped). Empty where
 // libpng refused the file; `error` then says why, as a file's problem ("a PNG that cannot be
 // decoded (libpng: ...)"). Turned as its eXIf chunk's orientation says, as in a JPEG.
 cv::Mat decodePng(const std::vector<uchar>& bytes, std::string& error);
@@ -35,8 +35,9 @@ cv::Mat decodePng(const std::vector<uchar>& bytes, std::string& error);
 bool encodePng(const cv::Mat& image, std::vector<uchar>& bytes);
 
 // As above, 8-bit BGR, turned as its EXIF orientation says (as every viewer shows a phone's
-// portrait photo). Empty where libjpeg refused it or the file is cut short, with `error` saying
-// which; and empty with no error for CMYK, which is left to the other formats' decoder.
+// portrait photo). Empty where libjpeg refused it or its image data ends early (a file cut short,
+// or a segment corrupt, which imread would fill with grey), with `error` saying which; and empty
+// with no error for CMYK and YCCK, which are left to the other formats' decoder.
 cv::Mat decodeJpeg(const std::vector<uchar>& bytes, std::string& error);
 // 8-bit, 1 or 3 channels (BGR), at OpenCV's default quality (95).
 bool encodeJpeg(const cv::Mat& image, std::vector<uchar>& bytes);

@@ -96,14 +96,17 @@ void renameNewFolder(const std::string& from, const std::string& target, const s
     if (renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, target.c_str(), RENAME_NOREPLACE) == 0) return;
     int error = errno;
     std::error_code ec;
-    if (error == EINVAL && !fs::exists(target, ec)) {  // a file system without it (NFS)
-        fs::rename(from, target, ec);
-        if (!ec) return;
-        error = ec.value();
+    if (error == EINVAL) {  // a file system without it (NFS): a look, then a plain rename
+        if (fs::exists(target, ec)) {
+            error = EEXIST;
+        } else {
+            fs::rename(from, target, ec);
+            if (!ec) return;
+            error = ec.value() == ENOTEMPTY ? EEXIST : ec.value();  // another run's, made between
+        }
     }
-    throw IoError(named + (error == EEXIST || error == EINVAL || error == ENOTEMPTY
-                               ? std::string(": another run made the folder meanwhile: it is kept")
-                               : std::string(": the folder could not be made: ") + std::strerror(error)));
+    throw IoError(named + (error == EEXIST ? std::string(": another run made the folder meanwhile: it is kept")
+                                           : std::string(": the folder could not be made: ") + std::strerror(error)));
 }
 
 }  // namespace
@@ -127,7 +130,7 @@ void writeStyleFolder(const std::string& dir, const NewStyle& style, bool replac
         writeTextFile(base + "style.ini", formatStyleSettings(style.settings));
         if (!fs::exists(base + "NOTICE.md", ec)) writeTextFile(base + "NOTICE.md", style.notice);
         if (created) renameNewFolder(into, target, dir);
-    } catch (const IoError&) {
+    } catch (...) {  // an encoder's own exception too: nothing half-made is left
         if (created) fs::remove_all(into, ec);
         throw;
     }

@@ -37,10 +37,10 @@ LivePipeline::LivePipeline(const SourceSpec& source, cv::Mat a, cv::Mat a_prime,
       fps_(source_->fps()) {
     // A size that follows the machine starts on its ladder's step for this source, never above the
     // source's own size, before a recording started with the pipeline takes the size in use.
-    if (options_.adapt_size && source_->frameSize().area() > 0) {
-        governor_.emplace(source_->frameSize(), fps_, options_.size);
-        options_.size = size_ = governor_->size();
-    }
+    // The synthesis thread makes its governor from the frames as they come, which a camera may
+    // deliver at another size than it announced.
+    if (options_.adapt_size && source_->frameSize().area() > 0)
+        options_.size = size_ = WorkingSizeGovernor(source_->frameSize(), fps_, options_.size).size();
 }
 
 LivePipeline::~LivePipeline() {

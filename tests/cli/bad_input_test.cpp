@@ -345,8 +345,9 @@ TEST_F(BadInput, ImageSequencesSayWhatTheyLeaveOut) {
 // Each cause said as itself, in one line naming the file: never an OpenCV assertion, a disk that
 // is "nearly full", a FIFO that is a terminal, nor libpng's or OpenCV's own lines after ours.
 TEST_F(BadInput, OutOfMemoryIsSaidAsSuch) {
-    // 250 MB: `analogies` starts under 200, and this image needs 300 to 400.
-    const std::string limit = "ulimit -v 250000; exec " + std::string(ANALOGIES_EXE);
+    // 120 MB: `analogies` starts in less, and B's first buffers in floats (36 MB each) do not fit,
+    // well before the work near its end, which at 250 MB met the limit by turns (under load).
+    const std::string limit = "ulimit -v 120000; exec " + std::string(ANALOGIES_EXE);
     if (test::runShell("sh -c '" + limit + " --help'").exit_code != 0)
         GTEST_SKIP() << "the executable does not start under ulimit -v (a sanitizer's shadow memory): skipped";
     ASSERT_EQ(

@@ -2,6 +2,7 @@
 // OpenCV's imread and imwrite, which the project used before and the tests still read with.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -110,6 +111,10 @@ TEST_F(StillCodecs, WritesThePixelsOpenCvReadsBack) {
     }
 }
 
+void writeBytes(const std::string& path, const std::vector<uchar>& bytes) {
+    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+}
+
 // A PNG's chunk: length, type, data, CRC-32 of type and data.
 std::vector<uchar> pngChunk(const std::string& type, const std::vector<uchar>& data) {
     std::vector<uchar> chunk;
@@ -128,24 +133,34 @@ std::vector<uchar> pngChunk(const std::string& type, const std::vector<uchar>& d
 }
 
 TEST_F(StillCodecs, AHeaderThatClaimsAHugeImageIsRefusedBeforeItsMemoryIsTaken) {
-    // 100000 x 100000 RGB: 30 GB, from a file of 57 bytes.
+    // 100000 x 100000 RGB: 30 GB, from a PNG of 57 bytes.
     std::vector<uchar> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     const std::vector<uchar> ihdr = {0, 1, 0x86, 0xa0, 0, 1, 0x86, 0xa0, 8, 2, 0, 0, 0};
     for (const auto& chunk :
          {pngChunk("IHDR", ihdr), pngChunk("IDAT", {0x78, 0x9c, 0x03, 0, 0, 0, 0, 1}), pngChunk("IEND", {})})
         png.insert(png.end(), chunk.begin(), chunk.end());
-    std::ofstream(path("huge.png"), std::ios::binary).write(reinterpret_cast<const char*>(png.data()), png.size());
-    try {
-        readImage(path("huge.png"));
-        ADD_FAILURE() << "a 100000x100000 PNG was decoded";
-    } catch (const IoError& e) {
-        EXPECT_EQ(std::string(e.what()),
-                  path("huge.png") + ": an image of 100000x100000 pixels, more than the 2^28 that are decoded");
+    writeBytes(path("huge.png"), png);
+    // A progressive JPEG's scans are all read into a buffer of its whole size: 40000 x 40000 in
+    // its frame header would take some 5 GB before the first row.
+    std::vector<uchar> jpeg;
+    ASSERT_TRUE(
+        cv::imencode(".jpg", cv::Mat(16, 16, CV_8UC3, cv::Scalar(1, 2, 3)), jpeg, {cv::IMWRITE_JPEG_PROGRESSIVE, 1}));
+    const uchar kProgressiveFrame[] = {0xff, 0xc2};
+    const auto sof = std::search(jpeg.begin(), jpeg.end(), std::begin(kProgressiveFrame), std::end(kProgressiveFrame));
+    ASSERT_NE(sof, jpeg.end()) << "no progressive frame header";
+    for (const int at : {5, 7}) {  // height and width, after the length and the precision
+        sof[at] = 0x9c;
+        sof[at + 1] = 0x40;
     }
-}
-
-void writeBytes(const std::string& path, const std::vector<uchar>& bytes) {
-    std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+    writeBytes(path("huge.jpg"), jpeg);
+    for (const auto& [name, size] : {std::pair{"huge.png", "100000x100000"}, std::pair{"huge.jpg", "40000x40000"}})
+        try {
+            readImage(path(name));
+            ADD_FAILURE() << name << " was decoded";
+        } catch (const IoError& e) {
+            EXPECT_EQ(std::string(e.what()),
+                      path(name) + ": an image of " + size + " pixels, more than the 2^28 that are decoded");
+        }
 }
 
 TEST_F(StillCodecs, FilesWholeButForTheirEndsDecodeAsOpenCvDoesAndThoseCutInsideTheImageAreSaid) {
