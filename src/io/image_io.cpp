@@ -50,17 +50,7 @@ cv::Mat decode(const std::string& path) {
     if (format == StillFormat::Other) return decodeOtherImage(path);
     const std::vector<uchar> bytes = fileBytes(path);
     std::string error;
-    cv::Mat image;
-    switch (format) {
-        case StillFormat::Png:
-            image = decodePng(bytes, error);
-            break;
-        case StillFormat::Jpeg:
-            image = decodeJpeg(bytes, error);
-            break;
-        case StillFormat::Other:
-            break;
-    }
+    const cv::Mat image = format == StillFormat::Png ? decodePng(bytes, error) : decodeJpeg(bytes, error);
     if (!error.empty()) throw fileError(path, error);
     return image.empty() ? decodeOtherImage(path) : image;  // another format, or a CMYK JPEG
 }

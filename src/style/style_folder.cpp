@@ -61,16 +61,14 @@ cv::Mat styleThumbnail(const cv::Mat& a_prime) {
 }
 
 std::string noticeTemplate(const std::string& name, const std::string& source, const std::string& how_a) {
-    return "# " + name +
-           "\n\n"
+    // clang-format off: one line of the file a line here
+    return "# " + name + "\n\n"
            "- Artwork: (title, year)\n"
            "- Artist: (name, and the year they died)\n"
-           "- Source: " +
-           source +
-           "\n"
+           "- Source: " + source + "\n"
            "- Licence: (public domain? state the basis)\n"
-           "- How A was made: " +
-           how_a + "\n";
+           "- How A was made: " + how_a + "\n";
+    // clang-format on
 }
 
 void checkStyleFolderWritable(const std::string& dir, bool replace) {
