@@ -200,6 +200,11 @@ int main(int argc, char** argv) {
     // synthesis, recorder and OpenCV worker threads, and per-thread arenas left the resident
     // memory creeping (live, 320x240, 5,000 frames: +1 MiB over the last 3,000; flat with two).
     mallopt(M_ARENA_MAX, 2);
+    // Freed blocks stay in the heap, not handed back to the kernel: a frame's planes (1.2 MB each
+    // at 640x480) were mapped and unmapped every frame, a page fault each time a 4 kB page was
+    // touched again (bench video, vtest at 640x480: 35 -> 31 ms a frame).
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
     // At ulimit -f a write fails with EFBIG instead of killing the process, so that an output
     // is finished with the frames it holds, as on a full disk.
     signal(SIGXFSZ, SIG_IGN);

@@ -28,9 +28,16 @@ cv::Mat yiqToBgr(const cv::Mat& yiq) {
     return bgr8;
 }
 
+// Y alone, in one pass: the whole YIQ image in float first took 7 ms of a 640x480 frame.
 cv::Mat luminance(const cv::Mat& bgr8) {
-    cv::Mat y;
-    cv::extractChannel(bgrToYiq(bgr8), y, 0);
+    CV_Assert(bgr8.type() == CV_8UC3);
+    const float to_b = kBgrToYiq(0, 0), to_g = kBgrToYiq(0, 1), to_r = kBgrToYiq(0, 2);
+    cv::Mat y(bgr8.size(), CV_32F);
+    for (int row = 0; row < bgr8.rows; ++row) {
+        const uchar* bgr = bgr8.ptr<uchar>(row);
+        float* out = y.ptr<float>(row);
+        for (int x = 0; x < bgr8.cols; ++x, bgr += 3) out[x] = to_b * bgr[0] + to_g * bgr[1] + to_r * bgr[2];
+    }
     return y;
 }
 

@@ -10,8 +10,7 @@ namespace {
 
 // Luminance with detail below about 1 % of the image's short side smoothed away.
 cv::Mat smoothLuma(const cv::Mat& image) {
-    cv::Mat y;
-    cv::extractChannel(bgrToYiq(image), y, 0);
+    cv::Mat y = luminance(image);
     const double sigma = std::max(1.0, std::min(image.cols, image.rows) / 120.0);
     cv::GaussianBlur(y, y, cv::Size(), sigma);
     return y;

@@ -20,44 +20,99 @@ struct Decision {
     bool coherent;
 };
 
+constexpr int kPublishEvery = 8;  // pixels
+
+struct alignas(64) RowProgress {
+    std::atomic<int> done{0};  // pixels finished in the row
+};
+
+// Waits until `row` has finished `needed` pixels; `seen` keeps what was last read of it.
+void waitFor(const RowProgress& row, int needed, int& seen) {
+    for (int spins = 0; seen < needed; ++spins) {
+        seen = row.done.load(std::memory_order_acquire);
+        if (seen < needed && spins >= 64) std::this_thread::yield();
+    }
+}
+
 }  // namespace
 
 CoherenceDegree::CoherenceDegree(const PreviousLevel& previous, const LevelPlanes& target)
-    : prev_(previous), target_(target), w_(target.unfiltered.cols), h_(target.unfiltered.rows),
-      stable_(target.unfiltered.size(), CV_8U) {
+    : prev_(previous),
+      target_(target),
+      w_(target.unfiltered.cols),
+      h_(target.unfiltered.rows),
+      radius_(previous.thresholds.n / 2),
+      stable_(target.unfiltered.size(), CV_8U),
+      kept_(target.unfiltered.size(), CV_8U),
+      changed_before_(h_, w_ + 1, CV_32S, cv::Scalar(0)) {
     const float tau = previous.thresholds.tau;
     const float* prev_b = previous.unfiltered.ptr<float>();
-    for (int y = 0; y < h_; ++y) {
-        const int* prev_row = previous.motion.prev.ptr<int>(y);
-        const float* b_row = target.unfiltered.ptr<float>(y);
-        uchar* stable_row = stable_.ptr<uchar>(y);
-        for (int x = 0; x < w_; ++x)
-            stable_row[x] = prev_row[x] >= 0 && std::abs(b_row[x] - prev_b[prev_row[x]]) <= tau;
-    }
+    parallelForRanges(h_, [&](int begin, int end) {
+        for (int y = begin; y < end; ++y) {
+            const int* prev_row = previous.motion.prev.ptr<int>(y);
+            const float* b_row = target.unfiltered.ptr<float>(y);
+            uchar* stable_row = stable_.ptr<uchar>(y);
+            for (int x = 0; x < w_; ++x)
+                stable_row[x] = prev_row[x] >= 0 && std::abs(b_row[x] - prev_b[prev_row[x]]) <= tau;
+        }
+    });
+    // Window offset by window offset, so that the inner loop runs along a row (in vectors).
+    parallelForRanges(h_, [&](int begin, int end) {
+        const int slack = previous.thresholds.slack_px, radius = radius_, w = w_, h = h_;
+        for (int y = begin; y < end; ++y) {
+            const short* d = previous.motion.displacement.ptr<short>(y);  // (dx, dy) pairs
+            uchar* kept_row = kept_.ptr<uchar>(y);
+            std::fill(kept_row, kept_row + w, uchar{0});
+            for (int ry = std::max(0, y - radius); ry <= std::min(h - 1, y + radius); ++ry) {
+                const uchar* stable = stable_.ptr<uchar>(ry);
+                const short* rd = previous.motion.displacement.ptr<short>(ry);
+                for (int dx = -radius; dx <= radius; ++dx) {
+                    const int x0 = std::max(0, -dx), x1 = std::min(w, w - dx);
+                    const uchar* r_stable = stable + dx;
+                    const short* r_d = rd + 2 * dx;
+                    for (int x = x0; x < x1; ++x) {
+                        const int ddx = r_d[2 * x] - d[2 * x], ddy = r_d[2 * x + 1] - d[2 * x + 1];
+                        kept_row[x] +=
+                            r_stable[x] & (ddx <= slack) & (ddx >= -slack) & (ddy <= slack) & (ddy >= -slack);
+                    }
+                }
+            }
+        }
+    });
+}
+
+bool CoherenceDegree::keptRelativeTo(int rx, int ry, cv::Vec2s d) const {
+    const cv::Vec2s rd = prev_.motion.displacement.ptr<cv::Vec2s>(ry)[rx];
+    const int slack = prev_.thresholds.slack_px;
+    return stable_.ptr<uchar>(ry)[rx] && std::abs(rd[0] - d[0]) <= slack && std::abs(rd[1] - d[1]) <= slack;
+}
+
+void CoherenceDegree::synthesised(int x, int y) {
+    const int prev_r = prev_.motion.prev.ptr<int>(y)[x];
+    const bool changed = prev_r >= 0 && std::abs(target_.filtered.ptr<float>(y)[x] -
+                                                 prev_.filtered.ptr<float>()[prev_r]) > prev_.thresholds.tau;
+    int* row = changed_before_.ptr<int>(y);
+    row[x + 1] = row[x] + changed;
 }
 
 float CoherenceDegree::operator()(int x, int y) const {
     if (prev_.motion.prev.ptr<int>(y)[x] < 0) return 0.0f;
-    const cv::Vec2s d = prev_.motion.displacement.ptr<cv::Vec2s>(y)[x];
-    const int r = prev_.thresholds.n / 2;
-    const float tau = prev_.thresholds.tau;
-    const int slack = prev_.thresholds.slack_px;
-    const float* prev_filtered = prev_.filtered.ptr<float>();
-    const int x0 = std::max(0, x - r), x1 = std::min(w_ - 1, x + r);
-    const int y0 = std::max(0, y - r), y1 = std::min(h_ - 1, y + r);
-    int unchanged = 0;
-    for (int ry = y0; ry <= y1; ++ry) {
-        const uchar* stable = stable_.ptr<uchar>(ry);
-        const cv::Vec2s* displacement = prev_.motion.displacement.ptr<cv::Vec2s>(ry);
-        const int* prev = prev_.motion.prev.ptr<int>(ry);
-        const float* filtered = target_.filtered.ptr<float>(ry);
-        const int synthesised_end = ry < y ? x1 + 1 : ry == y ? x : x0;  // r before p in scan order
-        for (int rx = x0; rx <= x1; ++rx) {
-            if (!stable[rx] || std::abs(displacement[rx][0] - d[0]) > slack ||
-                std::abs(displacement[rx][1] - d[1]) > slack)
-                continue;
-            if (rx < synthesised_end && std::abs(filtered[rx] - prev_filtered[prev[rx]]) > tau) continue;
-            ++unchanged;
+    const int x0 = std::max(0, x - radius_), x1 = std::min(w_ - 1, x + radius_);
+    const int y0 = std::max(0, y - radius_), y1 = std::min(h_ - 1, y + radius_);
+    int unchanged = kept_.ptr<uchar>(y)[x];
+    // The synthesised part of the window: whole rows above p, and the pixels left of p in its row.
+    auto changedIn = [&](int ry, int end) {
+        const int* row = changed_before_.ptr<int>(ry);
+        return row[end] - row[x0];
+    };
+    int changed = changedIn(y, x);
+    for (int ry = y0; ry < y; ++ry) changed += changedIn(ry, x1 + 1);
+    if (changed > 0) {
+        const cv::Vec2s d = prev_.motion.displacement.ptr<cv::Vec2s>(y)[x];
+        for (int ry = y0; ry <= y; ++ry) {
+            const int* row = changed_before_.ptr<int>(ry);
+            for (int rx = x0; rx < (ry < y ? x1 + 1 : x); ++rx)
+                if (row[rx + 1] != row[rx] && keptRelativeTo(rx, ry, d)) --unchanged;
         }
     }
     return static_cast<float>(unchanged) / ((x1 - x0 + 1) * (y1 - y0 + 1));
@@ -75,7 +130,11 @@ int shortcutSubtreeSize(int points, float coh) {
 // window: n / 2) and the previous frame, so row y may proceed once row y - 1 is reach + 1 pixels
 // ahead (and so, in turn, every row above it). Every pixel
 // sees exactly what the plain scan would have given it, whatever the number of threads. Workers
-// claim rows in order, so the row a worker waits on is held by a running worker.
+// claim rows in order, so the row a worker waits on is held by a running worker. A row's progress
+// is published every kPublishEvery pixels, each row's counter on its own cache line: published
+// on every pixel, beside the row above's, the two workers' writes took the line from each other
+// at every pixel of a frame that is mostly copies. Publishing less often only makes the row
+// below wait longer, never read sooner.
 //
 // target.filtered starts as a copy of B_l: a clamped causal read that falls on a pixel not yet
 // synthesised (top rows) sees B_l's value there.
@@ -93,8 +152,7 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
     if (previous) coherence.emplace(*previous, target);
 
     const int reach = std::max(2, previous ? previous->thresholds.n / 2 : 0);
-    std::vector<std::atomic<int>> done(h);  // pixels finished in each row
-    for (auto& d : done) d.store(0, std::memory_order_relaxed);
+    std::vector<RowProgress> progress(h);
     std::atomic<int> next_row{0};
     const int workers = currentWorkers().count();
     std::vector<LevelStats> partial(workers);
@@ -141,18 +199,18 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
             float* filtered_row = target.filtered.ptr<float>(y);
             int* map_row = source_map.ptr<int>(y);
             uchar* mode_row = modes.ptr<uchar>(y);
+            int above_done = y > 0 ? 0 : w;
             for (int x = 0; x < w; ++x) {
-                if (y > 0) {
-                    const int needed = std::min(x + reach + 1, w);
-                    while (done[y - 1].load(std::memory_order_acquire) < needed) std::this_thread::yield();
-                }
+                if (y > 0) waitFor(progress[y - 1], std::min(x + reach + 1, w), above_done);
                 const Decision d = decide(x, y);
                 map_row[x] = d.source;
                 filtered_row[x] = a_filtered[d.source];
                 mode_row[x] = static_cast<uchar>(d.mode);
+                if (coherence) coherence->synthesised(x, y);
                 ++mine.mode_pixels[static_cast<int>(d.mode)];
                 mine.coherent_pixels += d.coherent;
-                done[y].store(x + 1, std::memory_order_release);
+                if ((x + 1) % kPublishEvery == 0 || x + 1 == w)
+                    progress[y].done.store(x + 1, std::memory_order_release);
             }
         }
     });

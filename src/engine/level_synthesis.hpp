@@ -53,19 +53,32 @@ struct PreviousLevel {
 };
 
 // coh(p) of docs/ALGORITHM.md 2c: the share of p's n x n neighbourhood (inside the frame) whose
-// pixels r kept their position relative to p (within slack_px), their input luminance, and, where r is already
-// synthesised in this frame (before p in scan order), their filtered luminance in
-// target.filtered. Pixels with no correspondence score 0.
+// pixels r kept their position relative to p (within slack_px), their input luminance, and, where
+// r is already synthesised in this frame (before p in scan order), their filtered luminance.
+// Pixels with no correspondence score 0.
+//
+// The first two conditions read only B_t, B_t-1 and the motion: they are counted for every pixel
+// at once, in parallel, before the scan. The third is read as the scan goes: synthesised(r) notes
+// whether r's B'_t moved more than tau from B'_t-1(prev(r)), and coh(p) takes off the counted
+// neighbours that did. A copied r never did (its B'_t is that B'_t-1), so where every neighbour
+// before p was copied, coh(p) is its count alone.
 class CoherenceDegree {
 public:
     CoherenceDegree(const PreviousLevel& previous, const LevelPlanes& target);
+    // Once every pixel before (x, y) in scan order has been passed to synthesised().
     float operator()(int x, int y) const;
+    // target.filtered at (x, y) is written. One thread a row, rows in the scan's wavefront order.
+    void synthesised(int x, int y);
 
 private:
+    bool keptRelativeTo(int rx, int ry, cv::Vec2s d) const;  // r's position and luminance kept
+
     const PreviousLevel& prev_;
     const LevelPlanes& target_;
-    int w_, h_;
-    cv::Mat stable_;  // r has a correspondence and its input luminance is unchanged
+    int w_, h_, radius_;
+    cv::Mat stable_;          // CV_8U: r has a correspondence and its input luminance is unchanged
+    cv::Mat kept_;            // CV_8U: neighbours of p that are stable and moved as p did
+    cv::Mat changed_before_;  // CV_32S, w + 1 a row: synthesised pixels left of x whose B' changed
 };
 
 // Subtree size for the shortcut search. The paper sets the subtree's depth in proportion to

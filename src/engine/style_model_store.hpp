@@ -12,7 +12,7 @@ namespace analogies {
 
 // Bumped with every change to what StyleModel::write writes or to how a model is built: a model
 // kept under another format is built again.
-constexpr uint32_t kStyleModelFormat = 4;
+constexpr uint32_t kStyleModelFormat = 5;
 
 // Everything a StyleModel is built from: the example pair's pixels and the settings that shape
 // it (the working size stands for the pair's size, the target's and example_scale; the levels

@@ -8,16 +8,10 @@
 
 namespace analogies {
 
-cv::Mat lumaOf(const cv::Mat& bgr8) {
-    cv::Mat y;
-    cv::extractChannel(bgrToYiq(bgr8), y, 0);
-    return y;
-}
-
 double psnrLuma(const cv::Mat& a, const cv::Mat& b) {
     CV_Assert(a.size() == b.size());
     cv::Mat diff;
-    cv::absdiff(lumaOf(a), lumaOf(b), diff);
+    cv::absdiff(luminance(a), luminance(b), diff);
     const double mse = cv::mean(diff.mul(diff))[0];
     return mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
 }
@@ -29,12 +23,12 @@ double zncc(const cv::Mat& x_in, const cv::Mat& y_in) {
     return denom > 0 ? x.dot(y) / denom : 0.0;
 }
 
-double znccLuma(const cv::Mat& a, const cv::Mat& b) { return zncc(lumaOf(a), lumaOf(b)); }
+double znccLuma(const cv::Mat& a, const cv::Mat& b) { return zncc(luminance(a), luminance(b)); }
 
 double ssimLuma(const cv::Mat& a, const cv::Mat& b) {
     CV_Assert(a.size() == b.size());
     const double c1 = 6.5025, c2 = 58.5225;  // (0.01 * 255)^2, (0.03 * 255)^2
-    const cv::Mat x = lumaOf(a), y = lumaOf(b);
+    const cv::Mat x = luminance(a), y = luminance(b);
     auto blur = [](const cv::Mat& m) {
         cv::Mat out;
         cv::GaussianBlur(m, out, cv::Size(11, 11), 1.5);

@@ -4,9 +4,6 @@
 
 namespace analogies {
 
-// Luminance (Y of YIQ, 0-255) of a BGR 8-bit image, as CV_32F.
-cv::Mat lumaOf(const cv::Mat& bgr8);
-
 // PSNR in dB between the luminances of two BGR 8-bit images of one size.
 double psnrLuma(const cv::Mat& a, const cv::Mat& b);
 

@@ -5,6 +5,7 @@
 #include <opencv2/objdetect.hpp>
 #include <stdexcept>
 
+#include "engine/color.hpp"
 #include "eval/metrics.hpp"
 
 namespace analogies {
@@ -25,7 +26,7 @@ double overlap(const cv::Rect& a, const cv::Rect& b) {
 
 double fineStructure(const cv::Mat& b, const cv::Mat& b_prime) {
     auto band = [](const cv::Mat& bgr) {
-        const cv::Mat y = lumaOf(bgr);
+        const cv::Mat y = luminance(bgr);
         cv::Mat d = blurred(y, StructureBars::kFineSigma_px) - blurred(y, StructureBars::kCoarseSigma_px);
         return cv::Mat(d - cv::mean(d)[0]);
     };
@@ -83,8 +84,8 @@ FaceFigures measureFaces(FaceDetector& detector, const cv::Mat& b, const cv::Mat
     const std::vector<cv::Rect> in_b = detector.detect(b, StructureBars::kSureFaceNeighbours);
     if (in_b.empty()) return {};
     const std::vector<cv::Rect> in_b_prime = detector.detect(b_prime, StructureBars::kFaceNeighbours);
-    const cv::Mat y_b = blurred(lumaOf(b), StructureBars::kFineSigma_px);
-    const cv::Mat y_bp = blurred(lumaOf(b_prime), StructureBars::kFineSigma_px);
+    const cv::Mat y_b = blurred(luminance(b), StructureBars::kFineSigma_px);
+    const cv::Mat y_bp = blurred(luminance(b_prime), StructureBars::kFineSigma_px);
     FaceFigures f;
     for (const cv::Rect& face : in_b) {
         ++f.found;

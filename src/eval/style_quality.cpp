@@ -4,6 +4,7 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
+#include "engine/color.hpp"
 #include "engine/style_model.hpp"
 #include "eval/clip_quality.hpp"
 #include "eval/metrics.hpp"
@@ -35,7 +36,7 @@ struct DefinedMean {
 
 cv::Mat blurredLuma(const cv::Mat& bgr) {
     cv::Mat y;
-    cv::GaussianBlur(lumaOf(bgr), y, cv::Size(), StyleBars::kBlurSigma_px);
+    cv::GaussianBlur(luminance(bgr), y, cv::Size(), StyleBars::kBlurSigma_px);
     return y;
 }
 
@@ -54,7 +55,7 @@ double blurredContrast(const cv::Mat& b, const cv::Mat& b_prime) {
 }
 
 TextureHistogram textureHistogram(const cv::Mat& bgr) {
-    const cv::Mat y = lumaOf(bgr);
+    const cv::Mat y = luminance(bgr);
     cv::Mat smooth, residual;
     cv::GaussianBlur(y, smooth, cv::Size(), 1.5);
     cv::absdiff(y, smooth, residual);

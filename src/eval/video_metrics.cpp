@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include "engine/color.hpp"
 #include "eval/metrics.hpp"
 
 namespace analogies {
@@ -11,7 +12,7 @@ namespace {
 
 cv::Mat grey8(const cv::Mat& bgr) {
     cv::Mat g;
-    lumaOf(bgr).convertTo(g, CV_8U);
+    luminance(bgr).convertTo(g, CV_8U);
     return g;
 }
 
@@ -23,13 +24,13 @@ Flicker staticFlicker(const std::vector<cv::Mat>& input, const std::vector<cv::M
     Flicker result;
     for (size_t t = 1; t < input.size(); ++t) {
         cv::Mat a, b, change, spread;
-        cv::blur(lumaOf(input[t]), a, cv::Size(3, 3), cv::Point(-1, -1), cv::BORDER_REPLICATE);
-        cv::blur(lumaOf(input[t - 1]), b, cv::Size(3, 3), cv::Point(-1, -1), cv::BORDER_REPLICATE);
+        cv::blur(luminance(input[t]), a, cv::Size(3, 3), cv::Point(-1, -1), cv::BORDER_REPLICATE);
+        cv::blur(luminance(input[t - 1]), b, cv::Size(3, 3), cv::Point(-1, -1), cv::BORDER_REPLICATE);
         cv::absdiff(a, b, change);
         cv::dilate(change, spread, cv::Mat::ones(3, 3, CV_8U), cv::Point(-1, -1), 1, cv::BORDER_REPLICATE);
         const cv::Mat still = spread < 2.0f;
         cv::Mat out_change;
-        cv::absdiff(lumaOf(output[t]), lumaOf(output[t - 1]), out_change);
+        cv::absdiff(luminance(output[t]), luminance(output[t - 1]), out_change);
         sum += cv::sum(out_change.setTo(0, ~still))[0];
         result.static_pixels += cv::countNonZero(still);
     }
@@ -72,8 +73,9 @@ double ReferenceFlow::warpingError(const std::vector<cv::Mat>& frames) const {
     long count = 0;
     for (size_t t = 1; t < frames.size(); ++t) {
         cv::Mat warped, diff;
-        cv::remap(lumaOf(frames[t - 1]), warped, map_x_[t - 1], map_y_[t - 1], cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-        cv::absdiff(lumaOf(frames[t]), warped, diff);
+        cv::remap(luminance(frames[t - 1]), warped, map_x_[t - 1], map_y_[t - 1], cv::INTER_LINEAR,
+                  cv::BORDER_REPLICATE);
+        cv::absdiff(luminance(frames[t]), warped, diff);
         sum += cv::sum(diff.setTo(0, ~valid_[t - 1]))[0];
         count += cv::countNonZero(valid_[t - 1]);
     }

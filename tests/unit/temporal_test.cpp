@@ -65,7 +65,9 @@ TEST(Coherence, OneInsideAPureTranslationAndZeroWhereContentIsNew) {
         }
     const PreviousLevel prev{previous, prev_filtered, prev_map, motion, CoherenceThresholds()};
     const LevelPlanes target{current, filtered, {}, {}};
-    const CoherenceDegree coh(prev, target);
+    CoherenceDegree coh(prev, target);
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 64; ++x) coh.synthesised(x, y);
     // Inside: beyond the reach (15 px) of the uncovered strip's stray claims, plus the 5x5.
     // (and 4 px from the far edges, where clamped 5x5 reads differ between the frames)
     for (int y = 2 + 15 + 2 + 2; y < 44; ++y)
@@ -73,6 +75,39 @@ TEST(Coherence, OneInsideAPureTranslationAndZeroWhereContentIsNew) {
     for (int y = 0; y < 48; ++y)
         for (int x = 0; x < 3; ++x) ASSERT_FLOAT_EQ(coh(x, y), 0.0f) << x << "," << y;
     for (int x = 0; x < 64; ++x) ASSERT_FLOAT_EQ(coh(x, 0), 0.0f) << x;
+}
+
+// A still frame, copied but for two pixels whose B' the scan changed by more than tau: coh of a
+// pixel after them in scan order counts off those in its 5x5, one before them does not.
+TEST(Coherence, ANeighbourSynthesisedWithAnotherFilteredValueCountsAsChanged) {
+    const cv::Size size(20, 20);
+    const cv::Mat b = texture(size, 7);
+    MotionField motion;
+    motion.prev.create(size, CV_32S);
+    motion.displacement.create(size, CV_16SC2);
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x) {
+            motion.prev.at<int>(y, x) = y * size.width + x;
+            motion.displacement.at<cv::Vec2s>(y, x) = {0, 0};
+        }
+    const cv::Mat prev_filtered = b * 0.5f, prev_map(size, CV_32S, cv::Scalar(0));
+    cv::Mat filtered = prev_filtered.clone();
+    filtered.at<float>(9, 10) += 50.0f;  // above (10, 10), in its 5x5
+    filtered.at<float>(10, 8) += 50.0f;  // left of (10, 10)
+    const PreviousLevel prev{b, prev_filtered, prev_map, motion, CoherenceThresholds()};
+    const LevelPlanes target{b, filtered, {}, {}};
+    CoherenceDegree coh(prev, target);
+    for (int y = 0; y < size.height; ++y)
+        for (int x = 0; x < size.width; ++x) {
+            float expected = -1.0f;  // not checked
+            if (y == 10 && x == 10) expected = 23.0f / 25.0f;
+            if (y == 9 && (x == 9 || x == 10)) expected = 1.0f;  // (9, 10) itself and (10, 8) not yet synthesised
+            if (y == 11 && x == 11) expected = 24.0f / 25.0f;    // (10, 8) outside its 5x5
+            if (expected >= 0.0f) {
+                EXPECT_FLOAT_EQ(coh(x, y), expected) << x << "," << y;
+            }
+            coh.synthesised(x, y);
+        }
 }
 
 struct TwoFrames {
@@ -123,7 +158,7 @@ FrameResult secondFrame(const TwoFrames& f, float eps1, float eps2) {
 cv::Mat correspondences(const TwoFrames& f) {
     const TemporalParams params;
     return MotionEstimator(5, params.motion_smoothness, params.motion_search)
-        .estimatePyramid(lumaOf(f.second), lumaOf(f.first), levelsFor(f.second.size(), params.analogy))
+        .estimatePyramid(luminance(f.second), luminance(f.first), levelsFor(f.second.size(), params.analogy))
         .prev;
 }
 
