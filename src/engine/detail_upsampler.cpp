@@ -4,6 +4,7 @@
 #include <climits>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "engine/workers.hpp"
 
@@ -11,19 +12,97 @@ namespace analogies {
 
 namespace {
 
-// `plane` (CV_32FC(channels), at least 2x2) read bilinearly at (x, y), clamped to its border.
+// A CV_32FC(channels) plane, at least 2x2, read bilinearly at (x, y), clamped to its border. Its
+// fields are copied out of the cv::Mat, so that the rows' uchar writes, which may alias anything,
+// do not make the compiler read them again at every pixel.
 template <int channels>
-void sampleBilinear(const cv::Mat& plane, float x, float y, float* out) {
-    x = std::clamp(x, 0.0f, static_cast<float>(plane.cols - 1));
-    y = std::clamp(y, 0.0f, static_cast<float>(plane.rows - 1));
-    const int x0 = std::min(static_cast<int>(x), plane.cols - 2), y0 = std::min(static_cast<int>(y), plane.rows - 2);
-    const float fx = x - x0, fy = y - y0;
-    const float* r0 = plane.ptr<float>(y0) + x0 * channels;
-    const float* r1 = plane.ptr<float>(y0 + 1) + x0 * channels;
-    for (int c = 0; c < channels; ++c) {
-        const float top = r0[c] + fx * (r0[channels + c] - r0[c]);
-        const float bottom = r1[c] + fx * (r1[channels + c] - r1[c]);
-        out[c] = top + fy * (bottom - top);
+struct BilinearReader {
+    const uchar* data;
+    size_t step;
+    int cols, rows;
+
+    explicit BilinearReader(const cv::Mat& plane)
+        : data(plane.data), step(plane.step[0]), cols(plane.cols), rows(plane.rows) {}
+
+    void operator()(float x, float y, float* out) const {
+        x = std::clamp(x, 0.0f, static_cast<float>(cols - 1));
+        y = std::clamp(y, 0.0f, static_cast<float>(rows - 1));
+        const int x0 = std::min(static_cast<int>(x), cols - 2), y0 = std::min(static_cast<int>(y), rows - 2);
+        const float fx = x - x0, fy = y - y0;
+        const float* r0 = reinterpret_cast<const float*>(data + y0 * step) + x0 * channels;
+        const float* r1 = reinterpret_cast<const float*>(data + (y0 + 1) * step) + x0 * channels;
+        for (int c = 0; c < channels; ++c) {
+            const float top = r0[c] + fx * (r0[channels + c] - r0[c]);
+            const float bottom = r1[c] + fx * (r1[channels + c] - r1[c]);
+            out[c] = top + fy * (bottom - top);
+        }
+    }
+};
+
+// One axis of the output's pixels on the working grid: each output pixel's working position,
+// its two nearest working pixels (clamped to the grid) and the second one's weight. The position
+// is kept as it is, past the first pixel's centre too: only the neighbours are clamped (clamping
+// it would smear the top and left borders).
+struct AxisTap {
+    float position;
+    int near, far;
+    float far_weight;
+};
+
+std::vector<AxisTap> axisTaps(int output, int working) {
+    const float to_working = static_cast<float>(working) / output;
+    std::vector<AxisTap> taps(output);
+    for (int i = 0; i < output; ++i) {
+        const float v = (i + 0.5f) * to_working - 0.5f;
+        const int v0 = static_cast<int>(std::floor(v));
+        taps[i] = {v, std::clamp(v0, 0, working - 1), std::clamp(v0 + 1, 0, working - 1), v - v0};
+    }
+    return taps;
+}
+
+struct DetailReading {
+    const cv::Mat& base;       // B' upsampled bilinearly, at the output's size
+    const cv::Mat& source_xy;  // s(q) at the working size
+    std::vector<AxisTap> columns, rows;
+    float to_full_x, to_full_y;  // working A' -> A' at the layer's size (pixel centres aligned)
+};
+
+// Output rows [begin, end): base plus gain times the detail layer (`channels` 3: A''s colours; 1:
+// its luminance, added to each of B''s channels).
+template <int channels>
+void addDetailRows(const DetailReading& r, const cv::Mat& detail, float gain, int begin, int end, cv::Mat& out) {
+    const BilinearReader<channels> readDetail(detail);
+    for (int y = begin; y < end; ++y) {
+        const AxisTap& ty = r.rows[y];
+        const cv::Vec2i* near_row = r.source_xy.ptr<cv::Vec2i>(ty.near);
+        const cv::Vec2i* far_row = r.source_xy.ptr<cv::Vec2i>(ty.far);
+        const cv::Vec3b* base_row = r.base.ptr<cv::Vec3b>(y);
+        cv::Vec3b* out_row = out.ptr<cv::Vec3b>(y);
+        for (int x = 0; x < out.cols; ++x) {
+            const AxisTap& tx = r.columns[x];
+            // The four working neighbours' offsets s(q) - q, and their bilinear weights.
+            const cv::Vec2i offsets[4] = {
+                near_row[tx.near] - cv::Vec2i(tx.near, ty.near), near_row[tx.far] - cv::Vec2i(tx.far, ty.near),
+                far_row[tx.near] - cv::Vec2i(tx.near, ty.far), far_row[tx.far] - cv::Vec2i(tx.far, ty.far)};
+            const float wx = tx.far_weight, wy = ty.far_weight;
+            const float weights[4] = {(1 - wx) * (1 - wy), wx * (1 - wy), (1 - wx) * wy, wx * wy};
+            float sum[channels] = {};
+            // A coherent neighbour (s(q) - q that of the one read before it) reads the same place:
+            // inside a patch of A' copied whole, as most pixels are, once for all four.
+            cv::Vec2i read_offset(INT_MIN, INT_MIN);
+            float value[channels] = {};
+            for (int i = 0; i < 4; ++i) {
+                if (weights[i] == 0.0f) continue;
+                if (offsets[i] != read_offset) {
+                    readDetail((offsets[i][0] + tx.position + 0.5f) * r.to_full_x - 0.5f,
+                               (offsets[i][1] + ty.position + 0.5f) * r.to_full_y - 0.5f, value);
+                    read_offset = offsets[i];
+                }
+                for (int c = 0; c < channels; ++c) sum[c] += weights[i] * value[c];
+            }
+            for (int c = 0; c < 3; ++c)
+                out_row[x][c] = cv::saturate_cast<uchar>(base_row[x][c] + gain * sum[channels == 3 ? c : 0]);
+        }
     }
 }
 
@@ -71,56 +150,20 @@ cv::Mat upsampleWithDetail(const cv::Mat& b_prime, const cv::Mat& source_xy, con
     cv::Mat base;
     cv::resize(b_prime, base, output_size, 0, 0, cv::INTER_LINEAR);
     out.create(output_size, CV_8UC3);
-    const bool colour = luminance_gain <= 0.0f;
     const double scale = std::max(static_cast<double>(output_size.width) / b_prime.cols,
                                   static_cast<double>(output_size.height) / b_prime.rows);
     const std::shared_ptr<const PaintingDetail::Layer> layer = painting.layerFor(scale);
-    const cv::Mat& detail = colour ? layer->bgr : layer->y;
-    // Output pixel -> working pixel, and working A' -> A' at its own size (pixel centres aligned).
-    const float to_working_x = static_cast<float>(b_prime.cols) / output_size.width;
-    const float to_working_y = static_cast<float>(b_prime.rows) / output_size.height;
-    const float to_full_x = static_cast<float>(detail.cols) / painting.working().width;
-    const float to_full_y = static_cast<float>(detail.rows) / painting.working().height;
+    const DetailReading reading{base,
+                                source_xy,
+                                axisTaps(output_size.width, b_prime.cols),
+                                axisTaps(output_size.height, b_prime.rows),
+                                static_cast<float>(layer->bgr.cols) / painting.working().width,
+                                static_cast<float>(layer->bgr.rows) / painting.working().height};
     parallelForRanges(output_size.height, [&](int begin, int end) {
-        for (int y = begin; y < end; ++y) {
-            // The working position is read as it is, past the first pixel's centre too: only the
-            // neighbours are clamped (clamping it would smear the top and left borders).
-            const float v = (y + 0.5f) * to_working_y - 0.5f;
-            const int v0 = static_cast<int>(std::floor(v));
-            const int q_y0 = std::clamp(v0, 0, b_prime.rows - 1), q_y1 = std::clamp(v0 + 1, 0, b_prime.rows - 1);
-            const float wy = v - v0;
-            const cv::Vec3b* base_row = base.ptr<cv::Vec3b>(y);
-            cv::Vec3b* out_row = out.ptr<cv::Vec3b>(y);
-            for (int x = 0; x < output_size.width; ++x) {
-                const float u = (x + 0.5f) * to_working_x - 0.5f;
-                const int u0 = static_cast<int>(std::floor(u));
-                const int q_x0 = std::clamp(u0, 0, b_prime.cols - 1), q_x1 = std::clamp(u0 + 1, 0, b_prime.cols - 1);
-                const float wx = u - u0;
-                const int qx[4] = {q_x0, q_x1, q_x0, q_x1}, qy[4] = {q_y0, q_y0, q_y1, q_y1};
-                const float w[4] = {(1 - wx) * (1 - wy), wx * (1 - wy), (1 - wx) * wy, wx * wy};
-                float sum[3] = {0, 0, 0};
-                cv::Vec2i last_offset(INT_MIN, INT_MIN);
-                float last[3] = {0, 0, 0};
-                for (int i = 0; i < 4; ++i) {
-                    if (w[i] == 0.0f) continue;
-                    const cv::Vec2i s = source_xy.at<cv::Vec2i>(qy[i], qx[i]);
-                    // A coherent neighbour (s(q) - q the same) reads the same place: read it once.
-                    const cv::Vec2i offset(s[0] - qx[i], s[1] - qy[i]);
-                    if (offset != last_offset) {
-                        const float ax = (offset[0] + u + 0.5f) * to_full_x - 0.5f;
-                        const float ay = (offset[1] + v + 0.5f) * to_full_y - 0.5f;
-                        if (colour)
-                            sampleBilinear<3>(detail, ax, ay, last);
-                        else
-                            sampleBilinear<1>(detail, ax, ay, last);
-                        last_offset = offset;
-                    }
-                    for (int c = 0; c < 3; ++c) sum[c] += w[i] * last[colour ? c : 0];
-                }
-                const float gain = colour ? 1.0f : luminance_gain;
-                for (int c = 0; c < 3; ++c) out_row[x][c] = cv::saturate_cast<uchar>(base_row[x][c] + gain * sum[c]);
-            }
-        }
+        if (luminance_gain <= 0.0f)
+            addDetailRows<3>(reading, layer->bgr, 1.0f, begin, end, out);
+        else
+            addDetailRows<1>(reading, layer->y, luminance_gain, begin, end, out);
     });
     return out;
 }

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "engine/color.hpp"
+#include "engine/workers.hpp"
 
 namespace analogies {
 
@@ -14,22 +15,28 @@ cv::Mat composeOutput(const StyleModel& model, const cv::Mat& source_map, const 
         return yiqToBgr(yiq);
     }
     const cv::Mat& colour = model.filteredColour();
+    CV_Assert(colour.isContinuous());  // indexed by s, row-major
+    const cv::Vec3b* colours = colour.ptr<cv::Vec3b>();
     cv::Mat out(source_map.size(), CV_8UC3);
-    for (int y = 0; y < out.rows; ++y)
-        for (int x = 0; x < out.cols; ++x) {
-            const int s = source_map.at<int>(y, x);
-            out.at<cv::Vec3b>(y, x) = colour.at<cv::Vec3b>(s / colour.cols, s % colour.cols);
+    parallelForRanges(out.rows, [&](int begin, int end) {
+        for (int y = begin; y < end; ++y) {
+            const int* s = source_map.ptr<int>(y);
+            cv::Vec3b* row = out.ptr<cv::Vec3b>(y);
+            for (int x = 0; x < out.cols; ++x) row[x] = colours[s[x]];
         }
+    });
     return out;
 }
 
 cv::Mat sourceMapToXY(const cv::Mat& source_map, int source_width) {
     cv::Mat xy(source_map.size(), CV_32SC2);
-    for (int y = 0; y < xy.rows; ++y)
-        for (int x = 0; x < xy.cols; ++x) {
-            const int s = source_map.at<int>(y, x);
-            xy.at<cv::Vec2i>(y, x) = {s % source_width, s / source_width};
+    parallelForRanges(xy.rows, [&](int begin, int end) {
+        for (int y = begin; y < end; ++y) {
+            const int* s = source_map.ptr<int>(y);
+            cv::Vec2i* row = xy.ptr<cv::Vec2i>(y);
+            for (int x = 0; x < xy.cols; ++x) row[x] = {s[x] % source_width, s[x] / source_width};
         }
+    });
     return xy;
 }
 
