@@ -15,6 +15,7 @@
 #include "cli/summary.hpp"
 #include "engine/keyframes.hpp"
 #include "engine/temporal_synthesizer.hpp"
+#include "engine/workers.hpp"
 #include "engine/timing.hpp"
 #include "io/file_roles.hpp"
 #include "io/frame_spool.hpp"
@@ -260,11 +261,16 @@ int runVideo(const std::vector<std::string>& args) {
     // Decoding and encoding beside the synthesis: frames are read a few ahead and written a few behind.
     std::optional<ReadAhead<ReadFrame>> read_ahead;
     if (!keyed) read_ahead.emplace(readFrame, max_frames, reading_stopped);
+    // The output size's B' is made on the writing thread alone: the synthesis has the cores, and
+    // workers of its own would take them from the synthesis's wavefront (vtest, 768x576 out:
+    // 20.2 -> 21.1 fps).
+    Workers output_workers(1);
     WriteBehind<MadeFrame> write_behind(
         [&](MadeFrame& made) {
             try {
                 if (made.result.output.size() != output_size) {  // beside the synthesis of the next frames
                     const Clock::time_point start = Clock::now();
+                    const WorkersInUse use(output_workers);
                     made.result.output = outputAt(made.result, output_size);
                     made.output_ms = msSince(start);
                 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <thread>
@@ -26,11 +27,17 @@ struct alignas(64) RowProgress {
     std::atomic<int> done{0};  // pixels finished in the row
 };
 
-// Waits until `row` has finished `needed` pixels; `seen` keeps what was last read of it.
+// Waits until `row` has finished `needed` pixels; `seen` keeps what was last read of it. A wait
+// of a few pixels is spun; a long one (the row's worker is off its core, which decoding and
+// encoding share) sleeps, so that the core goes to them instead of to sched_yield's round trips.
 void waitFor(const RowProgress& row, int needed, int& seen) {
-    for (int spins = 0; seen < needed; ++spins) {
+    for (int tries = 0; seen < needed; ++tries) {
         seen = row.done.load(std::memory_order_acquire);
-        if (seen < needed && spins >= 64) std::this_thread::yield();
+        if (seen >= needed || tries < 64) continue;
+        if (tries < 128)
+            std::this_thread::yield();
+        else
+            std::this_thread::sleep_for(std::chrono::microseconds(50));
     }
 }
 
