@@ -15,8 +15,8 @@
 #include "cli/summary.hpp"
 #include "engine/keyframes.hpp"
 #include "engine/temporal_synthesizer.hpp"
-#include "engine/workers.hpp"
 #include "engine/timing.hpp"
+#include "engine/workers.hpp"
 #include "io/file_roles.hpp"
 #include "io/frame_spool.hpp"
 #include "io/image_io.hpp"
@@ -261,9 +261,9 @@ int runVideo(const std::vector<std::string>& args) {
     // Decoding and encoding beside the synthesis: frames are read a few ahead and written a few behind.
     std::optional<ReadAhead<ReadFrame>> read_ahead;
     if (!keyed) read_ahead.emplace(readFrame, max_frames, reading_stopped);
-    // The output size's B' is made on the writing thread alone: the synthesis has the cores, and
-    // workers of its own would take them from the synthesis's wavefront (vtest, 768x576 out:
-    // 20.2 -> 21.1 fps).
+    // The output size's B' is made with one worker, the writing thread: the synthesis has the
+    // cores, and more workers would take them from its wavefront (vtest, 768x576 out: 20.2 -> 21.1
+    // fps; OpenCV's resize inside keeps its own threads).
     Workers output_workers(1);
     WriteBehind<MadeFrame> write_behind(
         [&](MadeFrame& made) {

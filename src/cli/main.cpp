@@ -202,7 +202,8 @@ int main(int argc, char** argv) {
     mallopt(M_ARENA_MAX, 2);
     // Freed blocks stay in the heap, not handed back to the kernel: a frame's planes (1.2 MB each
     // at 640x480) were mapped and unmapped every frame, a page fault each time a 4 kB page was
-    // touched again (bench video, vtest at 640x480: 35 -> 31 ms a frame).
+    // touched again (bench video, vtest at 640x480: 35 -> 31 ms a frame). The price: up to
+    // 256 MB freed at the heap's top may stay resident (live, 320x240: peak RSS 139 MiB).
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
     // At ulimit -f a write fails with EFBIG instead of killing the process, so that an output

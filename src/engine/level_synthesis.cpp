@@ -75,12 +75,10 @@ CoherenceDegree::CoherenceDegree(const PreviousLevel& previous, const LevelPlane
                 const short* rd = previous.motion.displacement.ptr<short>(ry);
                 for (int dx = -radius; dx <= radius; ++dx) {
                     const int x0 = std::max(0, -dx), x1 = std::min(w, w - dx);
-                    const uchar* r_stable = stable + dx;
-                    const short* r_d = rd + 2 * dx;
                     for (int x = x0; x < x1; ++x) {
-                        const int ddx = r_d[2 * x] - d[2 * x], ddy = r_d[2 * x + 1] - d[2 * x + 1];
+                        const int ddx = rd[2 * (x + dx)] - d[2 * x], ddy = rd[2 * (x + dx) + 1] - d[2 * x + 1];
                         kept_row[x] +=
-                            r_stable[x] & (ddx <= slack) & (ddx >= -slack) & (ddy <= slack) & (ddy >= -slack);
+                            stable[x + dx] & (ddx <= slack) & (ddx >= -slack) & (ddy <= slack) & (ddy >= -slack);
                     }
                 }
             }
@@ -206,7 +204,7 @@ void synthesizeLevel(const SourceLevel& source, LevelPlanes& target, cv::Mat& so
             float* filtered_row = target.filtered.ptr<float>(y);
             int* map_row = source_map.ptr<int>(y);
             uchar* mode_row = modes.ptr<uchar>(y);
-            int above_done = y > 0 ? 0 : w;
+            int above_done = 0;  // what was last read of row y - 1's progress
             for (int x = 0; x < w; ++x) {
                 if (y > 0) waitFor(progress[y - 1], std::min(x + reach + 1, w), above_done);
                 const Decision d = decide(x, y);

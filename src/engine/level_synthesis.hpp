@@ -65,7 +65,7 @@ struct PreviousLevel {
 class CoherenceDegree {
 public:
     CoherenceDegree(const PreviousLevel& previous, const LevelPlanes& target);
-    // Once every pixel before (x, y) in scan order has been passed to synthesised().
+    // Once every pixel of p's n x n window before p in scan order has been passed to synthesised().
     float operator()(int x, int y) const;
     // target.filtered at (x, y) is written. One thread a row, rows in the scan's wavefront order.
     void synthesised(int x, int y);

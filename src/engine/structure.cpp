@@ -11,17 +11,18 @@ namespace {
 // and back up bilinearly: averaging k x k blocks adds k^2/12 of variance and the bilinear way back
 // k^2/6, so the small blur's sigma makes up the rest. Against the full-size kernel (257 taps at
 // 640x480: 17 ms, 0.3 ms so) it is within 0.1 grey levels inside and 1.3 at the border, where
-// the small image's border reflects about its cell's edge rather than the pixel's centre.
+// the small image reflects about its cell's edge (BORDER_REFLECT, as near as it comes to the full
+// kernel's reflection about the border pixel's centre).
 cv::Mat wideGaussianBlur(const cv::Mat& y, double sigma_px) {
     const int k = std::max(1, static_cast<int>(std::lround(sigma_px / 8.0)));
     if (k == 1) {
         cv::Mat out;
-        cv::GaussianBlur(y, out, cv::Size(), sigma_px, 0.0, cv::BORDER_REFLECT);
+        cv::GaussianBlur(y, out, cv::Size(), sigma_px);
         return out;
     }
     cv::Mat small, out;
     cv::resize(y, small, cv::Size((y.cols + k - 1) / k, (y.rows + k - 1) / k), 0.0, 0.0, cv::INTER_AREA);
-    const double small_sigma = std::sqrt(std::max(sigma_px * sigma_px - k * k / 4.0, 1.0)) / k;
+    const double small_sigma = std::sqrt(sigma_px * sigma_px - k * k / 4.0) / k;  // k <= sigma / 4
     cv::GaussianBlur(small, small, cv::Size(), small_sigma, 0.0, cv::BORDER_REFLECT);
     cv::resize(small, out, y.size(), 0.0, 0.0, cv::INTER_LINEAR);
     return out;

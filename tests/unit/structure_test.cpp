@@ -4,7 +4,9 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "engine/color.hpp"
 #include "engine/structure.hpp"
+#include "support/test_data.hpp"
 
 namespace analogies {
 namespace {
@@ -30,6 +32,26 @@ TEST(LocalTone, DoublesTheDetailCompressesTheLayoutAndInvertsExactly) {
     const double layout_in = y.at<float>(60, 150) - y.at<float>(60, 10);
     const double layout_out = detail_out.at<float>(60, 150) - detail_out.at<float>(60, 10);
     EXPECT_LT(std::abs(layout_out), 0.6 * std::abs(layout_in));
+}
+
+// The base is blurred at a quarter of 640x480 and brought back: the full 257-tap kernel's
+// within a tenth of a grey level beyond two sigmas of the border, and 1.5 at the border.
+TEST(LocalTone, TheBaseIsTheFullGaussiansWithinATenthInside) {
+    for (const char* photo : {"stills/home.jpg", "stills/fruits.jpg"}) {
+        const cv::Mat y = luminance(test::loadPhoto(photo, {640, 480}));
+        const double mean = cv::mean(y)[0];
+        const LocalTone tone(y, mean, false);
+        // toned = kToneDetailGain y + (kToneBaseKept - kToneDetailGain) base + (1 - kToneBaseKept) mean
+        using G = StructureGuide;
+        const cv::Mat base = (tone.toned() - G::kToneDetailGain * y - (1.0 - G::kToneBaseKept) * mean) /
+                             (G::kToneBaseKept - G::kToneDetailGain);
+        cv::Mat full;
+        cv::GaussianBlur(y, full, cv::Size(), G::kToneBaseScale * 640);
+        const cv::Mat error = cv::abs(base - full);
+        const cv::Rect inside(64, 64, 640 - 128, 480 - 128);
+        EXPECT_LT(cv::norm(error(inside), cv::NORM_INF), 0.1) << photo;
+        EXPECT_LT(cv::norm(error, cv::NORM_INF), 1.5) << photo;
+    }
 }
 
 TEST(LocalTone, FlatSmoothsFaintGrainAndKeepsEdges) {

@@ -110,6 +110,70 @@ TEST(Coherence, ANeighbourSynthesisedWithAnotherFilteredValueCountsAsChanged) {
         }
 }
 
+// coh(p) as docs/ALGORITHM.md 2c words it, one neighbour at a time, for the test below.
+float cohByTheRule(const PreviousLevel& prev, const cv::Mat& b, const cv::Mat& filtered, int x, int y) {
+    const MotionField& m = prev.motion;
+    if (m.prev.at<int>(y, x) < 0) return 0.0f;
+    const CoherenceThresholds& t = prev.thresholds;
+    const int r = t.n / 2, w = b.cols, h = b.rows;
+    const cv::Vec2s d = m.displacement.at<cv::Vec2s>(y, x);
+    int unchanged = 0, area = 0;
+    for (int ry = std::max(0, y - r); ry <= std::min(h - 1, y + r); ++ry)
+        for (int rx = std::max(0, x - r); rx <= std::min(w - 1, x + r); ++rx) {
+            ++area;
+            const int u = m.prev.at<int>(ry, rx);
+            const cv::Vec2s rd = m.displacement.at<cv::Vec2s>(ry, rx);
+            if (u < 0 || std::abs(b.at<float>(ry, rx) - prev.unfiltered.ptr<float>()[u]) > t.tau) continue;
+            if (std::abs(rd[0] - d[0]) > t.slack_px || std::abs(rd[1] - d[1]) > t.slack_px) continue;
+            const bool before_p = ry < y || (ry == y && rx < x);
+            if (before_p && std::abs(filtered.at<float>(ry, rx) - prev.filtered.ptr<float>()[u]) > t.tau) continue;
+            ++unchanged;
+        }
+    return static_cast<float>(unchanged) / area;
+}
+
+// CoherenceDegree counts B's part for every pixel first and takes off changed B' as the scan
+// goes: on random frames, windows and slacks, frames of one row or column, it gives the rule's
+// value at every pixel.
+TEST(Coherence, CountingAheadGivesTheRulesValueEverywhere) {
+    cv::RNG rng(11);
+    const std::vector<cv::Size> sizes = {{1, 1},   {1, 7},   {7, 1},   {2, 2},  {3, 2},
+                                         {300, 2}, {2, 300}, {23, 17}, {40, 40}};
+    for (const cv::Size size : sizes)
+        for (int n : {1, 3, 5, 7, 9}) {
+            MotionField motion;
+            motion.prev.create(size, CV_32S);
+            motion.displacement.create(size, CV_16SC2);
+            cv::Mat b(size, CV_32F), prev_b(size, CV_32F), prev_filtered(size, CV_32F), filtered(size, CV_32F);
+            rng.fill(b, cv::RNG::UNIFORM, 0.0f, 20.0f);
+            rng.fill(prev_b, cv::RNG::UNIFORM, 0.0f, 20.0f);
+            rng.fill(prev_filtered, cv::RNG::UNIFORM, 0.0f, 100.0f);
+            for (int y = 0; y < size.height; ++y)
+                for (int x = 0; x < size.width; ++x) {
+                    const int u = rng.uniform(0, 5) == 0 ? -1 : rng.uniform(0, size.area());
+                    motion.prev.at<int>(y, x) = u;
+                    motion.displacement.at<cv::Vec2s>(y, x) = {static_cast<short>(rng.uniform(-2, 3)),
+                                                               static_cast<short>(rng.uniform(-2, 3))};
+                    // Half of B' as a copy would make it, the rest moved by up to 20 grey levels.
+                    const float carried = u >= 0 ? prev_filtered.ptr<float>()[u] : 50.0f;
+                    filtered.at<float>(y, x) = carried + (rng.uniform(0, 2) ? 0.0f : rng.uniform(-20.0f, 20.0f));
+                }
+            CoherenceThresholds t;
+            t.n = n;
+            t.slack_px = rng.uniform(0, 3);
+            const cv::Mat prev_map(size, CV_32S, cv::Scalar(0));
+            const PreviousLevel prev{prev_b, prev_filtered, prev_map, motion, t};
+            const LevelPlanes target{b, filtered, {}, {}};
+            CoherenceDegree coh(prev, target);
+            for (int y = 0; y < size.height; ++y)
+                for (int x = 0; x < size.width; ++x) {
+                    ASSERT_EQ(coh(x, y), cohByTheRule(prev, b, filtered, x, y))
+                        << size << " n " << n << " slack " << t.slack_px << " at " << x << "," << y;
+                    coh.synthesised(x, y);
+                }
+        }
+}
+
 struct TwoFrames {
     std::string name;
     cv::Mat a, a_prime, first, second;
