@@ -145,8 +145,7 @@ int makeStyle(const std::vector<std::string>& args) {
     for (const Setting& entry : settingsTable())  // written to style.ini
         if (entry.scope != SettingScope::StyleFile) addSettingOption(parser, entry);
     if (!parser.parse(args)) return 0;
-    std::string dir = parser.required("-o");
-    while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+    const std::string dir = folderName(parser.required("-o"));
     const std::string description = parser.text("--description");
     if (description.find_first_of("\n\r#") != std::string::npos)
         throw UsageError("--description must be one line without '#' (style.ini's comments), got '" + description +

@@ -109,12 +109,16 @@ void renameNewFolder(const std::string& from, const std::string& target, const s
 
 }  // namespace
 
+std::string folderName(std::string dir) {
+    while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+    return dir;
+}
+
 void writeStyleFolder(const std::string& dir, const NewStyle& style, bool replace) {
     checkStyleFolderWritable(dir, replace);
     if (style.a.size() != style.a_prime.size()) throw IoError(dir + ": A and A' differ in size");
     std::error_code ec;
-    std::string target = dir;  // a partial name goes beside it: without its trailing slashes
-    while (target.size() > 1 && target.back() == '/') target.pop_back();
+    const std::string target = folderName(dir);  // a partial name goes beside it
     const bool created = !fs::exists(target, ec);
     // A new folder is made under a partial name and renamed into place whole: a run that fails or
     // is killed leaves no half-made style to be mistaken for one, nor one that blocks the next run.

@@ -48,6 +48,9 @@ struct NewStyle {
 // A NOTICE.md for a new style, with the blanks a maker fills in: artwork, artist, licence.
 std::string noticeTemplate(const std::string& name, const std::string& source, const std::string& how_a);
 
+// `dir` without its trailing slashes ("/" stays "/"): the name a folder is made and said under.
+std::string folderName(std::string dir);
+
 // Throws IoError unless writeStyleFolder(dir, ..., replace) may write there: a new folder, or with
 // `replace` one that exists and is empty or a style folder (isStyleFolder): --force never
 // replaces the files of a folder that is not a style. Call before the work.
