@@ -90,7 +90,9 @@ bool enoughOpenFiles(rlim_t& limit) {
 }
 
 void printUsage(std::FILE* to) {
-    std::fprintf(to, "usage: analogies COMMAND [options]   (analogies COMMAND --help for its options)\n\ncommands:\n");
+    std::fprintf(to,
+                 "usage: analogies COMMAND [options]   (analogies help COMMAND, or COMMAND --help, for its "
+                 "options)\n\ncommands:\n");
     for (const auto& [name, entry] : commands()) std::fprintf(to, "  %-10s %s\n", name.c_str(), entry.second);
     std::fprintf(to, "\n  --version   print the version\n");
 }
@@ -135,10 +137,21 @@ int finishStdout(const std::string& who, const FileId& at_start, int code) {
 
 int run(const std::string& name, const std::vector<std::string>& args, char** argv) {
     if (name == "--help" || name == "-h" || name == "help") {
-        printUsage(stdout);
-        return 0;
+        if (args.empty()) {
+            printUsage(stdout);
+            return 0;
+        }
+        // analogies help video: the command's own help.
+        if (args.size() == 1 && commands().count(args[0])) return run(args[0], {"--help"}, argv);
+        std::fprintf(stderr, "analogies %s: give one command to show the help of (see analogies --help), got '%s'\n",
+                     name.c_str(), printable(args[0]).c_str());
+        return 2;
     }
     if (name == "--version") {
+        if (!args.empty()) {
+            std::fprintf(stderr, "analogies --version: takes nothing after it, got '%s'\n", printable(args[0]).c_str());
+            return 2;
+        }
         std::printf("analogies %s\n", ANALOGIES_VERSION);
         return 0;
     }

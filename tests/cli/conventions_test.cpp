@@ -62,6 +62,22 @@ TEST(Conventions, VersionPrintsTheProjectsVersion) {
     EXPECT_EQ(r.output, std::string("analogies ") + ANALOGIES_VERSION + "\n");
 }
 
+TEST(Conventions, HelpOfACommandIsItsOwnAndStrayWordsAreRefused) {
+    const Outcome video = runCli("help video 2>&1"), own = runCli("video --help 2>&1");
+    EXPECT_EQ(video.exit_code, 0) << video.output;
+    EXPECT_EQ(video.output, own.output);  // handed to analogies-full by the same path
+    const Outcome image = runCli("help image 2>&1");
+    EXPECT_EQ(image.exit_code, 0);
+    EXPECT_EQ(image.output, runCli("image --help 2>&1").output);
+    const Outcome unknown = runCli("help paint 2>&1");
+    EXPECT_EQ(unknown.exit_code, 2);
+    EXPECT_EQ(unknown.output,
+              "analogies help: give one command to show the help of (see analogies --help), got 'paint'\n");
+    const Outcome version = runCli("--version extra 2>&1");
+    EXPECT_EQ(version.exit_code, 2);
+    EXPECT_EQ(version.output, "analogies --version: takes nothing after it, got 'extra'\n");
+}
+
 TEST(Conventions, OptionsTakeTheirValueAfterAnEqualsSign) {
     const Outcome r = runCli("eval psnr --a=" + kPhoto + " --b=" + kPhoto + " --json");
     EXPECT_EQ(r.exit_code, 0) << r.output;
