@@ -1,7 +1,7 @@
 # Argument parsing and the options the subcommands share (a library of its own for the fuzz
 # targets and the tests). Those of stills are objects, as io's still images are
 # (src/io/CMakeLists.txt); analogies_cli_options adds those of videos.
-add_library(analogies_cli_options_objects OBJECT args.cpp options.cpp install_paths.cpp)
+add_library(analogies_cli_options_objects OBJECT args.cpp options.cpp install_paths.cpp printable.cpp)
 target_include_directories(analogies_cli_options_objects PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(analogies_cli_options_objects PUBLIC analogies_engine analogies_stills analogies_style_objects
                       PRIVATE project_warnings)

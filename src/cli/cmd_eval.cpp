@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "cli/printable.hpp"
 #include "cli/video_options.hpp"
 #include "engine/label_map.hpp"
 #include "engine/motion.hpp"
@@ -324,8 +325,8 @@ int style(const std::vector<std::string>& args) {
         return exit_code;
     }
     std::printf("style %s on %s, %d frame(s) at %dx%d\n",
-                pair.dir.empty() ? pair.a_prime_path.c_str() : pair.dir.c_str(), input.c_str(), q.frames,
-                frames.front().cols, frames.front().rows);
+                pair.dir.empty() ? printable(pair.a_prime_path).c_str() : printable(pair.dir).c_str(),
+                printable(input).c_str(), q.frames, frames.front().cols, frames.front().rows);
     for (const StyleBar& bar : bars)
         if (bar.measured())
             std::printf("  %-16s %8.3f   bar %s %-5.3g %s\n", bar.what, bar.value,

@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/options.hpp"
+#include "cli/printable.hpp"
 #include "engine/image_analogy.hpp"
 #include "io/file_roles.hpp"
 #include "io/image_io.hpp"
@@ -66,7 +67,7 @@ int runImage(const std::vector<std::string>& args) {
     if (parser.has("--save-source-map"))
         writeImage(parser.text("--save-source-map"), sourceMapImage(result.source_map));
     std::printf("%s: %dx%d, %zu levels, %.0f ms (example pair %.0f ms, %s), %.0f%% of pixels from coherence\n",
-                out_path.c_str(), b.cols, b.rows, result.stats.levels.size(), result.stats.total_ms,
+                printable(out_path).c_str(), b.cols, b.rows, result.stats.levels.size(), result.stats.total_ms,
                 result.stats.build_ms, result.stats.model_loaded ? "from the style cache" : "prepared",
                 100.0 * result.stats.coherentShare());
     return 0;

@@ -8,6 +8,7 @@
 #include "cli/interrupt.hpp"
 #include "cli/keyframe_files.hpp"
 #include "cli/options.hpp"
+#include "cli/printable.hpp"
 #include "cli/progress.hpp"
 #include "io/file_roles.hpp"
 #include "io/image_io.hpp"
@@ -87,7 +88,7 @@ int runKeyframes(const std::vector<std::string>& args) {
     ProgressLine progress("keyframes", every > 0 ? reader.claimedFrames() : at.back() + 1);
     cv::Mat frame;
     while (!interrupted() && (every > 0 || reader.framesRead() <= at.back()) && reader.read(frame)) {
-        for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "\n%s\n", note.c_str());
+        for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "\n%s\n", printable(note).c_str());
         const int index = reader.framesRead() - 1;
         if (wanted(index)) {
             if (every > 0)
@@ -110,8 +111,8 @@ int runKeyframes(const std::vector<std::string>& args) {
     std::printf(
         "%s: %zu keyframes (frames %s) at %dx%d; paint over the NNNNN-paint.png copies, then: analogies video "
         "-i %s --keyframes %s%s -o OUTPUT\n",
-        folder.c_str(), written.size(), list.c_str(), size.width, size.height, input.c_str(), folder.c_str(),
-        parser.has("--size") ? (" --size " + parser.text("--size")).c_str() : "");
+        printable(folder).c_str(), written.size(), list.c_str(), size.width, size.height, printable(input).c_str(),
+        printable(folder).c_str(), parser.has("--size") ? (" --size " + parser.text("--size")).c_str() : "");
     return interrupted() ? kInterruptedExitCode : 0;
 }
 

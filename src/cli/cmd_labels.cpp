@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/options.hpp"
+#include "cli/printable.hpp"
 #include "cli/video_options.hpp"
 #include "cli/progress.hpp"
 #include "engine/label_map.hpp"
@@ -42,7 +43,7 @@ int runLabels(const std::vector<std::string>& args) {
         const cv::Mat image = readImage(input);
         const cv::Mat frame = fitFrame(image, readSize(parser, "--size", image.size()));
         writeImage(output, labelMap(frame, fitLabelClasses(frame, classes)));
-        std::printf("%s: label map %dx%d, %d classes\n", output.c_str(), frame.cols, frame.rows, classes);
+        std::printf("%s: label map %dx%d, %d classes\n", printable(output).c_str(), frame.cols, frame.rows, classes);
         return 0;
     }
     installInterruptHandler();
@@ -53,12 +54,12 @@ int runLabels(const std::vector<std::string>& args) {
     ProgressReport report(parser);
     ProgressLine progress("labels", max_frames == INT_MAX ? -1 : max_frames, &report);
     for (const std::string& line : streamsLeftOut(input, reader.file(), "a label video holds no audio"))
-        std::fprintf(stderr, "%s\n", line.c_str());
+        std::fprintf(stderr, "%s\n", printable(line).c_str());
     LabelClasses fitted;
     cv::Mat frame;
     std::string disk_full;
     while (writer.framesWritten() < max_frames && !interrupted() && reader.read(frame)) {
-        for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "\n%s\n", note.c_str());
+        for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "\n%s\n", printable(note).c_str());
         const cv::Mat fitted_frame = fitFrame(frame, size);
         if (writer.framesWritten() == 0) fitted = fitLabelClasses(fitted_frame, classes);
         try {
@@ -70,11 +71,11 @@ int runLabels(const std::vector<std::string>& args) {
         progress.update(writer.framesWritten(), "");
     }
     progress.finish(writer.framesWritten(), "");
-    for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
+    for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "%s\n", printable(note).c_str());
     if (!disk_full.empty()) stopOnFullOutput(writer, disk_full);
     writer.close();
-    std::printf("%s: %d label frames %dx%d, %d classes%s\n", output.c_str(), writer.framesWritten(), size.width,
-                size.height, classes, interrupted() ? " (interrupted: every finished frame kept)" : "");
+    std::printf("%s: %d label frames %dx%d, %d classes%s\n", printable(output).c_str(), writer.framesWritten(),
+                size.width, size.height, classes, interrupted() ? " (interrupted: every finished frame kept)" : "");
     return interrupted() ? kInterruptedExitCode : 0;
 }
 

@@ -10,6 +10,7 @@
 #include "cli/install_paths.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/options.hpp"
+#include "cli/printable.hpp"
 #include "cli/progress_report.hpp"
 #include "cli/summary.hpp"
 #include "io/file_roles.hpp"
@@ -33,10 +34,11 @@ void printStats(double seconds, const LiveStats& s, const FrameStats& frame) {
         100 * frame.modeShare(PixelMode::Copy), 100 * frame.modeShare(PixelMode::Shortcut),
         100 * (frame.modeShare(PixelMode::Full) + frame.modeShare(PixelMode::FirstFrame)));
     if (s.recording)
-        std::printf("  rec %s %d frames (queue %d)", s.record_path.c_str(), s.record_written, s.record_queued);
+        std::printf("  rec %s %d frames (queue %d)", printable(s.record_path).c_str(), s.record_written,
+                    s.record_queued);
     if (!s.virtual_camera_path.empty())
-        std::printf("  vcam %s %ld frames (%ld dropped)", s.virtual_camera_path.c_str(), s.virtual_camera_written,
-                    s.virtual_camera_dropped);
+        std::printf("  vcam %s %ld frames (%ld dropped)", printable(s.virtual_camera_path).c_str(),
+                    s.virtual_camera_written, s.virtual_camera_dropped);
     std::printf("  size %dx%d%s  synthesised %ld  rss %.0f MiB\n", s.working_size.width, s.working_size.height,
                 s.working_size_adapts ? " (auto)" : "", s.synthesised, currentRssMiB());
     std::fflush(stdout);
@@ -57,7 +59,7 @@ void printSummary(const LiveStats& s, double seconds) {
                                                 "source's rate there");
     if (s.cuts > 0) std::printf("shot cuts: %ld, the last at frame %ld\n", s.cuts, s.last_cut_frame);
     if (!s.virtual_camera_path.empty())
-        std::printf("virtual camera %s: %ld frames, %ld dropped\n", s.virtual_camera_path.c_str(),
+        std::printf("virtual camera %s: %ld frames, %ld dropped\n", printable(s.virtual_camera_path).c_str(),
                     s.virtual_camera_written, s.virtual_camera_dropped);
     std::fflush(stdout);
 }
@@ -105,7 +107,7 @@ std::string defaultKeyframesDir() {
 }
 
 void printNotes(LivePipeline& pipeline) {
-    for (const std::string& note : pipeline.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
+    for (const std::string& note : pipeline.takeNotes()) std::fprintf(stderr, "%s\n", printable(note).c_str());
 }
 
 int runHeadless(LivePipeline& pipeline, double max_seconds, ProgressReport& report) {
@@ -131,7 +133,7 @@ int runHeadless(LivePipeline& pipeline, double max_seconds, ProgressReport& repo
     const LiveStats s = pipeline.stats();
     report.write(liveFields(s, frame.result.stats), true);
     if (s.record_reader_gone) {
-        std::fprintf(stderr, "%s: stopped\n", s.error.c_str());
+        std::fprintf(stderr, "%s: stopped\n", printable(s.error).c_str());
         printSummary(s, elapsed());
         return kBrokenPipeExitCode;
     }
@@ -193,7 +195,7 @@ int runLive(const std::vector<std::string>& args) {
     if (parser.has("--list-cameras")) {
         const std::vector<std::string> cameras = listCameras();
         if (cameras.empty()) std::printf("no V4L2 camera found\n");
-        for (const std::string& c : cameras) std::printf("%s\n", c.c_str());
+        for (const std::string& c : cameras) std::printf("%s\n", printable(c).c_str());
         return 0;
     }
     if (parser.has("-i") && parser.has("--camera"))
@@ -272,7 +274,7 @@ int runLive(const std::vector<std::string>& args) {
         if (!spec.file.empty() && spec.file != "-" && !isSequencePattern(spec.file))
             for (const std::string& line :
                  streamsLeftOut(spec.file, probeVideoFile(spec.file), "a live recording holds no audio"))
-                std::fprintf(stderr, "%s\n", line.c_str());
+                std::fprintf(stderr, "%s\n", printable(line).c_str());
         pipeline.startRecording(record_path);
     }
     if (headless) {

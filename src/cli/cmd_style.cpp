@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/install_paths.hpp"
 #include "cli/options.hpp"
+#include "cli/printable.hpp"
 #include "cli/video_options.hpp"
 #include "cli/progress.hpp"
 #include "engine/label_map.hpp"
@@ -110,7 +111,8 @@ int listStyles(const std::vector<std::string>& args) {
     }
     // Before anything is said: `analogies` hands a clip to analogies-full, which says it all again.
     const std::vector<cv::Mat> frames = sheet ? readClip(clip, frame_count, size) : std::vector<cv::Mat>();
-    for (const std::string& problem : listing.problems) std::fprintf(stderr, "%s (left out)\n", problem.c_str());
+    for (const std::string& problem : listing.problems)
+        std::fprintf(stderr, "%s (left out)\n", printable(problem).c_str());
     if (listing.styles.empty()) throw IoError(stylesRoot() + ": holds no style folder");
     for (const StyleFolder& s : listing.styles)
         std::printf("  %-20s %s%s\n", s.name.c_str(), s.settings.description.c_str(),
@@ -225,8 +227,9 @@ int makeStyle(const std::vector<std::string>& args) {
     style.notice =
         noticeTemplate(std::filesystem::path(dir).filename().string(), source + " (where the file came from)", how_a);
     writeStyleFolder(dir, style, parser.has("--force"));
-    std::printf("%s: style %dx%d (%s); use it with --style '%s'\n", dir.c_str(), style.a.cols, style.a.rows,
-                how_a.c_str(), dir.find('/') == std::string::npos ? ("./" + dir).c_str() : dir.c_str());
+    std::printf("%s: style %dx%d (%s); use it with --style '%s'\n", printable(dir).c_str(), style.a.cols, style.a.rows,
+                how_a.c_str(),
+                dir.find('/') == std::string::npos ? printable("./" + dir).c_str() : printable(dir).c_str());
     return 0;
 }
 

@@ -10,6 +10,7 @@
 #include "cli/interrupt.hpp"
 #include "cli/keyframe_files.hpp"
 #include "cli/options.hpp"
+#include "cli/printable.hpp"
 #include "cli/video_options.hpp"
 #include "cli/progress.hpp"
 #include "cli/summary.hpp"
@@ -88,7 +89,7 @@ struct ReadFrame {
 };
 
 void sayNotes(const std::vector<std::string>& notes) {
-    for (const std::string& note : notes) std::fprintf(stderr, "\n%s\n", note.c_str());
+    for (const std::string& note : notes) std::fprintf(stderr, "\n%s\n", printable(note).c_str());
 }
 
 // A frame in and its result, said (progress, statistics, contact sheet) once it is written.
@@ -187,13 +188,13 @@ int runVideo(const std::vector<std::string>& args) {
     if (size.empty()) size = defaultWorkingSize(output_size);
     if (size != output_size)
         std::fprintf(stderr, "%s: synthesised at %dx%d, written at %dx%d (--size and --output-size choose others)\n",
-                     input.c_str(), size.width, size.height, output_size.width, output_size.height);
+                     printable(input).c_str(), size.width, size.height, output_size.width, output_size.height);
 
     const bool keep_audio = !parser.has("--no-audio") && input != "-" && !isSequencePattern(input);
     const bool audio_said = keep_audio && sinkKind(output) != SinkKind::Container;
     for (const std::string& line : streamsLeftOut(
              input, reader.file(), audio_said ? "this output holds no audio (.mkv, .mp4 or .avi keep it)" : ""))
-        std::fprintf(stderr, "%s\n", line.c_str());
+        std::fprintf(stderr, "%s\n", printable(line).c_str());
 
     std::vector<Keyframe> keyframes = readPaintings(paintings, size);
 
@@ -240,7 +241,7 @@ int runVideo(const std::vector<std::string>& args) {
         }
         reading.finish(frame_count, "");
         if (interrupted()) {
-            std::printf("%s: interrupted before the first frame: nothing written\n", output.c_str());
+            std::printf("%s: interrupted before the first frame: nothing written\n", printable(output).c_str());
             return kInterruptedExitCode;
         }
         checkKeyframes(keyframes, paintings, *clip, frame_count, input);
@@ -296,7 +297,7 @@ int runVideo(const std::vector<std::string>& args) {
                 std::fprintf(stderr,
                              "\n%s: no label map: each shot is made into one of %d classes, fitted on its "
                              "first frame (analogies labels makes one to look at)\n",
-                             input.c_str(), params.label_classes);
+                             printable(input).c_str(), params.label_classes);
                 labels_made_noted = true;
             }
             sheet.offer(stats.frame, fitFrame(made.input, output_size), made.result.output);
@@ -367,7 +368,7 @@ int runVideo(const std::vector<std::string>& args) {
     } catch (const BrokenPipeError& e) {
         broken_pipe = e.what();
     } catch (const StreamStopped& e) {
-        std::fprintf(stderr, "\n%s\n", e.what());
+        std::fprintf(stderr, "\n%s\n", printable(e.what()).c_str());
         stream_stopped = true;  // interrupted(): the run ends as any interrupted run does
     }
     sayWritten();
@@ -375,10 +376,10 @@ int runVideo(const std::vector<std::string>& args) {
         std::rethrow_exception(synthesis_error);
     progress.finish(writer.framesWritten(), modeNote(last), modeFields(last));
     if (interrupted() && writer.framesWritten() == 0) {
-        std::printf("%s: interrupted before the first frame: nothing written\n", output.c_str());
+        std::printf("%s: interrupted before the first frame: nothing written\n", printable(output).c_str());
         return kInterruptedExitCode;  // the writer's partial file goes with it
     }
-    for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
+    for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "%s\n", printable(note).c_str());
     // The side outputs first: where one fails, nothing is left under OUTPUT's name either. A
     // reader of -o - that went away keeps them too: they are of the frames it was given.
     const auto writeSideOutputs = [&] {
@@ -391,7 +392,7 @@ int runVideo(const std::vector<std::string>& args) {
     };
     if (!broken_pipe.empty()) {
         writeSideOutputs();
-        std::fprintf(stderr, "%s: stopped\n", broken_pipe.c_str());
+        std::fprintf(stderr, "%s: stopped\n", printable(broken_pipe).c_str());
         return kBrokenPipeExitCode;
     }
     // Only a count the container keeps: Matroska's estimate from its duration may be the audio's.
@@ -400,7 +401,7 @@ int runVideo(const std::vector<std::string>& args) {
         std::fprintf(stderr,
                      "%s: the stream ended after %d frames, where the container counts %d (a damaged or "
                      "cut file, or a wrong header): the output holds every frame that could be decoded\n",
-                     input.c_str(), reader.framesRead(), counted);
+                     printable(input).c_str(), reader.framesRead(), counted);
     if (!disk_full.empty()) {
         if (modes_writer) modes_writer->close();
         // No copy with audio: it would need the room of the video again.
@@ -414,10 +415,10 @@ int runVideo(const std::vector<std::string>& args) {
     // Not on a full disk (above): the copy with audio would need the room of the video again.
     if (keep_audio) writer.keepAudioOf(input);
     writer.close();
-    for (const std::string& note : writer.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
+    for (const std::string& note : writer.takeNotes()) std::fprintf(stderr, "%s\n", printable(note).c_str());
     if (!spool_full.empty()) stopOnFullOutput(writer, spool_full);
     std::fprintf(stats_on_stdout ? stderr : stdout, "%s: %d frames %dx%d%s%s\n",
-                 output == "-" ? "stdout" : output.c_str(), writer.framesWritten(), output_size.width,
+                 output == "-" ? "stdout" : printable(output).c_str(), writer.framesWritten(), output_size.width,
                  output_size.height, cut_frames.empty() ? "" : (", " + shotCutsNote(cut_frames)).c_str(),
                  interrupted() ? " (interrupted: every finished frame kept)" : "");
     noteOlderSequenceFrames(output, writer.framesWritten());

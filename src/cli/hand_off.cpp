@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "cli/install_paths.hpp"
+#include "cli/printable.hpp"
 #include "io/image_io.hpp"
 
 namespace analogies::cli {
@@ -18,7 +19,7 @@ void handOff(char** argv) {
     try {
         full = fullExecutable();
     } catch (const IoError& e) {  // no /proc: this executable's own place is unknown
-        std::fprintf(stderr, "analogies: %s\n", e.what());
+        std::fprintf(stderr, "analogies: %s\n", printable(e.what()).c_str());
         std::exit(1);
     }
     // A copy or link of this executable under the other's name would exec itself for ever.

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "cli/printable.hpp"
 #include "io/image_io.hpp"
 
 namespace analogies::cli {
@@ -83,7 +84,8 @@ void checkKeyframes(std::vector<Keyframe>& keyframes, const std::vector<Keyframe
                              ", past the " + std::to_string(frame_count) + " frames of " + clip);
         if (paintings[i].from_folder &&
             cv::norm(keyframes[i].painting, frames.get(keyframes[i].frame), cv::NORM_INF) == 0) {
-            std::fprintf(stderr, "%s: not painted yet (still the frame itself): left out\n", paintings[i].path.c_str());
+            std::fprintf(stderr, "%s: not painted yet (still the frame itself): left out\n",
+                         printable(paintings[i].path).c_str());
             continue;
         }
         kept.push_back(std::move(keyframes[i]));

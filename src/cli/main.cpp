@@ -21,10 +21,12 @@
 #include "cli/commands.hpp"
 #include "cli/hand_off.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/printable.hpp"
 #include "io/image_formats.hpp"
 
 namespace {
 
+using analogies::cli::printable;
 using Command = int (*)(const std::vector<std::string>&);
 
 // Built twice (src/cli/CMakeLists.txt): as analogies-full, which runs every command, and with
@@ -59,23 +61,6 @@ const std::map<std::string, std::pair<Command, const char*>>& commands() {
 // A run opens its inputs, outputs, partial files and FFmpeg's own handles: fewer than this and
 // one of them fails part-way with EMFILE (ulimit -n 6 failed a video with audio at its end).
 constexpr rlim_t kMinOpenFiles = 32;
-
-// Control bytes of a file name (a newline, an escape sequence) as \xNN: a message stays one line
-// and cannot drive the terminal.
-std::string printable(const std::string& message) {
-    std::string out;
-    for (const char c : message) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (byte >= 0x20 && byte != 0x7f) {
-            out += c;
-            continue;
-        }
-        char escaped[8];
-        std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
-        out += escaped;
-    }
-    return out;
-}
 
 // The open-file limit raised to its hard limit; false where even that is below kMinOpenFiles.
 bool enoughOpenFiles(rlim_t& limit) {

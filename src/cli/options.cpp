@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cli/install_paths.hpp"
+#include "cli/printable.hpp"
 #include "engine/label_map.hpp"
 #include "engine/pyramid.hpp"
 #include "engine/settings.hpp"
@@ -46,8 +47,8 @@ std::string styleCacheFolder(const ArgParser& parser) {
 std::unique_ptr<StyleCache> openStyleCache(const ArgParser& parser) {
     const std::string folder = styleCacheFolder(parser);
     if (folder.empty()) return nullptr;
-    return std::make_unique<StyleCache>(folder,
-                                        [](const std::string& note) { std::fprintf(stderr, "%s\n", note.c_str()); });
+    return std::make_unique<StyleCache>(
+        folder, [](const std::string& note) { std::fprintf(stderr, "%s\n", printable(note).c_str()); });
 }
 
 std::string styleDir(const std::string& name_or_path) {
@@ -198,7 +199,7 @@ cv::Size readVideoSize(const ArgParser& parser, const std::string& option, cv::S
     std::fprintf(stderr,
                  "%s: %dx%d has an odd side; video files take even sides only, so the output is %s "
                  "(%s sets another)\n",
-                 input_path.c_str(), size.width, size.height, even_text.c_str(), option.c_str());
+                 printable(input_path).c_str(), size.width, size.height, even_text.c_str(), option.c_str());
     return even;
 }
 

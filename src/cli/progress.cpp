@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <unistd.h>
 
+#include "cli/printable.hpp"
+
 namespace analogies::cli {
 
 using Clock = std::chrono::steady_clock;
@@ -49,7 +51,7 @@ void ProgressLine::draw(int done, const std::string& note) {
         for (int i = 0; i < kWidth && i * total_ < done * kWidth; ++i) bar[i] = '=';
     const std::string count = total_ > 0 ? std::to_string(done) + "/~" + std::to_string(total_) : std::to_string(done);
     std::fprintf(stderr, terminal_ ? "\r%s [%s] %s frames, %.1f fps  %s   " : "%s [%s] %s frames, %.1f fps  %s\n",
-                 label_.c_str(), bar.c_str(), count.c_str(), fps, note.c_str());
+                 label_.c_str(), bar.c_str(), count.c_str(), fps, printable(note).c_str());
     std::fflush(stderr);
 }
 

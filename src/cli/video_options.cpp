@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli/options.hpp"
+#include "cli/printable.hpp"
 #include "io/image_sequence.hpp"
 
 namespace analogies::cli {
@@ -25,7 +26,7 @@ void noteOlderSequenceFrames(const std::string& output, int frames_written) {
     std::fprintf(stderr,
                  "%s: %zu older files match the pattern beside the %d frames written (%s%s): they are left as "
                  "they were; remove them before reading the sequence back\n",
-                 output.c_str(), older.size(), frames_written, older.front().path.c_str(),
+                 printable(output).c_str(), older.size(), frames_written, printable(older.front().path).c_str(),
                  older.size() > 1 ? (" to " + older.back().path).c_str() : "");
 }
 
@@ -34,7 +35,7 @@ std::vector<cv::Mat> readClip(const std::string& path, int max_frames, cv::Size 
     std::vector<cv::Mat> frames;
     cv::Mat frame;
     while (static_cast<int>(frames.size()) < max_frames && reader.read(frame)) {
-        for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "%s\n", note.c_str());
+        for (const std::string& note : reader.takeNotes()) std::fprintf(stderr, "%s\n", printable(note).c_str());
         frames.push_back(size.area() > 0 ? fitFrame(frame, size) : frame.clone());
     }
     return frames;

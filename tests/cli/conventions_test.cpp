@@ -78,6 +78,19 @@ TEST(Conventions, HelpOfACommandIsItsOwnAndStrayWordsAreRefused) {
     EXPECT_EQ(version.output, "analogies --version: takes nothing after it, got 'extra'\n");
 }
 
+class ConventionsInAFolder : public test::TempFolderTest {};
+
+// A file named with a newline and an escape sequence is said with them as \xNN: the success line
+// stays one line and cannot drive the terminal (errors were escaped already).
+TEST_F(ConventionsInAFolder, ControlBytesOfAFileNameAreSaidEscaped) {
+    const std::string name = path("a\nb\x1b[31m.png");
+    const Outcome r = runCli("image --style oil --b " + kPhoto + " -o '" + name + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_TRUE(fs::exists(name));
+    EXPECT_TRUE(oneLine(r.output)) << r.output;
+    EXPECT_NE(r.output.find("a\\x0ab\\x1b[31m.png: "), std::string::npos) << r.output;
+}
+
 TEST(Conventions, OptionsTakeTheirValueAfterAnEqualsSign) {
     const Outcome r = runCli("eval psnr --a=" + kPhoto + " --b=" + kPhoto + " --json");
     EXPECT_EQ(r.exit_code, 0) << r.output;

@@ -119,12 +119,12 @@ TEST_F(OutputSafety, TwoRunsOntoOneOutputLeaveOneWholeFile) {
 }
 
 TEST_F(OutputSafety, SighupKeepsEveryFinishedFrameAsSigtermDoes) {
-    // vtest.avi: far more frames than 4 s make
-    const Outcome r = runCli("video -i " + test::dataPath("video/vtest.avi") + " --size 160x120 -o " + path("cut.mkv"),
+    // vtest.avi: far more frames than 4 s make at 320x240 (at 160x120 they take under 4 s now)
+    const Outcome r = runCli("video -i " + test::dataPath("video/vtest.avi") + " --size 320x240 -o " + path("cut.mkv"),
                              "timeout --preserve-status -s HUP 4");
     EXPECT_EQ(r.exit_code, 130) << r.output;
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(r.output, m, std::regex("(\\d+) frames 160x120 \\(interrupted"))) << r.output;
+    ASSERT_TRUE(std::regex_search(r.output, m, std::regex("(\\d+) frames 320x240 \\(interrupted"))) << r.output;
     EXPECT_GT(std::stoi(m[1]), 0);
     EXPECT_EQ(test::countFrames(path("cut.mkv")), std::stoi(m[1]));
     EXPECT_TRUE(partialFiles().empty());

@@ -298,9 +298,9 @@ TEST_F(StreamCommand, ASequenceOutHoldsEveryFrameLosslesslyAndNoPartialFolder) {
 }
 
 TEST_F(StreamCommand, AKilledSequenceLeavesAClearlyNamedPartialFolderThatTheNextRunNames) {
-    // vtest.avi: far more frames than 3 s make
+    // vtest.avi: far more frames than 3 s make at 320x240 (at 160x120, about as many)
     fs::create_directory("seq");
-    const std::string args = "video -i " + test::dataPath("video/vtest.avi") + " --size 160x120 -o seq/%05d.png";
+    const std::string args = "video -i " + test::dataPath("video/vtest.avi") + " --size 320x240 -o seq/%05d.png";
     test::runCli(args, "timeout -s KILL 3");
     std::vector<std::string> partial;
     for (const auto& entry : fs::directory_iterator("seq")) partial.push_back(entry.path().filename().string());
@@ -318,7 +318,7 @@ TEST_F(StreamCommand, AKilledSequenceLeavesAClearlyNamedPartialFolderThatTheNext
     const test::Outcome cut = test::runCli(args, "timeout --preserve-status -s INT 3");
     EXPECT_EQ(cut.exit_code, 130) << cut.output;
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(cut.output, m, std::regex("(\\d+) frames 160x120 \\(interrupted"))) << cut.output;
+    ASSERT_TRUE(std::regex_search(cut.output, m, std::regex("(\\d+) frames 320x240 \\(interrupted"))) << cut.output;
     int files = 0;
     for (const auto& entry : fs::directory_iterator("seq"))
         files += entry.path().extension() == ".png" && !entry.is_directory();

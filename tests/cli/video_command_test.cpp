@@ -245,22 +245,24 @@ TEST_F(VideoCommand, ThresholdsOutOfOrderOrRangeAreRefused) {
 }
 
 TEST_F(VideoCommand, SigintClosesAPlayableFileWithEveryFinishedFrameAndItsAudio) {
-    // vtest.avi: 795 frames, far more than 4 s make at 160x120; here with a sound
-    ASSERT_EQ(test::runShell("ffmpeg -v error -y -i " + test::dataPath("video/vtest.avi") +
-                             " -f lavfi -i sine=duration=80 -map 0:v -map 1:a -c:v copy -c:a aac -shortest " +
+    // vtest.avi twice: 1590 frames, with a sound. At 320x240 they take about eight times the 4 s
+    // before the signal (795 frames at 160x120 came to under 4 s once the engine was faster).
+    constexpr int kFrames = 2 * 795;
+    ASSERT_EQ(test::runShell("ffmpeg -v error -y -stream_loop 1 -i " + test::dataPath("video/vtest.avi") +
+                             " -f lavfi -i sine=duration=160 -map 0:v -map 1:a -c:v copy -c:a aac -shortest " +
                              path("sound.avi"))
                   .exit_code,
               0);
     const test::Outcome r =
-        test::runCli("video --style oil -i " + path("sound.avi") + " --size 160x120 -o " + path("cut.mp4"),
+        test::runCli("video --style oil -i " + path("sound.avi") + " --size 320x240 -o " + path("cut.mp4"),
                      "timeout --preserve-status -s INT 4");
     EXPECT_EQ(r.exit_code, 130) << r.output;
-    const std::regex written("(\\d+) frames 160x120 \\(interrupted");
+    const std::regex written("(\\d+) frames 320x240 \\(interrupted");
     std::smatch m;
     ASSERT_TRUE(std::regex_search(r.output, m, written)) << r.output;
     const int frames = std::stoi(m[1]);
     EXPECT_GT(frames, 0);
-    EXPECT_LT(frames, 795);
+    EXPECT_LT(frames, kFrames);
     EXPECT_EQ(test::countFrames(path("cut.mp4")), frames);
     EXPECT_NEAR(test::expectAudioInSync(path("cut.mp4"), {"aac"}), frames / 10.0, 0.1);
     EXPECT_TRUE(partialFiles().empty());
