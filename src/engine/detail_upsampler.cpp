@@ -12,32 +12,21 @@ namespace analogies {
 
 namespace {
 
-// A CV_32FC(channels) plane, at least 2x2, read bilinearly at (x, y), clamped to its border. Its
-// fields are copied out of the cv::Mat, so that the rows' uchar writes, which may alias anything,
-// do not make the compiler read them again at every pixel.
+// `plane` (CV_32FC(channels), at least 2x2) read bilinearly at (x, y), clamped to its border.
 template <int channels>
-struct BilinearReader {
-    const uchar* data;
-    size_t step;
-    int cols, rows;
-
-    explicit BilinearReader(const cv::Mat& plane)
-        : data(plane.data), step(plane.step[0]), cols(plane.cols), rows(plane.rows) {}
-
-    void operator()(float x, float y, float* out) const {
-        x = std::clamp(x, 0.0f, static_cast<float>(cols - 1));
-        y = std::clamp(y, 0.0f, static_cast<float>(rows - 1));
-        const int x0 = std::min(static_cast<int>(x), cols - 2), y0 = std::min(static_cast<int>(y), rows - 2);
-        const float fx = x - x0, fy = y - y0;
-        const float* r0 = reinterpret_cast<const float*>(data + y0 * step) + x0 * channels;
-        const float* r1 = reinterpret_cast<const float*>(data + (y0 + 1) * step) + x0 * channels;
-        for (int c = 0; c < channels; ++c) {
-            const float top = r0[c] + fx * (r0[channels + c] - r0[c]);
-            const float bottom = r1[c] + fx * (r1[channels + c] - r1[c]);
-            out[c] = top + fy * (bottom - top);
-        }
+void sampleBilinear(const cv::Mat& plane, float x, float y, float* out) {
+    x = std::clamp(x, 0.0f, static_cast<float>(plane.cols - 1));
+    y = std::clamp(y, 0.0f, static_cast<float>(plane.rows - 1));
+    const int x0 = std::min(static_cast<int>(x), plane.cols - 2), y0 = std::min(static_cast<int>(y), plane.rows - 2);
+    const float fx = x - x0, fy = y - y0;
+    const float* r0 = plane.ptr<float>(y0) + x0 * channels;
+    const float* r1 = plane.ptr<float>(y0 + 1) + x0 * channels;
+    for (int c = 0; c < channels; ++c) {
+        const float top = r0[c] + fx * (r0[channels + c] - r0[c]);
+        const float bottom = r1[c] + fx * (r1[channels + c] - r1[c]);
+        out[c] = top + fy * (bottom - top);
     }
-};
+}
 
 // One axis of the output's pixels on the working grid: each output pixel's working position,
 // its two nearest working pixels (clamped to the grid) and the second one's weight. The position
@@ -71,7 +60,6 @@ struct DetailReading {
 // its luminance, added to each of B''s channels).
 template <int channels>
 void addDetailRows(const DetailReading& r, const cv::Mat& detail, float gain, int begin, int end, cv::Mat& out) {
-    const BilinearReader<channels> readDetail(detail);
     for (int y = begin; y < end; ++y) {
         const AxisTap& ty = r.rows[y];
         const cv::Vec2i* near_row = r.source_xy.ptr<cv::Vec2i>(ty.near);
@@ -94,8 +82,8 @@ void addDetailRows(const DetailReading& r, const cv::Mat& detail, float gain, in
             for (int i = 0; i < 4; ++i) {
                 if (weights[i] == 0.0f) continue;
                 if (offsets[i] != read_offset) {
-                    readDetail((offsets[i][0] + tx.position + 0.5f) * r.to_full_x - 0.5f,
-                               (offsets[i][1] + ty.position + 0.5f) * r.to_full_y - 0.5f, value);
+                    sampleBilinear<channels>(detail, (offsets[i][0] + tx.position + 0.5f) * r.to_full_x - 0.5f,
+                                             (offsets[i][1] + ty.position + 0.5f) * r.to_full_y - 0.5f, value);
                     read_offset = offsets[i];
                 }
                 for (int c = 0; c < channels; ++c) sum[c] += weights[i] * value[c];

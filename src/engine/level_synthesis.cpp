@@ -41,6 +41,13 @@ void waitFor(const RowProgress& row, int needed, int& seen) {
     }
 }
 
+// r counts in coh(p) by its input (before its B' is read): r has a correspondence, its input
+// luminance is unchanged (stable), and it moved as p did within the slack. In & rather than &&
+// so that the count over every pixel runs in vectors.
+inline bool keptAlike(uchar r_stable, int ddx, int ddy, int slack) {
+    return r_stable & (ddx <= slack) & (ddx >= -slack) & (ddy <= slack) & (ddy >= -slack);
+}
+
 }  // namespace
 
 CoherenceDegree::CoherenceDegree(const PreviousLevel& previous, const LevelPlanes& target)
@@ -77,8 +84,7 @@ CoherenceDegree::CoherenceDegree(const PreviousLevel& previous, const LevelPlane
                     const int x0 = std::max(0, -dx), x1 = std::min(w, w - dx);
                     for (int x = x0; x < x1; ++x) {
                         const int ddx = rd[2 * (x + dx)] - d[2 * x], ddy = rd[2 * (x + dx) + 1] - d[2 * x + 1];
-                        kept_row[x] +=
-                            stable[x + dx] & (ddx <= slack) & (ddx >= -slack) & (ddy <= slack) & (ddy >= -slack);
+                        kept_row[x] += keptAlike(stable[x + dx], ddx, ddy, slack);
                     }
                 }
             }
@@ -88,8 +94,7 @@ CoherenceDegree::CoherenceDegree(const PreviousLevel& previous, const LevelPlane
 
 bool CoherenceDegree::keptRelativeTo(int rx, int ry, cv::Vec2s d) const {
     const cv::Vec2s rd = prev_.motion.displacement.ptr<cv::Vec2s>(ry)[rx];
-    const int slack = prev_.thresholds.slack_px;
-    return stable_.ptr<uchar>(ry)[rx] && std::abs(rd[0] - d[0]) <= slack && std::abs(rd[1] - d[1]) <= slack;
+    return keptAlike(stable_.ptr<uchar>(ry)[rx], rd[0] - d[0], rd[1] - d[1], prev_.thresholds.slack_px);
 }
 
 void CoherenceDegree::synthesised(int x, int y) {
